@@ -16,6 +16,7 @@ import math
 import os
 import sys
 
+sys.dont_write_bytecode = True
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 import urdfkit as uk  # noqa: E402
@@ -325,14 +326,15 @@ def report(urdf, order, gains):
     a = D(CAM_PITCH_DEG)
     assert max(abs(z_cam[i] - [math.cos(a), 0, -math.sin(a)][i]) for i in range(3)) < 1e-8
     assert max(abs(x_cam[i] - [0, -1, 0][i]) for i in range(3)) < 1e-8
-    p_cam = uk.sub(X0["head_camera"][1], X0["r_sole"][1])
-    print(f"head_camera at q=0    {p_cam[2]:.4f} m above the soles, optical axis "
-          f"({z_cam[0]:.3f}, {z_cam[1]:.3f}, {z_cam[2]:.3f}) = {CAM_PITCH_DEG:g} deg down, "
+    mid0 = uk.scale(0.5, uk.add(X0["r_sole"][1], X0["l_sole"][1]))
+    p_cam = uk.sub(X0["head_camera"][1], mid0)
+    print(f"head_camera at q=0    x {p_cam[0]:+.4f}, {p_cam[2]:.4f} m above the soles, optical axis "
+          f"({z_cam[0]:.3f}, {abs(z_cam[1]):.3f}, {z_cam[2]:.3f}) = {CAM_PITCH_DEG:g} deg down, "
           f"x right, y down")
     for side in ("r", "l"):
-        pp = uk.sub(X0[f"{side}_hand_palm"][1], X0["r_sole"][1])
+        pp = uk.sub(X0[f"{side}_hand_palm"][1], mid0)
         print(f"{side}_hand_palm at q=0   ({pp[0]:+.4f}, {pp[1]:+.4f}, {pp[2]:.4f}) m from "
-              f"the right sole")
+              f"the middle of the soles")
     for name, q in (("q=0", q0), ("half-sitting", qh)):
         hits = m.collision_overlaps(q)
         print(f"collision AABB overlaps at {name}: {hits if hits else 'none'}")
