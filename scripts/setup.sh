@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs the Debian packages servowalk needs (only those missing), then configures and
+# builds it in Release under build/. Idempotent; used by main.sh, test.sh and CI.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
+  libmujoco-dev libqhull-dev libosmesa6-dev
+  libapriltag-dev libpng-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev
+  python3-matplotlib ffmpeg
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs=$(nproc)
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+cmake --build "$root/build" -j "$jobs"

@@ -1,0 +1,15 @@
+add_library(servowalk_model STATIC
+  spatial.cpp
+  model.cpp
+  data.cpp
+  configuration.cpp
+  forward_kinematics.cpp
+  frames.cpp
+  crba.cpp
+  rnea.cpp
+  center_of_mass.cpp
+  urdf_loader.cpp
+  robot_module.cpp
+)
+target_include_directories(servowalk_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(servowalk_model PUBLIC servowalk_config Eigen3::Eigen PRIVATE PkgConfig::URDFDOM)

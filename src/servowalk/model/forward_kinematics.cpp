@@ -1,0 +1,83 @@
+#include "servowalk/model/forward_kinematics.hpp"
+
+namespace servowalk::model {
+
+namespace {
+
+// The joint's unit motion in its own body frame: [0; axis] for a revolute, [axis; 0] for a
+// prismatic joint.
+Vector6d jointMotionAxis(const Model& model, int body) {
+  Vector6d S = Vector6d::Zero();
+  if (model.joint_types[body] == JointType::kRevolute) {
+    S.tail<3>() = model.joint_axes[body];
+  } else {
+    S.head<3>() = model.joint_axes[body];
+  }
+  return S;
+}
+
+// X_parent_body at joint position q_joint.
+SE3 jointPlacement(const Model& model, int body, double q_joint) {
+  const SE3& X0 = model.X_parent_body[body];
+  if (model.joint_types[body] == JointType::kRevolute) {
+    return {X0.R * Eigen::AngleAxisd(q_joint, model.joint_axes[body]).toRotationMatrix(), X0.p};
+  }
+  return {X0.R, X0.p + X0.R * (model.joint_axes[body] * q_joint)};
+}
+
+void baseKinematics(Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                    const Eigen::Ref<const Eigen::VectorXd>& v,
+                    const Eigen::Ref<const Eigen::VectorXd>& a) {
+  const Eigen::Quaterniond quat(q[6], q[3], q[4], q[5]);
+  SE3& oM0 = data.oMi[0];
+  oM0.R = quat.normalized().toRotationMatrix();
+  oM0.p = q.head<3>();
+  // Columns of the base: the action of oM0 on the unit body-frame twists.
+  data.J.block<3, 3>(0, 0) = oM0.R;
+  data.J.block<3, 3>(3, 0).setZero();
+  data.J.block<3, 3>(0, 3) = skew(oM0.p) * oM0.R;
+  data.J.block<3, 3>(3, 3) = oM0.R;
+  data.ov[0] = data.J.leftCols<6>() * v.head<6>();
+  // d/dt (oM0 · v_base) = oM0 · v̇_base + ov0 x ov0, and the last term vanishes.
+  data.oa[0] = data.J.leftCols<6>() * a.head<6>();
+}
+
+template <bool kWithAcceleration>
+void forwardPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                 const Eigen::Ref<const Eigen::VectorXd>& v,
+                 const Eigen::Ref<const Eigen::VectorXd>& a) {
+  baseKinematics(data, q, v, a);
+  data.oYi[0] = data.oMi[0].actInertia(model.inertias[0]).matrix();
+  for (int i = 1; i < model.nbodies; ++i) {
+    const int parent = model.parents[i];
+    const int iq = model.idx_q[i];
+    const int iv = model.idx_v[i];
+    data.oMi[i] = data.oMi[parent] * jointPlacement(model, i, q[iq]);
+    const Vector6d S = data.oMi[i].actMotion(jointMotionAxis(model, i));
+    data.J.col(iv) = S;
+    const Vector6d v_joint = S * v[iv];
+    data.ov[i] = data.ov[parent] + v_joint;
+    data.oa[i] = data.oa[parent] + crossMotion(data.ov[i], v_joint);
+    if constexpr (kWithAcceleration) {
+      data.oa[i] += S * a[iv];
+    }
+    data.oYi[i] = data.oMi[i].actInertia(model.inertias[i]).matrix();
+  }
+}
+
+}  // namespace
+
+void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& v,
+                       const Eigen::Ref<const Eigen::VectorXd>& a) {
+  forwardPass<true>(model, data, q, v, a);
+}
+
+void forwardKinematics(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       const Eigen::Ref<const Eigen::VectorXd>& v) {
+  // The base acceleration is read from `a` in both passes; a zero-filled map of size 6 serves.
+  static const Vector6d kZero = Vector6d::Zero();
+  forwardPass<false>(model, data, q, v, kZero);
+}
+
+}  // namespace servowalk::model

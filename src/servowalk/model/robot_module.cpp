@@ -1,0 +1,104 @@
+#include "servowalk/model/robot_module.hpp"
+
+#include <filesystem>
+#include <numbers>
+
+#include "servowalk/config/load_error.hpp"
+#include "servowalk/config/yaml_reader.hpp"
+#include "servowalk/model/configuration.hpp"
+#include "servowalk/model/urdf_loader.hpp"
+
+namespace servowalk::model {
+
+namespace {
+
+using config::YamlReader;
+
+int frameOf(const Model& model, const YamlReader& node, const std::string& key) {
+  const std::string name = node.string(key);
+  const std::optional<int> frame = model.findFrame(name);
+  if (!frame) {
+    node.fail(key, "no frame (link) named '" + name + "' in " + model.source_file);
+  }
+  return *frame;
+}
+
+Foot readFoot(const Model& model, const YamlReader& node) {
+  return {frameOf(model, node, "frame"), node.number("length", 0.01, 1.0),
+          node.number("width", 0.01, 1.0)};
+}
+
+CameraSpec readCamera(const Model& model, const YamlReader& node) {
+  constexpr double kDegree = std::numbers::pi / 180.0;
+  return {frameOf(model, node, "frame"), node.integer("width", 16, 8192),
+          node.integer("height", 16, 8192), node.number("hfov_deg", 1.0, 179.0) * kDegree};
+}
+
+int jointOf(const Model& model, const YamlReader& node, const std::string& name) {
+  const std::optional<int> joint = model.findJoint(name);
+  if (!joint) {
+    node.fail(name, "no actuated joint named '" + name + "' in " + model.source_file);
+  }
+  return *joint;
+}
+
+Eigen::VectorXd readHalfSitting(const Model& model, const YamlReader& node) {
+  constexpr double kDegree = std::numbers::pi / 180.0;
+  Eigen::VectorXd q = neutralConfiguration(model);
+  for (const std::string& name : node.keys()) {
+    const int joint = jointOf(model, node, name);
+    const double angle = node.child(name).asNumber(-360.0, 360.0) * kDegree;
+    if (angle < model.q_lower[joint] || angle > model.q_upper[joint]) {
+      node.fail(name, "outside the joint's URDF limits");
+    }
+    q[7 + joint] = angle;
+  }
+  return q;
+}
+
+std::vector<JointDrive> readDrives(Model& model, const YamlReader& node) {
+  std::vector<JointDrive> drives;
+  std::vector<bool> seen(model.njoints(), false);
+  for (const std::string& name : node.keys()) {
+    const int joint = jointOf(model, node, name);
+    const YamlReader drive = node.child(name);
+    drives.push_back({joint, drive.number("kp", 0.0, 1e6), drive.number("kd", 0.0, 1e5),
+                      drive.number("armature", 0.0, 100.0)});
+    model.armature[6 + joint] = drives.back().armature;
+    seen[joint] = true;
+  }
+  for (int j = 0; j < model.njoints(); ++j) {
+    if (!seen[j]) {
+      node.fail(model.joint_names[j + 1], "actuated joint of the URDF has no drive");
+    }
+  }
+  return drives;
+}
+
+}  // namespace
+
+RobotModule loadRobotModule(const std::string& path) {
+  const YamlReader root = YamlReader::loadFile(path);
+  RobotModule module;
+  module.file = path;
+  module.name = root.string("name");
+  const std::filesystem::path urdf =
+      std::filesystem::path(path).parent_path() / root.string("urdf");
+  module.model = loadUrdf(urdf.string());
+  const Model& model = module.model;
+  module.friction = root.number("friction", 0.01, 5.0);
+  const YamlReader feet = root.child("feet");
+  module.left_foot = readFoot(model, feet.child("left"));
+  module.right_foot = readFoot(model, feet.child("right"));
+  const YamlReader hands = root.child("hands");
+  module.left_hand = frameOf(model, hands.child("left"), "frame");
+  module.right_hand = frameOf(model, hands.child("right"), "frame");
+  module.torso = frameOf(model, root.child("torso"), "frame");
+  module.camera = readCamera(model, root.child("camera"));
+  module.half_sitting = readHalfSitting(model, root.child("half_sitting_deg"));
+  module.drives = readDrives(module.model, root.child("joints"));
+  root.rejectUnknownKeys();
+  return module;
+}
+
+}  // namespace servowalk::model

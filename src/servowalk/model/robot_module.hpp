@@ -1,0 +1,55 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "servowalk/model/model.hpp"
+
+namespace servowalk::model {
+
+// A rectangular sole centred on its frame (x forward, z up, on the sole's surface).
+struct Foot {
+  int frame = 0;
+  double length = 0.0;  // along the frame's x, m
+  double width = 0.0;   // along the frame's y, m
+};
+
+// A pinhole head camera: its optical frame (z forward, x right, y down) and image size.
+struct CameraSpec {
+  int frame = 0;
+  int width = 0;    // px
+  int height = 0;   // px
+  double hfov = 0;  // horizontal field of view, rad
+};
+
+// Position-mode gains and reflected rotor inertia of one actuated joint.
+struct JointDrive {
+  int joint = 0;         // actuated joint index (q[7 + joint], v[6 + joint])
+  double kp = 0.0;       // N m / rad
+  double kd = 0.0;       // N m s / rad
+  double armature = 0.0; // kg m^2
+};
+
+// What the controller needs to know about a robot beyond its URDF: the "robot module" YAML
+// (schema in robots/README.md). Loading it loads the URDF and sets the model's armature.
+struct RobotModule {
+  std::string name;
+  std::string file;  // the module YAML
+  Model model;
+  double friction = 0.0;  // Coulomb coefficient of the soles
+  Foot left_foot;
+  Foot right_foot;
+  int left_hand = 0;   // frame index
+  int right_hand = 0;  // frame index
+  int torso = 0;       // frame index
+  CameraSpec camera;
+  Eigen::VectorXd half_sitting;     // configuration (nq), base at the origin
+  std::vector<JointDrive> drives;   // every actuated joint, in command order
+};
+
+// Loads a robot module and its URDF. Every error (missing or unknown key, a value out of range,
+// a frame or joint absent from the URDF, an actuated joint without a drive) is a
+// config::LoadError naming the file and the key.
+[[nodiscard]] RobotModule loadRobotModule(const std::string& path);
+
+}  // namespace servowalk::model

@@ -1,0 +1,274 @@
+#include "servowalk/model/urdf_loader.hpp"
+
+#include <console_bridge/console.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <urdf_parser/urdf_parser.h>
+
+#include "servowalk/config/load_error.hpp"
+
+namespace servowalk::model {
+
+namespace {
+
+using config::LoadError;
+
+// Keeps the first error urdfdom reports, so that it reaches the user in our one-line message
+// instead of being printed on its own.
+class CapturingOutput : public console_bridge::OutputHandler {
+ public:
+  CapturingOutput() { console_bridge::useOutputHandler(this); }
+  ~CapturingOutput() override { console_bridge::restorePreviousOutputHandler(); }
+  CapturingOutput(const CapturingOutput&) = delete;
+  CapturingOutput& operator=(const CapturingOutput&) = delete;
+
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*filename*/,
+           int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR && first_error.empty()) {
+      first_error = text;
+    }
+  }
+
+  std::string first_error;
+};
+
+SE3 toSE3(const urdf::Pose& pose) {
+  double x = 0;
+  double y = 0;
+  double z = 0;
+  double w = 1;
+  pose.rotation.getQuaternion(x, y, z, w);
+  return {Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix(),
+          Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z)};
+}
+
+// Builds the Model while walking the URDF tree depth first.
+class TreeBuilder {
+ public:
+  explicit TreeBuilder(std::string file) : file_(std::move(file)) {}
+
+  Model build(const urdf::ModelInterface& urdf) {
+    model_.name = urdf.getName();
+    model_.source_file = file_;
+    model_.nbodies = 0;
+    const urdf::LinkConstSharedPtr root = urdf.getRoot();
+    if (!root) {
+      throw LoadError(file_, "robot", "no root link");
+    }
+    addBody(*root, -1, "root", JointType::kFreeFlyer, Eigen::Vector3d::Zero(), SE3::identity());
+    finish();
+    return std::move(model_);
+  }
+
+ private:
+  void addBody(const urdf::Link& link, int parent, const std::string& joint_name, JointType type,
+               const Eigen::Vector3d& axis, const SE3& X_parent_body) {
+    const int body = model_.nbodies++;
+    model_.body_names.push_back(link.name);
+    model_.joint_names.push_back(joint_name);
+    model_.parents.push_back(parent);
+    model_.joint_types.push_back(type);
+    model_.joint_axes.push_back(axis);
+    model_.X_parent_body.push_back(X_parent_body);
+    if (!link.inertial) {
+      throw LoadError(file_, "link '" + link.name + "'",
+                      "a moving link needs an <inertial> element");
+    }
+    model_.inertias.push_back(inertiaOf(link));
+    addLink(link, body, SE3::identity());
+  }
+
+  // Adds a link rigidly attached to `body` at X_body_link: its frame, geometry and children.
+  void addLink(const urdf::Link& link, int body, const SE3& X_body_link) {
+    model_.frames.push_back({link.name, body, X_body_link});
+    addGeometry(link, body, X_body_link);
+    for (const auto& joint : link.child_joints) {
+      const urdf::LinkConstSharedPtr child = findChild(link, joint->child_link_name);
+      const SE3 X_body_joint = X_body_link * toSE3(joint->parent_to_joint_origin_transform);
+      if (joint->type == urdf::Joint::FIXED) {
+        if (child->inertial) {
+          model_.inertias[body] =
+              model_.inertias[body].plus(X_body_joint.actInertia(inertiaOf(*child)));
+        }
+        addLink(*child, body, X_body_joint);
+      } else {
+        addJoint(*joint, *child, body, X_body_joint);
+      }
+    }
+  }
+
+  void addJoint(const urdf::Joint& joint, const urdf::Link& child, int body,
+                const SE3& X_body_joint) {
+    const std::string where = "joint '" + joint.name + "'";
+    JointType type = JointType::kRevolute;
+    if (joint.type == urdf::Joint::PRISMATIC) {
+      type = JointType::kPrismatic;
+    } else if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS) {
+      throw LoadError(file_, where, "unsupported joint type (revolute, continuous, prismatic, "
+                                    "fixed only)");
+    }
+    if (joint.mimic) {
+      throw LoadError(file_, where, "mimic joints are not supported");
+    }
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!(axis.norm() > 1e-9)) {
+      throw LoadError(file_, where, "zero axis");
+    }
+    addLimits(joint, where);
+    addBody(child, body, joint.name, type, axis.normalized(), X_body_joint);
+  }
+
+  void addLimits(const urdf::Joint& joint, const std::string& where) {
+    const double inf = std::numeric_limits<double>::infinity();
+    if (!joint.limits || !(joint.limits->velocity > 0.0) || !(joint.limits->effort > 0.0)) {
+      throw LoadError(file_, where, "needs <limit> with positive velocity and effort");
+    }
+    const bool bounded = joint.type != urdf::Joint::CONTINUOUS;
+    if (bounded && !(joint.limits->lower < joint.limits->upper)) {
+      throw LoadError(file_, where, "limit lower must be below upper");
+    }
+    lower_.push_back(bounded ? joint.limits->lower : -inf);
+    upper_.push_back(bounded ? joint.limits->upper : inf);
+    velocity_.push_back(joint.limits->velocity);
+    effort_.push_back(joint.limits->effort);
+  }
+
+  Inertia inertiaOf(const urdf::Link& link) const {
+    const urdf::Inertial& in = *link.inertial;
+    const std::string where = "link '" + link.name + "'";
+    if (!(in.mass > 0.0) || !std::isfinite(in.mass)) {
+      throw LoadError(file_, where, "mass must be positive (got " + std::to_string(in.mass) + ")");
+    }
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    checkInertia(I, where);
+    const SE3 X = toSE3(in.origin);
+    return {in.mass, X.p, X.R * I * X.R.transpose()};
+  }
+
+  void checkInertia(const Eigen::Matrix3d& I, const std::string& where) const {
+    if (!I.allFinite()) {
+      throw LoadError(file_, where, "inertia is not finite");
+    }
+    const Eigen::Vector3d d = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I).eigenvalues();
+    const double tolerance = 1e-9 * std::max(1.0, d.maxCoeff());
+    if (d.minCoeff() <= 0.0 || d[0] + d[1] < d[2] - tolerance) {
+      throw LoadError(file_, where,
+                      "inertia is not physically valid (principal moments must be positive and "
+                      "satisfy the triangle inequality)");
+    }
+  }
+
+  void addGeometry(const urdf::Link& link, int body, const SE3& X_body_link) {
+    int index = 0;
+    for (const auto& collision : link.collision_array) {
+      addShape(link.name + "/collision/" + std::to_string(index++), collision->geometry.get(),
+               body, X_body_link * toSE3(collision->origin), true, nullptr);
+    }
+    index = 0;
+    for (const auto& visual : link.visual_array) {
+      addShape(link.name + "/visual/" + std::to_string(index++), visual->geometry.get(), body,
+               X_body_link * toSE3(visual->origin), false, visual->material.get());
+    }
+  }
+
+  void addShape(const std::string& name, const urdf::Geometry* geometry, int body,
+                const SE3& X_body_geom, bool collision, const urdf::Material* material) {
+    Geometry g;
+    g.name = name;
+    g.body = body;
+    g.X_body_geom = X_body_geom;
+    g.collision = collision;
+    if (material != nullptr) {
+      g.rgba << material->color.r, material->color.g, material->color.b, material->color.a;
+    }
+    if (geometry == nullptr) {
+      throw LoadError(file_, name, "missing geometry");
+    }
+    switch (geometry->type) {
+      case urdf::Geometry::BOX: {
+        const auto& box = dynamic_cast<const urdf::Box&>(*geometry);
+        g.shape = Geometry::Shape::kBox;
+        g.size << box.dim.x, box.dim.y, box.dim.z;
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& cylinder = dynamic_cast<const urdf::Cylinder&>(*geometry);
+        g.shape = Geometry::Shape::kCylinder;
+        g.size << cylinder.radius, cylinder.length, 0.0;
+        break;
+      }
+      case urdf::Geometry::SPHERE: {
+        const auto& sphere = dynamic_cast<const urdf::Sphere&>(*geometry);
+        g.shape = Geometry::Shape::kSphere;
+        g.size << sphere.radius, 0.0, 0.0;
+        break;
+      }
+      default:
+        throw LoadError(file_, name, "only box, cylinder and sphere geometry are supported");
+    }
+    model_.geometries.push_back(g);
+  }
+
+  urdf::LinkConstSharedPtr findChild(const urdf::Link& link, const std::string& name) const {
+    for (const auto& child : link.child_links) {
+      if (child->name == name) {
+        return child;
+      }
+    }
+    throw LoadError(file_, "link '" + name + "'", "child link not found");
+  }
+
+  void finish() {
+    const int n = model_.njoints();
+    model_.nq = 7 + n;
+    model_.nv = 6 + n;
+    for (int i = 0; i < model_.nbodies; ++i) {
+      model_.idx_q.push_back(i == 0 ? 0 : 6 + i);
+      model_.idx_v.push_back(i == 0 ? 0 : 5 + i);
+    }
+    model_.q_lower = Eigen::Map<Eigen::VectorXd>(lower_.data(), n);
+    model_.q_upper = Eigen::Map<Eigen::VectorXd>(upper_.data(), n);
+    model_.v_max = Eigen::Map<Eigen::VectorXd>(velocity_.data(), n);
+    model_.tau_max = Eigen::Map<Eigen::VectorXd>(effort_.data(), n);
+    model_.armature = Eigen::VectorXd::Zero(model_.nv);
+  }
+
+  std::string file_;
+  Model model_;
+  std::vector<double> lower_;
+  std::vector<double> upper_;
+  std::vector<double> velocity_;
+  std::vector<double> effort_;
+};
+
+}  // namespace
+
+Model parseUrdf(const std::string& xml, const std::string& file) {
+  urdf::ModelInterfaceSharedPtr urdf;
+  {
+    CapturingOutput output;
+    urdf = urdf::parseURDF(xml);
+    if (!urdf) {
+      const std::string reason = output.first_error.empty() ? "does not parse" : output.first_error;
+      throw LoadError(file, "URDF", reason);
+    }
+  }
+  return TreeBuilder(file).build(*urdf);
+}
+
+Model loadUrdf(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) {
+    throw LoadError(path, "", "cannot open file");
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return parseUrdf(text.str(), path);
+}
+
+}  // namespace servowalk::model

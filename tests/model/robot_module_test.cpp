@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "servowalk/config/load_error.hpp"
+#include "servowalk/model/robot_module.hpp"
+#include "test_models.hpp"
+
+namespace servowalk::model {
+namespace {
+
+// Writes a copy of the shipped hrp4like module, edited by `edit`, beside a copy of its URDF in
+// a fresh temporary folder, and returns the LoadError message of loading it ("" if none).
+std::string errorOfEditedModule(const std::function<std::string(std::string)>& edit) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("servowalk_module_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::filesystem::copy_file(testing::robotPath("hrp4like/hrp4like.urdf"), dir / "hrp4like.urdf",
+                             std::filesystem::copy_options::overwrite_existing);
+  std::ifstream in(testing::robotPath("hrp4like/module.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::filesystem::path module = dir / "module.yaml";
+  std::ofstream(module) << edit(text.str());
+  try {
+    (void)loadRobotModule(module.string());
+  } catch (const config::LoadError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replaced(const std::string& text, const std::string& pattern,
+                     const std::string& replacement) {
+  return std::regex_replace(text, std::regex(pattern), replacement,
+                            std::regex_constants::format_first_only);
+}
+
+TEST(RobotModule, LoadsTheShippedModule) {
+  const RobotModule module = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
+  EXPECT_EQ(module.drives.size(), 34U);
+  EXPECT_EQ(module.half_sitting.size(), module.model.nq);
+  EXPECT_GT(module.model.armature.tail(34).minCoeff(), 0.0);
+}
+
+TEST(RobotModule, AcceptsAnUnchangedCopy) {
+  EXPECT_EQ(errorOfEditedModule([](std::string s) { return s; }), "");
+}
+
+TEST(RobotModule, RejectsAJointAbsentFromTheUrdf) {
+  const std::string message =
+      errorOfEditedModule([](std::string s) { return replaced(s, "R_HIP_Y:", "R_HIP_X:"); });
+  EXPECT_NE(message.find("R_HIP_X"), std::string::npos) << message;
+  EXPECT_NE(message.find("module.yaml"), std::string::npos) << message;
+}
+
+TEST(RobotModule, RejectsAnUnknownKey) {
+  const std::string message =
+      errorOfEditedModule([](std::string s) { return s + "\nfrictoin: 0.5\n"; });
+  EXPECT_NE(message.find("frictoin: unknown key"), std::string::npos) << message;
+}
+
+TEST(RobotModule, RejectsAValueOutOfRange) {
+  const std::string message = errorOfEditedModule(
+      [](std::string s) { return replaced(s, "friction: [0-9.]+", "friction: -3"); });
+  EXPECT_NE(message.find("friction"), std::string::npos) << message;
+}
+
+TEST(RobotModule, RejectsMalformedYaml) {
+  const std::string message =
+      errorOfEditedModule([](std::string s) { return s + "\nfeet: [unclosed\n"; });
+  EXPECT_NE(message.find("module.yaml"), std::string::npos) << message;
+}
+
+TEST(RobotModule, RejectsAMissingKey) {
+  const std::string message =
+      errorOfEditedModule([](std::string s) { return replaced(s, "\nfriction:", "\nfriction_:"); });
+  EXPECT_NE(message.find("friction"), std::string::npos) << message;
+}
+
+TEST(RobotModule, RejectsAnUnknownFrame) {
+  const std::string message =
+      errorOfEditedModule([](std::string s) { return replaced(s, "frame: r_sole", "frame: r_heel"); });
+  EXPECT_NE(message.find("r_heel"), std::string::npos) << message;
+}
+
+}  // namespace
+}  // namespace servowalk::model

@@ -1,0 +1,128 @@
+// The shipped robot descriptions against the published HRP-4 figures (design.md §6).
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <set>
+
+#include "servowalk/model/center_of_mass.hpp"
+#include "servowalk/model/configuration.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
+#include "servowalk/model/robot_module.hpp"
+#include "test_models.hpp"
+
+namespace servowalk::model {
+namespace {
+
+const RobotModule& hrp4() {
+  static const RobotModule module = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
+  return module;
+}
+
+// Highest point of any collision or visual shape (m, world z) in the current placement.
+double topOfGeometry(const Model& model, const Data& data) {
+  double top = -1e9;
+  for (const Geometry& g : model.geometries) {
+    const SE3 X = data.oMi[g.body] * g.X_body_geom;
+    Eigen::Vector3d half = g.size / 2;
+    if (g.shape == Geometry::Shape::kSphere) {
+      half = Eigen::Vector3d::Constant(g.size.x());
+    } else if (g.shape == Geometry::Shape::kCylinder) {
+      half = Eigen::Vector3d(g.size.x(), g.size.x(), g.size.y() / 2);
+    }
+    top = std::max(top, X.p.z() + (X.R.cwiseAbs() * half).z());
+  }
+  return top;
+}
+
+TEST(Hrp4Like, HasTheThirtyFourHrp4Joints) {
+  const std::set<std::string> expected = {
+      "R_HIP_Y", "R_HIP_R", "R_HIP_P", "R_KNEE_P", "R_ANKLE_P", "R_ANKLE_R",
+      "L_HIP_Y", "L_HIP_R", "L_HIP_P", "L_KNEE_P", "L_ANKLE_P", "L_ANKLE_R",
+      "CHEST_P", "CHEST_Y", "NECK_Y", "NECK_P",
+      "R_SHOULDER_P", "R_SHOULDER_R", "R_SHOULDER_Y", "R_ELBOW_P", "R_WRIST_Y", "R_WRIST_P",
+      "R_WRIST_R", "L_SHOULDER_P", "L_SHOULDER_R", "L_SHOULDER_Y", "L_ELBOW_P", "L_WRIST_Y",
+      "L_WRIST_P", "L_WRIST_R", "R_HAND_J0", "R_HAND_J1", "L_HAND_J0", "L_HAND_J1"};
+  const Model& model = hrp4().model;
+  const std::set<std::string> actual(model.joint_names.begin() + 1, model.joint_names.end());
+  EXPECT_EQ(actual, expected);
+}
+
+TEST(Hrp4Like, MassAndHeightMatchHrp4) {
+  const Model& model = hrp4().model;
+  EXPECT_NEAR(model.totalMass(), 39.0, 1.0);
+  Data data(model);
+  const Eigen::VectorXd q = neutralConfiguration(model);
+  forwardKinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+  const double sole_z = framePlacement(model, data, hrp4().right_foot.frame).p.z();
+  EXPECT_NEAR(topOfGeometry(model, data) - sole_z, 1.51, 0.02);
+}
+
+TEST(Hrp4Like, HalfSittingStandsOnBothSolesWithThePelvisAtHrp4Height) {
+  const RobotModule& module = hrp4();
+  const Model& model = module.model;
+  Data data(model);
+  forwardKinematics(model, data, module.half_sitting, Eigen::VectorXd::Zero(model.nv));
+  centerOfMass(model, data);
+  const SE3 left = framePlacement(model, data, module.left_foot.frame);
+  const SE3 right = framePlacement(model, data, module.right_foot.frame);
+  EXPECT_NEAR(left.p.z(), right.p.z(), 1e-9);
+  EXPECT_NEAR(-left.p.z(), 0.747, 0.02);  // pelvis height above the soles
+  // The published half-sitting angles (hip -22.1, knee 41.1, ankle -18.9 deg) sum to 0.1 deg, so
+  // the soles are that far from flat.
+  EXPECT_LT(Eigen::AngleAxisd(left.R).angle(), 0.11 * std::numbers::pi / 180);
+  // The CoM lies above the support polygon, near the middle of the feet.
+  const Eigen::Vector3d mid = (left.p + right.p) / 2;
+  EXPECT_LT(std::abs(data.p_world_com.x() - mid.x()), 0.03);
+  EXPECT_LT(std::abs(data.p_world_com.y() - mid.y()), 0.01);
+}
+
+TEST(Hrp4Like, SoleSizeMatchesHrp4AndTheFootGeometry) {
+  const RobotModule& module = hrp4();
+  EXPECT_DOUBLE_EQ(module.right_foot.length, 0.224);
+  EXPECT_DOUBLE_EQ(module.right_foot.width, 0.13);
+  const Model& model = module.model;
+  const int foot_body = model.frames[module.right_foot.frame].body;
+  bool found = false;
+  for (const Geometry& g : model.geometries) {
+    if (g.collision && g.body == foot_body && g.shape == Geometry::Shape::kBox) {
+      found = found || (std::abs(g.size.x() - 0.224) < 1e-9 && std::abs(g.size.y() - 0.13) < 1e-9);
+    }
+  }
+  EXPECT_TRUE(found) << "no 0.224 x 0.13 collision box on the right foot";
+}
+
+TEST(Hrp4Like, CameraLooksForwardWithImageYDown) {
+  const RobotModule& module = hrp4();
+  const Model& model = module.model;
+  Data data(model);
+  forwardKinematics(model, data, module.half_sitting, Eigen::VectorXd::Zero(model.nv));
+  const Eigen::Matrix3d R = framePlacement(model, data, module.camera.frame).R;
+  EXPECT_GT(R.col(2).x(), 0.7);   // optical axis forward (+x), pitched down at most 45°
+  EXPECT_LT(R.col(2).z(), 0.0);   // ... and down
+  EXPECT_LT(R.col(1).z(), -0.5);  // image y points down
+  EXPECT_LT(R.col(0).y(), -0.9);  // image x points to the robot's right
+  EXPECT_EQ(module.camera.width, 640);
+  EXPECT_EQ(module.camera.height, 480);
+}
+
+TEST(Hrp4Like, LimitsArePlausible) {
+  const Model& model = hrp4().model;
+  for (int j = 0; j < model.njoints(); ++j) {
+    EXPECT_LT(model.q_lower[j], model.q_upper[j]) << model.joint_names[j + 1];
+    EXPECT_GT(model.v_max[j], 0.5) << model.joint_names[j + 1];
+    EXPECT_LT(model.v_max[j], 20.0) << model.joint_names[j + 1];
+    EXPECT_GT(model.tau_max[j], 0.1) << model.joint_names[j + 1];
+    EXPECT_LT(model.tau_max[j], 400.0) << model.joint_names[j + 1];
+  }
+}
+
+TEST(Biped12, LoadsAsASecondDifferentRobot) {
+  const RobotModule module = loadRobotModule(testing::robotPath("biped12/module.yaml"));
+  EXPECT_EQ(module.model.njoints(), 12);
+  EXPECT_EQ(module.drives.size(), 12U);
+  EXPECT_FALSE(module.model.findJoint("R_HIP_Y").has_value());
+}
+
+}  // namespace
+}  // namespace servowalk::model

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "servowalk/config/load_error.hpp"
+#include "servowalk/model/urdf_loader.hpp"
+
+namespace servowalk::model {
+namespace {
+
+constexpr const char* kInertial =
+    "<inertial><mass value=\"2\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" "
+    "ixz=\"0\" iyz=\"0\"/></inertial>";
+
+std::string twoLinks(const std::string& child_inertial, const std::string& joint_type,
+                     const std::string& extra = "") {
+  return std::string("<robot name=\"r\"><link name=\"base\">") + kInertial +
+         "</link><link name=\"arm\">" + child_inertial + "</link><joint name=\"j\" type=\"" +
+         joint_type +
+         "\"><parent link=\"base\"/><child link=\"arm\"/><axis xyz=\"0 1 0\"/>"
+         "<limit lower=\"-1\" upper=\"1\" velocity=\"2\" effort=\"10\"/>" +
+         extra + "</joint></robot>";
+}
+
+// The message of the LoadError thrown by parsing `xml`, or "" when nothing is thrown.
+std::string errorOf(const std::string& xml) {
+  try {
+    (void)parseUrdf(xml, "test.urdf");
+  } catch (const config::LoadError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(UrdfLoader, RejectsTextThatDoesNotParse) {
+  const std::string message = errorOf("<robot name=\"r\"><link name=\"a\">");
+  EXPECT_NE(message.find("test.urdf"), std::string::npos) << message;
+  EXPECT_EQ(message.find('\n'), std::string::npos);
+}
+
+TEST(UrdfLoader, RejectsAMissingFile) {
+  EXPECT_THROW((void)loadUrdf("/nonexistent/robot.urdf"), config::LoadError);
+}
+
+TEST(UrdfLoader, RejectsAMovingLinkWithoutInertia) {
+  const std::string message = errorOf(twoLinks("", "revolute"));
+  EXPECT_NE(message.find("link 'arm'"), std::string::npos) << message;
+}
+
+TEST(UrdfLoader, RejectsZeroAndNegativeMass) {
+  for (const char* mass : {"0", "-1"}) {
+    const std::string inertial = std::string("<inertial><mass value=\"") + mass +
+                                 "\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" "
+                                 "ixz=\"0\" iyz=\"0\"/></inertial>";
+    const std::string message = errorOf(twoLinks(inertial, "revolute"));
+    EXPECT_NE(message.find("link 'arm'"), std::string::npos) << mass << ": " << message;
+  }
+}
+
+TEST(UrdfLoader, RejectsAnInertiaViolatingTheTriangleInequality) {
+  const std::string inertial =
+      "<inertial><mass value=\"1\"/><inertia ixx=\"0.1\" iyy=\"0.1\" izz=\"0.5\" ixy=\"0\" "
+      "ixz=\"0\" iyz=\"0\"/></inertial>";
+  EXPECT_NE(errorOf(twoLinks(inertial, "revolute")).find("physically valid"), std::string::npos);
+}
+
+TEST(UrdfLoader, RejectsUnsupportedJoints) {
+  EXPECT_NE(errorOf(twoLinks(kInertial, "planar")).find("joint 'j'"), std::string::npos);
+  EXPECT_NE(errorOf(twoLinks(kInertial, "revolute", "<mimic joint=\"j\"/>")).find("mimic"),
+            std::string::npos);
+}
+
+TEST(UrdfLoader, FusesFixedLinksKeepingMassAndFrames) {
+  const Model model = parseUrdf(twoLinks(kInertial, "fixed"), "test.urdf");
+  EXPECT_EQ(model.nbodies, 1);
+  EXPECT_EQ(model.nv, 6);
+  EXPECT_DOUBLE_EQ(model.totalMass(), 4.0);
+  ASSERT_TRUE(model.findFrame("arm").has_value());
+  EXPECT_EQ(model.frames[*model.findFrame("arm")].body, 0);
+}
+
+TEST(UrdfLoader, ReadsJointsAndLimits) {
+  const Model model = parseUrdf(twoLinks(kInertial, "revolute"), "test.urdf");
+  EXPECT_EQ(model.nq, 8);
+  EXPECT_EQ(model.nv, 7);
+  ASSERT_TRUE(model.findJoint("j").has_value());
+  EXPECT_EQ(*model.findJoint("j"), 0);
+  EXPECT_FALSE(model.findJoint("nope").has_value());
+  EXPECT_DOUBLE_EQ(model.q_lower[0], -1.0);
+  EXPECT_DOUBLE_EQ(model.tau_max[0], 10.0);
+  EXPECT_TRUE(model.joint_axes[1].isApprox(Eigen::Vector3d::UnitY()));
+}
+
+}  // namespace
+}  // namespace servowalk::model

@@ -1,0 +1,2 @@
+add_library(servowalk_test_support STATIC allocation_counter.cpp random_urdf.cpp)
+target_include_directories(servowalk_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
