@@ -1,0 +1,13 @@
+add_library(servowalk_sim STATIC
+  mjcf_writer.cpp
+  state_bridge.cpp
+  simulation.cpp
+  foot_contacts.cpp
+  position_servo.cpp
+  support_polygon.cpp
+  standing_pose.cpp
+)
+target_include_directories(servowalk_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
+# MuJoCo stays PRIVATE in spirit: public headers only forward-declare mjModel_ and mjData_, but
+# the tests and the benchmark of this layer include mujoco.h, so it is propagated.
+target_link_libraries(servowalk_sim PUBLIC servowalk_model mujoco::mujoco)

@@ -1,0 +1,252 @@
+#include "servowalk/sim/mjcf_writer.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+namespace servowalk::sim {
+
+// Actuation choice: each joint gets a plain torque motor and the position servo (PdServo)
+// computes τ = kp (q_ref - q) + kd (q̇_ref - q̇) from fresh qpos/qvel before every physics step,
+// as mc_mujoco does (design.md §7b), rather than MuJoCo `<general>` position actuators:
+//  - one actuator kind serves both modes of the controller (position: our PD; torque: the QP's
+//    τ), so switching mode changes no scene;
+//  - the torque actually applied is known exactly, for the logs and the τ/τ_max ratio;
+//  - explicit PD at 1 ms is stable because the module gives each joint a realistic armature
+//    (the effective inertia must exceed h·kd/2 + h²·kp/4, which PdServo::firstUnstableJoint
+//    checks at load time), and the Euler integrator then needs no implicit actuator terms.
+namespace {
+
+using model::Geometry;
+using model::Model;
+using model::SE3;
+
+std::string integratorName(Integrator integrator) {
+  switch (integrator) {
+    case Integrator::kEuler:
+      return "Euler";
+    case Integrator::kRk4:
+      return "RK4";
+    case Integrator::kImplicit:
+      return "implicit";
+  }
+  return "Euler";
+}
+
+// Streams numbers at full precision, so that the scene reproduces the Model to round-off.
+class Numbers {
+ public:
+  template <typename Derived>
+  static std::string join(const Eigen::DenseBase<Derived>& values) {
+    std::ostringstream out;
+    out.precision(17);
+    for (Eigen::Index i = 0; i < values.size(); ++i) {
+      out << (i == 0 ? "" : " ") << values(i);
+    }
+    return out.str();
+  }
+  static std::string one(double value) { return join(Eigen::Matrix<double, 1, 1>(value)); }
+  // MuJoCo quaternion order: w, x, y, z.
+  static std::string quat(const Eigen::Matrix3d& R) {
+    const Eigen::Quaterniond quat(R);
+    return join(Eigen::Vector4d(quat.w(), quat.x(), quat.y(), quat.z()));
+  }
+  static std::string pose(const SE3& X) {
+    return "pos=\"" + join(X.p) + "\" quat=\"" + quat(X.R) + "\"";
+  }
+};
+
+class MjcfWriter {
+ public:
+  MjcfWriter(const Model& model, const model::RobotModule* module, const SceneOptions& options)
+      : model_(model), module_(module), options_(options), children_(model.nbodies) {
+    for (int i = 1; i < model.nbodies; ++i) {
+      children_[model.parents[i]].push_back(i);
+    }
+  }
+
+  std::string write() {
+    out_ << "<mujoco model=\"" << model_.name << "\">\n";
+    writeHeader();
+    out_ << "  <worldbody>\n";
+    writeWorld();
+    writeBody(0, 2);
+    out_ << "  </worldbody>\n";
+    writeActuators();
+    out_ << "</mujoco>\n";
+    return out_.str();
+  }
+
+ private:
+  void writeHeader() {
+    out_ << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+         << "  <size njmax=\"2000\" nconmax=\"500\"/>\n"
+         << "  <option timestep=\"" << Numbers::one(options_.timestep) << "\" integrator=\""
+         << integratorName(options_.integrator) << "\" gravity=\"" << Numbers::join(model_.gravity)
+         << "\">\n";
+    if (options_.oracle) {
+      out_ << "    <flag contact=\"disable\"/>\n";
+    }
+    out_ << "  </option>\n"
+         << "  <visual>\n"
+         << "    <global offwidth=\"" << options_.offscreen_width << "\" offheight=\""
+         << options_.offscreen_height << "\"/>\n"
+         << "    <quality shadowsize=\"" << options_.shadow_size << "\" offsamples=\"0\"/>\n"
+         << "    <map znear=\"0.01\"/>\n"
+         << "  </visual>\n"
+         << "  <asset>\n"
+         << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.3 0.35 0.4\" "
+            "rgb2=\"0.45 0.5 0.55\" width=\"256\" height=\"256\"/>\n"
+         << "    <material name=\"floor\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n"
+         << "  </asset>\n";
+  }
+
+  void writeWorld() {
+    out_ << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 4\" dir=\"0.3 0.2 -1\" "
+            "castshadow=\"false\" diffuse=\"0.7 0.7 0.7\"/>\n"
+         << "    <light name=\"fill\" directional=\"true\" pos=\"0 0 4\" dir=\"-0.3 -0.2 -1\" "
+            "castshadow=\"false\" diffuse=\"0.3 0.3 0.3\"/>\n"
+         << "    <geom name=\"" << kFloorGeomName
+         << "\" type=\"plane\" size=\"0 0 0.05\" material=\"floor\" friction=\"" << friction()
+         << "\"/>\n";
+  }
+
+  void writeBody(int body, int depth) {
+    const std::string indent(2 * depth, ' ');
+    out_ << indent << "<body name=\"" << model_.body_names[body] << "\" "
+         << Numbers::pose(body == 0 ? SE3::identity() : model_.X_parent_body[body]) << ">\n";
+    writeJoint(body, indent + "  ");
+    writeInertial(body, indent + "  ");
+    for (const Geometry& geometry : model_.geometries) {
+      if (geometry.body == body) {
+        writeGeom(geometry, indent + "  ");
+      }
+    }
+    writeCamera(body, indent + "  ");
+    for (int child : children_[body]) {
+      writeBody(child, depth + 1);
+    }
+    out_ << indent << "</body>\n";
+  }
+
+  void writeJoint(int body, const std::string& indent) {
+    if (body == 0) {
+      out_ << indent << "<freejoint name=\"" << model_.joint_names[0] << "\"/>\n";
+      return;
+    }
+    const int joint = body - 1;
+    const bool revolute = model_.joint_types[body] == model::JointType::kRevolute;
+    out_ << indent << "<joint name=\"" << model_.joint_names[body] << "\" type=\""
+         << (revolute ? "hinge" : "slide") << "\" axis=\"" << Numbers::join(model_.joint_axes[body])
+         << "\" damping=\"0\" armature=\""
+         << Numbers::one(options_.oracle ? 0.0 : model_.armature[6 + joint]) << "\"";
+    const double lower = model_.q_lower[joint];
+    const double upper = model_.q_upper[joint];
+    if (std::isfinite(lower) && std::isfinite(upper)) {
+      out_ << " limited=\"true\" range=\"" << Numbers::join(Eigen::Vector2d(lower, upper)) << "\"";
+    }
+    out_ << "/>\n";
+  }
+
+  // Principal axes computed here rather than with `fullinertia`: MuJoCo's iterative 3x3
+  // eigensolver leaves ≈1e-10 relative errors, Eigen's closed form round-off only.
+  void writeInertial(int body, const std::string& indent) {
+    const model::Inertia& inertia = model_.inertias[body];
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(inertia.I_com);
+    Eigen::Matrix3d R_body_principal = principal.eigenvectors();
+    if (R_body_principal.determinant() < 0.0) {
+      R_body_principal.col(2) *= -1.0;
+    }
+    out_ << indent << "<inertial pos=\"" << Numbers::join(inertia.com) << "\" quat=\""
+         << Numbers::quat(R_body_principal) << "\" mass=\"" << Numbers::one(inertia.mass)
+         << "\" diaginertia=\"" << Numbers::join(principal.eigenvalues()) << "\"/>\n";
+  }
+
+  void writeGeom(const Geometry& geometry, const std::string& indent) {
+    out_ << indent << "<geom name=\"" << geometry.name << "\" "
+         << Numbers::pose(geometry.X_body_geom) << " " << shapeAttributes(geometry) << " rgba=\""
+         << Numbers::join(geometry.rgba) << "\"";
+    if (geometry.collision) {
+      out_ << " contype=\"1\" conaffinity=\"" << (options_.self_collision ? 1 : 0)
+           << "\" friction=\"" << friction() << "\"";
+    } else {
+      out_ << " contype=\"0\" conaffinity=\"0\" group=\"1\"";
+    }
+    out_ << "/>\n";
+  }
+
+  static std::string shapeAttributes(const Geometry& geometry) {
+    switch (geometry.shape) {
+      case Geometry::Shape::kBox:
+        return "type=\"box\" size=\"" + Numbers::join(geometry.size / 2.0) + "\"";
+      case Geometry::Shape::kCylinder:
+        return "type=\"cylinder\" size=\"" +
+               Numbers::join(Eigen::Vector2d(geometry.size.x(), geometry.size.y() / 2.0)) + "\"";
+      case Geometry::Shape::kSphere:
+        return "type=\"sphere\" size=\"" + Numbers::one(geometry.size.x()) + "\"";
+    }
+    return "";
+  }
+
+  // MuJoCo cameras look along their -z with y up; our optical frame looks along z with y down.
+  void writeCamera(int body, const std::string& indent) {
+    if (module_ == nullptr || options_.oracle) {
+      return;
+    }
+    const model::CameraSpec& camera = module_->camera;
+    const model::Frame& frame = model_.frames[camera.frame];
+    if (frame.body != body || camera.width <= 0 || camera.height <= 0) {
+      return;
+    }
+    const Eigen::Matrix3d R_optical_mjcam = Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+    const SE3 X_body_mjcam{frame.X_body_frame.R * R_optical_mjcam, frame.X_body_frame.p};
+    const double fovy_rad =
+        2.0 * std::atan(std::tan(camera.hfov / 2.0) * camera.height / camera.width);
+    out_ << indent << "<camera name=\"" << kHeadCameraName << "\" " << Numbers::pose(X_body_mjcam)
+         << " fovy=\"" << Numbers::one(fovy_rad * 180.0 / std::numbers::pi) << "\"/>\n";
+  }
+
+  // Torque motors in actuated-joint order: ctrl[j] is the torque of joint j (N m or N).
+  void writeActuators() {
+    if (options_.oracle || model_.njoints() == 0) {
+      return;
+    }
+    out_ << "  <actuator>\n";
+    for (int joint = 0; joint < model_.njoints(); ++joint) {
+      const std::string& name = model_.joint_names[joint + 1];
+      const double tau_max = model_.tau_max[joint];
+      out_ << "    <motor name=\"" << name << "\" joint=\"" << name
+           << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\""
+           << Numbers::join(Eigen::Vector2d(-tau_max, tau_max)) << "\"/>\n";
+    }
+    out_ << "  </actuator>\n";
+  }
+
+  // Sliding, torsional and rolling coefficients; MuJoCo takes the larger of two geoms'.
+  std::string friction() const {
+    const double mu = module_ != nullptr ? module_->friction : 1.0;
+    return Numbers::join(Eigen::Vector3d(mu, 0.005, 0.0001));
+  }
+
+  const Model& model_;
+  const model::RobotModule* module_;
+  SceneOptions options_;
+  std::vector<std::vector<int>> children_;
+  std::ostringstream out_;
+};
+
+}  // namespace
+
+std::string writeSceneMjcf(const model::RobotModule& module, const SceneOptions& options) {
+  return MjcfWriter(module.model, &module, options).write();
+}
+
+std::string writeOracleMjcf(const model::Model& model) {
+  SceneOptions options;
+  options.oracle = true;
+  return MjcfWriter(model, nullptr, options).write();
+}
+
+}  // namespace servowalk::sim

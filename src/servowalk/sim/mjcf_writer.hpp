@@ -1,0 +1,40 @@
+#pragma once
+
+#include <string>
+
+#include "servowalk/model/robot_module.hpp"
+
+namespace servowalk::sim {
+
+// MuJoCo's time integrators available in 2.2.2.
+enum class Integrator { kEuler, kRk4, kImplicit };
+
+// How the generated MuJoCo scene is built.
+struct SceneOptions {
+  double timestep = 0.001;  // physics step, s
+  Integrator integrator = Integrator::kEuler;
+  // The dynamics cross-check scene: no armature, no damping, no actuators, contacts disabled,
+  // so that MuJoCo's M, qfrc_bias and Jacobians are those of the bare rigid-body tree.
+  bool oracle = false;
+  bool self_collision = false;  // collisions between the robot's own geoms
+  int offscreen_width = 640;    // px, size of the offscreen render buffer
+  int offscreen_height = 480;   // px
+  int shadow_size = 1024;       // px, shadow map (small: llvmpipe renders it on the CPU)
+};
+
+// Name of the floor geom in every generated scene.
+inline constexpr const char* kFloorGeomName = "floor";
+// Name of the head camera in a scene built from a robot module.
+inline constexpr const char* kHeadCameraName = "head_camera";
+
+// MJCF text of a scene holding the module's robot on a free joint (its MuJoCo bodies are our
+// bodies, in our order, body frame = our body frame), a floor plane and lights. Each actuated
+// joint gets a torque motor limited to ±tau_max (see the .cpp for why torque and not MuJoCo
+// position servos), its armature from the module and its limits.
+[[nodiscard]] std::string writeSceneMjcf(const model::RobotModule& module,
+                                         const SceneOptions& options);
+
+// The oracle scene (SceneOptions::oracle) of a bare Model, for dynamics cross-checks.
+[[nodiscard]] std::string writeOracleMjcf(const model::Model& model);
+
+}  // namespace servowalk::sim

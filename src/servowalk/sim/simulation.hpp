@@ -1,0 +1,68 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+// MuJoCo's types, forward-declared so that this header does not pull mujoco.h into its users.
+struct mjModel_;
+struct mjData_;
+
+namespace servowalk::sim {
+
+// Outcome of a physics step.
+enum class StepStatus {
+  kOk,
+  kDiverged,  // MuJoCo found a bad acceleration (and reset its state) or the state is not finite
+};
+
+// A MuJoCo world compiled from MJCF text, owning its mjModel and mjData. The robot state is read
+// and written in our (q, v) convention (through state_bridge.hpp); raw access is for the oracle
+// tests, the contact measurement and the benchmark.
+class Simulation {
+ public:
+  // Compiles `mjcf`; a compile error is a config::LoadError naming `scene_name` and MuJoCo's
+  // message. The robot must be on the first joint (a free joint) of the scene.
+  Simulation(const std::string& mjcf, const std::string& scene_name);
+  ~Simulation();
+  Simulation(Simulation&&) noexcept;
+  Simulation& operator=(Simulation&&) noexcept;
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  [[nodiscard]] int nq() const;
+  [[nodiscard]] int nv() const;
+  [[nodiscard]] int nu() const;           // number of actuators (one torque motor per joint)
+  [[nodiscard]] double timestep() const;  // s
+  [[nodiscard]] double time() const;      // s since the start
+
+  // Sets the robot state (our convention, sizes nq and nv), zeroes the time and the warnings,
+  // and runs mj_forward so that every derived quantity matches it.
+  void setState(const Eigen::Ref<const Eigen::VectorXd>& q,
+                const Eigen::Ref<const Eigen::VectorXd>& v);
+  // The robot state in our convention.
+  void state(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v) const;
+
+  // One physics step with actuator controls `ctrl` (size nu; joint torques, N m or N, which
+  // MuJoCo clamps to ±tau_max). Allocation-free.
+  StepStatus step(const Eigen::Ref<const Eigen::VectorXd>& ctrl);
+
+  [[nodiscard]] const mjModel_* mujocoModel() const { return model_.get(); }
+  [[nodiscard]] mjData_* mujocoData() { return data_.get(); }
+  [[nodiscard]] const mjData_* mujocoData() const { return data_.get(); }
+
+ private:
+  struct ModelDeleter {
+    void operator()(mjModel_* model) const;
+  };
+  struct DataDeleter {
+    void operator()(mjData_* data) const;
+  };
+
+  std::unique_ptr<mjModel_, ModelDeleter> model_;
+  std::unique_ptr<mjData_, DataDeleter> data_;
+  Eigen::VectorXd qpos_;  // staging buffers for the state bridge (nq, nv)
+  Eigen::VectorXd qvel_;
+};
+
+}  // namespace servowalk::sim
