@@ -29,7 +29,7 @@ Vector6d frameVelocity(const Model& model, const Data& data, int frame, Referenc
 }
 
 void frameJacobian(const Model& model, const Data& data, int frame, Reference reference,
-                   Eigen::Ref<Matrix6Xd> J) {
+                   Eigen::Ref<Eigen::MatrixXd> J) {
   const SE3 X_world_frame = framePlacement(model, data, frame);
   J.setZero();
   for (int body = model.frames[frame].body; body > 0; body = model.parents[body]) {

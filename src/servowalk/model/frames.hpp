@@ -22,7 +22,7 @@ enum class Reference {
 // The 6 x nv frame Jacobian in `reference`: frameVelocity = J v. Columns of joints that do not
 // move the frame are set to zero.
 void frameJacobian(const Model& model, const Data& data, int frame, Reference reference,
-                   Eigen::Ref<Matrix6Xd> J);
+                   Eigen::Ref<Eigen::MatrixXd> J);
 
 // J̇ v for the frame in `reference`, i.e. d/dt (J v) - J v̇ = d/dt(frameVelocity) at v̇ = 0.
 // In kLocal this is the body-frame spatial acceleration; in kLocalWorldAligned the classical
