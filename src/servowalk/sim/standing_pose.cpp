@@ -1,5 +1,6 @@
 #include "servowalk/sim/standing_pose.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 
 #include "servowalk/model/forward_kinematics.hpp"
@@ -10,8 +11,17 @@ namespace servowalk::sim {
 Eigen::VectorXd halfSittingOnFloor(const model::RobotModule& module) {
   const model::Model& model = module.model;
   model::Data data(model);
+  const Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv);
   Eigen::VectorXd q = module.half_sitting;
-  model::forwardKinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+  model::forwardKinematics(model, data, q, v);
+  const Eigen::Vector3d z_world_sole =
+      model::framePlacement(model, data, module.left_foot.frame).R.col(2);
+  const Eigen::Quaterniond level =
+      Eigen::Quaterniond::FromTwoVectors(z_world_sole, Eigen::Vector3d::UnitZ());
+  Eigen::Quaterniond quat_world_base(q.segment<4>(3));
+  quat_world_base = (level * quat_world_base).normalized();
+  q.segment<4>(3) = quat_world_base.coeffs();
+  model::forwardKinematics(model, data, q, v);
   const double z_left = model::framePlacement(model, data, module.left_foot.frame).p.z();
   const double z_right = model::framePlacement(model, data, module.right_foot.frame).p.z();
   q[2] -= std::min(z_left, z_right);

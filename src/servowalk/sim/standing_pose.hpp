@@ -6,8 +6,10 @@
 
 namespace servowalk::sim {
 
-// The module's half-sitting configuration (nq) moved up so that its lower sole touches the
-// floor (z = 0): the base keeps its x, y and orientation, only its height changes.
+// The module's half-sitting configuration (nq) placed on the floor (z = 0): the base is tilted
+// so that the left sole lies flat (a half-sitting whose leg angles do not sum to zero pitches
+// the feet slightly) and raised so that the lower sole touches the floor. The base keeps its
+// x, y and yaw.
 [[nodiscard]] Eigen::VectorXd halfSittingOnFloor(const model::RobotModule& module);
 
 }  // namespace servowalk::sim

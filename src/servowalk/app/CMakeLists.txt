@@ -1,0 +1,14 @@
+find_package(CLI11 CONFIG REQUIRED)
+
+add_library(servowalk_app STATIC
+  scenario.cpp
+  run_metrics.cpp
+  run_log.cpp
+  summary.cpp
+  scenario_runner.cpp
+)
+target_include_directories(servowalk_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(servowalk_app PUBLIC servowalk_sim servowalk_model servowalk_config)
+
+add_executable(servowalk main.cpp)
+target_link_libraries(servowalk PRIVATE servowalk_app CLI11::CLI11)

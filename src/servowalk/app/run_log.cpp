@@ -1,0 +1,65 @@
+#include "servowalk/app/run_log.hpp"
+
+#include <stdexcept>
+
+namespace servowalk::app {
+
+namespace {
+
+std::string header(const model::Model& model) {
+  std::string out = "time";
+  for (const char* axis : {"x", "y", "z", "qx", "qy", "qz", "qw"}) {
+    out += std::string(",q_base_") + axis;
+  }
+  for (int body = 1; body < model.nbodies; ++body) {
+    out += ",q_" + model.joint_names[body];
+  }
+  for (const char* axis : {"vx", "vy", "vz", "wx", "wy", "wz"}) {
+    out += std::string(",v_base_") + axis;
+  }
+  for (int body = 1; body < model.nbodies; ++body) {
+    out += ",v_" + model.joint_names[body];
+  }
+  for (int body = 1; body < model.nbodies; ++body) {
+    out += ",tau_" + model.joint_names[body];
+  }
+  return out + ",com_x,com_y,com_z,zmp_x,zmp_y,zmp_margin,left_fz,right_fz\n";
+}
+
+}  // namespace
+
+RunLog::RunLog(const std::string& path, const model::Model& model)
+    : file_(std::fopen(path.c_str(), "w")) {
+  if (!file_) {
+    throw std::runtime_error(path + ": cannot create the log");
+  }
+  std::fputs(header(model).c_str(), file_.get());
+}
+
+void RunLog::writeVector(const Eigen::Ref<const Eigen::VectorXd>& values) {
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    std::fprintf(file_.get(), ",%.9g", values[i]);
+  }
+}
+
+void RunLog::write(const LogRow& row) {
+  std::fprintf(file_.get(), "%.6f", row.time);
+  writeVector(row.q);
+  writeVector(row.v);
+  writeVector(row.tau);
+  writeVector(row.p_world_com);
+  if (row.contacts.zmp_valid) {
+    writeVector(row.contacts.p_world_zmp);
+  } else {
+    std::fputs(",,", file_.get());
+  }
+  if (row.zmp_margin) {
+    std::fprintf(file_.get(), ",%.9g", *row.zmp_margin);
+  } else {
+    std::fputs(",", file_.get());
+  }
+  std::fprintf(file_.get(), ",%.9g,%.9g\n", row.contacts.left.normalForce(),
+               row.contacts.right.normalForce());
+}
+
+}  // namespace servowalk::app

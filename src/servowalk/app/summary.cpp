@@ -1,0 +1,78 @@
+#include "servowalk/app/summary.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace servowalk::app {
+
+namespace {
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
+      out += escaped;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string number(double value) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.9g", value);
+  return text;
+}
+
+std::string boolean(bool value) {
+  return value ? "true" : "false";
+}
+
+std::string list(const std::vector<std::string>& items) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    out += (i == 0 ? "" : ", ") + quoted(items[i]);
+  }
+  return out + "]";
+}
+
+}  // namespace
+
+void writeSummaryJson(const RunSummary& s, const std::string& path) {
+  std::ostringstream json;
+  json << "{\n"
+       << "  \"scenario\": " << quoted(s.scenario) << ",\n"
+       << "  \"robot\": " << quoted(s.robot) << ",\n"
+       << "  \"mode\": " << quoted(s.mode) << ",\n"
+       << "  \"success\": " << boolean(s.success) << ",\n"
+       << "  \"fell\": " << boolean(s.fell) << ",\n"
+       << "  \"diverged\": " << boolean(s.diverged) << ",\n"
+       << "  \"failures\": " << list(s.failures) << ",\n"
+       << "  \"sim_time_s\": " << number(s.sim_time_s) << ",\n"
+       << "  \"wall_time_s\": " << number(s.wall_time_s) << ",\n"
+       << "  \"realtime_factor\": " << number(s.realtime_factor) << ",\n"
+       << "  \"control_ticks\": " << s.control_ticks << ",\n"
+       << "  \"tick_us\": {\"median\": " << number(s.tick_us.median)
+       << ", \"p99\": " << number(s.tick_us.p99) << ", \"max\": " << number(s.tick_us.max) << "},\n"
+       << "  \"com_drift_m\": " << number(s.com_drift_m) << ",\n"
+       << "  \"min_zmp_margin_m\": "
+       << (s.min_zmp_margin_m ? number(*s.min_zmp_margin_m) : std::string("null")) << ",\n"
+       << "  \"max_torque_ratio\": " << number(s.max_torque_ratio) << ",\n"
+       << "  \"max_joint_limit_violation_rad\": " << number(s.max_joint_limit_violation_rad)
+       << "\n}\n";
+  std::ofstream out(path);
+  out << json.str();
+  if (!out) {
+    throw std::runtime_error(path + ": cannot write the summary");
+  }
+}
+
+}  // namespace servowalk::app

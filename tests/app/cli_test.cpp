@@ -1,0 +1,234 @@
+// The command line end to end: the built `servowalk` binary run on shipped scenarios and on bad
+// inputs made from the shipped biped12 by one targeted edit each.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSourceDir = SERVOWALK_SOURCE_DIR;
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+// A number field of summary.json; NaN when absent.
+double jsonNumber(const std::string& json, const std::string& key) {
+  std::smatch match;
+  const std::regex pattern("\"" + key + "\": ([-0-9.eE+]+)");
+  return std::regex_search(json, match, pattern) ? std::stod(match[1]) : std::nan("");
+}
+
+bool jsonTrue(const std::string& json, const std::string& key) {
+  return json.find("\"" + key + "\": true") != std::string::npos;
+}
+
+struct Outcome {
+  int exit_code = -1;
+  std::string stdout_text;
+  std::string stderr_text;
+};
+
+class CliTest : public ::testing::Test {
+ protected:
+  CliTest()
+      : dir_(fs::temp_directory_path() /
+             ("servowalk_cli_test_" + std::to_string(getpid()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  ~CliTest() override { fs::remove_all(dir_); }
+
+  Outcome run(const std::string& arguments) const {
+    const std::string command = std::string("'") + SERVOWALK_BINARY + "' run " + arguments +
+                                " --out '" + (dir_ / "out").string() + "' > '" +
+                                (dir_ / "stdout").string() + "' 2> '" + (dir_ / "stderr").string() +
+                                "'";
+    const int status = std::system(command.c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / "stdout"),
+            readFile(dir_ / "stderr")};
+  }
+
+  // A scenario in the test's folder standing `module` (a path) for `duration` seconds.
+  fs::path writeScenario(const std::string& module, const std::string& extra = "") const {
+    const fs::path path = dir_ / "scenario.yaml";
+    writeFile(path, "robot: " + module +
+                        "\nmode: position\nduration: 1.0\nphysics: {timestep: 0.001, "
+                        "integrator: Euler}\ncontrol: {period: 0.005}\ninitial: {posture: "
+                        "half_sitting}\noutputs: {progress: false}\n" +
+                        extra);
+    return path;
+  }
+
+  // biped12 copied into the test's folder with `edit` applied to its URDF and module texts.
+  fs::path writeBiped(const std::function<void(std::string& urdf, std::string& module)>& edit) {
+    std::string urdf = readFile(kSourceDir + "/robots/biped12/biped12.urdf");
+    std::string module = readFile(kSourceDir + "/robots/biped12/module.yaml");
+    edit(urdf, module);
+    writeFile(dir_ / "biped12.urdf", urdf);
+    writeFile(dir_ / "module.yaml", module);
+    return writeScenario("module.yaml");
+  }
+
+  // Bad input: exit code 2 and exactly one line on stderr, starting with the file at fault and
+  // mentioning `key`.
+  void expectBadInput(const Outcome& outcome, const fs::path& file, const std::string& key) const {
+    EXPECT_EQ(outcome.exit_code, 2) << outcome.stderr_text;
+    const std::string& line = outcome.stderr_text;
+    ASSERT_FALSE(line.empty());
+    EXPECT_EQ(line.find('\n'), line.size() - 1) << "not one line: " << line;
+    EXPECT_NE(line.find(file.filename().string()), std::string::npos) << line;
+    EXPECT_EQ(line.rfind(file.string(), 0), 0U) << "does not start with " << file << ": " << line;
+    EXPECT_NE(line.find(key), std::string::npos) << "does not name " << key << ": " << line;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(CliTest, StandingInHalfSittingFor2SecondsSucceeds) {
+  const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --set duration=2");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
+  const std::string summary = readFile(dir_ / "out/summary.json");
+  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
+  EXPECT_FALSE(jsonTrue(summary, "fell"));
+  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 2.0, 1e-9);
+  EXPECT_LT(jsonNumber(summary, "com_drift_m"), 0.005);
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0);
+  EXPECT_LT(jsonNumber(summary, "max_torque_ratio"), 1.0);
+  EXPECT_LE(jsonNumber(summary, "max_joint_limit_violation_rad"), 0.0);
+}
+
+TEST_F(CliTest, LogHasAHeaderAndOneRowPerControlTick) {
+  const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --set duration=0.5");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
+  std::ifstream log(dir_ / "out/log.csv");
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("time,q_base_x", 0), 0U);
+  const auto columns = std::count(header.begin(), header.end(), ',');
+  int rows = 0;
+  for (std::string row; std::getline(log, row); ++rows) {
+    ASSERT_EQ(std::count(row.begin(), row.end(), ','), columns) << "row " << rows;
+  }
+  EXPECT_EQ(rows, 100);  // 0.5 s at 200 Hz
+}
+
+TEST_F(CliTest, TheSecondRobotStandsToo) {
+  const Outcome outcome =
+      run("'" + writeScenario(kSourceDir + "/robots/biped12/module.yaml").string() +
+          "' --set duration=2");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
+  EXPECT_TRUE(jsonTrue(readFile(dir_ / "out/summary.json"), "success"));
+}
+
+TEST_F(CliTest, FailedCriterionExitsWithOne) {
+  const Outcome outcome = run(
+      "'" + kSourceDir + "/scenarios/stand.yaml' --set duration=1 --set criteria.max_com_drift=0");
+  EXPECT_EQ(outcome.exit_code, 1) << outcome.stderr_text;
+  EXPECT_FALSE(jsonTrue(readFile(dir_ / "out/summary.json"), "success"));
+}
+
+TEST_F(CliTest, MalformedYamlIsBadInput) {
+  const fs::path scenario = dir_ / "scenario.yaml";
+  writeFile(scenario, "robot: [unclosed\nduration: 1\n");
+  expectBadInput(run("'" + scenario.string() + "'"), scenario, "line");
+}
+
+TEST_F(CliTest, UnknownScenarioKeyIsBadInput) {
+  const fs::path scenario =
+      writeScenario(kSourceDir + "/robots/biped12/module.yaml", "duraton: 2\n");
+  expectBadInput(run("'" + scenario.string() + "'"), scenario, "duraton");
+}
+
+TEST_F(CliTest, UnknownOverriddenKeyIsBadInput) {
+  const fs::path scenario = writeScenario(kSourceDir + "/robots/biped12/module.yaml");
+  expectBadInput(run("'" + scenario.string() + "' --set physics.timestp=0.002"), scenario,
+                 "physics.timestp");
+}
+
+TEST_F(CliTest, ValueOutOfRangeIsBadInput) {
+  const fs::path scenario = writeScenario(kSourceDir + "/robots/biped12/module.yaml");
+  expectBadInput(run("'" + scenario.string() + "' --set duration=-1"), scenario, "duration");
+}
+
+TEST_F(CliTest, ControlPeriodNotAMultipleOfTheTimestepIsBadInput) {
+  const fs::path scenario = writeScenario(kSourceDir + "/robots/biped12/module.yaml");
+  expectBadInput(run("'" + scenario.string() +
+                     "' --set control.period=0.0025 --set "
+                     "physics.timestep=0.002"),
+                 scenario, "control.period");
+}
+
+TEST_F(CliTest, MissingScenarioFileIsBadInput) {
+  const fs::path scenario = dir_ / "no_such_scenario.yaml";
+  expectBadInput(run("'" + scenario.string() + "'"), scenario, "cannot open");
+}
+
+TEST_F(CliTest, MissingRobotModuleIsBadInput) {
+  const fs::path scenario = writeScenario("no_such_module.yaml");
+  expectBadInput(run("'" + scenario.string() + "'"), dir_ / "no_such_module.yaml", "open");
+}
+
+// Replaces capture group 1 of the first match of `pattern` in `text` by `replacement`; fails the
+// test when nothing matches.
+void edit(std::string& text, const std::string& pattern, const std::string& replacement) {
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(text, match, std::regex(pattern)))
+      << "test edit not applicable: " << pattern;
+  text.replace(match.position(1), match.length(1), replacement);
+}
+
+TEST_F(CliTest, ModuleJointAbsentFromTheUrdfIsBadInput) {
+  const fs::path scenario = writeBiped(
+      [](std::string&, std::string& module) { edit(module, "\n  (l_knee): \\{", "l_knee_typo"); });
+  expectBadInput(run("'" + scenario.string() + "'"), dir_ / "module.yaml", "l_knee_typo");
+}
+
+TEST_F(CliTest, UrdfThatDoesNotParseIsBadInput) {
+  const fs::path scenario = writeBiped(
+      [](std::string& urdf, std::string&) { edit(urdf, "<link name=\"l_shank\"(>)", ""); });
+  expectBadInput(run("'" + scenario.string() + "'"), dir_ / "biped12.urdf", "biped12.urdf");
+}
+
+TEST_F(CliTest, LinkWithoutInertiaIsBadInput) {
+  const fs::path scenario = writeBiped([](std::string& urdf, std::string&) {
+    edit(urdf, "<link name=\"l_ankle_link\">(\\s*<inertial>[^]*?</inertial>)", "");
+  });
+  expectBadInput(run("'" + scenario.string() + "'"), dir_ / "biped12.urdf", "l_ankle_link");
+}
+
+TEST_F(CliTest, ZeroMassIsBadInput) {
+  const fs::path scenario = writeBiped([](std::string& urdf, std::string&) {
+    edit(urdf, "<link name=\"l_shank\">\\s*<inertial>\\s*<origin[^>]*>\\s*<mass value=\"([^\"]*)",
+         "0");
+  });
+  expectBadInput(run("'" + scenario.string() + "'"), dir_ / "biped12.urdf", "l_shank");
+}
+
+TEST_F(CliTest, UnknownCommandLineOptionIsBadInput) {
+  const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --sett duration=1");
+  EXPECT_EQ(outcome.exit_code, 2);
+  EXPECT_EQ(outcome.stderr_text.find('\n'), outcome.stderr_text.size() - 1) << outcome.stderr_text;
+}
+
+}  // namespace
