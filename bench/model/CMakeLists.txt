@@ -1,0 +1,1 @@
+servowalk_add_bench(model_update_bench SOURCES model_update_bench.cpp LIBS servowalk_sim)
