@@ -1,0 +1,107 @@
+#include "servowalk/qp/active_set_factor.hpp"
+
+#include <Eigen/Householder>
+#include <Eigen/Jacobi>
+
+namespace servowalk::qp {
+
+void ActiveSetFactor::resize(int n) {
+  n_ = n;
+  q_ = 0;
+  J_.setIdentity(n, n);
+  R_.setZero(n, n);
+  d_.setZero(n);
+  z_.setZero(n);
+  w_.setZero(n);
+  has_z_ = false;
+}
+
+void ActiveSetFactor::reset(const Eigen::MatrixXd& L_inverse_transpose) {
+  J_ = L_inverse_transpose;
+  q_ = 0;
+  has_z_ = false;
+}
+
+void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& normal) {
+  d_.noalias() = J_.transpose() * normal;
+  has_z_ = false;
+}
+
+void ActiveSetFactor::setUnitNormal(int i, double sign) {
+  d_ = sign * J_.row(i).transpose();
+  has_z_ = false;
+}
+
+double ActiveSetFactor::nullSpaceSquaredNorm() const {
+  return d_.tail(n_ - q_).squaredNorm();
+}
+
+const Eigen::VectorXd& ActiveSetFactor::primalDirection() {
+  if (!has_z_) {
+    z_.noalias() = J_.rightCols(n_ - q_) * d_.tail(n_ - q_);
+    has_z_ = true;
+  }
+  return z_;
+}
+
+void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) const {
+  r = d_.head(q_);
+  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r);
+}
+
+void ActiveSetFactor::append() {
+  // A reflection P with P d₂ = β e₁ turns J₂ into J₂ P, so that Jᵀ n = [d₁; β; 0]
+  // (G&I 1983, §4, adding a constraint; a Householder form of their Givens sweep).
+  // With v = (d₂ − β e₁)/(d₂(0) − β), J₂ v = (z − β J₂ e₁)/(d₂(0) − β) reuses z = J₂ d₂, so
+  // J₂ P = J₂ − τ (J₂ v) vᵀ costs one rank-one update.
+  const int m = n_ - q_;
+  const Eigen::VectorXd& z = primalDirection();
+  auto d2 = d_.tail(m);
+  auto J2 = J_.rightCols(m);
+  const double d2_head = d2(0);
+  double tau = 0.0;
+  double beta = 0.0;
+  d2.makeHouseholderInPlace(tau, beta);
+  if (tau != 0.0) {
+    auto w = w_.head(n_);
+    w = (tau / (d2_head - beta)) * (z - beta * J2.col(0));
+    d2(0) = 1.0;
+    J2.noalias() -= w * d2.transpose();
+  }
+  R_.col(q_).head(q_) = d_.head(q_);
+  R_(q_, q_) = beta;
+  ++q_;
+  has_z_ = false;
+}
+
+void ActiveSetFactor::remove(int k) {
+  // Deleting column k leaves R upper Hessenberg from column k on; Givens rotations G on
+  // rows (j, j+1) restore it and J ← J G keeps L⁻¹N = Q R (G&I 1983, §4, dropping).
+  for (int j = k; j < q_ - 1; ++j) {
+    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
+  }
+  for (int j = k; j < q_ - 1; ++j) {
+    Eigen::JacobiRotation<double> G;
+    G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
+    R_(j + 1, j) = 0.0;
+    R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
+    J_.applyOnTheRight(j, j + 1, G);
+  }
+  --q_;
+  has_z_ = false;
+}
+
+void ActiveSetFactor::solveOnActiveSet(const Eigen::VectorXd& g,
+                                       const Eigen::Ref<const Eigen::VectorXd>& b,
+                                       Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> u) {
+  const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
+  w_.noalias() = J_.transpose() * g;
+  u = b;
+  R.transpose().solveInPlace(u);
+  x.noalias() = J_.leftCols(q_) * u;
+  x.noalias() -= J_.rightCols(n_ - q_) * w_.tail(n_ - q_);
+  u += w_.head(q_);
+  R.solveInPlace(u);
+}
+
+}  // namespace servowalk::qp

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace servowalk::qp {
+
+// The factors that Goldfarb & Idnani (1983, §3) keep for the active set: with H = L Lᵀ and
+// N (n×q) the normals of the q active constraints, L⁻¹ N = Q [R; 0] (Q orthogonal, R upper
+// triangular q×q) and J = L⁻ᵀ Q = [J₁ J₂] (J₁ n×q). Adding a constraint is one Householder
+// reflection of J₂ and dropping one is a sweep of Givens rotations, O(n²) each: the factors
+// are updated, never recomputed.
+class ActiveSetFactor {
+ public:
+  ActiveSetFactor() = default;
+  explicit ActiveSetFactor(int n) { resize(n); }
+  void resize(int n);
+
+  // Empties the active set: J = L⁻ᵀ, q = 0.
+  void reset(const Eigen::MatrixXd& L_inverse_transpose);
+  [[nodiscard]] int activeCount() const { return q_; }
+
+  // Makes n the candidate normal, with d = Jᵀ n (G&I 1983, §4, step 2(a)).
+  void setNormal(const Eigen::Ref<const Eigen::VectorXd>& normal);
+  // Makes sign·e_i the candidate normal (a bound on x_i): d = sign·J.row(i)ᵀ in O(n).
+  void setUnitNormal(int i, double sign);
+  // ‖d₂‖² = nᵀ z, the curvature of the primal step; 0 when n depends on the active normals.
+  [[nodiscard]] double nullSpaceSquaredNorm() const;
+  // ‖d‖² = ‖L⁻¹ n‖², the scale against which ‖d₂‖² is judged.
+  [[nodiscard]] double squaredNorm() const { return d_.squaredNorm(); }
+  // z = J₂ d₂, the primal step direction (G&I 1983, §4, step 2(a)); kept for append().
+  const Eigen::VectorXd& primalDirection();
+  // r = R⁻¹ d₁, minus the dual step direction of the active multipliers (same step).
+  void dualDirection(Eigen::Ref<Eigen::VectorXd> r) const;
+  // Appends the candidate normal to the active set; requires nullSpaceSquaredNorm() > 0.
+  void append();
+  // Removes the k-th active constraint (0-based, in order of entry).
+  void remove(int k);
+  // The minimiser x of ½ xᵀHx + gᵀx on {x : Nᵀx = b} and its multipliers u (Hx + g = N u):
+  // x = J₁ R⁻ᵀ b − J₂ J₂ᵀ g and u = R⁻¹ (R⁻ᵀ b + J₁ᵀ g), from L⁻¹N = Q₁R.
+  void solveOnActiveSet(const Eigen::VectorXd& g, const Eigen::Ref<const Eigen::VectorXd>& b,
+                        Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> u);
+
+ private:
+  Eigen::MatrixXd J_;  // n×n, L⁻ᵀ Q
+  Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
+  Eigen::VectorXd d_;  // n, Jᵀ n of the candidate normal n
+  Eigen::VectorXd z_;  // n, J₂ d₂ of the candidate, valid when has_z_
+  Eigen::VectorXd w_;  // n, scratch: J₂ v in append(), Jᵀ g in solveOnActiveSet()
+  int n_ = 0;
+  int q_ = 0;
+  bool has_z_ = false;
+};
+
+}  // namespace servowalk::qp

@@ -1,0 +1,488 @@
+#include "servowalk/qp/dual_active_set_solver.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace servowalk::qp {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// A constraint in G&I's one-sided form nᵀx ≥ b is sign·(row of the block)·x ≥ sign·bound.
+double sign(const ActiveConstraint& c) {
+  return c.side == Side::kLower ? 1.0 : -1.0;
+}
+
+double boundOf(const Problem& p, const ActiveConstraint& c) {
+  const bool lower = c.side == Side::kLower;
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      return p.b(c.index);
+    case ConstraintKind::kInequality:
+      return lower ? p.l(c.index) : p.u(c.index);
+    case ConstraintKind::kBound:
+      return lower ? p.x_lower(c.index) : p.x_upper(c.index);
+  }
+  return kInfinity;
+}
+
+double rowTimes(const Problem& p, const ActiveConstraint& c, const Eigen::VectorXd& x) {
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      return p.A.row(c.index).dot(x);
+    case ConstraintKind::kInequality:
+      return p.C.row(c.index).dot(x);
+    case ConstraintKind::kBound:
+      return x(c.index);
+  }
+  return 0.0;
+}
+
+// s = nᵀx − b, negative when the constraint is violated (G&I 1983, §4, step 1).
+double residual(const Problem& p, const ActiveConstraint& c, const Eigen::VectorXd& x) {
+  return sign(c) * (rowTimes(p, c, x) - boundOf(p, c));
+}
+
+// J₀ = L⁻ᵀ, column by column: column j is upper triangular, Lᵀ(0:j, 0:j) J₀(0:j, j) = e_j,
+// n³/6 multiply-adds where a general triangular solve against I would take n³/2.
+void invertTransposed(const Eigen::MatrixXd& L, Eigen::MatrixXd& L_inverse_transpose) {
+  const Eigen::Index n = L.rows();
+  L_inverse_transpose.setZero();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    auto column = L_inverse_transpose.col(j).head(j + 1);
+    column(j) = 1.0;
+    L.topLeftCorner(j + 1, j + 1).triangularView<Eigen::Lower>().transpose().solveInPlace(column);
+  }
+}
+
+int blockSize(const Dimensions& dimensions, ConstraintKind kind) {
+  switch (kind) {
+    case ConstraintKind::kEquality:
+      return dimensions.equalities;
+    case ConstraintKind::kInequality:
+      return dimensions.inequalities;
+    case ConstraintKind::kBound:
+      return dimensions.variables;
+  }
+  return 0;
+}
+
+}  // namespace
+
+DualActiveSetSolver::DualActiveSetSolver(const Dimensions& dimensions, const Options& options)
+    : options_(options) {
+  resize(dimensions);
+}
+
+void DualActiveSetSolver::resize(const Dimensions& dimensions) {
+  dimensions_ = dimensions;
+  const int n = dimensions.variables;
+  const int m = dimensions.inequalities;
+  result_.x.setZero(n);
+  result_.y_equality.setZero(dimensions.equalities);
+  result_.y_inequality.setZero(m);
+  result_.y_bound.setZero(n);
+  result_.active_set.clear();
+  result_.active_set.reserve(n);
+  H_factored_.setZero(n, n);
+  L_.setZero(n, n);
+  L_inverse_transpose_.setZero(n, n);
+  has_factor_ = false;
+  factor_.resize(n);
+  active_.clear();
+  active_.reserve(n);
+  u_.setZero(n);
+  row_active_.assign(m, 0);
+  bound_active_.assign(n, 0);
+  equality_active_.assign(dimensions.equalities, 0);
+  row_norm_.setZero(m);
+  Cx_.setZero(m);
+  normal_.setZero(n);
+  z_.setZero(n);
+  r_.setZero(n);
+  b_active_.setZero(n);
+}
+
+const Result& DualActiveSetSolver::solve(const Problem& problem,
+                                         std::span<const ActiveConstraint> warm_start) {
+  result_.iterations = 0;
+  result_.reused_factorization = false;
+  if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
+      !std::isfinite(options_.regularisation)) {
+    return finish(problem, Status::kInvalidInput);
+  }
+  if (!factorHessian(problem.H)) {
+    return finish(problem, Status::kNotConvex);
+  }
+  startUnconstrained(problem);
+  Status status = addEqualities(problem);
+  if (status == Status::kOptimal && !warm_start.empty()) {
+    status = warmStart(problem, warm_start);
+  }
+  if (status == Status::kOptimal) {
+    status = iterate(problem);
+  }
+  if (status == Status::kOptimal) {
+    status = refine(problem);
+  }
+  return finish(problem, status);
+}
+
+bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
+  if (has_factor_ && regularisation_factored_ == options_.regularisation && H == H_factored_) {
+    result_.reused_factorization = true;
+    return true;
+  }
+  has_factor_ = false;
+  H_factored_ = H;
+  regularisation_factored_ = options_.regularisation;
+  L_ = H;
+  L_.diagonal().array() += options_.regularisation;
+  const double max_diagonal = L_.diagonal().cwiseAbs().maxCoeff();
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L_);
+  if (llt.info() != Eigen::Success ||
+      L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
+    return false;
+  }
+  invertTransposed(L_, L_inverse_transpose_);
+  has_factor_ = true;
+  return true;
+}
+
+void DualActiveSetSolver::startUnconstrained(const Problem& problem) {
+  // x = −H⁻¹ g = −L⁻ᵀ L⁻¹ g, the minimiser with no constraint (G&I 1983, §4, step 0).
+  z_.noalias() = L_inverse_transpose_.transpose().triangularView<Eigen::Lower>() * problem.g;
+  result_.x.noalias() = L_inverse_transpose_.triangularView<Eigen::Upper>() * z_;
+  result_.x = -result_.x;
+  factor_.reset(L_inverse_transpose_);
+  active_.clear();
+  std::fill(row_active_.begin(), row_active_.end(), 0);
+  std::fill(bound_active_.begin(), bound_active_.end(), 0);
+  std::fill(equality_active_.begin(), equality_active_.end(), 0);
+  row_norm_ = problem.C.rowwise().norm();
+}
+
+Status DualActiveSetSolver::addEqualities(const Problem& problem) {
+  // Equalities enter first with full steps of either sign and never leave; one dependent on
+  // those before it is redundant if it holds already and makes the problem infeasible if not.
+  Eigen::VectorXd& x = result_.x;
+  for (int i = 0; i < dimensions_.equalities; ++i) {
+    const ActiveConstraint c{ConstraintKind::kEquality, Side::kLower, i};
+    setCandidate(problem, c);
+    const double s = residual(problem, c, x);
+    if (isDependent()) {
+      if (std::abs(s) > options_.primal_tolerance * problem.A.row(i).norm()) {
+        return Status::kInfeasible;
+      }
+      continue;
+    }
+    if (result_.iterations >= options_.max_iterations) {
+      return Status::kIterationLimit;
+    }
+    const int q = factor_.activeCount();
+    const double t = -s / factor_.nullSpaceSquaredNorm();
+    factor_.dualDirection(r_.head(q));
+    x += t * factor_.primalDirection();
+    u_.head(q) -= t * r_.head(q);
+    activate(c, t);
+    ++result_.iterations;
+  }
+  return Status::kOptimal;
+}
+
+Status DualActiveSetSolver::warmStart(const Problem& problem,
+                                      std::span<const ActiveConstraint> warm_start) {
+  for (const ActiveConstraint& c : warm_start) {
+    if (c.index < 0 || c.index >= blockSize(dimensions_, c.kind)) {
+      return Status::kInvalidInput;
+    }
+    if (!isUsable(problem, c)) {
+      continue;
+    }
+    setCandidate(problem, c);
+    if (!isDependent()) {
+      activate(c, 0.0);
+    }
+  }
+  solveOnActiveSet(problem);
+  dropNegativeMultipliers(problem);
+  return Status::kOptimal;
+}
+
+void DualActiveSetSolver::solveOnActiveSet(const Problem& problem) {
+  // One step of iterative refinement: solving again for b + (b − Nᵀx) removes most of the
+  // error that J's conditioning (cond(H)^½) puts into Nᵀx = b.
+  const int q = factor_.activeCount();
+  for (int j = 0; j < q; ++j) {
+    b_active_(j) = sign(active_[j]) * boundOf(problem, active_[j]);
+  }
+  factor_.solveOnActiveSet(problem.g, b_active_.head(q), result_.x, u_.head(q));
+  for (int j = 0; j < q; ++j) {
+    b_active_(j) -= residual(problem, active_[j], result_.x);
+  }
+  factor_.solveOnActiveSet(problem.g, b_active_.head(q), result_.x, u_.head(q));
+}
+
+void DualActiveSetSolver::dropNegativeMultipliers(const Problem& problem) {
+  // A warm active set may hold constraints whose multiplier is negative on the new data;
+  // dropping the most negative until none is left restores G&I's dual feasibility.
+  for (;;) {
+    int worst = -1;
+    double most_negative = 0.0;
+    for (int j = 0; j < factor_.activeCount(); ++j) {
+      if (u_(j) < most_negative && isDroppable(problem, active_[j])) {
+        most_negative = u_(j);
+        worst = j;
+      }
+    }
+    if (worst < 0) {
+      return;
+    }
+    deactivate(worst);
+    solveOnActiveSet(problem);
+  }
+}
+
+Status DualActiveSetSolver::iterate(const Problem& problem) {
+  ActiveConstraint violated;
+  while (findMostViolated(problem, violated)) {
+    Status status = Status::kOptimal;
+    if (addConstraint(problem, violated, status) == Step::kStopped) {
+      return status;
+    }
+  }
+  return Status::kOptimal;
+}
+
+Status DualActiveSetSolver::refine(const Problem& problem) {
+  // The iterates accumulate steps x += t z; recomputing x and u on the final active set
+  // removes that drift (1e-8 with cond(H) = 1e8). Should this reveal a violated constraint or
+  // a negative multiplier, the iterations resume from there.
+  constexpr int kMaxRounds = 3;
+  Status status = Status::kOptimal;
+  for (int round = 0; round < kMaxRounds && status == Status::kOptimal; ++round) {
+    const int iterations = result_.iterations;
+    solveOnActiveSet(problem);
+    dropNegativeMultipliers(problem);
+    status = iterate(problem);
+    if (result_.iterations == iterations) {
+      break;
+    }
+  }
+  return status;
+}
+
+bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstraint& violated) {
+  // Violations are measured as distances to the constraint's hyperplane, so that the
+  // choice and the tolerance do not depend on how a row is scaled.
+  constexpr double kTinyNorm = std::numeric_limits<double>::min();
+  Cx_.noalias() = problem.C * result_.x;
+  double worst = options_.primal_tolerance;
+  bool found = false;
+  const auto consider = [&](ConstraintKind kind, int i, double lower_gap, double upper_gap) {
+    if (lower_gap > worst) {
+      worst = lower_gap;
+      violated = {kind, Side::kLower, i};
+      found = true;
+    }
+    if (upper_gap > worst) {
+      worst = upper_gap;
+      violated = {kind, Side::kUpper, i};
+      found = true;
+    }
+  };
+  for (int i = 0; i < dimensions_.inequalities; ++i) {
+    if (row_active_[i] == 0) {
+      const double norm = std::max(row_norm_(i), kTinyNorm);
+      consider(ConstraintKind::kInequality, i, (problem.l(i) - Cx_(i)) / norm,
+               (Cx_(i) - problem.u(i)) / norm);
+    }
+  }
+  const Eigen::VectorXd& x = result_.x;
+  for (int i = 0; i < dimensions_.variables; ++i) {
+    if (bound_active_[i] == 0) {
+      consider(ConstraintKind::kBound, i, problem.x_lower(i) - x(i), x(i) - problem.x_upper(i));
+    }
+  }
+  return found;
+}
+
+DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& problem,
+                                                             const ActiveConstraint& constraint,
+                                                             Status& status) {
+  // G&I 1983, §4, step 2: move along (z, −r) until the constraint holds (full step t₂) or an
+  // active multiplier reaches zero (partial step t₁, that constraint leaves), then repeat.
+  double multiplier = 0.0;
+  bool polished = false;
+  for (;;) {
+    if (result_.iterations >= options_.max_iterations) {
+      status = Status::kIterationLimit;
+      return Step::kStopped;
+    }
+    setCandidate(problem, constraint);
+    const int q = factor_.activeCount();
+    factor_.dualDirection(r_.head(q));
+    int blocking = -1;
+    double t1 = kInfinity;
+    for (int j = 0; j < q; ++j) {
+      if (r_(j) > 0.0 && u_(j) < t1 * r_(j) && isDroppable(problem, active_[j])) {
+        t1 = u_(j) / r_(j);
+        blocking = j;
+      }
+    }
+    const bool dependent = isDependent();
+    if (dependent && blocking < 0) {
+      // At a degenerate vertex of an ill-conditioned problem a violation can be round-off
+      // only: infeasibility is declared if it survives recomputing x on the active set.
+      if (polished) {
+        status = Status::kInfeasible;
+        return Step::kStopped;
+      }
+      polished = true;
+      ++result_.iterations;
+      solveOnActiveSet(problem);
+      dropNegativeMultipliers(problem);
+      if (violation(problem, constraint) <= options_.primal_tolerance) {
+        return Step::kAdded;
+      }
+      continue;
+    }
+    const double t2 = dependent ? kInfinity
+                                : std::max(0.0, -residual(problem, constraint, result_.x) /
+                                                    factor_.nullSpaceSquaredNorm());
+    const double t = std::min(t1, t2);
+    if (!dependent) {
+      result_.x += t * factor_.primalDirection();
+    }
+    u_.head(q) -= t * r_.head(q);
+    multiplier += t;
+    ++result_.iterations;
+    if (t2 <= t1) {
+      activate(constraint, multiplier);
+      return Step::kAdded;
+    }
+    deactivate(blocking);
+  }
+}
+
+void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c) {
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      normal_ = problem.A.row(c.index).transpose();
+      break;
+    case ConstraintKind::kInequality:
+      normal_ = sign(c) * problem.C.row(c.index).transpose();
+      break;
+    case ConstraintKind::kBound:
+      factor_.setUnitNormal(c.index, sign(c));
+      return;
+  }
+  factor_.setNormal(normal_);
+}
+
+void DualActiveSetSolver::activate(const ActiveConstraint& constraint, double multiplier) {
+  u_(factor_.activeCount()) = multiplier;
+  factor_.append();
+  active_.push_back(constraint);
+  activeFlag(constraint) = 1;
+}
+
+void DualActiveSetSolver::deactivate(int k) {
+  const int q = factor_.activeCount();
+  activeFlag(active_[k]) = 0;
+  factor_.remove(k);
+  active_.erase(active_.begin() + k);
+  for (int j = k; j < q - 1; ++j) {
+    u_(j) = u_(j + 1);
+  }
+}
+
+bool DualActiveSetSolver::isUsable(const Problem& problem, const ActiveConstraint& c) const {
+  const int flag = [&] {
+    switch (c.kind) {
+      case ConstraintKind::kEquality:
+        return 1;  // every equality is already active
+      case ConstraintKind::kInequality:
+        return row_active_[c.index];
+      case ConstraintKind::kBound:
+        return bound_active_[c.index];
+    }
+    return 1;
+  }();
+  return flag == 0 && std::isfinite(boundOf(problem, c));
+}
+
+double DualActiveSetSolver::violation(const Problem& problem, const ActiveConstraint& c) const {
+  constexpr double kTinyNorm = std::numeric_limits<double>::min();
+  const double norm = c.kind == ConstraintKind::kInequality ? row_norm_(c.index) : 1.0;
+  return -residual(problem, c, result_.x) / std::max(norm, kTinyNorm);
+}
+
+bool DualActiveSetSolver::isDependent() const {
+  const double tolerance = options_.dependency_tolerance;
+  return factor_.nullSpaceSquaredNorm() <= tolerance * tolerance * factor_.squaredNorm();
+}
+
+bool DualActiveSetSolver::isDroppable(const Problem& problem, const ActiveConstraint& c) const {
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      return false;
+    case ConstraintKind::kInequality:
+      return problem.l(c.index) != problem.u(c.index);
+    case ConstraintKind::kBound:
+      return problem.x_lower(c.index) != problem.x_upper(c.index);
+  }
+  return false;
+}
+
+int& DualActiveSetSolver::activeFlag(const ActiveConstraint& c) {
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      return equality_active_[c.index];
+    case ConstraintKind::kInequality:
+      return row_active_[c.index];
+    case ConstraintKind::kBound:
+      return bound_active_[c.index];
+  }
+  return equality_active_[c.index];
+}
+
+const Result& DualActiveSetSolver::finish(const Problem& problem, Status status) {
+  Result& result = result_;
+  result.y_equality.setZero();
+  result.y_inequality.setZero();
+  result.y_bound.setZero();
+  result.active_set.clear();
+  result.objective = kInfinity;
+  if (status != Status::kInvalidInput && status != Status::kNotConvex) {
+    for (int j = 0; j < factor_.activeCount(); ++j) {
+      const ActiveConstraint& c = active_[j];
+      const double y = sign(c) * u_(j);
+      switch (c.kind) {
+        case ConstraintKind::kEquality:
+          result.y_equality(c.index) = y;
+          break;
+        case ConstraintKind::kInequality:
+          result.y_inequality(c.index) = y;
+          break;
+        case ConstraintKind::kBound:
+          result.y_bound(c.index) = y;
+          break;
+      }
+      result.active_set.push_back(c);
+    }
+    const Eigen::VectorXd& x = result.x;
+    z_.noalias() = problem.H.selfadjointView<Eigen::Lower>() * x;
+    result.objective = 0.5 * x.dot(z_) + problem.g.dot(x);
+  } else {
+    result.x.setZero();
+  }
+  const bool finite = result.x.allFinite() && u_.head(factor_.activeCount()).allFinite() &&
+                      std::isfinite(result.objective);
+  result.status = (status == Status::kOptimal && !finite) ? Status::kNumericalFailure : status;
+  return result;
+}
+
+}  // namespace servowalk::qp

@@ -1,0 +1,99 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <span>
+#include <vector>
+
+#include "servowalk/qp/active_constraint.hpp"
+#include "servowalk/qp/active_set_factor.hpp"
+#include "servowalk/qp/options.hpp"
+#include "servowalk/qp/problem.hpp"
+#include "servowalk/qp/result.hpp"
+#include "servowalk/qp/status.hpp"
+
+namespace servowalk::qp {
+
+// Dense strictly convex QP solver: the dual active-set method of Goldfarb & Idnani (1983),
+// "A numerically stable dual method for solving strictly convex quadratic programs".
+// It starts from the unconstrained minimiser and adds violated constraints one at a time,
+// keeping every iterate optimal on its active set with non-negative multipliers.
+//
+// Sized once (constructor or resize), after which solve() neither allocates nor throws.
+// The Cholesky factor of H is kept and reused when the next H is bitwise equal (so no
+// caller can hand it a stale factor), and a previous active set may seed the next solve.
+class DualActiveSetSolver {
+ public:
+  DualActiveSetSolver() = default;
+  explicit DualActiveSetSolver(const Dimensions& dimensions, const Options& options = {});
+  void resize(const Dimensions& dimensions);
+
+  [[nodiscard]] const Dimensions& dimensions() const { return dimensions_; }
+  [[nodiscard]] Options& options() { return options_; }
+  [[nodiscard]] const Options& options() const { return options_; }
+
+  // Solves from the unconstrained minimiser (a cold start).
+  const Result& solve(const Problem& problem) { return solve(problem, {}); }
+  // Solves from the minimiser on `warm_start` (for instance the previous result's active
+  // set, which may alias result().active_set): entries that no longer apply (an infinite
+  // side, a normal dependent on those before it) are skipped, an index out of range is
+  // kInvalidInput.
+  const Result& solve(const Problem& problem, std::span<const ActiveConstraint> warm_start);
+
+  [[nodiscard]] const Result& result() const { return result_; }
+
+ private:
+  // How adding one violated constraint ended: it holds now (added, or found to hold after
+  // recomputing x), or the solve stops with a status.
+  enum class Step { kAdded, kStopped };
+
+  bool factorHessian(const Eigen::MatrixXd& H);
+  void startUnconstrained(const Problem& problem);
+  Status addEqualities(const Problem& problem);
+  Status warmStart(const Problem& problem, std::span<const ActiveConstraint> warm_start);
+  Status iterate(const Problem& problem);
+  Status refine(const Problem& problem);
+  bool findMostViolated(const Problem& problem, ActiveConstraint& violated);
+  Step addConstraint(const Problem& problem, const ActiveConstraint& constraint, Status& status);
+  void solveOnActiveSet(const Problem& problem);
+  void dropNegativeMultipliers(const Problem& problem);
+  const Result& finish(const Problem& problem, Status status);
+
+  void setCandidate(const Problem& problem, const ActiveConstraint& constraint);
+  void activate(const ActiveConstraint& constraint, double multiplier);
+  void deactivate(int k);
+  [[nodiscard]] bool isUsable(const Problem& problem, const ActiveConstraint& constraint) const;
+  // Distance by which x violates the constraint's hyperplane, ≤ 0 when it holds.
+  [[nodiscard]] double violation(const Problem& problem, const ActiveConstraint& constraint) const;
+  [[nodiscard]] bool isDependent() const;
+  [[nodiscard]] bool isDroppable(const Problem& problem, const ActiveConstraint& constraint) const;
+  [[nodiscard]] int& activeFlag(const ActiveConstraint& constraint);
+
+  Dimensions dimensions_;
+  Options options_;
+  Result result_;
+
+  // Factorisation of H (+ regularisation·I), and the H it was computed from.
+  Eigen::MatrixXd H_factored_;
+  Eigen::MatrixXd L_;                    // n×n lower Cholesky factor, H = L Lᵀ
+  Eigen::MatrixXd L_inverse_transpose_;  // n×n upper triangular L⁻ᵀ, J of the empty set
+  double regularisation_factored_ = 0.0;
+  bool has_factor_ = false;
+
+  // Active set: constraints in order of entry and their multipliers u (Hx + g = N u, G&I's
+  // sign convention: u ≥ 0 for inequalities held in their one-sided form nᵀx ≥ b).
+  ActiveSetFactor factor_;
+  std::vector<ActiveConstraint> active_;
+  Eigen::VectorXd u_;
+  std::vector<int> row_active_;    // n_ineq, 1 when the row is in the active set
+  std::vector<int> bound_active_;  // n, 1 when the bound on x_i is in the active set
+  std::vector<int> equality_active_;
+
+  Eigen::VectorXd row_norm_;  // n_ineq, ‖C_i‖
+  Eigen::VectorXd Cx_;        // n_ineq, C x at the current iterate
+  Eigen::VectorXd normal_;    // n, normal of the candidate constraint
+  Eigen::VectorXd z_;         // n, scratch (unconstrained start, objective)
+  Eigen::VectorXd r_;         // n, dual step direction of the active multipliers
+  Eigen::VectorXd b_active_;  // n, right-hand sides of the active constraints
+};
+
+}  // namespace servowalk::qp

@@ -1,0 +1,55 @@
+#include "servowalk/qp/problem.hpp"
+
+#include <limits>
+
+namespace servowalk::qp {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// 0·v is 0 for every finite v and NaN for ±∞ and NaN, so one vectorised sum finds any of
+// them (Eigen's allFinite() compares v − v with itself, several times slower).
+bool isFinite(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  return (m.array() * 0.0).sum() == 0.0;
+}
+
+// Interval bounds lower ≤ upper, none NaN, and each side able to hold some value.
+bool areValidBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
+  return lower.size() == upper.size() && !lower.hasNaN() && !upper.hasNaN() &&
+         (lower.array() <= upper.array()).all() && (lower.array() < kInfinity).all() &&
+         (upper.array() > -kInfinity).all();
+}
+
+}  // namespace
+
+Problem::Problem(const Dimensions& dimensions) {
+  resize(dimensions);
+}
+
+void Problem::resize(const Dimensions& dimensions) {
+  const int n = dimensions.variables;
+  H.setIdentity(n, n);
+  g.setZero(n);
+  A.setZero(dimensions.equalities, n);
+  b.setZero(dimensions.equalities);
+  C.setZero(dimensions.inequalities, n);
+  l.setConstant(dimensions.inequalities, -kInfinity);
+  u.setConstant(dimensions.inequalities, kInfinity);
+  x_lower.setConstant(n, -kInfinity);
+  x_upper.setConstant(n, kInfinity);
+}
+
+Dimensions Problem::dimensions() const {
+  return {static_cast<int>(g.size()), static_cast<int>(A.rows()), static_cast<int>(C.rows())};
+}
+
+bool Problem::isValid() const {
+  const Eigen::Index n = g.size();
+  const bool sizes_match = H.rows() == n && H.cols() == n && A.cols() == n &&
+                           b.size() == A.rows() && C.cols() == n && l.size() == C.rows() &&
+                           x_lower.size() == n;
+  return sizes_match && isFinite(H) && isFinite(g) && isFinite(A) && isFinite(b) && isFinite(C) &&
+         areValidBounds(l, u) && areValidBounds(x_lower, x_upper);
+}
+
+}  // namespace servowalk::qp

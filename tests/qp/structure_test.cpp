@@ -1,0 +1,286 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <limits>
+#include <random>
+
+#include "random_problems.hpp"
+#include "servowalk/qp/dual_active_set_solver.hpp"
+
+namespace servowalk::qp {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Relative KKT residuals; see kkt_random_test.cpp for the reason of the value.
+constexpr double kKktTolerance = 1e-9;
+
+Eigen::MatrixXd gaussian(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols) {
+  std::normal_distribution<double> normal;
+  return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return normal(rng); });
+}
+
+Eigen::MatrixXd randomPositiveDefinite(std::mt19937& rng, int n) {
+  const Eigen::MatrixXd M = gaussian(rng, n, n);
+  return M.transpose() * M / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
+}
+
+// Symmetric with eigenvalues 1 … 10^-log10_condition, logarithmically spaced.
+Eigen::MatrixXd withCondition(std::mt19937& rng, int n, double log10_condition) {
+  const Eigen::MatrixXd Q = gaussian(rng, n, n).householderQr().householderQ();
+  const Eigen::VectorXd eigenvalues =
+      Eigen::VectorXd::LinSpaced(n, 0.0, -log10_condition).unaryExpr([](double e) {
+        return std::pow(10.0, e);
+      });
+  return Q * eigenvalues.asDiagonal() * Q.transpose();
+}
+
+testing::RandomProblemShape shapeOf(const Dimensions& dimensions) {
+  testing::RandomProblemShape shape;
+  shape.dimensions = dimensions;
+  return shape;
+}
+
+const Result& solveExpectingOptimal(DualActiveSetSolver& solver, const Problem& problem) {
+  const Result& result = solver.solve(problem);
+  EXPECT_EQ(result.status, Status::kOptimal) << toString(result.status);
+  EXPECT_LE(testing::kktResiduals(problem, result).worst(), kKktTolerance);
+  return result;
+}
+
+TEST(DualActiveSetSolver, EqualityOnlyMatchesTheKktLinearSystem) {
+  std::mt19937 rng(11);
+  const Dimensions d{20, 8, 0};
+  Problem p(d);
+  p.H = randomPositiveDefinite(rng, 20);
+  p.g = gaussian(rng, 20, 1);
+  p.A = gaussian(rng, 8, 20);
+  p.b = gaussian(rng, 8, 1);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(28, 28);
+  K << p.H, -p.A.transpose(), p.A, Eigen::MatrixXd::Zero(8, 8);
+  Eigen::VectorXd rhs(28);
+  rhs << -p.g, p.b;
+  const Eigen::VectorXd expected = K.fullPivLu().solve(rhs);
+  DualActiveSetSolver solver(d);
+  const Result& result = solveExpectingOptimal(solver, p);
+  // The KKT matrix here has a condition number near 1e3: 1e-10 is round-off with margin.
+  EXPECT_LE((result.x - expected.head(20)).lpNorm<Eigen::Infinity>(), 1e-10);
+  EXPECT_LE((result.y_equality - expected.tail(8)).lpNorm<Eigen::Infinity>(), 1e-10);
+}
+
+TEST(DualActiveSetSolver, BoundsOnlyWithDiagonalHessianClampsTheUnconstrainedMinimiser) {
+  std::mt19937 rng(12);
+  const Dimensions d{30, 0, 0};
+  Problem p(d);
+  const Eigen::VectorXd h = gaussian(rng, 30, 1).cwiseAbs().array() + 0.5;
+  p.H = h.asDiagonal();
+  p.g = 3.0 * gaussian(rng, 30, 1);
+  p.x_lower.setConstant(-1.0);
+  p.x_upper.setConstant(1.0);
+  DualActiveSetSolver solver(d);
+  const Result& result = solveExpectingOptimal(solver, p);
+  const Eigen::VectorXd expected = (-p.g.array() / h.array()).cwiseMax(-1.0).cwiseMin(1.0);
+  EXPECT_LE((result.x - expected).lpNorm<Eigen::Infinity>(), 1e-14);
+  const Eigen::VectorXd expected_y = h.cwiseProduct(expected) + p.g;
+  EXPECT_LE((result.y_bound - expected_y).lpNorm<Eigen::Infinity>(), 1e-13);
+}
+
+TEST(DualActiveSetSolver, SkipsRedundantEqualities) {
+  std::mt19937 rng(13);
+  const Dimensions d{12, 5, 6};
+  Problem p = testing::randomFeasibleProblem(rng, shapeOf(d));
+  p.A.row(3) = p.A.row(0);                     // duplicate
+  p.A.row(4) = 2.0 * p.A.row(1) - p.A.row(2);  // combination
+  p.b(3) = p.b(0);
+  p.b(4) = 2.0 * p.b(1) - p.b(2);
+  DualActiveSetSolver solver(d);
+  const Result& result = solveExpectingOptimal(solver, p);
+  EXPECT_EQ(result.y_equality(3), 0.0);
+  EXPECT_EQ(result.y_equality(4), 0.0);
+}
+
+TEST(DualActiveSetSolver, ReportsInconsistentEqualitiesAsInfeasible) {
+  std::mt19937 rng(14);
+  const Dimensions d{12, 4, 6};
+  Problem p = testing::randomFeasibleProblem(rng, shapeOf(d));
+  p.A.row(3) = p.A.row(0) + p.A.row(1);
+  p.b(3) = p.b(0) + p.b(1) + 1e-3;
+  DualActiveSetSolver solver(d);
+  EXPECT_EQ(solver.solve(p).status, Status::kInfeasible);
+}
+
+// A vertex x* where 2n constraints meet: n of them with positive multipliers, n more through
+// the same point (duplicates, multiples and combinations of the first) with zero multiplier.
+TEST(DualActiveSetSolver, SolvesDegenerateVertexWithManyDependentActiveConstraints) {
+  for (unsigned seed = 0; seed < 50; ++seed) {
+    std::mt19937 rng(seed);
+    constexpr int n = 15;
+    const Dimensions d{n, 0, 3 * n};
+    Problem p(d);
+    p.H = randomPositiveDefinite(rng, n);
+    const Eigen::VectorXd x_star = gaussian(rng, n, 1);
+    const Eigen::MatrixXd basis = gaussian(rng, n, n);
+    p.C.topRows(n) = basis;
+    p.C.middleRows(n, n) = basis.colwise().reverse() * 3.0;      // scaled duplicates
+    p.C.bottomRows(n) = gaussian(rng, n, n).cwiseAbs() * basis;  // positive combinations
+    p.l = p.C * x_star;
+    const Eigen::VectorXd y = gaussian(rng, n, 1).cwiseAbs().array() + 0.1;
+    p.g = basis.transpose() * y - p.H * x_star;
+    DualActiveSetSolver solver(d);
+    const Result& result = solveExpectingOptimal(solver, p);
+    EXPECT_LE((result.x - x_star).lpNorm<Eigen::Infinity>(), 1e-9) << "seed " << seed;
+  }
+}
+
+TEST(DualActiveSetSolver, SolvesProblemsWithDuplicatedAndDependentRows) {
+  for (unsigned seed = 0; seed < 200; ++seed) {
+    std::mt19937 rng(seed);
+    const Dimensions d{20, 4, 40};
+    Problem p = testing::randomFeasibleProblem(rng, shapeOf(d));
+    for (int i = 0; i < 10; ++i) {
+      const double scale = 1.0 + i % 3;  // exact and scaled duplicates
+      p.C.row(20 + i) = scale * p.C.row(i);
+      p.l(20 + i) = scale * p.l(i);
+      p.u(20 + i) = scale * p.u(i);
+      p.C.row(30 + i) = p.C.row(i) + p.C.row(i + 10);  // dependent, non-binding bounds
+      p.l(30 + i) = -kInfinity;
+      p.u(30 + i) = kInfinity;
+    }
+    DualActiveSetSolver solver(d);
+    const Result& result = solver.solve(p);
+    ASSERT_EQ(result.status, Status::kOptimal) << "seed " << seed;
+    ASSERT_LE(testing::kktResiduals(p, result).worst(), kKktTolerance) << "seed " << seed;
+  }
+}
+
+TEST(DualActiveSetSolver, DetectsInfeasibleProblems) {
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const int n = 1 + seed % 40;
+    Dimensions d = testing::randomDimensions(rng, n);
+    d.inequalities += 2;
+    Problem p = testing::randomFeasibleProblem(rng, shapeOf(d));
+    // Two rows that no x satisfies together: c x ≥ t and (−2 c) x ≥ −2 t + 1, with c a
+    // combination of rows of the problem so that it interacts with the other constraints.
+    const Eigen::RowVectorXd c = gaussian(rng, 1, n);
+    const double t = std::normal_distribution<double>()(rng);
+    p.C.row(d.inequalities - 2) = c;
+    p.l(d.inequalities - 2) = t;
+    p.u(d.inequalities - 2) = kInfinity;
+    p.C.row(d.inequalities - 1) = -2.0 * c;
+    p.l(d.inequalities - 1) = -2.0 * t + 1.0;
+    p.u(d.inequalities - 1) = kInfinity;
+    DualActiveSetSolver solver(d);
+    EXPECT_EQ(solver.solve(p).status, Status::kInfeasible) << "seed " << seed;
+  }
+}
+
+TEST(DualActiveSetSolver, DetectsEqualitiesOutsideTheBounds) {
+  Problem p({2, 1, 0});
+  p.A << 1.0, 1.0;
+  p.b << 3.0;
+  p.x_lower.setConstant(-1.0);
+  p.x_upper.setConstant(1.0);
+  DualActiveSetSolver solver(p.dimensions());
+  EXPECT_EQ(solver.solve(p).status, Status::kInfeasible);
+}
+
+TEST(DualActiveSetSolver, SatisfiesKktWithHessianOfCondition1e8) {
+  for (unsigned seed = 0; seed < 100; ++seed) {
+    std::mt19937 rng(seed);
+    const int n = 5 + seed % 60;
+    testing::RandomProblemShape shape = shapeOf(testing::randomDimensions(rng, n));
+    Problem p = testing::randomFeasibleProblem(rng, shape);
+    p.H = withCondition(rng, n, 8.0);
+    DualActiveSetSolver solver(shape.dimensions);
+    const Result& result = solver.solve(p);
+    ASSERT_EQ(result.status, Status::kOptimal) << "seed " << seed;
+    ASSERT_LE(testing::kktResiduals(p, result).worst(), kKktTolerance) << "seed " << seed;
+  }
+}
+
+TEST(DualActiveSetSolver, ReportsSemidefiniteAndIndefiniteHessiansAsNotConvex) {
+  std::mt19937 rng(15);
+  const Dimensions d{10, 2, 10};
+  Problem p = testing::randomFeasibleProblem(rng, shapeOf(d));
+  const Eigen::MatrixXd M = gaussian(rng, 6, 10);
+  DualActiveSetSolver solver(d);
+  p.H = M.transpose() * M;  // rank 6
+  EXPECT_EQ(solver.solve(p).status, Status::kNotConvex);
+  p.H.setZero();  // a linear program
+  EXPECT_EQ(solver.solve(p).status, Status::kNotConvex);
+  p.H = -Eigen::MatrixXd::Identity(10, 10);
+  EXPECT_EQ(solver.solve(p).status, Status::kNotConvex);
+  EXPECT_FALSE(solver.result().x.hasNaN());
+}
+
+TEST(DualActiveSetSolver, RegularisationSolvesSemidefiniteProblems) {
+  std::mt19937 rng(16);
+  const Dimensions d{10, 2, 10};
+  Problem p = testing::randomFeasibleProblem(rng, shapeOf(d));
+  p.x_lower.setConstant(-3.0);  // bounded, so the regularised minimiser stays bounded
+  p.x_upper.setConstant(3.0);
+  const Eigen::MatrixXd M = gaussian(rng, 6, 10);
+  p.H = M.transpose() * M;
+  Options options;
+  options.regularisation = 1e-6;
+  DualActiveSetSolver solver(d, options);
+  const Result& result = solver.solve(p);
+  ASSERT_EQ(result.status, Status::kOptimal);
+  Problem regularised = p;
+  regularised.H.diagonal().array() += options.regularisation;
+  EXPECT_LE(testing::kktResiduals(regularised, result).worst(), kKktTolerance);
+  // Against the semidefinite problem itself, stationarity is off by regularisation·‖x‖ only.
+  EXPECT_LE(testing::kktResiduals(p, result).stationarity, 10 * options.regularisation);
+}
+
+TEST(DualActiveSetSolver, StopsAtTheIterationLimit) {
+  std::mt19937 rng(17);
+  const Dimensions d{30, 5, 60};
+  const Problem p = testing::randomFeasibleProblem(rng, shapeOf(d));
+  DualActiveSetSolver solver(d);
+  const int needed = solver.solve(p).iterations;
+  ASSERT_GT(needed, 6);
+  solver.options().max_iterations = needed - 1;
+  EXPECT_EQ(solver.solve(p).status, Status::kIterationLimit);
+  EXPECT_EQ(solver.result().iterations, needed - 1);
+  solver.options().max_iterations = 3;  // stops inside the equality phase
+  EXPECT_EQ(solver.solve(p).status, Status::kIterationLimit);
+}
+
+TEST(DualActiveSetSolver, RejectsInvalidInput) {
+  std::mt19937 rng(18);
+  const Dimensions d{6, 2, 4};
+  const Problem valid = testing::randomFeasibleProblem(rng, shapeOf(d));
+  DualActiveSetSolver solver(d);
+  ASSERT_EQ(solver.solve(valid).status, Status::kOptimal);
+  const auto expectInvalid = [&](const char* what, auto&& corrupt) {
+    Problem p = valid;
+    corrupt(p);
+    EXPECT_EQ(solver.solve(p).status, Status::kInvalidInput) << what;
+  };
+  expectInvalid("NaN in H", [](Problem& p) { p.H(1, 2) = std::nan(""); });
+  expectInvalid("Inf in g", [](Problem& p) { p.g(0) = kInfinity; });
+  expectInvalid("Inf in A", [](Problem& p) { p.A(1, 1) = -kInfinity; });
+  expectInvalid("NaN in b", [](Problem& p) { p.b(0) = std::nan(""); });
+  expectInvalid("NaN in C", [](Problem& p) { p.C(3, 5) = std::nan(""); });
+  expectInvalid("NaN in l", [](Problem& p) { p.l(2) = std::nan(""); });
+  expectInvalid("l > u", [](Problem& p) { p.l(1) = p.u(1) + 1.0; });
+  expectInvalid("x_lower > x_upper", [](Problem& p) {
+    p.x_lower(0) = 1.0;
+    p.x_upper(0) = 0.0;
+  });
+  expectInvalid("lower bound +inf", [](Problem& p) { p.x_lower(3) = p.x_upper(3) = kInfinity; });
+  expectInvalid("upper bound -inf", [](Problem& p) { p.l(0) = p.u(0) = -kInfinity; });
+  expectInvalid("H not square", [](Problem& p) { p.H.conservativeResize(6, 5); });
+  expectInvalid("too few columns in C", [](Problem& p) { p.C.conservativeResize(4, 5); });
+  expectInvalid("other dimensions", [](Problem& p) { p.resize({6, 1, 4}); });
+  const std::vector<ActiveConstraint> out_of_range{{ConstraintKind::kInequality, Side::kLower, 4}};
+  EXPECT_EQ(solver.solve(valid, out_of_range).status, Status::kInvalidInput);
+  solver.options().regularisation = std::nan("");
+  EXPECT_EQ(solver.solve(valid).status, Status::kInvalidInput);
+}
+
+}  // namespace
+}  // namespace servowalk::qp

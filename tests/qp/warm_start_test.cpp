@@ -1,0 +1,171 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <vector>
+
+#include "random_problems.hpp"
+#include "servowalk/qp/dual_active_set_solver.hpp"
+#include "shaped_problems.hpp"
+
+namespace servowalk::qp {
+namespace {
+
+// Warm and reuse paths are compared with a cold solve by a fresh solver (design.md §8: a
+// widely used solver's fast path returns wrong answers labelled optimal). The optimum of a
+// strictly convex QP is unique, so both must give the same x up to round-off; 1e-8 relative
+// leaves room for the different order of operations.
+constexpr double kAgreement = 1e-8;
+
+Result coldSolve(const Problem& problem) {
+  DualActiveSetSolver solver(problem.dimensions());
+  return solver.solve(problem);
+}
+
+void expectSameSolution(const Result& actual, const Result& expected, unsigned seed) {
+  ASSERT_EQ(actual.status, expected.status) << "seed " << seed;
+  if (expected.status == Status::kOptimal) {
+    const double scale = 1.0 + expected.x.lpNorm<Eigen::Infinity>();
+    EXPECT_LE((actual.x - expected.x).lpNorm<Eigen::Infinity>(), kAgreement * scale)
+        << "seed " << seed;
+  }
+}
+
+Problem randomProblem(std::mt19937& rng, int n) {
+  testing::RandomProblemShape shape;
+  shape.dimensions = testing::randomDimensions(rng, n);
+  return testing::randomFeasibleProblem(rng, shape);
+}
+
+// The same problem with g, b and the row bounds moved, as the next control tick would.
+Problem nextTick(std::mt19937& rng, const Problem& problem) {
+  std::normal_distribution<double> normal(0.0, 0.05);
+  Problem next = problem;
+  for (double& g : next.g.reshaped())
+    g += normal(rng);
+  const Eigen::VectorXd shift =
+      Eigen::VectorXd::NullaryExpr(problem.g.size(), [&] { return normal(rng); });
+  next.b += next.A * shift;
+  next.l += next.C * shift;
+  next.u += next.C * shift;
+  next.x_lower += shift;
+  next.x_upper += shift;
+  return next;
+}
+
+TEST(WarmStart, FromItsOwnActiveSetReturnsTheColdSolutionWithoutIterating) {
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const Problem problem = randomProblem(rng, 1 + seed % 80);
+    DualActiveSetSolver solver(problem.dimensions());
+    const Result cold = solver.solve(problem);
+    const Result& warm = solver.solve(problem, solver.result().active_set);  // aliases
+    expectSameSolution(warm, cold, seed);
+    // Only the equalities are added again (with steps); no inequality enters or leaves.
+    const auto equalities = std::count_if(
+        warm.active_set.begin(), warm.active_set.end(),
+        [](const ActiveConstraint& c) { return c.kind == ConstraintKind::kEquality; });
+    EXPECT_EQ(warm.iterations, equalities) << "seed " << seed;
+    EXPECT_EQ(warm.active_set.size(), cold.active_set.size()) << "seed " << seed;
+  }
+}
+
+TEST(WarmStart, FromThePreviousTickMatchesAColdSolve) {
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const Problem first = randomProblem(rng, 1 + seed % 80);
+    const Problem second = nextTick(rng, first);
+    DualActiveSetSolver solver(first.dimensions());
+    const std::vector<ActiveConstraint> previous = solver.solve(first).active_set;
+    expectSameSolution(solver.solve(second, previous), coldSolve(second), seed);
+  }
+}
+
+TEST(WarmStart, FromAnArbitraryActiveSetMatchesAColdSolve) {
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const Problem problem = randomProblem(rng, 1 + seed % 80);
+    const Dimensions d = problem.dimensions();
+    std::vector<ActiveConstraint> guess;
+    std::bernoulli_distribution coin(0.3);
+    for (int i = 0; i < d.inequalities; ++i) {
+      if (coin(rng))
+        guess.push_back({ConstraintKind::kInequality, coin(rng) ? Side::kUpper : Side::kLower, i});
+    }
+    for (int i = 0; i < d.variables; ++i) {
+      if (coin(rng))
+        guess.push_back({ConstraintKind::kBound, coin(rng) ? Side::kUpper : Side::kLower, i});
+    }
+    DualActiveSetSolver solver(d);
+    expectSameSolution(solver.solve(problem, guess), coldSolve(problem), seed);
+  }
+}
+
+TEST(WarmStart, ControllerTicksMatchColdSolves) {
+  DualActiveSetSolver solver(testing::controllerProblem(3).dimensions());
+  std::vector<ActiveConstraint> previous = solver.solve(testing::controllerProblem(3)).active_set;
+  for (unsigned tick = 1; tick < 30; ++tick) {
+    const Problem problem = testing::controllerProblem(3, 0.02, tick);
+    expectSameSolution(solver.solve(problem, previous), coldSolve(problem), tick);
+    previous = solver.result().active_set;
+  }
+}
+
+TEST(FactorReuse, HappensOnlyForABitwiseEqualHessianAndMatchesAFreshSolver) {
+  for (unsigned seed = 0; seed < 200; ++seed) {
+    std::mt19937 rng(seed);
+    const Problem first = randomProblem(rng, 1 + seed % 80);
+    Problem second = nextTick(rng, first);
+    DualActiveSetSolver solver(first.dimensions());
+    ASSERT_FALSE(solver.solve(first).reused_factorization);
+    const Result& reused = solver.solve(second);
+    EXPECT_TRUE(reused.reused_factorization) << "seed " << seed;
+    // Same factor, same operations: the result is bitwise that of a fresh solver.
+    const Result fresh = coldSolve(second);
+    ASSERT_EQ(reused.status, fresh.status) << "seed " << seed;
+    EXPECT_EQ(reused.x, fresh.x) << "seed " << seed;
+    second.H(0, 0) *= 1.0 + 1e-15;
+    EXPECT_FALSE(solver.solve(second).reused_factorization) << "seed " << seed;
+    expectSameSolution(solver.result(), coldSolve(second), seed);
+  }
+}
+
+TEST(FactorReuse, CombinedWithWarmStartMatchesAColdSolve) {
+  for (unsigned seed = 0; seed < 200; ++seed) {
+    std::mt19937 rng(seed);
+    const Problem first = randomProblem(rng, 1 + seed % 80);
+    const Problem second = nextTick(rng, first);
+    DualActiveSetSolver solver(first.dimensions());
+    const std::vector<ActiveConstraint> previous = solver.solve(first).active_set;
+    const Result& warm = solver.solve(second, previous);
+    EXPECT_TRUE(warm.reused_factorization);
+    expectSameSolution(warm, coldSolve(second), seed);
+  }
+}
+
+TEST(FactorReuse, IsDroppedWhenTheRegularisationChanges) {
+  std::mt19937 rng(5);
+  const Problem problem = randomProblem(rng, 20);
+  DualActiveSetSolver solver(problem.dimensions());
+  solver.solve(problem);
+  solver.options().regularisation = 1e-3;
+  EXPECT_FALSE(solver.solve(problem).reused_factorization);
+  Problem regularised = problem;
+  regularised.H.diagonal().array() += 1e-3;
+  expectSameSolution(solver.result(), coldSolve(regularised), 5);
+}
+
+TEST(FactorReuse, IsDroppedAfterANotConvexHessian) {
+  std::mt19937 rng(6);
+  const Problem problem = randomProblem(rng, 20);
+  Problem indefinite = problem;
+  indefinite.H(3, 3) = -1.0;
+  DualActiveSetSolver solver(problem.dimensions());
+  solver.solve(problem);
+  EXPECT_EQ(solver.solve(indefinite).status, Status::kNotConvex);
+  EXPECT_FALSE(solver.solve(problem).reused_factorization);
+  expectSameSolution(solver.result(), coldSolve(problem), 6);
+}
+
+}  // namespace
+}  // namespace servowalk::qp
