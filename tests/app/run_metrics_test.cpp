@@ -40,10 +40,9 @@ TEST_F(RunMetricsTest, ZmpMarginIsTheSmallestDefinedOne) {
 
 TEST_F(RunMetricsTest, TorqueRatioAndLimitViolationAreTheWorstOverTheRun) {
   RunMetrics metrics(model_, criteria_, 10);
-  Eigen::VectorXd tau = 0.5 * model_.tau_max;
-  tau[3] = -1.5 * model_.tau_max[3];
-  metrics.addTorque(tau);
-  metrics.addTorque(Eigen::VectorXd::Zero(model_.njoints()));
+  metrics.addTorqueRatio(0.5);
+  metrics.addTorqueRatio(1.5);
+  metrics.addTorqueRatio(0.2);
   EXPECT_DOUBLE_EQ(metrics.maxTorqueRatio(), 1.5);
   Eigen::VectorXd q = q_;
   q[7 + 2] = model_.q_upper[2] + 0.02;

@@ -10,9 +10,8 @@ RunMetrics::RunMetrics(const model::Model& model, const Criteria& criteria, int 
   tick_us_.reserve(expected_ticks);
 }
 
-void RunMetrics::addTorque(const Eigen::Ref<const Eigen::VectorXd>& tau_demanded) {
-  max_torque_ratio_ =
-      std::max(max_torque_ratio_, tau_demanded.cwiseAbs().cwiseQuotient(model_.tau_max).maxCoeff());
+void RunMetrics::addTorqueRatio(double torque_ratio) {
+  max_torque_ratio_ = std::max(max_torque_ratio_, torque_ratio);
 }
 
 void RunMetrics::addTick(double time, const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -22,8 +22,8 @@ class RunMetrics {
   // Reserves room for `expected_ticks` tick durations, so that recording never allocates.
   RunMetrics(const model::Model& model, const Criteria& criteria, int expected_ticks);
 
-  // Per physics step: the servo's demanded torques (N m, per actuated joint).
-  void addTorque(const Eigen::Ref<const Eigen::VectorXd>& tau_demanded);
+  // Per control period: the largest demanded |τ| / τ_max over its physics steps.
+  void addTorqueRatio(double torque_ratio);
   // Per control tick: time (s), configuration, CoM (world, m), the ZMP's margin inside the
   // support polygon (m; nullopt when the floor carries nothing) and the tick's duration (µs).
   void addTick(double time, const Eigen::Ref<const Eigen::VectorXd>& q,

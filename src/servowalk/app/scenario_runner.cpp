@@ -12,6 +12,7 @@
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
 #include "servowalk/sim/foot_contacts.hpp"
+#include "servowalk/sim/position_control.hpp"
 #include "servowalk/sim/position_servo.hpp"
 #include "servowalk/sim/standing_pose.hpp"
 #include "servowalk/sim/support_polygon.hpp"
@@ -67,7 +68,7 @@ class StandingLoop {
       : scenario_(scenario),
         module_(module),
         simulation_(simulation),
-        servo_(module),
+        control_(module),
         sensor_(simulation, module.model.frames[module.left_foot.frame].body,
                 module.model.frames[module.right_foot.frame].body),
         data_(module.model),
@@ -76,10 +77,7 @@ class StandingLoop {
         q_(module.model.nq),
         v_(module.model.nv),
         q_ref_(q0_.tail(module.model.njoints())),
-        v_ref_(Eigen::VectorXd::Zero(module.model.njoints())),
-        tau_demanded_(module.model.njoints()),
-        tau_applied_(module.model.njoints()),
-        tau_logged_(module.model.njoints()) {
+        v_ref_(Eigen::VectorXd::Zero(module.model.njoints())) {
     simulation_.setState(q0_, Eigen::VectorXd::Zero(module.model.nv));
   }
 
@@ -97,10 +95,13 @@ class StandingLoop {
     fell_ = data_.p_world_com.z() < scenario_.criteria.fall_com_height_ratio * com_height0_ ||
             contacts.other_contacts > 0;
     if (!fell_) {
-      diverged_ = !physicsSteps();
+      const sim::HoldResult held =
+          control_.hold(simulation_, q_ref_, v_ref_, scenario_.stepsPerTick());
+      metrics_.addTorqueRatio(held.max_torque_ratio);
+      diverged_ = held.status != sim::StepStatus::kOk;
     }
     if (log != nullptr) {
-      log->write({time, q_, v_, tau_logged_, data_.p_world_com, contacts, margin});
+      log->write({time, q_, v_, control_.firstStepTorque(), data_.p_world_com, contacts, margin});
     }
     return !fell_ && !diverged_;
   }
@@ -138,23 +139,6 @@ class StandingLoop {
     return microseconds(Clock::now() - start);
   }
 
-  // The position servos and the physics until the next tick; false when the physics diverged.
-  bool physicsSteps() {
-    const int n = module_.model.njoints();
-    for (int step = 0; step < scenario_.stepsPerTick(); ++step) {
-      simulation_.state(q_step_, v_step_);
-      servo_.torque(q_step_.tail(n), v_step_.tail(n), q_ref_, v_ref_, tau_demanded_, tau_applied_);
-      metrics_.addTorque(tau_demanded_);
-      if (step == 0) {
-        tau_logged_ = tau_applied_;
-      }
-      if (simulation_.step(tau_applied_) != sim::StepStatus::kOk) {
-        return false;
-      }
-    }
-    return true;
-  }
-
   std::vector<std::string> failures(const RunSummary& summary) const {
     const Criteria& criteria = scenario_.criteria;
     std::vector<std::string> out;
@@ -180,20 +164,15 @@ class StandingLoop {
   const Scenario& scenario_;
   const model::RobotModule& module_;
   sim::Simulation& simulation_;
-  sim::PositionServo servo_;
+  sim::PositionControl control_;
   sim::FootContactSensor sensor_;
   model::Data data_;
   RunMetrics metrics_;
   Eigen::VectorXd q0_;  // initial configuration, soles on the floor
   Eigen::VectorXd q_;   // state measured at the tick
   Eigen::VectorXd v_;
-  Eigen::VectorXd q_step_{q_};  // state measured at each physics step
-  Eigen::VectorXd v_step_{v_};
   Eigen::VectorXd q_ref_;  // joint position targets, held between ticks
   Eigen::VectorXd v_ref_;
-  Eigen::VectorXd tau_demanded_;
-  Eigen::VectorXd tau_applied_;
-  Eigen::VectorXd tau_logged_;  // applied at the tick's first physics step
   double com_height0_ = 0.0;
   bool fell_ = false;
   bool diverged_ = false;

@@ -4,6 +4,7 @@ add_library(servowalk_sim STATIC
   simulation.cpp
   foot_contacts.cpp
   position_servo.cpp
+  position_control.cpp
   support_polygon.cpp
   standing_pose.cpp
 )
