@@ -59,7 +59,8 @@ void solveWarm(benchmark::State& state, const Problems& problems) {
 template <typename Problems>
 void solveAlglib(benchmark::State& state, const Problems& problems,
                  testing::AlglibQp::Algorithm algorithm) {
-  testing::AlglibQp alglib(problems[0].dimensions(), algorithm);
+  // 1e-8: as accurate as a controller needs, and faster for ALGLIB than the tests' 1e-12.
+  testing::AlglibQp alglib(problems[0].dimensions(), 1e-8, algorithm);
   std::size_t k = 0;
   bool converged = true;
   for (auto _ : state) {

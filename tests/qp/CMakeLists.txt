@@ -7,3 +7,14 @@ servowalk_add_test(servowalk_qp_tests
     warm_start_test.cpp
     allocation_test.cpp
   LIBS servowalk_qp servowalk_test_support)
+
+# Agreement with an independent solver from Debian's packages (libalglib-dev).
+find_package(ALGLIB REQUIRED CONFIG)
+servowalk_add_test(servowalk_qp_alglib_test
+  SOURCES
+    random_problems.cpp
+    shaped_problems.cpp
+    alglib_reference.cpp
+    alglib_agreement_test.cpp
+  LIBS servowalk_qp ${ALGLIB_LIB})
+target_include_directories(servowalk_qp_alglib_test PRIVATE ${ALGLIB_INCLUDE_DIRS})

@@ -34,7 +34,7 @@ struct AlglibQp::State {
   alglib::real_1d_array g, x_lower, x_upper, rows_lower, rows_upper, scale, x;
 };
 
-AlglibQp::AlglibQp(const Dimensions& d, Algorithm algorithm)
+AlglibQp::AlglibQp(const Dimensions& d, double tolerance, Algorithm algorithm)
     : state_(std::make_unique<State>()), x_(Eigen::VectorXd::Zero(d.variables)) {
   State& s = *state_;
   const int n = d.variables;
@@ -54,13 +54,13 @@ AlglibQp::AlglibQp(const Dimensions& d, Algorithm algorithm)
   alglib::minqpsetscale(s.qp, s.scale);
   switch (algorithm) {
     case Algorithm::kDenseIpm:
-      alglib::minqpsetalgodenseipm(s.qp, 1e-10);
+      alglib::minqpsetalgodenseipm(s.qp, tolerance);
       break;
     case Algorithm::kDenseAul:
-      alglib::minqpsetalgodenseaul(s.qp, 1e-10, 1e4, 0);
+      alglib::minqpsetalgodenseaul(s.qp, tolerance, 1e4, 0);
       break;
     case Algorithm::kBleic:
-      alglib::minqpsetalgobleic(s.qp, 0.0, 0.0, 1e-10, 0);
+      alglib::minqpsetalgobleic(s.qp, 0.0, 0.0, tolerance, 0);
       break;
   }
 }

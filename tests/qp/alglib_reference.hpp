@@ -13,7 +13,9 @@ class AlglibQp {
  public:
   enum class Algorithm { kDenseIpm, kDenseAul, kBleic };
 
-  explicit AlglibQp(const Dimensions& dimensions, Algorithm algorithm = Algorithm::kDenseIpm);
+  // `tolerance` is the stopping tolerance handed to the chosen ALGLIB algorithm.
+  explicit AlglibQp(const Dimensions& dimensions, double tolerance = 1e-12,
+                    Algorithm algorithm = Algorithm::kDenseIpm);
   AlglibQp(AlglibQp&&) noexcept;
   AlglibQp& operator=(AlglibQp&&) noexcept;
   ~AlglibQp();
