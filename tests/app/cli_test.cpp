@@ -225,6 +225,24 @@ TEST_F(CliTest, ZeroMassIsBadInput) {
   expectBadInput(run("'" + scenario.string() + "'"), dir_ / "biped12.urdf", "l_shank");
 }
 
+TEST_F(CliTest, RobotWithLimpServosFallsAndExitsWithOne) {
+  const fs::path scenario = writeBiped([](std::string&, std::string& module) {
+    module = std::regex_replace(module, std::regex("kp: [0-9.]+"), "kp: 1");
+  });
+  const Outcome outcome = run("'" + scenario.string() + "' --set duration=3");
+  EXPECT_EQ(outcome.exit_code, 1) << outcome.stdout_text << outcome.stderr_text;
+  const std::string summary = readFile(dir_ / "out/summary.json");
+  EXPECT_TRUE(jsonTrue(summary, "fell")) << summary;
+  EXPECT_LT(jsonNumber(summary, "sim_time_s"), 3.0);  // the run stops at the fall
+}
+
+TEST_F(CliTest, GainsExplicitPdCannotHoldAreBadInput) {
+  const fs::path scenario = writeBiped([](std::string&, std::string& module) {
+    edit(module, "\\n  l_knee: \\{kp: [0-9.]+, kd: ([0-9.]+)", "100000");
+  });
+  expectBadInput(run("'" + scenario.string() + "'"), dir_ / "module.yaml", "joints.l_knee");
+}
+
 TEST_F(CliTest, UnknownCommandLineOptionIsBadInput) {
   const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --sett duration=1");
   EXPECT_EQ(outcome.exit_code, 2);

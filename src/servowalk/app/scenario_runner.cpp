@@ -53,6 +53,13 @@ std::optional<double> zmpMargin(const model::RobotModule& module, const model::D
   return polygon.signedDistance(contacts.p_world_zmp);
 }
 
+std::string seconds(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << std::fixed << value << " s";
+  return out.str();
+}
+
 std::string millimetres(double metres) {
   std::ostringstream out;
   out.precision(3);
@@ -143,10 +150,10 @@ class StandingLoop {
     const Criteria& criteria = scenario_.criteria;
     std::vector<std::string> out;
     if (summary.fell) {
-      out.push_back("fell at t = " + std::to_string(summary.sim_time_s) + " s");
+      out.push_back("fell at t = " + seconds(summary.sim_time_s));
     }
     if (summary.diverged) {
-      out.push_back("the physics diverged at t = " + std::to_string(summary.sim_time_s) + " s");
+      out.push_back("the physics diverged at t = " + seconds(summary.sim_time_s));
     }
     if (summary.com_drift_m > criteria.max_com_drift) {
       out.push_back("CoM drift " + millimetres(summary.com_drift_m) + " > " +
