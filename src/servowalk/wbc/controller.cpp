@@ -1,0 +1,196 @@
+#include "servowalk/wbc/controller.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "servowalk/model/center_of_mass.hpp"
+#include "servowalk/model/configuration.hpp"
+#include "servowalk/model/crba.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
+#include "servowalk/model/rnea.hpp"
+
+namespace servowalk::wbc {
+
+namespace {
+
+std::vector<ContactSurface> soles(const model::RobotModule& robot) {
+  const auto surface = [&](const model::Foot& foot) {
+    return ContactSurface(foot.frame, foot.length, foot.width, robot.friction);
+  };
+  return {surface(robot.left_foot), surface(robot.right_foot)};
+}
+
+TaskGains gainsFor(int dimension, const TaskSetting& setting) {
+  return TaskGains::uniform(dimension, setting.stiffness, setting.weight);
+}
+
+}  // namespace
+
+WholeBodyController::WholeBodyController(const model::RobotModule& robot,
+                                         const ControllerSettings& settings)
+    : robot_(robot),
+      model_(robot.model),
+      settings_(settings),
+      data_(model_),
+      posture_(std::make_unique<PostureTask>(model_)),
+      com_(std::make_unique<ComTask>(model_)),
+      feet_{std::make_unique<FramePoseTask>(model_, robot.left_foot.frame),
+            std::make_unique<FramePoseTask>(model_, robot.right_foot.frame)},
+      torso_(std::make_unique<FramePoseTask>(model_, robot.torso)),
+      hands_{std::make_unique<FramePoseTask>(model_, robot.left_hand),
+             std::make_unique<FramePoseTask>(model_, robot.right_hand)},
+      qp_(model_, soles(robot), settings.qp),
+      full_normal_force_(1.5 * model_.totalMass() * model_.gravity.norm()),
+      q_(model::neutralConfiguration(model_)),
+      v_(Eigen::VectorXd::Zero(model_.nv)),
+      q_next_(model_.nq),
+      dq_(model_.nv),
+      qdd_(Eigen::VectorXd::Zero(model_.nv)),
+      kp_(Eigen::VectorXd::Zero(model_.njoints())),
+      kd_(Eigen::VectorXd::Zero(model_.njoints())) {
+  qp_.addTask(*posture_, gainsFor(model_.njoints(), settings.posture));
+  qp_.addTask(*com_, gainsFor(3, settings.com));
+  for (auto& foot : feet_) {
+    qp_.addTask(*foot, gainsFor(6, settings.foot));
+  }
+  TaskGains torso = gainsFor(6, settings.torso);
+  torso.weights.head<3>().setZero();
+  qp_.addTask(*torso_, torso);
+  for (auto& hand : hands_) {
+    qp_.addTask(*hand, gainsFor(6, settings.hand));
+  }
+  for (const model::JointDrive& drive : robot.drives) {
+    kp_[drive.joint] = settings.torque_feedback_ratio * drive.kp;
+    kd_[drive.joint] = settings.torque_feedback_ratio * drive.kd;
+  }
+  const int nj = model_.njoints();
+  command_.q_desired = Eigen::VectorXd::Zero(nj);
+  command_.v_desired = Eigen::VectorXd::Zero(nj);
+  command_.tau = Eigen::VectorXd::Zero(nj);
+  tau_feedforward_ = Eigen::VectorXd::Zero(nj);
+}
+
+TaskGains& WholeBodyController::gains(const Task& task) {
+  const int index = qp_.indexOf(task);
+  if (index < 0) {
+    throw std::invalid_argument("WholeBodyController::gains: task not in the QP");
+  }
+  return qp_.gains(index);
+}
+
+void WholeBodyController::reset(const RobotState& measured, double t) {
+  q_ = measured.q;
+  v_ = measured.v;
+  updateKinematics(q_, v_);
+  posture_->setReference(robot_.half_sitting.tail(model_.njoints()));
+  com_->setReference(data_.p_world_com, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  for (auto* task : {feet_[0].get(), feet_[1].get(), torso_.get(), hands_[0].get(),
+                     hands_[1].get()}) {
+    task->setReference(model::framePlacement(model_, data_, task->frame()));
+  }
+  for (ContactRamp& ramp : ramps_) {
+    ramp = {ContactRamp::Phase::kOn, t};
+  }
+  command_.q_desired = q_.tail(model_.njoints());
+  command_.v_desired = v_.tail(model_.njoints());
+  command_.tau.setZero();
+  tau_feedforward_.setZero();
+}
+
+void WholeBodyController::addContact(Foot foot, double t) {
+  ContactRamp& ramp = ramps_[static_cast<int>(foot)];
+  if (ramp.phase == ContactRamp::Phase::kOff || ramp.phase == ContactRamp::Phase::kRampOut) {
+    ramp = {ContactRamp::Phase::kRampIn, t};
+  }
+}
+
+void WholeBodyController::removeContact(Foot foot, double t) {
+  ContactRamp& ramp = ramps_[static_cast<int>(foot)];
+  if (ramp.phase == ContactRamp::Phase::kOn || ramp.phase == ContactRamp::Phase::kRampIn) {
+    ramp = {ContactRamp::Phase::kRampOut, t};
+  }
+}
+
+bool WholeBodyController::inContact(Foot foot) const {
+  return ramps_[static_cast<int>(foot)].phase != ContactRamp::Phase::kOff;
+}
+
+void WholeBodyController::updateContacts(double t) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 2; ++c) {
+    ContactRamp& ramp = ramps_[c];
+    const double s = std::clamp((t - ramp.start) / settings_.contact_ramp_time, 0.0, 1.0);
+    if (ramp.phase == ContactRamp::Phase::kRampIn && s >= 1.0) {
+      ramp.phase = ContactRamp::Phase::kOn;
+    } else if (ramp.phase == ContactRamp::Phase::kRampOut && s >= 1.0) {
+      ramp.phase = ContactRamp::Phase::kOff;
+    }
+    switch (ramp.phase) {
+      case ContactRamp::Phase::kOff:
+        qp_.setContact(c, false, 0.0);
+        break;
+      case ContactRamp::Phase::kRampIn:
+        qp_.setContact(c, true, s * full_normal_force_);
+        break;
+      case ContactRamp::Phase::kOn:
+        qp_.setContact(c, true, kInf);
+        break;
+      case ContactRamp::Phase::kRampOut:
+        qp_.setContact(c, true, (1.0 - s) * full_normal_force_);
+        break;
+    }
+  }
+}
+
+void WholeBodyController::updateKinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  model::forwardKinematics(model_, data_, q, v);
+  model::crba(model_, data_);
+  model::nonLinearEffects(model_, data_);
+  model::centerOfMass(model_, data_);
+}
+
+const Command& WholeBodyController::tick(const RobotState& measured, double t) {
+  const bool torque_mode = settings_.mode == ControlMode::kTorque;
+  const Eigen::VectorXd& q = torque_mode ? measured.q : q_;
+  const Eigen::VectorXd& v = torque_mode ? measured.v : v_;
+  updateContacts(t);
+  updateKinematics(q, v);
+  last_status_ = qp_.solve(model_, data_, q, v, settings_.dt);
+  const bool ok = last_status_ == qp::Status::kOptimal && qp_.jointSpaceAcceleration().allFinite();
+  if (ok) {
+    qdd_ = qp_.jointSpaceAcceleration();
+  } else {
+    ++qp_failures_;
+    qdd_ = -v_ / settings_.fallback_time;
+  }
+  integrate(qdd_);
+  writeCommand(measured, !ok);
+  return command_;
+}
+
+void WholeBodyController::integrate(const Eigen::VectorXd& qdd) {
+  // Semi-implicit Euler on the manifold: v ← v + q̈ dt, q ← q ⊕ v dt.
+  v_ += settings_.dt * qdd;
+  dq_ = settings_.dt * v_;
+  model::integrate(model_, q_, dq_, q_next_);
+  q_ = q_next_;
+}
+
+void WholeBodyController::writeCommand(const RobotState& measured, bool fallback) {
+  const int nj = model_.njoints();
+  command_.fallback = fallback;
+  command_.q_desired = q_.tail(nj);
+  command_.v_desired = v_.tail(nj);
+  if (!fallback) {
+    tau_feedforward_ = qp_.torques();
+  }
+  command_.tau = tau_feedforward_;
+  if (settings_.mode == ControlMode::kTorque) {
+    command_.tau += kp_.cwiseProduct(q_.tail(nj) - measured.q.tail(nj)) +
+                    kd_.cwiseProduct(v_.tail(nj) - measured.v.tail(nj));
+  }
+}
+
+}  // namespace servowalk::wbc

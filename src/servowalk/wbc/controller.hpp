@@ -1,0 +1,117 @@
+#pragma once
+
+#include <array>
+#include <memory>
+
+#include "servowalk/model/data.hpp"
+#include "servowalk/model/robot_module.hpp"
+#include "servowalk/wbc/com_task.hpp"
+#include "servowalk/wbc/frame_pose_task.hpp"
+#include "servowalk/wbc/posture_task.hpp"
+#include "servowalk/wbc/robot_state.hpp"
+#include "servowalk/wbc/whole_body_qp.hpp"
+
+namespace servowalk::wbc {
+
+// Stiffness (1/s^2) and weight of one of the controller's tasks; damping is critical.
+struct TaskSetting {
+  double stiffness = 0.0;
+  double weight = 0.0;
+};
+
+// Settings of the whole-body controller. Defaults follow mc_rtc's (design.md §2).
+struct ControllerSettings {
+  double dt = 0.005;  // control period, s
+  ControlMode mode = ControlMode::kPosition;
+  double contact_ramp_time = 0.1;  // s for a contact's force bound to go from 0 to full
+  double fallback_time = 0.1;      // s, time constant of the damped stop after a QP failure
+  double torque_feedback_ratio = 0.05;  // torque mode: fraction of the drives' PD gains
+  TaskSetting posture{1.0, 10.0};
+  TaskSetting com{1000.0, 1000.0};
+  TaskSetting foot{2000.0, 500.0};
+  TaskSetting torso{10.0, 100.0};   // orientation only
+  TaskSetting hand{100.0, 0.0};     // weight 0: hands free until a scenario drives them
+  WholeBodyQp::Settings qp;
+};
+
+// The feet of a biped, indexing its two contact surfaces.
+enum class Foot { kLeft = 0, kRight = 1 };
+
+// The acceleration-resolved whole-body controller: reads a RobotState, runs the QP of
+// WholeBodyQp with posture, CoM, feet, torso and hand tasks on its own model, integrates q̈
+// and writes a Command. It holds no simulator type. Nothing allocates in tick().
+class WholeBodyController {
+ public:
+  WholeBodyController(const model::RobotModule& robot, const ControllerSettings& settings);
+
+  // Starts from a measured state with both feet in contact: the integrated state becomes
+  // `measured`, the CoM, feet, torso and hand references the current ones, and the posture
+  // reference the robot module's half-sitting.
+  void reset(const RobotState& measured, double t);
+  // One control tick at time t (s).
+  const Command& tick(const RobotState& measured, double t);
+
+  // Starts ramping a foot's contact in (its force bound grows from 0) or out (the bound falls
+  // to 0 over the ramp time, then the surface is released).
+  void addContact(Foot foot, double t);
+  void removeContact(Foot foot, double t);
+  [[nodiscard]] bool inContact(Foot foot) const;
+
+  [[nodiscard]] PostureTask& posture() { return *posture_; }
+  [[nodiscard]] ComTask& com() { return *com_; }
+  [[nodiscard]] FramePoseTask& foot(Foot foot) { return *feet_[static_cast<int>(foot)]; }
+  [[nodiscard]] FramePoseTask& torso() { return *torso_; }
+  [[nodiscard]] FramePoseTask& rightHand() { return *hands_[1]; }
+  [[nodiscard]] FramePoseTask& leftHand() { return *hands_[0]; }
+  // Gains of a task added to the QP (by the controller or by the caller through qp()).
+  [[nodiscard]] TaskGains& gains(const Task& task);
+  [[nodiscard]] WholeBodyQp& qp() { return qp_; }
+  [[nodiscard]] const WholeBodyQp& qp() const { return qp_; }
+
+  [[nodiscard]] const model::Model& model() const { return model_; }
+  // Kinematics and dynamics of the state the last tick solved at.
+  [[nodiscard]] const model::Data& data() const { return data_; }
+  [[nodiscard]] const Eigen::VectorXd& integratedConfiguration() const { return q_; }
+  [[nodiscard]] const Eigen::VectorXd& integratedVelocity() const { return v_; }
+  [[nodiscard]] const Command& command() const { return command_; }
+  [[nodiscard]] int qpFailures() const { return qp_failures_; }
+  [[nodiscard]] qp::Status lastStatus() const { return last_status_; }
+
+ private:
+  struct ContactRamp {
+    enum class Phase { kOff, kRampIn, kOn, kRampOut } phase = Phase::kOff;
+    double start = 0.0;
+  };
+
+  void updateContacts(double t);
+  void updateKinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+  void integrate(const Eigen::VectorXd& qdd);
+  void writeCommand(const RobotState& measured, bool fallback);
+
+  const model::RobotModule& robot_;
+  model::Model model_;
+  ControllerSettings settings_;
+  model::Data data_;
+  std::unique_ptr<PostureTask> posture_;
+  std::unique_ptr<ComTask> com_;
+  std::array<std::unique_ptr<FramePoseTask>, 2> feet_;
+  std::unique_ptr<FramePoseTask> torso_;
+  std::array<std::unique_ptr<FramePoseTask>, 2> hands_;
+  WholeBodyQp qp_;
+  std::array<ContactRamp, 2> ramps_;
+  double full_normal_force_;  // N, the ramp's bound when fully in
+
+  Eigen::VectorXd q_;  // integrated configuration
+  Eigen::VectorXd v_;  // integrated velocity
+  Eigen::VectorXd q_next_;  // scratch for the integration step
+  Eigen::VectorXd dq_;      // scratch: v dt
+  Eigen::VectorXd qdd_;
+  Command command_;
+  Eigen::VectorXd tau_feedforward_;  // the last optimal QP torques
+  Eigen::VectorXd kp_;
+  Eigen::VectorXd kd_;
+  int qp_failures_ = 0;
+  qp::Status last_status_ = qp::Status::kOptimal;
+};
+
+}  // namespace servowalk::wbc

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace servowalk::wbc {
+
+// The measured state of a robot, as a state estimator or a simulator bridge provides it, in
+// the free-flyer convention of model::Model: q = [p_world_base; quat (x, y, z, w); joints]
+// (nq), v = [v_base; ω_base in the base frame; joint rates] (nv).
+struct RobotState {
+  Eigen::VectorXd q;
+  Eigen::VectorXd v;
+};
+
+// How the joints are driven.
+enum class ControlMode {
+  kPosition,  // joint position targets for the robot's PD servos (how HRP-4 is driven)
+  kTorque,    // joint torques, with optional low-gain feedback on the integrated state
+};
+
+// What the controller sends to the actuated joints, in joint order (size njoints).
+struct Command {
+  Eigen::VectorXd q_desired;  // rad, the controller's integrated joint positions
+  Eigen::VectorXd v_desired;  // rad/s, the integrated joint rates
+  Eigen::VectorXd tau;        // N m, the QP's joint torques (plus feedback in torque mode)
+  bool fallback = false;      // the QP failed this tick and this is the safe command
+};
+
+}  // namespace servowalk::wbc

@@ -1,0 +1,2 @@
+servowalk_add_test(wbc_controller_test SOURCES controller_test.cpp
+                   LIBS servowalk_wbc servowalk_test_support)
