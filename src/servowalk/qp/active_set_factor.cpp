@@ -22,8 +22,8 @@ void ActiveSetFactor::reset(const Eigen::MatrixXd& L_inverse_transpose) {
   has_z_ = false;
 }
 
-void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& normal) {
-  d_.noalias() = J_.transpose() * normal;
+void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
+  d_.noalias() = sign * (J_.transpose() * row);
   has_z_ = false;
 }
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "servowalk/qp/triangular_inverse.hpp"
+
 namespace servowalk::qp {
 namespace {
 
@@ -45,18 +47,6 @@ double residual(const Problem& p, const ActiveConstraint& c, const Eigen::Vector
   return sign(c) * (rowTimes(p, c, x) - boundOf(p, c));
 }
 
-// J₀ = L⁻ᵀ, column by column: column j is upper triangular, Lᵀ(0:j, 0:j) J₀(0:j, j) = e_j,
-// n³/6 multiply-adds where a general triangular solve against I would take n³/2.
-void invertTransposed(const Eigen::MatrixXd& L, Eigen::MatrixXd& L_inverse_transpose) {
-  const Eigen::Index n = L.rows();
-  L_inverse_transpose.setZero();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    auto column = L_inverse_transpose.col(j).head(j + 1);
-    column(j) = 1.0;
-    L.topLeftCorner(j + 1, j + 1).triangularView<Eigen::Lower>().transpose().solveInPlace(column);
-  }
-}
-
 int blockSize(const Dimensions& dimensions, ConstraintKind kind) {
   switch (kind) {
     case ConstraintKind::kEquality:
@@ -89,6 +79,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   H_factored_.setZero(n, n);
   L_.setZero(n, n);
   L_inverse_transpose_.setZero(n, n);
+  inverse_workspace_.setZero((n + 1) / 2, (n + 1) / 2);
   has_factor_ = false;
   factor_.resize(n);
   active_.clear();
@@ -99,7 +90,6 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   equality_active_.assign(dimensions.equalities, 0);
   row_norm_.setZero(m);
   Cx_.setZero(m);
-  normal_.setZero(n);
   z_.setZero(n);
   r_.setZero(n);
   b_active_.setZero(n);
@@ -109,6 +99,7 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
                                          std::span<const ActiveConstraint> warm_start) {
   result_.iterations = 0;
   result_.reused_factorization = false;
+  solved_on_active_set_at_ = -1;
   if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
       !std::isfinite(options_.regularisation)) {
     return finish(problem, Status::kInvalidInput);
@@ -146,7 +137,7 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
       L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
     return false;
   }
-  invertTransposed(L_, L_inverse_transpose_);
+  invertTransposedLower(L_, L_inverse_transpose_, inverse_workspace_);
   has_factor_ = true;
   return true;
 }
@@ -223,6 +214,7 @@ void DualActiveSetSolver::solveOnActiveSet(const Problem& problem) {
     b_active_(j) -= residual(problem, active_[j], result_.x);
   }
   factor_.solveOnActiveSet(problem.g, b_active_.head(q), result_.x, u_.head(q));
+  solved_on_active_set_at_ = result_.iterations;
 }
 
 void DualActiveSetSolver::dropNegativeMultipliers(const Problem& problem) {
@@ -264,8 +256,10 @@ Status DualActiveSetSolver::refine(const Problem& problem) {
   Status status = Status::kOptimal;
   for (int round = 0; round < kMaxRounds && status == Status::kOptimal; ++round) {
     const int iterations = result_.iterations;
-    solveOnActiveSet(problem);
-    dropNegativeMultipliers(problem);
+    if (solved_on_active_set_at_ != iterations) {
+      solveOnActiveSet(problem);
+      dropNegativeMultipliers(problem);
+    }
     status = iterate(problem);
     if (result_.iterations == iterations) {
       break;
@@ -370,16 +364,15 @@ DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& prob
 void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      normal_ = problem.A.row(c.index).transpose();
-      break;
+      factor_.setNormal(problem.A.row(c.index).transpose(), 1.0);
+      return;
     case ConstraintKind::kInequality:
-      normal_ = sign(c) * problem.C.row(c.index).transpose();
-      break;
+      factor_.setNormal(problem.C.row(c.index).transpose(), sign(c));
+      return;
     case ConstraintKind::kBound:
       factor_.setUnitNormal(c.index, sign(c));
       return;
   }
-  factor_.setNormal(normal_);
 }
 
 void DualActiveSetSolver::activate(const ActiveConstraint& constraint, double multiplier) {

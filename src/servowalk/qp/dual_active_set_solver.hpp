@@ -76,6 +76,7 @@ class DualActiveSetSolver {
   Eigen::MatrixXd H_factored_;
   Eigen::MatrixXd L_;                    // n×n lower Cholesky factor, H = L Lᵀ
   Eigen::MatrixXd L_inverse_transpose_;  // n×n upper triangular L⁻ᵀ, J of the empty set
+  Eigen::MatrixXd inverse_workspace_;    // ⌈n/2⌉×⌈n/2⌉ scratch of invertTransposedLower
   double regularisation_factored_ = 0.0;
   bool has_factor_ = false;
 
@@ -87,10 +88,11 @@ class DualActiveSetSolver {
   std::vector<int> row_active_;    // n_ineq, 1 when the row is in the active set
   std::vector<int> bound_active_;  // n, 1 when the bound on x_i is in the active set
   std::vector<int> equality_active_;
+  // Iteration count when x and u were last recomputed on the active set (-1: not yet).
+  int solved_on_active_set_at_ = -1;
 
   Eigen::VectorXd row_norm_;  // n_ineq, ‖C_i‖
   Eigen::VectorXd Cx_;        // n_ineq, C x at the current iterate
-  Eigen::VectorXd normal_;    // n, normal of the candidate constraint
   Eigen::VectorXd z_;         // n, scratch (unconstrained start, objective)
   Eigen::VectorXd r_;         // n, dual step direction of the active multipliers
   Eigen::VectorXd b_active_;  // n, right-hand sides of the active constraints

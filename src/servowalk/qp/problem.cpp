@@ -9,8 +9,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 // 0·v is 0 for every finite v and NaN for ±∞ and NaN, so one vectorised sum finds any of
 // them (Eigen's allFinite() compares v − v with itself, several times slower).
-bool isFinite(const Eigen::Ref<const Eigen::MatrixXd>& m) {
-  return (m.array() * 0.0).sum() == 0.0;
+template <typename Derived>
+bool isFinite(const Eigen::DenseBase<Derived>& m) {
+  return (m.derived().array() * 0.0).sum() == 0.0;
 }
 
 // Interval bounds lower ≤ upper, none NaN, and each side able to hold some value.

@@ -13,6 +13,10 @@ struct Dimensions {
   friend bool operator==(const Dimensions&, const Dimensions&) = default;
 };
 
+// Constraint matrices are row-major: each row is a constraint normal that the solver reads
+// as one contiguous vector.
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 // A dense convex QP, sized once and refilled in place by its owner:
 //   minimise ½ xᵀ H x + gᵀ x  subject to  A x = b,  l ≤ C x ≤ u,  x_lower ≤ x ≤ x_upper.
 // l, u, x_lower and x_upper may hold ±infinity for a missing side; a row with l = u is an
@@ -32,9 +36,9 @@ struct Problem {
 
   Eigen::MatrixXd H;        // n×n Hessian, symmetric positive definite
   Eigen::VectorXd g;        // n linear cost
-  Eigen::MatrixXd A;        // n_eq×n equality matrix
+  RowMajorMatrix A;         // n_eq×n equality matrix
   Eigen::VectorXd b;        // n_eq equality right-hand side
-  Eigen::MatrixXd C;        // n_ineq×n inequality matrix
+  RowMajorMatrix C;         // n_ineq×n inequality matrix
   Eigen::VectorXd l;        // n_ineq lower bounds of C x, −∞ allowed
   Eigen::VectorXd u;        // n_ineq upper bounds of C x, +∞ allowed
   Eigen::VectorXd x_lower;  // n lower bounds of x, −∞ allowed
