@@ -111,9 +111,8 @@ int runCommand(RunArguments arguments) {
   return summary.success ? 0 : kExitFailed;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// Parses the command line and runs the chosen command; returns the exit code.
+int parseAndRun(int argc, char** argv) {
   CLI::App cli{"servowalk: humanoid whole-body control, simulated in MuJoCo"};
   cli.require_subcommand(1);
   RunArguments arguments;
@@ -131,10 +130,19 @@ int main(int argc, char** argv) {
     std::cerr << "servowalk: " << error.what() << " (see servowalk run --help)\n";
     return kExitBadInput;
   }
+  return runCommand(arguments);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
   try {
-    return runCommand(arguments);
+    return parseAndRun(argc, argv);
   } catch (const std::exception& error) {
     std::cerr << "servowalk: " << error.what() << "\n";
+    return kExitFailed;
+  } catch (...) {
+    std::cerr << "servowalk: unknown error\n";
     return kExitFailed;
   }
 }

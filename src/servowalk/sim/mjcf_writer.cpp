@@ -114,7 +114,7 @@ class MjcfWriter {
   }
 
   void writeBody(int body, int depth) {
-    const std::string indent(2 * depth, ' ');
+    const std::string indent(2 * static_cast<std::size_t>(depth), ' ');
     out_ << indent << "<body name=\"" << model_.body_names[body] << "\" "
          << Numbers::pose(body == 0 ? SE3::identity() : model_.X_parent_body[body]) << ">\n";
     writeJoint(body, indent + "  ");

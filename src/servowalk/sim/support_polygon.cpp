@@ -51,7 +51,7 @@ void SupportPolygon::build() {
       std::swap(sorted[k], sorted[k - 1]);
     }
   }
-  std::array<Eigen::Vector2d, 2 * kMaxPoints> hull;
+  std::array<Eigen::Vector2d, 2 * static_cast<std::size_t>(kMaxPoints)> hull;
   int count = 0;
   // Lower hull left to right, then upper hull right to left.
   for (int pass = 0; pass < 2; ++pass) {
