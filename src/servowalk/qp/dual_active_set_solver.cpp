@@ -88,7 +88,8 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   row_active_.assign(m, 0);
   bound_active_.assign(n, 0);
   equality_active_.assign(dimensions.equalities, 0);
-  row_norm_.setZero(m);
+  row_inverse_norm_.setZero(m);
+  row_gap_.setZero(m);
   Cx_.setZero(m);
   z_.setZero(n);
   r_.setZero(n);
@@ -152,7 +153,8 @@ void DualActiveSetSolver::startUnconstrained(const Problem& problem) {
   std::fill(row_active_.begin(), row_active_.end(), 0);
   std::fill(bound_active_.begin(), bound_active_.end(), 0);
   std::fill(equality_active_.begin(), equality_active_.end(), 0);
-  row_norm_ = problem.C.rowwise().norm();
+  constexpr double kTinyNorm = std::numeric_limits<double>::min();
+  row_inverse_norm_ = problem.C.rowwise().norm().cwiseMax(kTinyNorm).cwiseInverse();
 }
 
 Status DualActiveSetSolver::addEqualities(const Problem& problem) {
@@ -271,33 +273,26 @@ Status DualActiveSetSolver::refine(const Problem& problem) {
 bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstraint& violated) {
   // Violations are measured as distances to the constraint's hyperplane, so that the
   // choice and the tolerance do not depend on how a row is scaled.
-  constexpr double kTinyNorm = std::numeric_limits<double>::min();
   Cx_.noalias() = problem.C * result_.x;
+  row_gap_ = (problem.l - Cx_).cwiseMax(Cx_ - problem.u).cwiseProduct(row_inverse_norm_);
   double worst = options_.primal_tolerance;
   bool found = false;
-  const auto consider = [&](ConstraintKind kind, int i, double lower_gap, double upper_gap) {
-    if (lower_gap > worst) {
-      worst = lower_gap;
-      violated = {kind, Side::kLower, i};
-      found = true;
-    }
-    if (upper_gap > worst) {
-      worst = upper_gap;
-      violated = {kind, Side::kUpper, i};
-      found = true;
-    }
-  };
   for (int i = 0; i < dimensions_.inequalities; ++i) {
-    if (row_active_[i] == 0) {
-      const double norm = std::max(row_norm_(i), kTinyNorm);
-      consider(ConstraintKind::kInequality, i, (problem.l(i) - Cx_(i)) / norm,
-               (Cx_(i) - problem.u(i)) / norm);
+    if (row_gap_(i) > worst && row_active_[i] == 0) {
+      worst = row_gap_(i);
+      const bool below = problem.l(i) - Cx_(i) > Cx_(i) - problem.u(i);
+      violated = {ConstraintKind::kInequality, below ? Side::kLower : Side::kUpper, i};
+      found = true;
     }
   }
   const Eigen::VectorXd& x = result_.x;
   for (int i = 0; i < dimensions_.variables; ++i) {
-    if (bound_active_[i] == 0) {
-      consider(ConstraintKind::kBound, i, problem.x_lower(i) - x(i), x(i) - problem.x_upper(i));
+    const double below = problem.x_lower(i) - x(i);
+    const double above = x(i) - problem.x_upper(i);
+    if (std::max(below, above) > worst && bound_active_[i] == 0) {
+      worst = std::max(below, above);
+      violated = {ConstraintKind::kBound, below > above ? Side::kLower : Side::kUpper, i};
+      found = true;
     }
   }
   return found;
@@ -408,9 +403,9 @@ bool DualActiveSetSolver::isUsable(const Problem& problem, const ActiveConstrain
 }
 
 double DualActiveSetSolver::violation(const Problem& problem, const ActiveConstraint& c) const {
-  constexpr double kTinyNorm = std::numeric_limits<double>::min();
-  const double norm = c.kind == ConstraintKind::kInequality ? row_norm_(c.index) : 1.0;
-  return -residual(problem, c, result_.x) / std::max(norm, kTinyNorm);
+  const double inverse_norm =
+      c.kind == ConstraintKind::kInequality ? row_inverse_norm_(c.index) : 1.0;
+  return -residual(problem, c, result_.x) * inverse_norm;
 }
 
 bool DualActiveSetSolver::isDependent() const {

@@ -91,11 +91,12 @@ class DualActiveSetSolver {
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;
 
-  Eigen::VectorXd row_norm_;  // n_ineq, ‖C_i‖
-  Eigen::VectorXd Cx_;        // n_ineq, C x at the current iterate
-  Eigen::VectorXd z_;         // n, scratch (unconstrained start, objective)
-  Eigen::VectorXd r_;         // n, dual step direction of the active multipliers
-  Eigen::VectorXd b_active_;  // n, right-hand sides of the active constraints
+  Eigen::VectorXd row_inverse_norm_;  // n_ineq, 1/‖C_i‖ (1/DBL_MIN for a zero row)
+  Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
+  Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
+  Eigen::VectorXd z_;                 // n, scratch (unconstrained start, objective)
+  Eigen::VectorXd r_;                 // n, dual step direction of the active multipliers
+  Eigen::VectorXd b_active_;          // n, right-hand sides of the active constraints
 };
 
 }  // namespace servowalk::qp
