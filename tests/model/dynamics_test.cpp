@@ -76,7 +76,8 @@ TEST_P(DynamicsTest, MassMatrixIsSymmetricPositiveDefinite) {
   Data data(model);
   std::mt19937 rng(22);
   for (int trial = 0; trial < 10; ++trial) {
-    forwardKinematics(model, data, randomConfiguration(model, rng), Eigen::VectorXd::Zero(model.nv));
+    forwardKinematics(model, data, randomConfiguration(model, rng),
+                      Eigen::VectorXd::Zero(model.nv));
     crba(model, data);
     EXPECT_LT((data.M - data.M.transpose()).norm(), 1e-12 * data.M.norm());
     EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(data.M).info(), Eigen::Success);

@@ -67,7 +67,9 @@ Vector6d jacobianTimes(const Model& model, Data& data, int frame, Reference refe
 
 class KinematicsTest : public ::testing::TestWithParam<int> {
  protected:
-  static void SetUpTestSuite() { models_ = new std::vector<testing::NamedModel>(testing::testModels()); }
+  static void SetUpTestSuite() {
+    models_ = new std::vector<testing::NamedModel>(testing::testModels());
+  }
   static void TearDownTestSuite() { delete models_; }
   const testing::NamedModel& named() const { return (*models_)[GetParam()]; }
 
@@ -123,9 +125,10 @@ TEST_P(KinematicsTest, FrameJdotQdotMatchesFiniteDifferences) {
     const Eigen::VectorXd v = randomVelocity(model, rng);
     for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
       for (Reference ref : {Reference::kLocal, Reference::kLocalWorldAligned}) {
-        const Vector6d expected = (jacobianTimes(model, data, f, ref, step(model, q, v, kStep), v) -
-                                   jacobianTimes(model, data, f, ref, step(model, q, v, -kStep), v)) /
-                                  (2 * kStep);
+        const Vector6d expected =
+            (jacobianTimes(model, data, f, ref, step(model, q, v, kStep), v) -
+             jacobianTimes(model, data, f, ref, step(model, q, v, -kStep), v)) /
+            (2 * kStep);
         forwardKinematics(model, data, q, v);
         const Vector6d actual = frameJdotQdot(model, data, f, ref);
         ASSERT_LT((actual - expected).norm(), kTolerance * (1.0 + expected.norm()))
@@ -150,7 +153,8 @@ TEST_P(KinematicsTest, AccelerationPassGivesJacobianTimesAccelerationPlusBias) {
     frameJacobian(model, data, f, Reference::kLocal, J);
     const Vector6d expected = J * a + frameJdotQdot(model, data, f, Reference::kLocal);
     forwardKinematics(model, data, q, v, a);
-    const Vector6d actual = framePlacement(model, data, f).actInvMotion(data.oa[model.frames[f].body]);
+    const Vector6d actual =
+        framePlacement(model, data, f).actInvMotion(data.oa[model.frames[f].body]);
     EXPECT_LT((actual - expected).norm(), 1e-10 * (1.0 + expected.norm())) << model.frames[f].name;
   }
 }
@@ -176,9 +180,9 @@ TEST_P(KinematicsTest, ComJacobianAndBiasMatchFiniteDifferences) {
     EXPECT_LT((data.v_world_com - J_com * v).norm(), 1e-10 * (1.0 + data.v_world_com.norm()));
     for (int k = 0; k < model.nv; ++k) {
       const Eigen::VectorXd e = Eigen::VectorXd::Unit(model.nv, k);
-      const Eigen::Vector3d expected =
-          (comAt(model, data, step(model, q, e, kStep)) - comAt(model, data, step(model, q, e, -kStep))) /
-          (2 * kStep);
+      const Eigen::Vector3d expected = (comAt(model, data, step(model, q, e, kStep)) -
+                                        comAt(model, data, step(model, q, e, -kStep))) /
+                                       (2 * kStep);
       ASSERT_LT((J_com.col(k) - expected).norm(), kTolerance * (1.0 + expected.norm()))
           << named().name << " seed " << seed << " column " << k;
     }
@@ -188,7 +192,8 @@ TEST_P(KinematicsTest, ComJacobianAndBiasMatchFiniteDifferences) {
       return Eigen::Vector3d(data.J_com * v);
     };
     const Eigen::Vector3d expected =
-        (comVelocity(step(model, q, v, kStep)) - comVelocity(step(model, q, v, -kStep))) / (2 * kStep);
+        (comVelocity(step(model, q, v, kStep)) - comVelocity(step(model, q, v, -kStep))) /
+        (2 * kStep);
     ASSERT_LT((bias - expected).norm(), kTolerance * (1.0 + expected.norm()))
         << named().name << " seed " << seed;
   }

@@ -1,3 +1,5 @@
+#include "servowalk/model/robot_module.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -5,7 +7,6 @@
 #include <regex>
 
 #include "servowalk/config/load_error.hpp"
-#include "servowalk/model/robot_module.hpp"
 #include "test_models.hpp"
 
 namespace servowalk::model {
@@ -14,8 +15,8 @@ namespace {
 // Writes a copy of the shipped hrp4like module, edited by `edit`, beside a copy of its URDF in
 // a fresh temporary folder, and returns the LoadError message of loading it ("" if none).
 std::string errorOfEditedModule(const std::function<std::string(std::string)>& edit) {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("servowalk_module_test_" + std::to_string(::getpid()));
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("servowalk_module_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::filesystem::copy_file(testing::robotPath("hrp4like/hrp4like.urdf"), dir / "hrp4like.urdf",
                              std::filesystem::copy_options::overwrite_existing);
@@ -81,8 +82,8 @@ TEST(RobotModule, RejectsAMissingKey) {
 }
 
 TEST(RobotModule, RejectsAnUnknownFrame) {
-  const std::string message =
-      errorOfEditedModule([](std::string s) { return replaced(s, "frame: r_sole", "frame: r_heel"); });
+  const std::string message = errorOfEditedModule(
+      [](std::string s) { return replaced(s, "frame: r_sole", "frame: r_heel"); });
   EXPECT_NE(message.find("r_heel"), std::string::npos) << message;
 }
 

@@ -37,12 +37,12 @@ double topOfGeometry(const Model& model, const Data& data) {
 
 TEST(Hrp4Like, HasTheThirtyFourHrp4Joints) {
   const std::set<std::string> expected = {
-      "R_HIP_Y", "R_HIP_R", "R_HIP_P", "R_KNEE_P", "R_ANKLE_P", "R_ANKLE_R",
-      "L_HIP_Y", "L_HIP_R", "L_HIP_P", "L_KNEE_P", "L_ANKLE_P", "L_ANKLE_R",
-      "CHEST_P", "CHEST_Y", "NECK_Y", "NECK_P",
-      "R_SHOULDER_P", "R_SHOULDER_R", "R_SHOULDER_Y", "R_ELBOW_P", "R_WRIST_Y", "R_WRIST_P",
-      "R_WRIST_R", "L_SHOULDER_P", "L_SHOULDER_R", "L_SHOULDER_Y", "L_ELBOW_P", "L_WRIST_Y",
-      "L_WRIST_P", "L_WRIST_R", "R_HAND_J0", "R_HAND_J1", "L_HAND_J0", "L_HAND_J1"};
+      "R_HIP_Y",      "R_HIP_R",      "R_HIP_P",   "R_KNEE_P",  "R_ANKLE_P",    "R_ANKLE_R",
+      "L_HIP_Y",      "L_HIP_R",      "L_HIP_P",   "L_KNEE_P",  "L_ANKLE_P",    "L_ANKLE_R",
+      "CHEST_P",      "CHEST_Y",      "NECK_Y",    "NECK_P",    "R_SHOULDER_P", "R_SHOULDER_R",
+      "R_SHOULDER_Y", "R_ELBOW_P",    "R_WRIST_Y", "R_WRIST_P", "R_WRIST_R",    "L_SHOULDER_P",
+      "L_SHOULDER_R", "L_SHOULDER_Y", "L_ELBOW_P", "L_WRIST_Y", "L_WRIST_P",    "L_WRIST_R",
+      "R_HAND_J0",    "R_HAND_J1",    "L_HAND_J0", "L_HAND_J1"};
   const Model& model = hrp4().model;
   const std::set<std::string> actual(model.joint_names.begin() + 1, model.joint_names.end());
   EXPECT_EQ(actual, expected);

@@ -1,7 +1,8 @@
+#include "servowalk/model/urdf_loader.hpp"
+
 #include <gtest/gtest.h>
 
 #include "servowalk/config/load_error.hpp"
-#include "servowalk/model/urdf_loader.hpp"
 
 namespace servowalk::model {
 namespace {

@@ -56,13 +56,17 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
   return 0;
 }
 
-void free(void* ptr) { __libc_free(ptr); }
+void free(void* ptr) {
+  __libc_free(ptr);
+}
 
 }  // extern "C"
 
 namespace servowalk::testing {
 
 AllocationCounter::AllocationCounter() : start_(g_allocations) {}
-std::size_t AllocationCounter::count() const { return g_allocations - start_; }
+std::size_t AllocationCounter::count() const {
+  return g_allocations - start_;
+}
 
 }  // namespace servowalk::testing

@@ -54,8 +54,8 @@ std::string randomTreeUrdf(std::uint32_t seed, int links) {
     const char* type = k < 5 ? "revolute" : k < 6 ? "continuous" : k < 8 ? "prismatic" : "fixed";
     const bool massless = k == 9;
     out << "<link name=\"link" << i << "\">" << (massless ? "" : gen.inertial()) << "</link>\n";
-    out << "<joint name=\"joint" << i << "\" type=\"" << type << "\"><parent link=\"link"
-        << parent << "\"/><child link=\"link" << i << "\"/>" << gen.origin() << gen.axis()
+    out << "<joint name=\"joint" << i << "\" type=\"" << type << "\"><parent link=\"link" << parent
+        << "\"/><child link=\"link" << i << "\"/>" << gen.origin() << gen.axis()
         << "<limit lower=\"-1.5\" upper=\"1.5\" velocity=\"5\" effort=\"50\"/></joint>\n";
   }
   out << "</robot>\n";

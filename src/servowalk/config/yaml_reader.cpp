@@ -89,7 +89,9 @@ void YamlReader::fail(const std::string& key, const std::string& what) const {
   throw LoadError(file(), key.empty() ? path_ : keyPath(key), what);
 }
 
-std::string YamlReader::keyPath(const std::string& key) const { return joinPath(path_, key); }
+std::string YamlReader::keyPath(const std::string& key) const {
+  return joinPath(path_, key);
+}
 
 bool YamlReader::has(const std::string& key) const {
   return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
@@ -157,8 +159,7 @@ double YamlReader::number(const std::string& key, double min, double max) const 
   return child(key).asNumber(min, max);
 }
 
-double YamlReader::numberOr(const std::string& key, double fallback, double min,
-                            double max) const {
+double YamlReader::numberOr(const std::string& key, double fallback, double min, double max) const {
   return has(key) ? number(key, min, max) : fallback;
 }
 
@@ -208,8 +209,7 @@ std::string YamlReader::choice(const std::string& key,
   fail(key, "must be one of " + listed + " (got '" + value + "')");
 }
 
-Eigen::VectorXd YamlReader::vector(const std::string& key, int size, double min,
-                                   double max) const {
+Eigen::VectorXd YamlReader::vector(const std::string& key, int size, double min, double max) const {
   YamlReader list = child(key);
   std::vector<YamlReader> items = list.elements();
   if (static_cast<int>(items.size()) != size) {
@@ -242,6 +242,8 @@ void YamlReader::checkUnread(const YAML::Node& node, const std::string& path) co
   }
 }
 
-void YamlReader::rejectUnknownKeys() const { checkUnread(node_, path_); }
+void YamlReader::rejectUnknownKeys() const {
+  checkUnread(node_, path_);
+}
 
 }  // namespace servowalk::config

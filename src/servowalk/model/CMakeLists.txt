@@ -1,5 +1,6 @@
 add_library(servowalk_model STATIC
   spatial.cpp
+  so3.cpp
   model.cpp
   data.cpp
   configuration.cpp

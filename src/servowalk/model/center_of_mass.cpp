@@ -32,8 +32,8 @@ void centerOfMass(const Model& model, Data& data) {
   for (int i = 1; i < model.nbodies; ++i) {
     const int iv = model.idx_v[i];
     const auto S = data.J.col(iv);
-    data.J_com.col(iv) = (data.subtree_mass[i] / mass) *
-                         (S.head<3>() + S.tail<3>().cross(data.subtree_com[i]));
+    data.J_com.col(iv) =
+        (data.subtree_mass[i] / mass) * (S.head<3>() + S.tail<3>().cross(data.subtree_com[i]));
   }
   for (int k = 0; k < 6; ++k) {
     const auto S = data.J.col(k);

@@ -42,9 +42,9 @@ struct Model {
   std::string name;         // robot name from the URDF
   std::string source_file;  // the URDF it was loaded from
 
-  int nq = 7;        // configuration size: 7 + number of joints
-  int nv = 6;        // velocity size: 6 + number of joints
-  int nbodies = 1;   // number of moving bodies, the base included
+  int nq = 7;       // configuration size: 7 + number of joints
+  int nv = 6;       // velocity size: 6 + number of joints
+  int nbodies = 1;  // number of moving bodies, the base included
   int njoints() const { return nbodies - 1; }
 
   // Per body (size nbodies).

@@ -32,6 +32,8 @@ void rnea(const Model& model, Data& data, const Eigen::Ref<const Eigen::VectorXd
   data.tau += model.armature.cwiseProduct(a);
 }
 
-void nonLinearEffects(const Model& model, Data& data) { backwardPass(model, data, data.nle); }
+void nonLinearEffects(const Model& model, Data& data) {
+  backwardPass(model, data, data.nle);
+}
 
 }  // namespace servowalk::model

@@ -24,10 +24,10 @@ struct CameraSpec {
 
 // Position-mode gains and reflected rotor inertia of one actuated joint.
 struct JointDrive {
-  int joint = 0;         // actuated joint index (q[7 + joint], v[6 + joint])
-  double kp = 0.0;       // N m / rad
-  double kd = 0.0;       // N m s / rad
-  double armature = 0.0; // kg m^2
+  int joint = 0;          // actuated joint index (q[7 + joint], v[6 + joint])
+  double kp = 0.0;        // N m / rad
+  double kd = 0.0;        // N m s / rad
+  double armature = 0.0;  // kg m^2
 };
 
 // What the controller needs to know about a robot beyond its URDF: the "robot module" YAML
@@ -43,8 +43,8 @@ struct RobotModule {
   int right_hand = 0;  // frame index
   int torso = 0;       // frame index
   CameraSpec camera;
-  Eigen::VectorXd half_sitting;     // configuration (nq), base at the origin
-  std::vector<JointDrive> drives;   // every actuated joint, in command order
+  Eigen::VectorXd half_sitting;    // configuration (nq), base at the origin
+  std::vector<JointDrive> drives;  // every actuated joint, in command order
 };
 
 // Loads a robot module and its URDF. Every error (missing or unknown key, a value out of range,

@@ -18,7 +18,8 @@ Inertia Inertia::plus(const Inertia& other) const {
     return out;
   }
   out.com = (mass * com + other.mass * other.com) / out.mass;
-  out.I_com = shifted(I_com, mass, com - out.com) + shifted(other.I_com, other.mass, other.com - out.com);
+  out.I_com =
+      shifted(I_com, mass, com - out.com) + shifted(other.I_com, other.mass, other.com - out.com);
   return out;
 }
 

@@ -1,13 +1,13 @@
 #include "servowalk/model/urdf_loader.hpp"
 
 #include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 
 #include "servowalk/config/load_error.hpp"
 
@@ -108,8 +108,9 @@ class TreeBuilder {
     if (joint.type == urdf::Joint::PRISMATIC) {
       type = JointType::kPrismatic;
     } else if (joint.type != urdf::Joint::REVOLUTE && joint.type != urdf::Joint::CONTINUOUS) {
-      throw LoadError(file_, where, "unsupported joint type (revolute, continuous, prismatic, "
-                                    "fixed only)");
+      throw LoadError(file_, where,
+                      "unsupported joint type (revolute, continuous, prismatic, "
+                      "fixed only)");
     }
     if (joint.mimic) {
       throw LoadError(file_, where, "mimic joints are not supported");
@@ -166,8 +167,8 @@ class TreeBuilder {
   void addGeometry(const urdf::Link& link, int body, const SE3& X_body_link) {
     int index = 0;
     for (const auto& collision : link.collision_array) {
-      addShape(link.name + "/collision/" + std::to_string(index++), collision->geometry.get(),
-               body, X_body_link * toSE3(collision->origin), true, nullptr);
+      addShape(link.name + "/collision/" + std::to_string(index++), collision->geometry.get(), body,
+               X_body_link * toSE3(collision->origin), true, nullptr);
     }
     index = 0;
     for (const auto& visual : link.visual_array) {
