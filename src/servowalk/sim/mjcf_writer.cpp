@@ -72,6 +72,7 @@ class MjcfWriter {
     writeHeader();
     out_ << "  <worldbody>\n";
     writeWorld();
+    out_ << options_.extra_worldbody;
     writeBody(0, 2);
     out_ << "  </worldbody>\n";
     writeActuators();
@@ -100,7 +101,7 @@ class MjcfWriter {
          << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.3 0.35 0.4\" "
             "rgb2=\"0.45 0.5 0.55\" width=\"256\" height=\"256\"/>\n"
          << "    <material name=\"floor\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n"
-         << "  </asset>\n";
+         << options_.extra_assets << "  </asset>\n";
   }
 
   void writeWorld() {

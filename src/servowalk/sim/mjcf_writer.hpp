@@ -20,6 +20,10 @@ struct SceneOptions {
   int offscreen_width = 640;    // px, size of the offscreen render buffer
   int offscreen_height = 480;   // px
   int shadow_size = 1024;       // px, shadow map (small: llvmpipe renders it on the CPU)
+  // MJCF elements of the scene's objects (for example a tagged target), added verbatim inside
+  // <asset> and <worldbody>.
+  std::string extra_assets;
+  std::string extra_worldbody;
 };
 
 // Name of the floor geom in every generated scene.
