@@ -6,7 +6,7 @@ function(servowalk_add_bench name)
   target_compile_definitions(${name} PRIVATE SERVOWALK_SOURCE_DIR="${SERVOWALK_SOURCE_DIR}")
 endfunction()
 
-foreach(layer model qp wbc vision walking coupling sim app)
+foreach(layer model qp wbc vision walking coupling sim perception app)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()
