@@ -1,0 +1,1 @@
+servowalk_add_test(coupling_test SOURCES coupling_test.cpp LIBS servowalk_coupling)
