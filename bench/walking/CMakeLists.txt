@@ -1,0 +1,1 @@
+servowalk_add_bench(walking_mpc_bench SOURCES walking_mpc_bench.cpp LIBS servowalk_walking)

@@ -1,0 +1,2 @@
+servowalk_add_test(walking_mpc_test SOURCES walking_mpc_test.cpp
+                   LIBS servowalk_walking servowalk_test_support)
