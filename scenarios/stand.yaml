@@ -1,7 +1,8 @@
-# Standing still in half-sitting under position control (issue 4, demo 1).
+# Standing still in half-sitting under the whole-body controller (issue 4, demo 1): 10 s, no
+# fall, CoM drift under 5 mm. `mode` is position or torque (--set mode=torque).
 # Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
-mode: position                          # joint position servos with the module's PD gains
+mode: position                          # position: joint servos track the integrated state; torque: QP torques
 duration: 10.0                          # s, simulated
 physics:
   timestep: 0.001                       # s
@@ -15,6 +16,7 @@ criteria:
   settle_time: 0.5                      # s
   min_zmp_margin: 0.0                   # m, the ZMP stays inside the support polygon
   fall_com_height_ratio: 0.6            # fell when the CoM drops below 60 % of its start height
+  max_qp_failures: 0
 outputs:
   log: true                             # log.csv
   scene: true                           # scene.xml, the generated MuJoCo scene

@@ -13,6 +13,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -118,6 +119,113 @@ TEST_F(CliTest, StandingInHalfSittingFor2SecondsSucceeds) {
   EXPECT_LE(jsonNumber(summary, "max_joint_limit_violation_rad"), 0.0);
 }
 
+// Issue 4's demonstrations, each the shipped scenario at its full length (a few seconds of wall
+// time each: the runs go at about 10x real time on one core).
+class ShippedScenarioTest : public CliTest, public ::testing::WithParamInterface<std::string> {
+ protected:
+  // Runs scenarios/<name>.yaml in the parameter's mode; returns summary.json.
+  std::string runShipped(const std::string& name) {
+    const Outcome outcome =
+        run("'" + kSourceDir + "/scenarios/" + name + ".yaml' --set mode=" + GetParam());
+    EXPECT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
+    const std::string summary = readFile(dir_ / "out/summary.json");
+    EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
+    EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
+    EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
+    EXPECT_LE(jsonNumber(summary, "max_joint_limit_violation_rad"), 0.0) << summary;
+    EXPECT_LT(jsonNumber(summary, "max_torque_ratio"), 1.0) << summary;
+    return summary;
+  }
+};
+
+TEST_P(ShippedScenarioTest, StandsTenSecondsWithTheComWithinFiveMillimetres) {
+  const std::string summary = runShipped("stand");
+  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 10.0, 1e-9);
+  EXPECT_LT(jsonNumber(summary, "com_drift_m"), 0.005);
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0);
+}
+
+TEST_P(ShippedScenarioTest, SwaysWithinFiveMillimetresRmsAndTheZmpInsideTheFeet) {
+  const std::string summary = runShipped("sway");
+  EXPECT_LT(jsonNumber(summary, "com_rms_error_m"), 0.005);
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0);
+}
+
+TEST_P(ShippedScenarioTest, RightHandReachesFivePointsWithinFiveMillimetresAndTwoDegrees) {
+  const std::string summary = runShipped("reach_points");
+  const std::regex entry(
+      "\"position_error_m\": ([-0-9.eE+]+), \"orientation_error_rad\": ([-0-9.eE+]+)");
+  int targets = 0;
+  for (auto it = std::sregex_iterator(summary.begin(), summary.end(), entry);
+       it != std::sregex_iterator(); ++it, ++targets) {
+    EXPECT_LT(std::stod((*it)[1]), 0.005) << "target " << targets + 1;
+    EXPECT_LT(std::stod((*it)[2]), 2.0 * M_PI / 180.0) << "target " << targets + 1;
+  }
+  EXPECT_EQ(targets, 5) << summary;
+}
+
+// The foot really leaves the floor (its measured force is zero for a while) and no foot's
+// measured normal force changes faster than the contact ramp allows, plus the tolerance of
+// docs/scenario.md (10 N per tick: touchdown impact and servo ripple).
+TEST_P(ShippedScenarioTest, LiftsTheRightFootWithoutForceJumps) {
+  const std::string summary = runShipped("foot_lift");
+  EXPECT_LE(jsonNumber(summary, "max_contact_force_step_n"),
+            jsonNumber(summary, "contact_ramp_step_n") + 10.0);
+  std::ifstream log(dir_ / "out/log.csv");
+  std::string line;
+  std::getline(log, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) {
+    names.push_back(name);
+  }
+  const auto column = std::find(names.begin(), names.end(), "right_fz") - names.begin();
+  int airborne_ticks = 0;
+  while (std::getline(log, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (int i = 0; i <= column; ++i) {
+      std::getline(row, cell, ',');
+    }
+    airborne_ticks += std::stod(cell) < 1.0 ? 1 : 0;
+  }
+  EXPECT_GT(airborne_ticks, 400);  // > 2 s in the air at 200 Hz (the lift holds 1 s at 5 cm)
+}
+
+INSTANTIATE_TEST_SUITE_P(Modes, ShippedScenarioTest, ::testing::Values("position", "torque"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
+
+TEST_F(CliTest, DefaultScenarioSucceeds) {
+  const Outcome outcome = run("'" + kSourceDir + "/scenarios/default.yaml'");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
+}
+
+TEST_F(CliTest, SummaryHasTheControllerFigures) {
+  const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --set duration=0.5");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
+  const std::string summary = readFile(dir_ / "out/summary.json");
+  for (const char* key : {"qp_failures", "max_joint_limit_violation_rad", "max_torque_ratio",
+                          "min_zmp_margin_m", "realtime_factor", "wall_time_s"}) {
+    EXPECT_FALSE(std::isnan(jsonNumber(summary, key))) << key << " in " << summary;
+  }
+  EXPECT_GT(jsonNumber(summary, "p99"), 0.0) << summary;
+  EXPECT_NE(summary.find("\"tasks\": {"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"com\": {\"position_m\": "), std::string::npos) << summary;
+}
+
+TEST_F(CliTest, BadTaskInputIsBadInput) {
+  const fs::path sway = kSourceDir + "/scenarios/sway.yaml";
+  expectBadInput(run("'" + sway.string() + "' --set tasks.com_sway.amplitude=2"), sway,
+                 "tasks.com_sway.amplitude");
+  expectBadInput(run("'" + sway.string() + "' --set tasks.com_sway.frequncy=1"), sway,
+                 "tasks.com_sway.frequncy");
+  expectBadInput(run("'" + sway.string() + "' --set mode=velocity"), sway, "mode");
+  expectBadInput(run("'" + sway.string() + "' --set controller.com.stiffness=-1"), sway,
+                 "controller.com.stiffness");
+}
+
 TEST_F(CliTest, LogHasAHeaderAndOneRowPerControlTick) {
   const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --set duration=0.5");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
@@ -125,6 +233,9 @@ TEST_F(CliTest, LogHasAHeaderAndOneRowPerControlTick) {
   std::string header;
   std::getline(log, header);
   EXPECT_EQ(header.rfind("time,q_base_x", 0), 0U);
+  for (const char* column : {",tau_R_KNEE_P,", ",left_fz,", ",err_com,", ",qp_right_fz,"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
   const auto columns = std::count(header.begin(), header.end(), ',');
   int rows = 0;
   for (std::string row; std::getline(log, row); ++rows) {
@@ -229,7 +340,9 @@ TEST_F(CliTest, RobotWithLimpServosFallsAndExitsWithOne) {
   const fs::path scenario = writeBiped([](std::string&, std::string& module) {
     module = std::regex_replace(module, std::regex("kp: [0-9.]+"), "kp: 1");
   });
-  const Outcome outcome = run("'" + scenario.string() + "' --set duration=3");
+  // Without the QP's torque fed forward, servos of kp 1 N m/rad hold nothing.
+  const Outcome outcome =
+      run("'" + scenario.string() + "' --set duration=3 --set controller.feedforward_torque=false");
   EXPECT_EQ(outcome.exit_code, 1) << outcome.stdout_text << outcome.stderr_text;
   const std::string summary = readFile(dir_ / "out/summary.json");
   EXPECT_TRUE(jsonTrue(summary, "fell")) << summary;

@@ -32,8 +32,46 @@ TEST(ScenarioTest, OverrideWithoutValueNamesTheOption) {
   }
 }
 
-TEST(ScenarioTest, ModeOtherThanPositionIsRejected) {
-  EXPECT_THROW((void)loadScenario(kStand, {"mode=torque"}), config::LoadError);
+TEST(ScenarioTest, ModeIsPositionOrTorque) {
+  EXPECT_EQ(loadScenario(kStand, {"mode=torque"}).controller.mode, wbc::ControlMode::kTorque);
+  EXPECT_EQ(loadScenario(kStand, {}).controller.mode, wbc::ControlMode::kPosition);
+  EXPECT_THROW((void)loadScenario(kStand, {"mode=velocity"}), config::LoadError);
+}
+
+TEST(ScenarioTest, ControllerSettingsReachTheController) {
+  const Scenario scenario = loadScenario(
+      kStand,
+      {"controller.com.stiffness=500", "controller.contact_ramp_time=0.2", "control.period=0.004"});
+  EXPECT_DOUBLE_EQ(scenario.controller.com.stiffness, 500.0);
+  EXPECT_DOUBLE_EQ(scenario.controller.com.weight, wbc::ControllerSettings{}.com.weight);
+  EXPECT_DOUBLE_EQ(scenario.controller.contact_ramp_time, 0.2);
+  EXPECT_DOUBLE_EQ(scenario.controller.dt, 0.004);
+}
+
+// Each bad task key names itself: file and dotted key in the LoadError.
+TEST(ScenarioTest, BadTaskValuesNameTheirKey) {
+  const std::string sway = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/sway.yaml";
+  const std::string reach = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/reach_points.yaml";
+  const std::string lift = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/foot_lift.yaml";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {sway, "tasks.com_sway.amplitude=0.5"},   {sway, "tasks.com_sway.axis=z"},
+      {sway, "tasks.com_sway.fade=5"},          {sway, "tasks.com_sway.amplitud=0.01"},
+      {reach, "tasks.reach.hand=middle"},       {reach, "tasks.reach.move_time=10"},
+      {lift, "tasks.foot_lift.height=-0.01"},   {lift, "tasks.foot_lift.foot=both"},
+      {lift, "controller.contact_ramp_time=0"}, {lift, "controller.com.weight=-1"},
+  };
+  for (const auto& [file, assignment] : cases) {
+    const std::string key = assignment.substr(0, assignment.find('='));
+    try {
+      (void)loadScenario(file, {assignment});
+      ADD_FAILURE() << assignment << ": no error";
+    } catch (const config::LoadError& error) {
+      EXPECT_EQ(error.file(), file) << assignment;
+      // The reach's move_time is checked against each target: the error names the target.
+      const std::string where = key == "tasks.reach.move_time" ? "tasks.reach.targets" : key;
+      EXPECT_EQ(error.where().rfind(where, 0), 0U) << assignment << ": " << error.what();
+    }
+  }
 }
 
 }  // namespace

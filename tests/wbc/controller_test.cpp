@@ -1,18 +1,19 @@
 // The whole-body controller on its own integrated model (no simulator): the QP's solution
 // against the equations it must satisfy, equilibrium, tracking, contact ramps, allocation.
+#include "servowalk/wbc/controller.hpp"
+
 #include <gtest/gtest.h>
 
 #include "allocation_counter.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
-#include "servowalk/wbc/controller.hpp"
 
 namespace servowalk::wbc {
 namespace {
 
 const model::RobotModule& robot() {
-  static const model::RobotModule module = model::loadRobotModule(
-      std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
+  static const model::RobotModule module =
+      model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
   return module;
 }
 
@@ -48,8 +49,7 @@ TEST(WholeBodyController, HalfSittingIsAnEquilibrium) {
   EXPECT_LT((controller.data().p_world_com - com0).norm(), 1e-4);
   EXPECT_LT(controller.integratedVelocity().norm(), 1e-3);
   const double weight = robot().model.totalMass() * 9.81;
-  const double vertical =
-      controller.qp().contactWrench(0)[2] + controller.qp().contactWrench(1)[2];
+  const double vertical = controller.qp().contactWrench(0)[2] + controller.qp().contactWrench(1)[2];
   EXPECT_NEAR(vertical, weight, 1e-6 * weight);
 }
 
@@ -57,8 +57,9 @@ TEST(WholeBodyController, SolutionSatisfiesDynamicsContactsAndLimits) {
   WholeBodyController controller(robot(), {});
   const RobotState state = standingState();
   controller.reset(state, 0.0);
-  controller.com().setReference(controller.com().referencePosition() + Eigen::Vector3d(0.02, 0.03, -0.02),
-                                Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  controller.com().setReference(
+      controller.com().referencePosition() + Eigen::Vector3d(0.02, 0.03, -0.02),
+      Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   controller.tick(state, 0.0);
   ASSERT_EQ(controller.lastStatus(), qp::Status::kOptimal);
   const model::Model& model = controller.model();
@@ -87,7 +88,8 @@ TEST(WholeBodyController, ComTracksAStepInTheIntegratedModel) {
   WholeBodyController controller(robot(), {});
   const RobotState state = standingState();
   controller.reset(state, 0.0);
-  const Eigen::Vector3d target = controller.com().referencePosition() + Eigen::Vector3d(0.0, 0.03, 0.0);
+  const Eigen::Vector3d target =
+      controller.com().referencePosition() + Eigen::Vector3d(0.0, 0.03, 0.0);
   controller.com().setReference(target, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   for (int k = 0; k < 400; ++k) {
     controller.tick(state, k * 0.005);
@@ -116,7 +118,8 @@ TEST(WholeBodyController, ContactRampBoundsTheForceRate) {
   controller.reset(state, 0.0);
   // Move the CoM over the left foot along a smooth trajectory, then release the right foot.
   const model::Model& model = controller.model();
-  const Eigen::Vector3d left = model::framePlacement(model, controller.data(), robot().left_foot.frame).p;
+  const Eigen::Vector3d left =
+      model::framePlacement(model, controller.data(), robot().left_foot.frame).p;
   const Eigen::Vector3d start = controller.com().referencePosition();
   Eigen::Vector3d target = start;
   target.y() = left.y();

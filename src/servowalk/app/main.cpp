@@ -96,7 +96,8 @@ int runCommand(RunArguments arguments) {
   try {
     runner = prepare(arguments, scenario);
     if (scenario.outputs.log) {
-      log.emplace(arguments.out_dir + "/log.csv", runner->module().model);
+      log.emplace(arguments.out_dir + "/log.csv", runner->module().model,
+                  ScenarioRunner::logColumns());
     }
   } catch (const servowalk::config::LoadError& error) {
     std::cerr << error.what() << "\n";

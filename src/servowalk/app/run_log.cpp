@@ -6,7 +6,7 @@ namespace servowalk::app {
 
 namespace {
 
-std::string header(const model::Model& model) {
+std::string header(const model::Model& model, const std::vector<std::string>& extra) {
   std::string out = "time";
   for (const char* axis : {"x", "y", "z", "qx", "qy", "qz", "qw"}) {
     out += std::string(",q_base_") + axis;
@@ -23,17 +23,27 @@ std::string header(const model::Model& model) {
   for (int body = 1; body < model.nbodies; ++body) {
     out += ",tau_" + model.joint_names[body];
   }
-  return out + ",com_x,com_y,com_z,zmp_x,zmp_y,zmp_margin,left_fz,right_fz\n";
+  out += ",com_x,com_y,com_z,zmp_x,zmp_y,zmp_margin";
+  for (const char* foot : {"left", "right"}) {
+    for (const char* axis : {"x", "y", "z"}) {
+      out += std::string(",") + foot + "_f" + axis;
+    }
+  }
+  for (const std::string& name : extra) {
+    out += "," + name;
+  }
+  return out + "\n";
 }
 
 }  // namespace
 
-RunLog::RunLog(const std::string& path, const model::Model& model)
+RunLog::RunLog(const std::string& path, const model::Model& model,
+               const std::vector<std::string>& extra_columns)
     : file_(std::fopen(path.c_str(), "w")) {
   if (!file_) {
     throw std::runtime_error(path + ": cannot create the log");
   }
-  std::fputs(header(model).c_str(), file_.get());
+  std::fputs(header(model, extra_columns).c_str(), file_.get());
 }
 
 void RunLog::writeVector(const Eigen::Ref<const Eigen::VectorXd>& values) {
@@ -58,8 +68,10 @@ void RunLog::write(const LogRow& row) {
   } else {
     std::fputs(",", file_.get());
   }
-  std::fprintf(file_.get(), ",%.9g,%.9g\n", row.contacts.left.normalForce(),
-               row.contacts.right.normalForce());
+  writeVector(row.contacts.left.force_world);
+  writeVector(row.contacts.right.force_world);
+  writeVector(row.extra);
+  std::fputc('\n', file_.get());
 }
 
 }  // namespace servowalk::app

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "servowalk/model/model.hpp"
 #include "servowalk/sim/foot_contacts.hpp"
@@ -20,14 +21,19 @@ struct LogRow {
   const Eigen::Vector3d& p_world_com;     // m
   const sim::FloorContacts& contacts;     // ZMP (m), foot forces (N)
   std::optional<double> zmp_margin;       // m, inside the support polygon
+  // The controller's columns, in the order of the names given to RunLog (RunLog's comment).
+  Eigen::Ref<const Eigen::VectorXd> extra;
 };
 
-// log.csv: a header naming every column (q_*, v_*, tau_*, com_*, zmp_*, *_fz), then one row per
-// control tick. Columns with no value (the ZMP in the air) are empty.
+// log.csv: a header naming every column (q_*, v_*, tau_*, com_*, zmp_*, the measured contact
+// forces left_f*/right_f*, then the caller's `extra` columns: the controller's references,
+// task errors and QP forces), then one row per control tick. Columns with no value (the ZMP in
+// the air) are empty.
 class RunLog {
  public:
   // Creates the file and writes the header; throws std::runtime_error naming the path.
-  RunLog(const std::string& path, const model::Model& model);
+  RunLog(const std::string& path, const model::Model& model,
+         const std::vector<std::string>& extra_columns);
 
   void write(const LogRow& row);
 

@@ -1,8 +1,10 @@
 #include "servowalk/app/scenario.hpp"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <numbers>
 
 #include "servowalk/config/load_error.hpp"
 #include "servowalk/config/yaml_reader.hpp"
@@ -40,6 +42,123 @@ Criteria readCriteria(const config::YamlReader& criteria) {
   out.min_zmp_margin = criteria.numberOr("min_zmp_margin", out.min_zmp_margin, -kInfinity, 1.0);
   out.fall_com_height_ratio =
       criteria.numberOr("fall_com_height_ratio", out.fall_com_height_ratio, 0.0, 1.0);
+  out.max_qp_failures = criteria.has("max_qp_failures")
+                            ? criteria.integer("max_qp_failures", 0, 1000000)
+                            : out.max_qp_failures;
+  out.max_com_rms_error = criteria.numberOr("max_com_rms_error", out.max_com_rms_error, 0.0, 1.0);
+  out.max_reach_position_error =
+      criteria.numberOr("max_reach_position_error", out.max_reach_position_error, 0.0, 1.0);
+  out.max_reach_orientation_error = criteria.numberOr(
+      "max_reach_orientation_error", out.max_reach_orientation_error, 0.0, std::numbers::pi);
+  out.force_jump_tolerance =
+      criteria.numberOr("force_jump_tolerance", out.force_jump_tolerance, 0.0, 1e4);
+  return out;
+}
+
+wbc::TaskSetting readTaskSetting(const config::YamlReader& parent, const std::string& key,
+                                 const wbc::TaskSetting& fallback) {
+  if (!parent.has(key)) {
+    return fallback;
+  }
+  const config::YamlReader task = parent.child(key);
+  return {task.numberOr("stiffness", fallback.stiffness, 0.0, 1e5),
+          task.numberOr("weight", fallback.weight, 0.0, 1e6)};
+}
+
+wbc::ControllerSettings readController(const config::YamlReader& controller) {
+  wbc::ControllerSettings out;
+  out.posture = readTaskSetting(controller, "posture", out.posture);
+  out.com = readTaskSetting(controller, "com", out.com);
+  out.foot = readTaskSetting(controller, "foot", out.foot);
+  out.torso = readTaskSetting(controller, "torso", out.torso);
+  out.hand = readTaskSetting(controller, "hand", {out.hand.stiffness, 1000.0});
+  out.contact_ramp_time =
+      controller.numberOr("contact_ramp_time", out.contact_ramp_time, 0.005, 5.0);
+  out.qp.contact_damping =
+      controller.numberOr("contact_damping", out.qp.contact_damping, 0.0, 1000.0);
+  out.base_correction = controller.numberOr("base_correction", out.base_correction, 0.0, 1.0);
+  out.torque_feedback_ratio =
+      controller.numberOr("torque_feedback_ratio", out.torque_feedback_ratio, 0.0, 1.0);
+  return out;
+}
+
+int readAxis(const config::YamlReader& reader, const std::string& key) {
+  return reader.choice(key, {"x", "y"}) == "x" ? 0 : 1;
+}
+
+wbc::Foot readSide(const config::YamlReader& reader, const std::string& key) {
+  return reader.choice(key, {"left", "right"}) == "left" ? wbc::Foot::kLeft : wbc::Foot::kRight;
+}
+
+ComSway readSway(const config::YamlReader& sway) {
+  ComSway out;
+  out.amplitude = sway.number("amplitude", 0.0, 0.2);
+  out.frequency = sway.number("frequency", 0.0, 5.0);
+  out.axis = readAxis(sway, "axis");
+  out.start = sway.numberOr("start", out.start, 0.0, 3600.0);
+  out.duration = sway.number("duration", 0.0, 3600.0);
+  out.fade = sway.numberOr("fade", out.fade, 0.0, 60.0);
+  if (2.0 * out.fade > out.duration) {
+    sway.fail("fade", "must be at most half of duration");
+  }
+  return out;
+}
+
+Eigen::Matrix3d rotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
+  const Eigen::Vector3d rpy = rpy_deg * std::numbers::pi / 180.0;
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Reach readReach(const config::YamlReader& reach) {
+  Reach out;
+  out.hand = readSide(reach, "hand");
+  out.start = reach.numberOr("start", out.start, 0.0, 3600.0);
+  out.move_time = reach.numberOr("move_time", out.move_time, 0.05, 60.0);
+  const config::YamlReader targets = reach.child("targets");
+  for (const config::YamlReader& element : targets.elements()) {
+    ReachTarget target;
+    target.p_world_target = element.vector("position", 3, -5.0, 5.0);
+    if (element.has("rpy_deg")) {
+      target.R_world_target = rotationFromRpyDeg(element.vector("rpy_deg", 3, -360.0, 360.0));
+    }
+    target.duration = element.number("duration", 0.0, 3600.0);
+    if (target.duration < out.move_time) {
+      element.fail("duration", "must be at least move_time");
+    }
+    out.targets.push_back(target);
+  }
+  if (out.targets.empty()) {
+    reach.fail("targets", "needs at least one target");
+  }
+  return out;
+}
+
+FootLift readFootLift(const config::YamlReader& lift) {
+  FootLift out;
+  out.foot = readSide(lift, "foot");
+  out.height = lift.number("height", 0.0, 0.3);
+  out.start = lift.numberOr("start", out.start, 0.0, 3600.0);
+  out.shift_time = lift.numberOr("shift_time", out.shift_time, 0.1, 60.0);
+  out.lift_time = lift.numberOr("lift_time", out.lift_time, 0.1, 60.0);
+  out.hold_time = lift.numberOr("hold_time", out.hold_time, 0.0, 60.0);
+  out.support_offset = lift.numberOr("support_offset", out.support_offset, -0.1, 0.1);
+  return out;
+}
+
+Tasks readTasks(const config::YamlReader& tasks) {
+  Tasks out;
+  if (tasks.has("com_sway")) {
+    out.com_sway = readSway(tasks.child("com_sway"));
+  }
+  if (tasks.has("reach")) {
+    out.reach = readReach(tasks.child("reach"));
+  }
+  if (tasks.has("foot_lift")) {
+    out.foot_lift = readFootLift(tasks.child("foot_lift"));
+  }
   return out;
 }
 
@@ -71,7 +190,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   Scenario scenario;
   scenario.file = path;
   scenario.robot_module = resolveAgainst(path, reader.string("robot"));
-  scenario.mode = reader.choice("mode", {"position"});
+  scenario.mode = reader.choice("mode", {"position", "torque"});
   scenario.duration = reader.number("duration", 0.0, 3600.0);
   scenario.physics = readPhysics(reader.child("physics"));
   const config::YamlReader control = reader.child("control");
@@ -81,6 +200,23 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     control.fail("period", "must be a whole multiple of physics.timestep");
   }
   reader.child("initial").choice("posture", {"half_sitting"});
+  if (reader.has("controller")) {
+    const config::YamlReader controller = reader.child("controller");
+    scenario.controller = readController(controller);
+    scenario.feedforward_torque =
+        controller.booleanOr("feedforward_torque", scenario.feedforward_torque);
+    if (controller.has("friction")) {
+      scenario.friction = controller.number("friction", 0.05, 2.0);
+    }
+  } else {
+    scenario.controller.hand.weight = 1000.0;
+  }
+  scenario.controller.dt = scenario.control_period;
+  scenario.controller.mode =
+      scenario.mode == "torque" ? wbc::ControlMode::kTorque : wbc::ControlMode::kPosition;
+  if (reader.has("tasks")) {
+    scenario.tasks = readTasks(reader.child("tasks"));
+  }
   if (reader.has("criteria")) {
     scenario.criteria = readCriteria(reader.child("criteria"));
   }

@@ -1,13 +1,17 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "servowalk/sim/mjcf_writer.hpp"
+#include "servowalk/wbc/controller.hpp"
 
 namespace servowalk::app {
 
-// What a run checks to call itself a success (docs/scenario.md).
+// What a run checks to call itself a success (docs/scenario.md). A criterion whose figure
+// the scenario never produces (no sway, no reach) holds trivially.
 struct Criteria {
   double max_com_drift = 0.005;  // m, CoM distance from where it stood after settle_time
   double settle_time = 0.5;      // s, excluded from the drift (contacts and PD sag settle)
@@ -15,6 +19,14 @@ struct Criteria {
   // The robot fell when its CoM drops below this share of its initial height, or when a body
   // other than the feet touches the floor.
   double fall_com_height_ratio = 0.6;
+  int max_qp_failures = 0;  // QP failures allowed over the run
+  // m, RMS over the sway of the distance between the measured CoM and its reference.
+  double max_com_rms_error = 0.005;
+  double max_reach_position_error = 0.005;     // m, at the end of each reach target
+  double max_reach_orientation_error = 0.035;  // rad (2°), at the end of each reach target
+  // N, allowed excess of a foot's measured normal-force change over one control tick beyond
+  // what the contact ramp allows in that time (contact impacts, servo ripple).
+  double force_jump_tolerance = 10.0;
 };
 
 // What a run writes besides summary.json.
@@ -24,15 +36,66 @@ struct Outputs {
   bool progress = true;  // a progress line on stdout
 };
 
+// A sinusoidal CoM motion about its initial position, world frame:
+// c(t) = c0 + a(t) A sin(2π f (t - start)) e_axis, a(t) a minimum-jerk fade in (and out) over
+// `fade` s so that position, velocity and acceleration references stay continuous.
+struct ComSway {
+  double amplitude = 0.04;  // m, peak
+  double frequency = 0.5;   // Hz
+  int axis = 1;             // 0 x (forward), 1 y (lateral)
+  double start = 0.5;       // s
+  double duration = 4.0;    // s of sway, fades included
+  double fade = 1.0;        // s
+};
+
+// One reach target of a hand: a world pose reached along a minimum-jerk path, then held.
+struct ReachTarget {
+  Eigen::Vector3d p_world_target = Eigen::Vector3d::Zero();  // m
+  std::optional<Eigen::Matrix3d> R_world_target;  // nullopt: keep the hand's initial orientation
+  double duration = 3.0;                          // s spent on this target (move + hold)
+};
+
+// A hand visiting targets one after the other (docs/scenario.md, tasks.reach).
+struct Reach {
+  wbc::Foot hand = wbc::Foot::kRight;  // which hand: kLeft or kRight (same indexing as feet)
+  double start = 0.5;                  // s
+  double move_time = 1.5;              // s of minimum-jerk motion at the start of each target
+  std::vector<ReachTarget> targets;
+};
+
+// Lift a foot and put it back: shift the CoM over the other foot, ramp the contact out, raise
+// the sole by `height`, hold, lower it, ramp the contact in, shift the CoM back.
+struct FootLift {
+  wbc::Foot foot = wbc::Foot::kRight;
+  double height = 0.05;         // m
+  double start = 0.5;           // s
+  double shift_time = 1.5;      // s, CoM over the support foot (and back)
+  double lift_time = 1.0;       // s, up (and down)
+  double hold_time = 1.0;       // s in the air at `height`
+  double support_offset = 0.0;  // m, CoM target's lateral offset from the support sole centre
+};
+
+// The scripted references of a run; each part is optional.
+struct Tasks {
+  std::optional<ComSway> com_sway;
+  std::optional<Reach> reach;
+  std::optional<FootLift> foot_lift;
+};
+
 // A scenario file, validated (schema in docs/scenario.md).
 struct Scenario {
-  std::string file;          // the scenario YAML
-  std::string robot_module;  // path of the robot module YAML, resolved against `file`
-  // How the robot is driven: "position" (joint servos). "torque" comes with the controller.
-  std::string mode = "position";
-  double duration = 5.0;          // s of simulated time
-  sim::SceneOptions physics;      // timestep (s) and integrator
-  double control_period = 0.005;  // s, a whole number of physics steps
+  std::string file;                    // the scenario YAML
+  std::string robot_module;            // path of the robot module YAML, resolved against `file`
+  std::string mode = "position";       // "position" (joint servos) or "torque" (QP torques)
+  double duration = 5.0;               // s of simulated time
+  sim::SceneOptions physics;           // timestep (s) and integrator
+  double control_period = 0.005;       // s, a whole number of physics steps
+  wbc::ControllerSettings controller;  // gains and weights; dt and mode are set from the above
+  std::optional<double> friction;      // overrides the module's sole friction when set
+  // Position mode: the QP's joint torques are fed forward to the position servos
+  // (τ = kp (q_d - q) + kd (q̇_d - q̇) + τ_qp), which removes their sag under load.
+  bool feedforward_torque = true;
+  Tasks tasks;
   Criteria criteria;
   Outputs outputs;
 

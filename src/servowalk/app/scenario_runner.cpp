@@ -1,10 +1,14 @@
 #include "servowalk/app/scenario_runner.hpp"
 
+#include <Eigen/Geometry>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
+#include "servowalk/app/reference_plan.hpp"
 #include "servowalk/app/run_metrics.hpp"
 #include "servowalk/config/load_error.hpp"
 #include "servowalk/model/center_of_mass.hpp"
@@ -16,6 +20,7 @@
 #include "servowalk/sim/position_servo.hpp"
 #include "servowalk/sim/standing_pose.hpp"
 #include "servowalk/sim/support_polygon.hpp"
+#include "servowalk/sim/torque_control.hpp"
 
 namespace servowalk::app {
 
@@ -53,6 +58,14 @@ std::optional<double> zmpMargin(const model::RobotModule& module, const model::D
   return polygon.signedDistance(contacts.p_world_zmp);
 }
 
+model::RobotModule loadModule(const Scenario& scenario) {
+  model::RobotModule module = model::loadRobotModule(scenario.robot_module);
+  if (scenario.friction) {
+    module.friction = *scenario.friction;
+  }
+  return module;
+}
+
 std::string seconds(double value) {
   std::ostringstream out;
   out.precision(3);
@@ -67,50 +80,135 @@ std::string millimetres(double metres) {
   return out.str();
 }
 
-// The workspace and the state of one standing run, allocated before the first tick.
-class StandingLoop {
+// The controller's tasks as the log and the summary name them.
+struct NamedTask {
+  const char* name;
+  bool frame;  // a FramePoseTask: translation and rotation errors apart
+};
+constexpr std::array<NamedTask, 7> kTasks{{{"posture", false},
+                                           {"com", false},
+                                           {"left_foot", true},
+                                           {"right_foot", true},
+                                           {"torso", true},
+                                           {"left_hand", true},
+                                           {"right_hand", true}}};
+
+wbc::Task& taskAt(wbc::WholeBodyController& controller, int index) {
+  switch (index) {
+    case 0:
+      return controller.posture();
+    case 1:
+      return controller.com();
+    case 2:
+      return controller.foot(wbc::Foot::kLeft);
+    case 3:
+      return controller.foot(wbc::Foot::kRight);
+    case 4:
+      return controller.torso();
+    case 5:
+      return controller.leftHand();
+    default:
+      return controller.rightHand();
+  }
+}
+
+// Translation (or whole, for non-frame tasks) and rotation error norms of a task.
+std::pair<double, double> errorNorms(const wbc::Task& task, bool frame) {
+  const Eigen::VectorXd& e = task.error();
+  return frame ? std::pair{e.head<3>().norm(), e.tail<3>().norm()} : std::pair{e.norm(), 0.0};
+}
+
+// The controller's settings with both hand tasks at weight 0: the hands follow the posture
+// until the scenario's reach gives one of them its weight.
+wbc::ControllerSettings freeHands(wbc::ControllerSettings settings) {
+  settings.hand.weight = 0.0;
+  return settings;
+}
+
+std::vector<std::string> extraColumns() {
+  std::vector<std::string> out{"com_ref_x", "com_ref_y", "com_ref_z"};
+  for (const NamedTask& task : kTasks) {
+    if (task.frame) {
+      out.push_back(std::string("err_") + task.name + "_pos");
+      out.push_back(std::string("err_") + task.name + "_rot");
+    } else {
+      out.push_back(std::string("err_") + task.name);
+    }
+  }
+  for (const char* column :
+       {"qp_left_fz", "qp_right_fz", "qp_fallback", "tick_us", "right_hand_x", "right_hand_y",
+        "right_hand_z", "left_hand_x", "left_hand_y", "left_hand_z"}) {
+    out.emplace_back(column);
+  }
+  return out;
+}
+
+// The workspace and the state of one run, allocated before the first tick.
+class ControlLoop {
  public:
-  StandingLoop(const Scenario& scenario, const model::RobotModule& module,
-               sim::Simulation& simulation, int ticks)
+  ControlLoop(const Scenario& scenario, const model::RobotModule& module,
+              sim::Simulation& simulation, int ticks)
       : scenario_(scenario),
         module_(module),
         simulation_(simulation),
-        control_(module),
+        controller_(module, freeHands(scenario.controller)),
+        plan_(scenario.tasks, module),
+        position_(module),
+        torque_(module),
         sensor_(simulation, module.model.frames[module.left_foot.frame].body,
                 module.model.frames[module.right_foot.frame].body),
         data_(module.model),
         metrics_(module.model, scenario.criteria, ticks),
-        q0_(sim::halfSittingOnFloor(module)),
-        q_(module.model.nq),
-        v_(module.model.nv),
-        q_ref_(q0_.tail(module.model.njoints())),
-        v_ref_(Eigen::VectorXd::Zero(module.model.njoints())) {
-    simulation_.setState(q0_, Eigen::VectorXd::Zero(module.model.nv));
+        measured_{sim::halfSittingOnFloor(module), Eigen::VectorXd::Zero(module.model.nv)},
+        extra_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(extraColumns().size()))) {
+    simulation_.setState(measured_.q, measured_.v);
+    controller_.reset(measured_, 0.0);
+    plan_.start(controller_, scenario.controller.hand.weight);
+    const double weight = module.model.totalMass() * module.model.gravity.norm();
+    contact_ramp_step_ =
+        1.5 * weight * scenario.control_period / scenario.controller.contact_ramp_time;
+    reach_errors_.reserve(plan_.reachCheckpoints().size());
   }
 
   // One control tick, its log row and the physics steps up to the next tick; false once the
   // robot fell or the physics diverged.
   bool tick(int tick, RunLog* log) {
     const double time = tick * scenario_.control_period;
-    const double tick_us = controlTick();
-    const sim::FloorContacts contacts = sensor_.measure(simulation_);
-    const std::optional<double> margin = zmpMargin(module_, data_, contacts);
-    metrics_.addTick(time, q_, data_.p_world_com, margin, tick_us);
-    if (tick == 0) {
-      com_height0_ = data_.p_world_com.z();
-    }
-    fell_ = data_.p_world_com.z() < scenario_.criteria.fall_com_height_ratio * com_height0_ ||
-            contacts.other_contacts > 0;
+    simulation_.state(measured_.q, measured_.v);
+    plan_.apply(controller_, time);
+    const Clock::time_point start = Clock::now();
+    const wbc::Command& command = controller_.tick(measured_, time);
+    const double tick_us = microseconds(Clock::now() - start);
+    const sim::FloorContacts contacts = measure(tick, time, tick_us);
     if (!fell_) {
-      const sim::HoldResult held =
-          control_.hold(simulation_, q_ref_, v_ref_, scenario_.stepsPerTick());
+      const sim::HoldResult held = hold(command);
       metrics_.addTorqueRatio(held.max_torque_ratio);
       diverged_ = held.status != sim::StepStatus::kOk;
     }
     if (log != nullptr) {
-      log->write({time, q_, v_, control_.firstStepTorque(), data_.p_world_com, contacts, margin});
+      fillExtra(command, tick_us);
+      const Eigen::VectorXd& tau =
+          scenario_.mode == "torque" ? torque_.appliedTorque() : position_.firstStepTorque();
+      log->write(
+          {time, measured_.q, measured_.v, tau, data_.p_world_com, contacts, last_margin_, extra_});
     }
     return !fell_ && !diverged_;
+  }
+
+  // Final task errors, on the simulator's last state.
+  void finish() {
+    simulation_.state(measured_.q, measured_.v);
+    updateMeasuredModel();
+    for (int i = 0; i < static_cast<int>(kTasks.size()); ++i) {
+      wbc::Task& task = taskAt(controller_, i);
+      if (controller_.gains(task).weights.maxCoeff() <= 0.0) {
+        continue;
+      }
+      task.update(module_.model, data_, measured_.q, measured_.v);
+      const auto [error, rotation] = errorNorms(task, kTasks[i].frame);
+      task_errors_.push_back({kTasks[i].name, error,
+                              kTasks[i].frame ? std::optional<double>(rotation) : std::nullopt});
+    }
   }
 
   [[nodiscard]] RunSummary summarize(int ticks, double wall_time_s) const {
@@ -129,21 +227,98 @@ class StandingLoop {
     summary.min_zmp_margin_m = metrics_.minZmpMargin();
     summary.max_torque_ratio = metrics_.maxTorqueRatio();
     summary.max_joint_limit_violation_rad = metrics_.maxJointLimitViolation();
+    summary.qp_failures = controller_.qpFailures();
+    summary.tasks = task_errors_;
+    if (sway_samples_ > 0) {
+      summary.com_rms_error_m = std::sqrt(sway_squared_error_ / sway_samples_);
+    }
+    summary.reach = reach_errors_;
+    summary.max_contact_force_step_n = max_force_step_;
+    summary.contact_ramp_step_n = contact_ramp_step_;
     summary.failures = failures(summary);
     summary.success = summary.failures.empty();
     return summary;
   }
 
  private:
-  // The controller's share of a tick: read the state, update the model, command the posture.
-  // Returns its duration, µs.
-  double controlTick() {
-    const Clock::time_point start = Clock::now();
-    simulation_.state(q_, v_);
-    model::forwardKinematics(module_.model, data_, q_, v_);
+  void updateMeasuredModel() {
+    model::forwardKinematics(module_.model, data_, measured_.q, measured_.v);
     model::centerOfMass(module_.model, data_);
-    q_ref_ = q0_.tail(module_.model.njoints());
-    return microseconds(Clock::now() - start);
+  }
+
+  // The user-facing figures of the tick, on the simulator's state: CoM, ZMP, fall, contact
+  // force steps, CoM tracking and reach errors.
+  sim::FloorContacts measure(int tick, double time, double tick_us) {
+    updateMeasuredModel();
+    const sim::FloorContacts contacts = sensor_.measure(simulation_);
+    last_margin_ = zmpMargin(module_, data_, contacts);
+    metrics_.addTick(time, measured_.q, data_.p_world_com, last_margin_, tick_us);
+    if (tick == 0) {
+      com_height0_ = data_.p_world_com.z();
+    }
+    // From settle_time: the robot is placed on the floor unloaded, and its first contact
+    // transient is the physics', not the controller's.
+    if (time > scenario_.criteria.settle_time) {
+      max_force_step_ =
+          std::max({max_force_step_, std::abs(contacts.left.normalForce() - previous_fz_[0]),
+                    std::abs(contacts.right.normalForce() - previous_fz_[1])});
+    }
+    previous_fz_ = {contacts.left.normalForce(), contacts.right.normalForce()};
+    fell_ = data_.p_world_com.z() < scenario_.criteria.fall_com_height_ratio * com_height0_ ||
+            contacts.other_contacts > 0;
+    if (plan_.swaying(time)) {
+      sway_squared_error_ += (data_.p_world_com - plan_.comReference()).squaredNorm();
+      ++sway_samples_;
+    }
+    measureReach(time);
+    return contacts;
+  }
+
+  void measureReach(double time) {
+    const std::vector<ReachCheckpoint>& checkpoints = plan_.reachCheckpoints();
+    const std::size_t next = reach_errors_.size();
+    if (next >= checkpoints.size() || time + 1e-9 < checkpoints[next].time) {
+      return;
+    }
+    const int frame =
+        scenario_.tasks.reach->hand == wbc::Foot::kLeft ? module_.left_hand : module_.right_hand;
+    const model::SE3 X = model::framePlacement(module_.model, data_, frame);
+    const model::SE3& target = checkpoints[next].X_world_target;
+    const Eigen::AngleAxisd rotation(X.R * target.R.transpose());
+    reach_errors_.push_back({time, (X.p - target.p).norm(), std::abs(rotation.angle())});
+  }
+
+  sim::HoldResult hold(const wbc::Command& command) {
+    const int steps = scenario_.stepsPerTick();
+    if (scenario_.mode == "torque") {
+      return torque_.hold(simulation_, command.tau, steps);
+    }
+    if (scenario_.feedforward_torque) {
+      return position_.hold(simulation_, command.q_desired, command.v_desired, command.tau, steps);
+    }
+    return position_.hold(simulation_, command.q_desired, command.v_desired, steps);
+  }
+
+  void fillExtra(const wbc::Command& command, double tick_us) {
+    int k = 0;
+    extra_.head<3>() = plan_.comReference();
+    k += 3;
+    for (int i = 0; i < static_cast<int>(kTasks.size()); ++i) {
+      const auto [error, rotation] = errorNorms(taskAt(controller_, i), kTasks[i].frame);
+      extra_[k++] = error;
+      if (kTasks[i].frame) {
+        extra_[k++] = rotation;
+      }
+    }
+    const wbc::WholeBodyQp& qp = controller_.qp();
+    extra_[k++] = qp.contactWrench(0)[2];
+    extra_[k++] = qp.contactWrench(1)[2];
+    extra_[k++] = command.fallback ? 1.0 : 0.0;
+    extra_[k++] = tick_us;
+    for (const int frame : {module_.right_hand, module_.left_hand}) {
+      extra_.segment<3>(k) = model::framePlacement(module_.model, data_, frame).p;
+      k += 3;
+    }
   }
 
   std::vector<std::string> failures(const RunSummary& summary) const {
@@ -165,21 +340,65 @@ class StandingLoop {
                                               : std::string("undefined")) +
                     " < " + millimetres(criteria.min_zmp_margin));
     }
+    if (summary.qp_failures > criteria.max_qp_failures) {
+      out.push_back(std::to_string(summary.qp_failures) + " QP failures > " +
+                    std::to_string(criteria.max_qp_failures));
+    }
+    if (summary.com_rms_error_m.value_or(0.0) > criteria.max_com_rms_error) {
+      out.push_back("CoM RMS tracking error " + millimetres(*summary.com_rms_error_m) + " > " +
+                    millimetres(criteria.max_com_rms_error));
+    }
+    reachFailures(summary, out);
+    if (summary.max_contact_force_step_n >
+        summary.contact_ramp_step_n + criteria.force_jump_tolerance) {
+      std::ostringstream what;
+      what << "contact force step " << summary.max_contact_force_step_n << " N per tick > ramp "
+           << summary.contact_ramp_step_n << " N + tolerance " << criteria.force_jump_tolerance
+           << " N";
+      out.push_back(what.str());
+    }
     return out;
+  }
+
+  void reachFailures(const RunSummary& summary, std::vector<std::string>& out) const {
+    const Criteria& criteria = scenario_.criteria;
+    const std::size_t planned = plan_.reachCheckpoints().size();
+    if (summary.reach.size() < planned && !summary.fell && !summary.diverged) {
+      out.push_back("only " + std::to_string(summary.reach.size()) + " of " +
+                    std::to_string(planned) + " reach targets ended within the duration");
+    }
+    for (std::size_t i = 0; i < summary.reach.size(); ++i) {
+      const ReachError& reach = summary.reach[i];
+      if (reach.position_error_m > criteria.max_reach_position_error ||
+          reach.orientation_error_rad > criteria.max_reach_orientation_error) {
+        std::ostringstream what;
+        what << "reach target " << i + 1 << ": error " << reach.position_error_m * 1e3 << " mm, "
+             << reach.orientation_error_rad * 180.0 / std::numbers::pi << " deg";
+        out.push_back(what.str());
+      }
+    }
   }
 
   const Scenario& scenario_;
   const model::RobotModule& module_;
   sim::Simulation& simulation_;
-  sim::PositionControl control_;
+  wbc::WholeBodyController controller_;
+  ReferencePlan plan_;
+  sim::PositionControl position_;
+  sim::TorqueControl torque_;
   sim::FootContactSensor sensor_;
-  model::Data data_;
+  model::Data data_;  // kinematics of the measured state
   RunMetrics metrics_;
-  Eigen::VectorXd q0_;  // initial configuration, soles on the floor
-  Eigen::VectorXd q_;   // state measured at the tick
-  Eigen::VectorXd v_;
-  Eigen::VectorXd q_ref_;  // joint position targets, held between ticks
-  Eigen::VectorXd v_ref_;
+  wbc::RobotState measured_;
+  Eigen::VectorXd extra_;  // the log's controller columns
+  std::optional<double> last_margin_;
+  std::array<double, 2> previous_fz_{0.0, 0.0};
+  double max_force_step_ = 0.0;
+  double contact_ramp_step_ = 0.0;
+  double sway_squared_error_ = 0.0;
+  int sway_samples_ = 0;
+  std::vector<ReachError> reach_errors_;
+  std::vector<TaskError> task_errors_;
   double com_height0_ = 0.0;
   bool fell_ = false;
   bool diverged_ = false;
@@ -187,12 +406,18 @@ class StandingLoop {
 
 }  // namespace
 
+std::vector<std::string> ScenarioRunner::logColumns() {
+  return extraColumns();
+}
+
 ScenarioRunner::ScenarioRunner(const Scenario& scenario)
     : scenario_(scenario),
-      module_(model::loadRobotModule(scenario.robot_module)),
+      module_(loadModule(scenario)),
       scene_mjcf_(sim::writeSceneMjcf(module_, scenario.physics)),
       simulation_(scene_mjcf_, "MuJoCo scene generated from " + module_.file) {
-  checkPdStability();
+  if (scenario.mode == "position") {
+    checkPdStability();
+  }
 }
 
 void ScenarioRunner::checkPdStability() const {
@@ -215,7 +440,7 @@ void ScenarioRunner::checkPdStability() const {
 
 RunSummary ScenarioRunner::run(RunLog* log, const Progress& progress) {
   const int ticks = static_cast<int>(std::lround(scenario_.duration / scenario_.control_period));
-  StandingLoop loop(scenario_, module_, simulation_, ticks);
+  ControlLoop loop(scenario_, module_, simulation_, ticks);
   const Clock::time_point start = Clock::now();
   int done = 0;
   bool going = true;
@@ -226,6 +451,7 @@ RunSummary ScenarioRunner::run(RunLog* log, const Progress& progress) {
     }
     ++done;
   }
+  loop.finish();
   return loop.summarize(done, std::chrono::duration<double>(Clock::now() - start).count());
 }
 

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "servowalk/app/run_log.hpp"
 #include "servowalk/app/scenario.hpp"
@@ -12,8 +13,12 @@
 namespace servowalk::app {
 
 // Runs a scenario in MuJoCo: the robot starts in half-sitting with its soles on the floor and,
-// every control tick, its model is updated from the measured state and its position servos are
-// given the half-sitting posture; the servos run at every physics step in between.
+// every control tick, the simulator's state (through the state bridge) goes to the
+// whole-body controller (wbc::WholeBodyController), whose command drives the robot until the
+// next tick: in position mode its integrated joint positions and rates become the targets of
+// the position servos, recomputed at every physics step; in torque mode its joint torques are
+// applied, held over the period. The scenario's references (ReferencePlan) are set before
+// each tick.
 class ScenarioRunner {
  public:
   // Called once per control tick with the simulated time (s).
@@ -25,6 +30,8 @@ class ScenarioRunner {
 
   [[nodiscard]] const std::string& sceneMjcf() const { return scene_mjcf_; }
   [[nodiscard]] const model::RobotModule& module() const { return module_; }
+  // Names of the controller's log columns (RunLog's extra columns).
+  [[nodiscard]] static std::vector<std::string> logColumns();
 
   // Runs until the scenario's duration or a fall; logs every tick to `log` when not null.
   [[nodiscard]] RunSummary run(RunLog* log, const Progress& progress);

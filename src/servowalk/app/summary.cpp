@@ -44,6 +44,35 @@ std::string list(const std::vector<std::string>& items) {
   return out + "]";
 }
 
+std::string optionalNumber(const std::optional<double>& value) {
+  return value ? number(*value) : std::string("null");
+}
+
+std::string taskErrors(const std::vector<TaskError>& tasks) {
+  std::string out = "{";
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const TaskError& task = tasks[i];
+    const bool posture = task.name == "posture";
+    out += std::string(i == 0 ? "\n" : ",\n") + "    " + quoted(task.name) + ": {" +
+           quoted(posture ? "error_rad" : "position_m") + ": " + number(task.error);
+    if (task.orientation_error) {
+      out += ", \"orientation_rad\": " + number(*task.orientation_error);
+    }
+    out += "}";
+  }
+  return out + (tasks.empty() ? "}" : "\n  }");
+}
+
+std::string reachErrors(const std::vector<ReachError>& reach) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < reach.size(); ++i) {
+    out += std::string(i == 0 ? "\n" : ",\n") + "    {\"time_s\": " + number(reach[i].time_s) +
+           ", \"position_error_m\": " + number(reach[i].position_error_m) +
+           ", \"orientation_error_rad\": " + number(reach[i].orientation_error_rad) + "}";
+  }
+  return out + (reach.empty() ? "]" : "\n  ]");
+}
+
 }  // namespace
 
 void writeSummaryJson(const RunSummary& s, const std::string& path) {
@@ -63,11 +92,16 @@ void writeSummaryJson(const RunSummary& s, const std::string& path) {
        << "  \"tick_us\": {\"median\": " << number(s.tick_us.median)
        << ", \"p99\": " << number(s.tick_us.p99) << ", \"max\": " << number(s.tick_us.max) << "},\n"
        << "  \"com_drift_m\": " << number(s.com_drift_m) << ",\n"
-       << "  \"min_zmp_margin_m\": "
-       << (s.min_zmp_margin_m ? number(*s.min_zmp_margin_m) : std::string("null")) << ",\n"
+       << "  \"min_zmp_margin_m\": " << optionalNumber(s.min_zmp_margin_m) << ",\n"
        << "  \"max_torque_ratio\": " << number(s.max_torque_ratio) << ",\n"
        << "  \"max_joint_limit_violation_rad\": " << number(s.max_joint_limit_violation_rad)
-       << "\n}\n";
+       << ",\n"
+       << "  \"qp_failures\": " << s.qp_failures << ",\n"
+       << "  \"com_rms_error_m\": " << optionalNumber(s.com_rms_error_m) << ",\n"
+       << "  \"max_contact_force_step_n\": " << number(s.max_contact_force_step_n) << ",\n"
+       << "  \"contact_ramp_step_n\": " << number(s.contact_ramp_step_n) << ",\n"
+       << "  \"reach\": " << reachErrors(s.reach) << ",\n"
+       << "  \"tasks\": " << taskErrors(s.tasks) << "\n}\n";
   std::ofstream out(path);
   out << json.str();
   if (!out) {

@@ -8,12 +8,28 @@
 
 namespace servowalk::app {
 
-// The outcome of one scenario run, as written to summary.json (fields as in issue 4; the QP's
-// failures and task errors join when the whole-body controller does).
+// The final error of one of the controller's tasks, measured on the simulator's state: the
+// norm of its translation part (m; the joint-space norm in rad for the posture) and of its
+// rotation part (rad; absent for the CoM and the posture).
+struct TaskError {
+  std::string name;
+  double error = 0.0;
+  std::optional<double> orientation_error;
+};
+
+// The hand's error at the end of one reach target's window (simulator's state).
+struct ReachError {
+  double time_s = 0.0;
+  double position_error_m = 0.0;
+  double orientation_error_rad = 0.0;
+};
+
+// The outcome of one scenario run, as written to summary.json (fields as in issue 4 and
+// docs/scenario.md).
 struct RunSummary {
   std::string scenario;  // scenario file
   std::string robot;     // robot name
-  std::string mode;      // "position"
+  std::string mode;      // "position" or "torque"
   bool success = false;
   bool fell = false;
   bool diverged = false;              // the physics blew up (MuJoCo reset its state)
@@ -27,6 +43,14 @@ struct RunSummary {
   std::optional<double> min_zmp_margin_m;  // null when the floor never carried the robot
   double max_torque_ratio = 0.0;           // largest demanded |τ| / τ_max (> 1: saturated)
   double max_joint_limit_violation_rad = 0.0;
+  int qp_failures = 0;
+  std::vector<TaskError> tasks;
+  std::optional<double> com_rms_error_m;  // over the sway; null without one
+  std::vector<ReachError> reach;
+  // Largest change of a foot's measured normal force over one control tick, and what the
+  // contact ramp allows over one tick (N).
+  double max_contact_force_step_n = 0.0;
+  double contact_ramp_step_n = 0.0;
 };
 
 // Writes `summary` as JSON to `path`; throws std::runtime_error naming the path on failure.

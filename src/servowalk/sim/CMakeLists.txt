@@ -5,6 +5,7 @@ add_library(servowalk_sim STATIC
   foot_contacts.cpp
   position_servo.cpp
   position_control.cpp
+  torque_control.cpp
   support_polygon.cpp
   standing_pose.cpp
 )

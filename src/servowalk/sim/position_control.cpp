@@ -10,7 +10,20 @@ PositionControl::PositionControl(const model::RobotModule& module)
       v_(module.model.nv),
       tau_demanded_(module.model.njoints()),
       tau_applied_(module.model.njoints()),
-      tau_first_(Eigen::VectorXd::Zero(module.model.njoints())) {}
+      tau_first_(Eigen::VectorXd::Zero(module.model.njoints())),
+      q_offset_ref_(Eigen::VectorXd::Zero(module.model.njoints())) {}
+
+HoldResult PositionControl::hold(Simulation& simulation,
+                                 const Eigen::Ref<const Eigen::VectorXd>& q_ref,
+                                 const Eigen::Ref<const Eigen::VectorXd>& v_ref,
+                                 const Eigen::Ref<const Eigen::VectorXd>& tau_feedforward,
+                                 int steps) {
+  for (Eigen::Index j = 0; j < q_offset_ref_.size(); ++j) {
+    const double kp = servo_.kp()[j];
+    q_offset_ref_[j] = q_ref[j] + (kp > 0.0 ? tau_feedforward[j] / kp : 0.0);
+  }
+  return hold(simulation, q_offset_ref_, v_ref, steps);
+}
 
 HoldResult PositionControl::hold(Simulation& simulation,
                                  const Eigen::Ref<const Eigen::VectorXd>& q_ref,

@@ -24,6 +24,12 @@ class PositionControl {
   // at the first step that diverges.
   HoldResult hold(Simulation& simulation, const Eigen::Ref<const Eigen::VectorXd>& q_ref,
                   const Eigen::Ref<const Eigen::VectorXd>& v_ref, int steps);
+  // The same with a feed-forward torque added to the PD (N m, per actuated joint):
+  // τ = kp (q_ref - q) + kd (q̇_ref - q̇) + τ_ff, which a position servo realises as the
+  // offset target q_ref + τ_ff / kp.
+  HoldResult hold(Simulation& simulation, const Eigen::Ref<const Eigen::VectorXd>& q_ref,
+                  const Eigen::Ref<const Eigen::VectorXd>& v_ref,
+                  const Eigen::Ref<const Eigen::VectorXd>& tau_feedforward, int steps);
 
   // Joint torques (N m) applied at the first step of the last hold.
   [[nodiscard]] const Eigen::VectorXd& firstStepTorque() const { return tau_first_; }
@@ -36,6 +42,7 @@ class PositionControl {
   Eigen::VectorXd tau_demanded_;
   Eigen::VectorXd tau_applied_;
   Eigen::VectorXd tau_first_;
+  Eigen::VectorXd q_offset_ref_;  // q_ref + τ_ff / kp
 };
 
 }  // namespace servowalk::sim

@@ -86,8 +86,8 @@ void WholeBodyController::reset(const RobotState& measured, double t) {
   updateKinematics(q_, v_);
   posture_->setReference(robot_.half_sitting.tail(model_.njoints()));
   com_->setReference(data_.p_world_com, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  for (auto* task : {feet_[0].get(), feet_[1].get(), torso_.get(), hands_[0].get(),
-                     hands_[1].get()}) {
+  for (auto* task :
+       {feet_[0].get(), feet_[1].get(), torso_.get(), hands_[0].get(), hands_[1].get()}) {
     task->setReference(model::framePlacement(model_, data_, task->frame()));
   }
   for (ContactRamp& ramp : ramps_) {
@@ -155,6 +155,9 @@ const Command& WholeBodyController::tick(const RobotState& measured, double t) {
   const bool torque_mode = settings_.mode == ControlMode::kTorque;
   const Eigen::VectorXd& q = torque_mode ? measured.q : q_;
   const Eigen::VectorXd& v = torque_mode ? measured.v : v_;
+  if (!torque_mode) {
+    correctBase(measured);
+  }
   updateContacts(t);
   updateKinematics(q, v);
   last_status_ = qp_.solve(model_, data_, q, v, settings_.dt);
@@ -168,6 +171,19 @@ const Command& WholeBodyController::tick(const RobotState& measured, double t) {
   integrate(qdd_);
   writeCommand(measured, !ok);
   return command_;
+}
+
+void WholeBodyController::correctBase(const RobotState& measured) {
+  const double share = settings_.base_correction;
+  if (share <= 0.0) {
+    return;
+  }
+  model::difference(model_, q_, measured.q, dq_);
+  dq_.head<6>() *= share;
+  dq_.tail(model_.njoints()).setZero();
+  model::integrate(model_, q_, dq_, q_next_);
+  q_ = q_next_;
+  v_.head<6>() += share * (measured.v.head<6>() - v_.head<6>());
 }
 
 void WholeBodyController::integrate(const Eigen::VectorXd& qdd) {

@@ -23,14 +23,18 @@ struct TaskSetting {
 struct ControllerSettings {
   double dt = 0.005;  // control period, s
   ControlMode mode = ControlMode::kPosition;
-  double contact_ramp_time = 0.1;  // s for a contact's force bound to go from 0 to full
-  double fallback_time = 0.1;      // s, time constant of the damped stop after a QP failure
+  double contact_ramp_time = 0.1;       // s for a contact's force bound to go from 0 to full
+  double fallback_time = 0.1;           // s, time constant of the damped stop after a QP failure
   double torque_feedback_ratio = 0.05;  // torque mode: fraction of the drives' PD gains
+  // Position mode: the share of the measured - integrated floating-base pose and velocity
+  // removed from the integrated state at each tick (0: open loop on the integrated state, as
+  // mc_rtc drives HRP-4; 1: the base is the measured one). Joints always stay integrated.
+  double base_correction = 0.0;
   TaskSetting posture{1.0, 10.0};
   TaskSetting com{1000.0, 1000.0};
   TaskSetting foot{2000.0, 500.0};
-  TaskSetting torso{10.0, 100.0};   // orientation only
-  TaskSetting hand{100.0, 0.0};     // weight 0: hands free until a scenario drives them
+  TaskSetting torso{10.0, 100.0};  // orientation only
+  TaskSetting hand{100.0, 0.0};    // weight 0: hands free until a scenario drives them
   WholeBodyQp::Settings qp;
 };
 
@@ -68,6 +72,7 @@ class WholeBodyController {
   [[nodiscard]] WholeBodyQp& qp() { return qp_; }
   [[nodiscard]] const WholeBodyQp& qp() const { return qp_; }
 
+  [[nodiscard]] const ControllerSettings& settings() const { return settings_; }
   [[nodiscard]] const model::Model& model() const { return model_; }
   // Kinematics and dynamics of the state the last tick solved at.
   [[nodiscard]] const model::Data& data() const { return data_; }
@@ -86,6 +91,7 @@ class WholeBodyController {
   void updateContacts(double t);
   void updateKinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   void integrate(const Eigen::VectorXd& qdd);
+  void correctBase(const RobotState& measured);
   void writeCommand(const RobotState& measured, bool fallback);
 
   const model::RobotModule& robot_;
@@ -101,8 +107,8 @@ class WholeBodyController {
   std::array<ContactRamp, 2> ramps_;
   double full_normal_force_;  // N, the ramp's bound when fully in
 
-  Eigen::VectorXd q_;  // integrated configuration
-  Eigen::VectorXd v_;  // integrated velocity
+  Eigen::VectorXd q_;       // integrated configuration
+  Eigen::VectorXd v_;       // integrated velocity
   Eigen::VectorXd q_next_;  // scratch for the integration step
   Eigen::VectorXd dq_;      // scratch: v dt
   Eigen::VectorXd qdd_;

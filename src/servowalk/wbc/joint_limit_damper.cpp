@@ -32,7 +32,8 @@ JointLimitDamper::JointLimitDamper(const model::Model& model, const Settings& se
 
 void JointLimitDamper::bounds(const Eigen::Ref<const Eigen::VectorXd>& q_joints,
                               const Eigen::Ref<const Eigen::VectorXd>& v_joints, double dt,
-                              Eigen::Ref<Eigen::VectorXd> lower, Eigen::Ref<Eigen::VectorXd> upper) {
+                              Eigen::Ref<Eigen::VectorXd> lower,
+                              Eigen::Ref<Eigen::VectorXd> upper) {
   for (int j = 0; j < q_joints.size(); ++j) {
     const double q = q_joints[j];
     const double v = v_joints[j];

@@ -7,7 +7,9 @@ PostureTask::PostureTask(const model::Model& model)
   J_.rightCols(model.njoints()).setIdentity();
 }
 
-void PostureTask::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref) { q_ref_ = q_ref; }
+void PostureTask::setReference(const Eigen::Ref<const Eigen::VectorXd>& q_ref) {
+  q_ref_ = q_ref;
+}
 
 void PostureTask::update(const model::Model& model, const model::Data& /*data*/,
                          const Eigen::VectorXd& q, const Eigen::VectorXd& v) {

@@ -19,8 +19,8 @@ class Task {
 
   // Recomputes e, ė, J, J̇q̇ and ë_ref at the configuration q and velocity v, whose
   // model::forwardKinematics and model::centerOfMass are already in `data`.
-  virtual void update(const model::Model& model, const model::Data& data,
-                      const Eigen::VectorXd& q, const Eigen::VectorXd& v) = 0;
+  virtual void update(const model::Model& model, const model::Data& data, const Eigen::VectorXd& q,
+                      const Eigen::VectorXd& v) = 0;
 
   [[nodiscard]] int dimension() const { return static_cast<int>(e_.size()); }
   [[nodiscard]] const Eigen::VectorXd& error() const { return e_; }

@@ -59,6 +59,7 @@ class WholeBodyQp {
   // Contact wrench [f; τ] on the robot at the surface's frame, world axes (N, N m).
   [[nodiscard]] model::Vector6d contactWrench(int contact) const;
   [[nodiscard]] const qp::Result& result() const { return solver_.result(); }
+  [[nodiscard]] const qp::Problem& problem() const { return problem_; }
 
  private:
   struct Entry {
@@ -69,11 +70,11 @@ class WholeBodyQp {
     ContactSurface surface;
     bool active = false;
     double max_normal_force = 0.0;
-    ContactSurface::GeneratorMatrix G;
-    Eigen::MatrixXd J;     // 6 x nv, world-aligned at the contact frame
-    Eigen::MatrixXd JtG;   // nv x 16
-    model::Vector6d Jdot_qdot;
-    model::Vector6d velocity;
+    ContactSurface::GeneratorMatrix G = ContactSurface::GeneratorMatrix::Zero();
+    Eigen::MatrixXd J{};    // 6 x nv, world-aligned at the contact frame
+    Eigen::MatrixXd JtG{};  // nv x 16
+    model::Vector6d Jdot_qdot = model::Vector6d::Zero();
+    model::Vector6d velocity = model::Vector6d::Zero();
   };
 
   void buildCost(const model::Model& model, const model::Data& data, const Eigen::VectorXd& q,
@@ -92,8 +93,8 @@ class WholeBodyQp {
   qp::Problem problem_;
   qp::DualActiveSetSolver solver_;
   std::vector<qp::ActiveConstraint> warm_start_;
-  Eigen::VectorXd desired_;      // scratch: the constant part of one task's residual
-  Eigen::MatrixXd weighted_J_;   // scratch: W J of one task
+  Eigen::VectorXd desired_;     // scratch: the constant part of one task's residual
+  Eigen::MatrixXd weighted_J_;  // scratch: W J of one task
   Eigen::VectorXd qdd_;
   Eigen::VectorXd lambda_;
   Eigen::VectorXd tau_;
