@@ -1,2 +1,3 @@
 servowalk_add_test(walking_mpc_test SOURCES walking_mpc_test.cpp
                    LIBS servowalk_walking servowalk_test_support)
+servowalk_add_test(walking_quintic_test SOURCES quintic_test.cpp LIBS servowalk_walking)
