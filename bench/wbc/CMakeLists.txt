@@ -1,0 +1,1 @@
+servowalk_add_bench(servowalk_wbc_bench SOURCES wbc_tick_bench.cpp LIBS servowalk_wbc)
