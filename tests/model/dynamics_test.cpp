@@ -41,18 +41,7 @@ Model withRandomArmature(Model model, std::mt19937& rng) {
   return model;
 }
 
-class DynamicsTest : public ::testing::TestWithParam<int> {
- protected:
-  static void SetUpTestSuite() {
-    models_ = new std::vector<testing::NamedModel>(testing::testModels());
-  }
-  static void TearDownTestSuite() { delete models_; }
-  const testing::NamedModel& named() const { return (*models_)[GetParam()]; }
-
-  static std::vector<testing::NamedModel>* models_;
-};
-
-std::vector<testing::NamedModel>* DynamicsTest::models_ = nullptr;
+using DynamicsTest = testing::ModelsTest;
 
 TEST_P(DynamicsTest, RneaEqualsMassMatrixTimesAccelerationPlusNonlinearEffects) {
   std::mt19937 rng(21);
@@ -155,11 +144,7 @@ TEST_P(DynamicsTest, VelocityTermsConserveEnergy) {
   }
 }
 
-std::string modelName(const ::testing::TestParamInfo<int>& info) {
-  return testing::testModels()[info.param].name;
-}
-
-INSTANTIATE_TEST_SUITE_P(Models, DynamicsTest, ::testing::Range(0, 5), modelName);
+INSTANTIATE_TEST_SUITE_P(Models, DynamicsTest, ::testing::Range(0, 5), testing::modelName);
 
 }  // namespace
 }  // namespace servowalk::model

@@ -65,18 +65,7 @@ Vector6d jacobianTimes(const Model& model, Data& data, int frame, Reference refe
   return J * v;
 }
 
-class KinematicsTest : public ::testing::TestWithParam<int> {
- protected:
-  static void SetUpTestSuite() {
-    models_ = new std::vector<testing::NamedModel>(testing::testModels());
-  }
-  static void TearDownTestSuite() { delete models_; }
-  const testing::NamedModel& named() const { return (*models_)[GetParam()]; }
-
-  static std::vector<testing::NamedModel>* models_;
-};
-
-std::vector<testing::NamedModel>* KinematicsTest::models_ = nullptr;
+using KinematicsTest = testing::ModelsTest;
 
 TEST_P(KinematicsTest, FrameJacobiansMatchFiniteDifferences) {
   const Model& model = named().model;
@@ -232,11 +221,7 @@ TEST_P(KinematicsTest, IntegrateFollowsTheBodyVelocity) {
   EXPECT_LT((p_dot - quat * v.head<3>()).norm(), 1e-5 * (1.0 + v.norm()));
 }
 
-std::string modelName(const ::testing::TestParamInfo<int>& info) {
-  return testing::testModels()[info.param].name;
-}
-
-INSTANTIATE_TEST_SUITE_P(Models, KinematicsTest, ::testing::Range(0, 5), modelName);
+INSTANTIATE_TEST_SUITE_P(Models, KinematicsTest, ::testing::Range(0, 5), testing::modelName);
 
 }  // namespace
 }  // namespace servowalk::model

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
@@ -27,6 +29,25 @@ inline std::vector<NamedModel> testModels() {
                       model::parseUrdf(randomTreeUrdf(seed, 18), "random")});
   }
   return models;
+}
+
+// A test parameterised by the index of a model of testModels(), loaded once per suite.
+class ModelsTest : public ::testing::TestWithParam<int> {
+ protected:
+  static void SetUpTestSuite() { models_ = new std::vector<NamedModel>(testModels()); }
+  static void TearDownTestSuite() {
+    delete models_;
+    models_ = nullptr;
+  }
+  const NamedModel& named() const { return (*models_)[GetParam()]; }
+
+ private:
+  static inline std::vector<NamedModel>* models_ = nullptr;
+};
+
+// The test name suffix of a ModelsTest instance: the model's name.
+inline std::string modelName(const ::testing::TestParamInfo<int>& info) {
+  return testModels()[info.param].name;
 }
 
 }  // namespace servowalk::testing
