@@ -2,5 +2,5 @@ servowalk_add_test(app_cli_test SOURCES cli_test.cpp LIBS servowalk_config)
 target_compile_definitions(app_cli_test PRIVATE SERVOWALK_BINARY="$<TARGET_FILE:servowalk>")
 add_dependencies(app_cli_test servowalk)
 
-servowalk_add_test(app_test SOURCES scenario_test.cpp run_metrics_test.cpp
+servowalk_add_test(app_test SOURCES scenario_test.cpp run_metrics_test.cpp reference_plan_test.cpp
   LIBS servowalk_app)
