@@ -115,7 +115,8 @@ void WalkingMpc::buildZmpConstraints(const WalkingMpcInput& input) {
         problem_.C(row, n_ + k - 1) = -Rt(r, 0);
         problem_.C(row, 2 * n_ + 2 + k - 1) = -Rt(r, 1);
       }
-      const double half = r == 0 ? a : b;
+      const bool spanning = k == 0 && input.double_support;
+      const double half = spanning ? input.support_half_size[r] : (r == 0 ? a : b);
       problem_.l[row] = -half - offset[r];
       problem_.u[row] = half - offset[r];
     }
@@ -153,6 +154,10 @@ void WalkingMpc::buildReachability(const WalkingMpcInput& input) {
     }
   };
   addSteps(2 * n_, 0, input.support.position, input.support.yaw);
+  if (input.double_support) {
+    problem_.l.segment<kReachabilityRows>(2 * n_).setConstant(-kInf);
+    problem_.u.segment<kReachabilityRows>(2 * n_).setConstant(kInf);
+  }
   addSteps(2 * n_ + kReachabilityRows, 1, Eigen::Vector2d::Zero(), yaws_[0]);
 }
 

@@ -42,7 +42,13 @@ struct WalkingMpcInput {
   // Reference velocity in the walking frame: vx, vy (m/s) and yaw rate (rad/s).
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   std::array<double, 2> step_yaws = {0.0, 0.0};  // yaws of the next two footsteps (planned first)
-  const Footstep* frozen_next = nullptr;         // the next footstep, when it is frozen
+  // Starting or ending in double support: the current support is the rectangle spanning
+  // both soles (support.position its centre, support.yaw its yaw, support_half_size its
+  // half-extents in m, margins included), and the next footstep is the standing foot that
+  // becomes the first support, so it must be frozen and has no reachability constraint.
+  bool double_support = false;
+  Eigen::Vector2d support_half_size = Eigen::Vector2d::Zero();
+  const Footstep* frozen_next = nullptr;  // the next footstep, when it is frozen
 };
 
 // The linear MPC of Herdt et al. 2010 ("Online walking motion generation with automatic
