@@ -1,0 +1,23 @@
+# Perception backends: ground truth from the simulator, and the head camera rendered headless
+# (OSMesa) with an AprilTag detector. OSMesa only: never link libGL (glvnd) into the same binary,
+# MuJoCo would then resolve its GL functions through GLX (design.md §7).
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+find_path(APRILTAG_INCLUDE_DIR apriltag/apriltag.h REQUIRED)
+find_library(APRILTAG_LIBRARY apriltag REQUIRED)
+
+add_library(servowalk_perception STATIC
+  png_writer.cpp
+  tag_image.cpp
+  tagged_target.cpp
+  observation_schedule.cpp
+  ground_truth_perception.cpp
+  offscreen_renderer.cpp
+  tag_detector.cpp
+  image_perception.cpp
+)
+target_include_directories(servowalk_perception PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(servowalk_perception SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR})
+target_link_libraries(servowalk_perception
+  PUBLIC servowalk_sim servowalk_vision mujoco::mujoco
+  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG ${APRILTAG_LIBRARY})

@@ -1,0 +1,6 @@
+servowalk_add_test(perception_ground_truth_test
+  SOURCES ground_truth_test.cpp observation_schedule_test.cpp tagged_target_test.cpp
+  LIBS servowalk_perception)
+servowalk_add_test(perception_image_test
+  SOURCES image_perception_test.cpp
+  LIBS servowalk_perception)
