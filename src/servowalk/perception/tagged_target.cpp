@@ -82,7 +82,7 @@ TaggedTargetMjcf writeTaggedTargetMjcf(const TaggedTargetSpec& spec) {
   const double plate_half_m = 0.5 * image.width / px_per_m;
 
   // MuJoCo maps a 2D texture onto a box's +z face with the image's first row at +y and its
-  // columns along +x (checked by TaggedTargetTest.DetectedTagFrameIsTheTargetFrame): the PNG is
+  // columns along +x (checked by ImagePerceptionTest: estimate and truth agree to 0.1°): the PNG is
   // written as printed, top row first.
   std::error_code ignored;
   const std::filesystem::path directory = textureDirectory(spec);
