@@ -7,3 +7,8 @@ servowalk_add_bench(servowalk_qp_bench
   LIBS servowalk_qp ${ALGLIB_LIB})
 target_include_directories(servowalk_qp_bench PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/qp ${ALGLIB_INCLUDE_DIRS})
+
+# The real whole-body controller's QP (needs the wbc layer to build it; times the qp layer).
+servowalk_add_bench(servowalk_qp_controller_bench
+  SOURCES controller_qp_bench.cpp
+  LIBS servowalk_qp servowalk_wbc)

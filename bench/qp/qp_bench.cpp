@@ -16,6 +16,14 @@ std::array<Problem, 2> controllerTicks() {
   return {testing::controllerProblem(7, 0.01, 1), testing::controllerProblem(7, 0.01, 2)};
 }
 
+// The same two ticks with the first tick's H in both, so that every solve reuses the factor:
+// what a tick costs when only g, A, b, C and the bounds move.
+std::array<Problem, 2> controllerTicksSameHessian() {
+  std::array<Problem, 2> ticks = controllerTicks();
+  ticks[1].H = ticks[0].H;
+  return ticks;
+}
+
 // Two MPC calls 0.1 s apart: the same H (the step pattern is unchanged), new CoM state.
 std::array<Problem, 2> mpcCalls() {
   return {testing::walkingMpcProblem(0.5, 0.15), testing::walkingMpcProblem(0.5, 0.17)};
@@ -78,6 +86,12 @@ void BM_ControllerCold(benchmark::State& state) {
 void BM_ControllerWarm(benchmark::State& state) {
   solveWarm(state, controllerTicks());
 }
+void BM_ControllerColdSameHessian(benchmark::State& state) {
+  solveCold(state, controllerTicksSameHessian());
+}
+void BM_ControllerWarmSameHessian(benchmark::State& state) {
+  solveWarm(state, controllerTicksSameHessian());
+}
 void BM_ControllerAlglibIpm(benchmark::State& state) {
   solveAlglib(state, controllerTicks(), testing::AlglibQp::Algorithm::kDenseIpm);
 }
@@ -93,6 +107,8 @@ void BM_MpcAlglibIpm(benchmark::State& state) {
 
 BENCHMARK(BM_ControllerCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControllerWarm)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerColdSameHessian)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ControllerWarmSameHessian)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ControllerAlglibIpm)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MpcCold)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MpcWarm)->Unit(benchmark::kMicrosecond);
