@@ -197,6 +197,47 @@ INSTANTIATE_TEST_SUITE_P(Modes, ShippedScenarioTest, ::testing::Values("position
                            return info.param;
                          });
 
+// A number list field of summary.json ("key": [a, b, c]); empty when absent.
+std::vector<double> jsonNumbers(const std::string& json, const std::string& key) {
+  std::smatch match;
+  const std::regex pattern("\"" + key + "\": \\[([^\\]]*)\\]");
+  std::vector<double> out;
+  if (std::regex_search(json, match, pattern)) {
+    std::stringstream list(match[1]);
+    for (std::string item; std::getline(list, item, ',');) {
+      out.push_back(std::stod(item));
+    }
+  }
+  return out;
+}
+
+// Issue 6, demo 1: scenarios/walk_forward.yaml in position mode (15 s simulated, about 1 s of
+// wall time). The outcomes the issue names: no fall, no QP or MPC failure, the ZMP inside the
+// support polygon, the mean forward velocity over the last 6 s of the segment within 10 % of
+// 0.2 m/s, feet slipping less than 1 cm per stance, and the robot standing at the end with its
+// CoM within 1 cm of the centre of its soles. The run's own `success` also needs the
+// force-jump criterion, which walking does not meet yet (docs/scenario.md, walking): it is
+// reported, not asserted.
+TEST_F(CliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
+  const Outcome outcome =
+      run("'" + kSourceDir + "/scenarios/walk_forward.yaml' --set outputs.progress=false");
+  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
+  const std::string summary = readFile(dir_ / "out/summary.json");
+  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
+  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 15.0, 1e-9);
+  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
+  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
+  EXPECT_GE(jsonNumber(summary, "steps"), 12.0) << summary;
+  const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
+  ASSERT_EQ(velocity.size(), 3U) << summary;
+  EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
+  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
+  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
+  EXPECT_LE(jsonNumber(summary, "max_joint_limit_violation_rad"), 0.0) << summary;
+  EXPECT_LT(jsonNumber(summary, "max_torque_ratio"), 1.0) << summary;
+}
+
 TEST_F(CliTest, DefaultScenarioSucceeds) {
   const Outcome outcome = run("'" + kSourceDir + "/scenarios/default.yaml'");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;

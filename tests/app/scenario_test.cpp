@@ -74,5 +74,47 @@ TEST(ScenarioTest, BadTaskValuesNameTheirKey) {
   }
 }
 
+TEST(ScenarioTest, ShippedWalkLoadsItsSegmentsAndPatternSettings) {
+  const std::string file = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/walk_forward.yaml";
+  const Scenario scenario = loadScenario(file, {});
+  ASSERT_TRUE(scenario.tasks.walk.has_value());
+  const Walk& walk = *scenario.tasks.walk;
+  ASSERT_EQ(walk.segments.size(), 1U);
+  EXPECT_DOUBLE_EQ(walk.segments[0].velocity.x(), 0.2);
+  EXPECT_DOUBLE_EQ(walk.segments[0].measure, 6.0);
+  EXPECT_DOUBLE_EQ(walk.step_time, 0.8);
+  EXPECT_FALSE(walk.com_height.has_value());  // the half-sitting CoM's height
+  EXPECT_FALSE(walk.push.has_value());
+}
+
+// Each bad walk key names itself, and the step timing is checked against the control period
+// and the contact ramp.
+TEST(ScenarioTest, BadWalkValuesNameTheirKey) {
+  const std::string file = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/walk_forward.yaml";
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"tasks.walk.step_time=0.75", "tasks.walk.step_time"},
+      {"control.period=0.03", "tasks.walk.mpc_period"},
+      {"controller.contact_ramp_time=0.2", "tasks.walk.mpc_period"},
+      {"tasks.walk.horizon=8", "tasks.walk.horizon"},
+      {"tasks.walk.com_feedback=magic", "tasks.walk.com_feedback"},
+      {"tasks.walk.segments=[]", "tasks.walk.segments"},
+      {"tasks.walk.segments=[{velocity: [0.1, 0], duration: 1}]", "tasks.walk.segments"},
+      {"tasks.walk.segments=[{velocity: [0.1, 0, 0], duration: 1, measure: 2}]",
+       "tasks.walk.segments"},
+      {"tasks.walk.push={force: [0, 30, 0], start: 3}", "tasks.walk.push"},
+      {"tasks.walk.stepheight=0.04", "tasks.walk.stepheight"},
+      {"tasks.com_sway={amplitude: 0.01, frequency: 1, axis: y, duration: 2}", "tasks.walk"},
+  };
+  for (const auto& [assignment, where] : cases) {
+    try {
+      (void)loadScenario(file, {assignment});
+      ADD_FAILURE() << assignment << ": no error";
+    } catch (const config::LoadError& error) {
+      EXPECT_EQ(error.file(), file) << assignment;
+      EXPECT_EQ(error.where().rfind(where, 0), 0U) << assignment << ": " << error.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace servowalk::app

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace servowalk::walking {
@@ -114,6 +115,33 @@ TEST(WalkingPatternGenerator, TurnsAndWalksSideways) {
     EXPECT_EQ(run.generator().phase(), WalkingPatternGenerator::Phase::kStanding)
         << velocity.transpose();
   }
+}
+
+// The swing feet's references are smooth across the MPC samples where they are re-planned:
+// their second differences stay at the quintics' accelerations (a few m/s^2 for a 0.32 m swing
+// in 0.7 s). Re-planning from the previous tick's reference instead of the current state
+// stepped the foot back by one tick's motion at every sample (30-200 m/s^2 here).
+TEST(WalkingPatternGenerator, SwingFeetStayContinuousAcrossReplanning) {
+  PatternSettings settings;
+  WalkingPatternGenerator generator(settings, {Eigen::Vector2d(0.0, 0.09), 0.0, Side::kLeft},
+                                    {Eigen::Vector2d(0.0, -0.09), 0.0, Side::kRight},
+                                    Eigen::Vector3d(0.0, 0.0, 0.78));
+  generator.setVelocity({0.2, 0.0, 0.1});
+  std::array<Eigen::Vector3d, 2> previous, before;
+  double worst = 0.0;
+  for (int k = 0; k < 1200; ++k) {
+    ASSERT_EQ(generator.tick(kDt), qp::Status::kOptimal);
+    for (int side = 0; side < 2; ++side) {
+      const Eigen::Vector3d p = generator.references().feet[side].position;
+      if (k >= 2) {
+        worst = std::max(worst, ((p - 2.0 * previous[side] + before[side]) / (kDt * kDt)).norm());
+      }
+      before[side] = previous[side];
+      previous[side] = p;
+    }
+  }
+  EXPECT_GT(generator.steps(), 5);
+  EXPECT_LT(worst, 15.0);
 }
 
 }  // namespace

@@ -7,9 +7,11 @@ add_library(servowalk_app STATIC
   summary.cpp
   reference_plan.cpp
   scenario_runner.cpp
+  walk_plan.cpp
+  walk_metrics.cpp
 )
 target_include_directories(servowalk_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(servowalk_app PUBLIC servowalk_sim servowalk_wbc servowalk_model servowalk_config)
+target_link_libraries(servowalk_app PUBLIC servowalk_sim servowalk_walking servowalk_wbc servowalk_model servowalk_config)
 
 add_executable(servowalk main.cpp)
 target_link_libraries(servowalk PRIVATE servowalk_app CLI11::CLI11)

@@ -52,6 +52,11 @@ Criteria readCriteria(const config::YamlReader& criteria) {
       "max_reach_orientation_error", out.max_reach_orientation_error, 0.0, std::numbers::pi);
   out.force_jump_tolerance =
       criteria.numberOr("force_jump_tolerance", out.force_jump_tolerance, 0.0, 1e4);
+  out.max_velocity_error_ratio =
+      criteria.numberOr("max_velocity_error_ratio", out.max_velocity_error_ratio, 0.0, 10.0);
+  out.max_foot_slip = criteria.numberOr("max_foot_slip", out.max_foot_slip, 0.0, 1.0);
+  out.max_final_com_offset =
+      criteria.numberOr("max_final_com_offset", out.max_final_com_offset, 0.0, 10.0);
   return out;
 }
 
@@ -148,6 +153,67 @@ FootLift readFootLift(const config::YamlReader& lift) {
   return out;
 }
 
+bool isMultiple(double value, double period) {
+  const double ratio = value / period;
+  return ratio > 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-6;
+}
+
+Walk readWalk(const config::YamlReader& walk) {
+  Walk out;
+  out.start = walk.numberOr("start", out.start, 0.0, 3600.0);
+  for (const config::YamlReader& element : walk.child("segments").elements()) {
+    WalkSegment segment;
+    const Eigen::VectorXd velocity = element.vector("velocity", 3, -2.0, 2.0);
+    segment.velocity = velocity;
+    segment.duration = element.number("duration", 0.0, 3600.0);
+    segment.measure = element.numberOr("measure", segment.duration / 2.0, 0.0, 3600.0);
+    if (segment.measure > segment.duration) {
+      element.fail("measure", "must be at most duration");
+    }
+    out.segments.push_back(segment);
+  }
+  if (out.segments.empty()) {
+    walk.fail("segments", "needs at least one segment");
+  }
+  if (walk.has("push")) {
+    const config::YamlReader push = walk.child("push");
+    WalkPush p;
+    p.force_world = push.vector("force", 3, -1e4, 1e4);
+    p.start = push.number("start", 0.0, 3600.0);
+    p.duration = push.number("duration", 0.0, 60.0);
+    out.push = p;
+  }
+  out.step_height = walk.numberOr("step_height", out.step_height, 0.0, 0.3);
+  out.mpc_period = walk.numberOr("mpc_period", out.mpc_period, 0.01, 1.0);
+  out.step_time = walk.numberOr("step_time", out.step_time, 0.02, 10.0);
+  if (!isMultiple(out.step_time, out.mpc_period) ||
+      std::lround(out.step_time / out.mpc_period) < 2) {
+    walk.fail("step_time", "must be a whole multiple (at least 2) of mpc_period");
+  }
+  out.horizon = walk.has("horizon") ? walk.integer("horizon", 2, 100) : out.horizon;
+  if (out.horizon < 2 * std::lround(out.step_time / out.mpc_period)) {
+    walk.fail("horizon", "must cover two steps (2 step_time / mpc_period samples)");
+  }
+  out.velocity_weight = walk.numberOr("velocity_weight", out.velocity_weight, 0.0, 1e6);
+  out.zmp_weight = walk.numberOr("zmp_weight", out.zmp_weight, 0.0, 1e6);
+  out.jerk_weight = walk.numberOr("jerk_weight", out.jerk_weight, 1e-12, 1e6);
+  out.zmp_margin_x = walk.numberOr("zmp_margin_x", out.zmp_margin_x, 0.0, 0.1);
+  out.zmp_margin_y = walk.numberOr("zmp_margin_y", out.zmp_margin_y, 0.0, 0.06);
+  if (walk.has("com_height")) {
+    out.com_height = walk.number("com_height", 0.1, 3.0);
+  }
+  if (walk.has("feet_distance")) {
+    out.feet_distance = walk.number("feet_distance", 0.0, 1.0);
+  }
+  if (walk.has("com_feedback")) {
+    const std::string feedback = walk.choice("com_feedback", {"model", "measured", "none"});
+    out.com_feedback = feedback == "model"      ? ComFeedback::kModel
+                       : feedback == "measured" ? ComFeedback::kMeasured
+                                                : ComFeedback::kNone;
+  }
+  return out;
+}
+
 Tasks readTasks(const config::YamlReader& tasks) {
   Tasks out;
   if (tasks.has("com_sway")) {
@@ -158,6 +224,12 @@ Tasks readTasks(const config::YamlReader& tasks) {
   }
   if (tasks.has("foot_lift")) {
     out.foot_lift = readFootLift(tasks.child("foot_lift"));
+  }
+  if (tasks.has("walk")) {
+    if (out.com_sway || out.foot_lift) {
+      tasks.fail("walk", "cannot be combined with com_sway or foot_lift (both drive the CoM)");
+    }
+    out.walk = readWalk(tasks.child("walk"));
   }
   return out;
 }
@@ -179,6 +251,14 @@ std::string resolveAgainst(const std::string& file, const std::string& relative)
 }
 
 }  // namespace
+
+double Walk::segmentsDuration() const {
+  double total = 0.0;
+  for (const WalkSegment& segment : segments) {
+    total += segment.duration;
+  }
+  return total;
+}
 
 int Scenario::stepsPerTick() const {
   return static_cast<int>(std::lround(control_period / physics.timestep));
@@ -215,7 +295,21 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   scenario.controller.mode =
       scenario.mode == "torque" ? wbc::ControlMode::kTorque : wbc::ControlMode::kPosition;
   if (reader.has("tasks")) {
-    scenario.tasks = readTasks(reader.child("tasks"));
+    const config::YamlReader tasks = reader.child("tasks");
+    scenario.tasks = readTasks(tasks);
+    if (const auto& walk = scenario.tasks.walk) {
+      const config::YamlReader walk_reader = tasks.child("walk");
+      if (!isMultiple(walk->mpc_period, scenario.control_period)) {
+        walk_reader.fail("mpc_period", "must be a whole multiple of control.period");
+      }
+      // The old support foot's contact ramps out during the step's double support (one MPC
+      // period); a longer ramp would still hold the foot down when its swing starts.
+      if (scenario.controller.contact_ramp_time > walk->mpc_period + 1e-9) {
+        walk_reader.fail("mpc_period",
+                         "the double support (one mpc_period) must be at least "
+                         "controller.contact_ramp_time");
+      }
+    }
   }
   if (reader.has("criteria")) {
     scenario.criteria = readCriteria(reader.child("criteria"));

@@ -27,6 +27,11 @@ struct Criteria {
   // N, allowed excess of a foot's measured normal-force change over one control tick beyond
   // what the contact ramp allows in that time (contact impacts, servo ripple).
   double force_jump_tolerance = 10.0;
+  // Walks only: per segment, every non-zero component of the reference velocity is met by
+  // the mean measured one within this share of it.
+  double max_velocity_error_ratio = 0.1;
+  double max_foot_slip = 0.01;         // m, sole displacement while in contact, per stance
+  double max_final_com_offset = 0.01;  // m, final CoM (x-y) from the centre of the soles
 };
 
 // What a run writes besides summary.json.
@@ -75,11 +80,61 @@ struct FootLift {
   double support_offset = 0.0;  // m, CoM target's lateral offset from the support sole centre
 };
 
+// One piece of a walk's velocity reference, held for `duration` s.
+struct WalkSegment {
+  // Walking frame: forward vx, leftward vy (m/s) and yaw rate (rad/s).
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  double duration = 1.0;  // s
+  double measure = 0.5;   // s at the end of the segment over which the mean velocity is taken
+};
+
+// A push on the torso: a constant world force over [start, start + duration).
+struct WalkPush {
+  Eigen::Vector3d force_world = Eigen::Vector3d::Zero();  // N
+  double start = 0.0;                                     // s
+  double duration = 0.1;                                  // s
+};
+
+// Where the walk's CoM measurement fed to the pattern generator comes from.
+enum class ComFeedback {
+  kModel,     // the controller's integrated model (what the CoM task tracks)
+  kMeasured,  // the simulator's state
+  kNone,      // open loop: the plan's own CoM
+};
+
+// Walking from a velocity reference (docs/scenario.md, tasks.walk): the Herdt MPC pattern
+// generator drives the controller's CoM, feet, contacts and torso yaw.
+struct Walk {
+  double start = 0.5;  // s, the first segment begins here; the reference is zero before
+  std::vector<WalkSegment> segments;
+  std::optional<WalkPush> push;
+  double step_height = 0.05;  // m, swing apex
+  double step_time = 0.8;     // s, a step: single support, then one mpc_period of double support
+  double mpc_period = 0.1;    // s, T
+  int horizon = 16;           // N samples
+  // m, the MPC's security margins inside the sole along its length and its width.
+  double zmp_margin_x = 0.02;
+  double zmp_margin_y = 0.02;
+  // The MPC's cost weights (Herdt et al. 2010): α velocity tracking, β ZMP centring on the
+  // footsteps, γ jerk.
+  double velocity_weight = 1.0;
+  double zmp_weight = 1e-6;
+  double jerk_weight = 1e-5;
+  std::optional<double> com_height;     // m above the floor; default: the half-sitting CoM's
+  std::optional<double> feet_distance;  // m, nearest lateral sole-centre distance; default:
+                                        // the initial stance's
+  ComFeedback com_feedback = ComFeedback::kModel;
+
+  // Total time of the segments, s.
+  [[nodiscard]] double segmentsDuration() const;
+};
+
 // The scripted references of a run; each part is optional.
 struct Tasks {
   std::optional<ComSway> com_sway;
   std::optional<Reach> reach;
   std::optional<FootLift> foot_lift;
+  std::optional<Walk> walk;
 };
 
 // A scenario file, validated (schema in docs/scenario.md).

@@ -10,6 +10,8 @@
 
 #include "servowalk/app/reference_plan.hpp"
 #include "servowalk/app/run_metrics.hpp"
+#include "servowalk/app/walk_metrics.hpp"
+#include "servowalk/app/walk_plan.hpp"
 #include "servowalk/config/load_error.hpp"
 #include "servowalk/model/center_of_mass.hpp"
 #include "servowalk/model/crba.hpp"
@@ -136,8 +138,10 @@ std::vector<std::string> extraColumns() {
     }
   }
   for (const char* column :
-       {"qp_left_fz", "qp_right_fz", "qp_fallback", "tick_us", "right_hand_x", "right_hand_y",
-        "right_hand_z", "left_hand_x", "left_hand_y", "left_hand_z"}) {
+       {"qp_left_fz", "qp_right_fz", "qp_zmp_x", "qp_zmp_y", "qp_fallback", "tick_us",
+        "right_hand_x", "right_hand_y", "right_hand_z", "left_hand_x", "left_hand_y", "left_hand_z",
+        "left_foot_ref_x", "left_foot_ref_y", "left_foot_ref_z", "right_foot_ref_x",
+        "right_foot_ref_y", "right_foot_ref_z"}) {
     out.emplace_back(column);
   }
   return out;
@@ -164,6 +168,17 @@ class ControlLoop {
     simulation_.setState(measured_.q, measured_.v);
     controller_.reset(measured_, 0.0);
     plan_.start(controller_, scenario.controller.hand.weight);
+    if (const auto& walk = scenario.tasks.walk) {
+      walk_.emplace(*walk, scenario.control_period);
+      walk_->start(controller_);
+      std::vector<double> starts;
+      for (int i = 0; i < static_cast<int>(walk->segments.size()); ++i) {
+        starts.push_back(walk_->segmentStart(i));
+      }
+      const int max_stances = 2 * static_cast<int>(scenario.duration / walk->step_time) + 8;
+      walk_metrics_.emplace(*walk, starts, max_stances);
+      torso_body_ = module.model.frames[module.torso].body;
+    }
     const double weight = module.model.totalMass() * module.model.gravity.norm();
     contact_ramp_step_ =
         1.5 * weight * scenario.control_period / scenario.controller.contact_ramp_time;
@@ -176,6 +191,13 @@ class ControlLoop {
     const double time = tick * scenario_.control_period;
     simulation_.state(measured_.q, measured_.v);
     plan_.apply(controller_, time);
+    if (walk_) {
+      if (scenario_.tasks.walk->com_feedback == ComFeedback::kMeasured) {
+        updateMeasuredModel();
+      }
+      walk_->apply(controller_, time, data_.p_world_com, data_.v_world_com);
+      simulation_.setExternalForce(torso_body_, walk_->pushAt(time));
+    }
     const Clock::time_point start = Clock::now();
     const wbc::Command& command = controller_.tick(measured_, time);
     const double tick_us = microseconds(Clock::now() - start);
@@ -235,6 +257,9 @@ class ControlLoop {
     summary.reach = reach_errors_;
     summary.max_contact_force_step_n = max_force_step_;
     summary.contact_ramp_step_n = contact_ramp_step_;
+    if (walk_) {
+      summary.walk = walk_metrics_->result(walk_->generator().steps(), walk_->mpcFailures());
+    }
     summary.failures = failures(summary);
     summary.success = summary.failures.empty();
     return summary;
@@ -271,6 +296,15 @@ class ControlLoop {
       ++sway_samples_;
     }
     measureReach(time);
+    if (walk_) {
+      const std::array<Eigen::Vector2d, 2> soles{
+          model::framePlacement(module_.model, data_, module_.left_foot.frame).p.head<2>(),
+          model::framePlacement(module_.model, data_, module_.right_foot.frame).p.head<2>()};
+      // The torso's yaw: its task follows the heading, while the pelvis swings with the steps.
+      const Eigen::Matrix3d& R = model::framePlacement(module_.model, data_, module_.torso).R;
+      walk_metrics_->addTick(time, std::atan2(R(1, 0), R(0, 0)), data_.p_world_com, soles,
+                             {walk_->plannedContact(0), walk_->plannedContact(1)});
+    }
     return contacts;
   }
 
@@ -301,7 +335,7 @@ class ControlLoop {
 
   void fillExtra(const wbc::Command& command, double tick_us) {
     int k = 0;
-    extra_.head<3>() = plan_.comReference();
+    extra_.head<3>() = controller_.com().referencePosition();
     k += 3;
     for (int i = 0; i < static_cast<int>(kTasks.size()); ++i) {
       const auto [error, rotation] = errorNorms(taskAt(controller_, i), kTasks[i].frame);
@@ -313,10 +347,27 @@ class ControlLoop {
     const wbc::WholeBodyQp& qp = controller_.qp();
     extra_[k++] = qp.contactWrench(0)[2];
     extra_[k++] = qp.contactWrench(1)[2];
+    // The ZMP of the QP's contact wrenches on the controller's model (floor at z = 0).
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+    for (int c = 0; c < 2; ++c) {
+      const model::Vector6d wrench = qp.contactWrench(c);
+      const int frame = c == 0 ? module_.left_foot.frame : module_.right_foot.frame;
+      const Eigen::Vector3d p = model::framePlacement(module_.model, controller_.data(), frame).p;
+      force += wrench.head<3>();
+      moment += wrench.tail<3>() + p.cross(Eigen::Vector3d(wrench.head<3>()));
+    }
+    const bool loaded = force.z() > sim::FootContactSensor::kMinNormalForce;
+    extra_[k++] = loaded ? -moment.y() / force.z() : 0.0;
+    extra_[k++] = loaded ? moment.x() / force.z() : 0.0;
     extra_[k++] = command.fallback ? 1.0 : 0.0;
     extra_[k++] = tick_us;
     for (const int frame : {module_.right_hand, module_.left_hand}) {
       extra_.segment<3>(k) = model::framePlacement(module_.model, data_, frame).p;
+      k += 3;
+    }
+    for (const wbc::Foot foot : {wbc::Foot::kLeft, wbc::Foot::kRight}) {
+      extra_.segment<3>(k) = controller_.foot(foot).reference().p;
       k += 3;
     }
   }
@@ -330,7 +381,11 @@ class ControlLoop {
     if (summary.diverged) {
       out.push_back("the physics diverged at t = " + seconds(summary.sim_time_s));
     }
-    if (summary.com_drift_m > criteria.max_com_drift) {
+    if (summary.walk) {
+      walkFailures(*summary.walk, out);
+    }
+    // A walk moves the CoM on purpose: the drift criterion is a standing one.
+    if (!summary.walk && summary.com_drift_m > criteria.max_com_drift) {
       out.push_back("CoM drift " + millimetres(summary.com_drift_m) + " > " +
                     millimetres(criteria.max_com_drift));
     }
@@ -360,6 +415,43 @@ class ControlLoop {
     return out;
   }
 
+  void walkFailures(const WalkResult& walk, std::vector<std::string>& out) const {
+    const Criteria& criteria = scenario_.criteria;
+    constexpr const char* kAxes[3] = {"vx", "vy", "yaw rate"};
+    for (std::size_t i = 0; i < walk.segments.size(); ++i) {
+      const WalkSegmentResult& segment = walk.segments[i];
+      if (!segment.measured) {
+        continue;
+      }
+      for (int axis = 0; axis < 3; ++axis) {
+        const double reference = segment.reference[axis];
+        if (std::abs(reference) < 1e-9) {
+          continue;
+        }
+        const double error = std::abs(segment.mean_velocity[axis] - reference);
+        if (error > criteria.max_velocity_error_ratio * std::abs(reference)) {
+          std::ostringstream what;
+          what << "segment " << i + 1 << ": mean " << kAxes[axis] << " "
+               << segment.mean_velocity[axis] << " vs reference " << reference << " (error > "
+               << criteria.max_velocity_error_ratio * 100.0 << " %)";
+          out.push_back(what.str());
+        }
+      }
+    }
+    if (walk.max_foot_slip_m > criteria.max_foot_slip) {
+      out.push_back("foot slip " + millimetres(walk.max_foot_slip_m) + " > " +
+                    millimetres(criteria.max_foot_slip));
+    }
+    if (walk.final_com_offset_m > criteria.max_final_com_offset) {
+      out.push_back("final CoM offset from the feet centre " +
+                    millimetres(walk.final_com_offset_m) + " > " +
+                    millimetres(criteria.max_final_com_offset));
+    }
+    if (walk.mpc_failures > 0) {
+      out.push_back(std::to_string(walk.mpc_failures) + " MPC failures");
+    }
+  }
+
   void reachFailures(const RunSummary& summary, std::vector<std::string>& out) const {
     const Criteria& criteria = scenario_.criteria;
     const std::size_t planned = plan_.reachCheckpoints().size();
@@ -384,6 +476,9 @@ class ControlLoop {
   sim::Simulation& simulation_;
   wbc::WholeBodyController controller_;
   ReferencePlan plan_;
+  std::optional<WalkPlan> walk_;
+  std::optional<WalkMetrics> walk_metrics_;
+  int torso_body_ = 0;
   sim::PositionControl position_;
   sim::TorqueControl torque_;
   sim::FootContactSensor sensor_;

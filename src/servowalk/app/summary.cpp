@@ -73,6 +73,36 @@ std::string reachErrors(const std::vector<ReachError>& reach) {
   return out + (reach.empty() ? "]" : "\n  ]");
 }
 
+std::string vector3(const Eigen::Vector3d& v) {
+  return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+}
+
+std::string walkResult(const std::optional<WalkResult>& walk) {
+  if (!walk) {
+    return "null";
+  }
+  std::string out = "{\n    \"steps\": " + std::to_string(walk->steps) +
+                    ",\n    \"mpc_failures\": " + std::to_string(walk->mpc_failures) +
+                    ",\n    \"segments\": [";
+  for (std::size_t i = 0; i < walk->segments.size(); ++i) {
+    const WalkSegmentResult& segment = walk->segments[i];
+    out += std::string(i == 0 ? "\n" : ",\n") +
+           "      {\"reference\": " + vector3(segment.reference) + ", \"window_s\": [" +
+           number(segment.window_start_s) + ", " + number(segment.window_end_s) +
+           "], \"measured\": " + boolean(segment.measured) +
+           ", \"mean_velocity\": " + vector3(segment.mean_velocity) +
+           ", \"error\": " + vector3(segment.mean_velocity - segment.reference) + "}";
+  }
+  out += walk->segments.empty() ? "]" : "\n    ]";
+  out += ",\n    \"max_foot_slip_m\": " + number(walk->max_foot_slip_m);
+  out += ",\n    \"foot_slip_m\": [";
+  for (std::size_t i = 0; i < walk->foot_slip_m.size(); ++i) {
+    out += (i == 0 ? "" : ", ") + number(walk->foot_slip_m[i]);
+  }
+  out += "],\n    \"final_com_offset_m\": " + number(walk->final_com_offset_m) + "\n  }";
+  return out;
+}
+
 }  // namespace
 
 void writeSummaryJson(const RunSummary& s, const std::string& path) {
@@ -101,6 +131,7 @@ void writeSummaryJson(const RunSummary& s, const std::string& path) {
        << "  \"max_contact_force_step_n\": " << number(s.max_contact_force_step_n) << ",\n"
        << "  \"contact_ramp_step_n\": " << number(s.contact_ramp_step_n) << ",\n"
        << "  \"reach\": " << reachErrors(s.reach) << ",\n"
+       << "  \"walk\": " << walkResult(s.walk) << ",\n"
        << "  \"tasks\": " << taskErrors(s.tasks) << "\n}\n";
   std::ofstream out(path);
   out << json.str();

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "servowalk/app/run_metrics.hpp"
+#include "servowalk/app/walk_metrics.hpp"
 
 namespace servowalk::app {
 
@@ -51,6 +52,7 @@ struct RunSummary {
   // contact ramp allows over one tick (N).
   double max_contact_force_step_n = 0.0;
   double contact_ramp_step_n = 0.0;
+  std::optional<WalkResult> walk;  // tasks.walk's figures; null without a walk
 };
 
 // Writes `summary` as JSON to `path`; throws std::runtime_error naming the path on failure.

@@ -99,4 +99,12 @@ StepStatus Simulation::step(const Eigen::Ref<const Eigen::VectorXd>& ctrl) {
   return StepStatus::kOk;
 }
 
+void Simulation::setExternalForce(int body, const Eigen::Vector3d& force_world) {
+  double* wrench = data_->xfrc_applied + 6 * (body + 1);
+  for (int i = 0; i < 3; ++i) {
+    wrench[i] = force_world[i];
+    wrench[3 + i] = 0.0;
+  }
+}
+
 }  // namespace servowalk::sim

@@ -46,6 +46,9 @@ class Simulation {
   // One physics step with actuator controls `ctrl` (size nu; joint torques, N m or N, which
   // MuJoCo clamps to ±tau_max). Allocation-free.
   StepStatus step(const Eigen::Ref<const Eigen::VectorXd>& ctrl);
+  // An external force (N, world axes) on our body `body` at its centre of mass, applied by
+  // every following step until changed (MuJoCo's xfrc_applied; body 0 is MuJoCo's body 1).
+  void setExternalForce(int body, const Eigen::Vector3d& force_world);
 
   [[nodiscard]] const mjModel_* mujocoModel() const { return model_.get(); }
   [[nodiscard]] mjData_* mujocoData() { return data_.get(); }

@@ -186,12 +186,22 @@ void WalkingPatternGenerator::planSwing() {
   if (remaining <= 1e-9) {
     return;
   }
-  FootReference current = references_.feet[index(next_.side)];
+  // The swing's state now, from the quintics being replaced: the references of the last tick
+  // are one tick old, and starting from them would step the foot back by its motion over a tick
+  // at every sample.
+  FootReference current;
   if (samples_in_step_ == 0) {
     const Footstep& start = feet_[index(next_.side)];
-    current = FootReference{};
     current.position << start.position, 0.0;
     current.yaw = start.yaw;
+  } else {
+    const double t = now - swing_plan_time_;
+    current.position << swing_[0].position(t), swing_[1].position(t), 0.0;
+    current.velocity << swing_[0].velocity(t), swing_[1].velocity(t), 0.0;
+    current.acceleration << swing_[0].acceleration(t), swing_[1].acceleration(t), 0.0;
+    current.yaw = swing_[2].position(t);
+    current.yaw_rate = swing_[2].velocity(t);
+    current.yaw_acceleration = swing_[2].acceleration(t);
   }
   swing_[0] = Quintic(current.position.x(), current.velocity.x(), current.acceleration.x(),
                       next_.position.x(), 0.0, 0.0, remaining);

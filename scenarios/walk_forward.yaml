@@ -1,0 +1,47 @@
+# Walking forward at 0.2 m/s for 10 s, then stopping (issue 6, demo 1): the Herdt MPC pattern
+# generator plans the CoM and the footsteps from the velocity reference, the whole-body
+# controller follows them. Success: no fall, no QP or MPC failure, the ZMP (from the contact
+# forces) inside the support polygon, the mean forward velocity over the last 6 s of the
+# segment within 10 % of the reference, each foot slipping less than 1 cm while in contact,
+# and the robot standing at the end with its CoM within 1 cm of the centre of its soles.
+# Known failure: the force-jump criterion (see docs/scenario.md, walking).
+# Schema: docs/scenario.md.
+robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
+mode: position                          # position | torque
+duration: 15.0                          # s: 0.5 standing, 10 walking, 2 steps to stop, centring
+physics:
+  timestep: 0.001                       # s
+  integrator: Euler                     # Euler | RK4 | implicit
+control:
+  period: 0.005                         # s, 200 Hz
+initial:
+  posture: half_sitting
+controller:
+  contact_ramp_time: 0.1                # s, one MPC period: the double support of a step
+  # The posture task's damping (2 sqrt(K) q_dot) opposes the leg motion that walking needs:
+  # at the default weight 10 it pulls the model's CoM 2-5 mm off its plan in single support,
+  # which at CoM stiffness 1000 moves the ZMP by centimetres (onto the sole's edge: the robot
+  # rolled and fell after 7 steps). At 0.1 the CoM error stays below 0.2 mm.
+  posture: {stiffness: 1.0, weight: 0.1}
+tasks:
+  walk:
+    start: 0.5                          # s
+    segments:
+      - {velocity: [0.2, 0.0, 0.0], duration: 10.0, measure: 6.0}   # m/s, m/s, rad/s; s
+    step_height: 0.05                   # m
+    step_time: 0.8                      # s: 0.7 single + 0.1 double support
+    mpc_period: 0.1                     # s
+    horizon: 16                         # samples
+    zmp_margin_x: 0.02                  # m, MPC's ZMP margin inside the sole, along its length
+    zmp_margin_y: 0.02                  # m, across
+    com_feedback: model                 # model | measured | none
+criteria:
+  min_zmp_margin: 0.0                   # m
+  max_qp_failures: 0
+  max_velocity_error_ratio: 0.1
+  max_foot_slip: 0.01                   # m
+  max_final_com_offset: 0.01            # m
+outputs:
+  log: true
+  scene: true
+  progress: true
