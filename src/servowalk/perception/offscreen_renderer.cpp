@@ -131,14 +131,7 @@ void OffscreenRenderer::render(sim::Simulation& simulation, int camera_id) {
 vision::PinholeCamera OffscreenRenderer::intrinsics(const sim::Simulation& simulation,
                                                     int camera_id) const {
   const double fovy_rad = simulation.mujocoModel()->cam_fovy[camera_id] * std::numbers::pi / 180.0;
-  vision::PinholeCamera camera;
-  camera.width = width_;
-  camera.height = height_;
-  camera.fy = 0.5 * height_ / std::tan(0.5 * fovy_rad);
-  camera.fx = camera.fy;
-  camera.cx = 0.5 * (width_ - 1);
-  camera.cy = 0.5 * (height_ - 1);
-  return camera;
+  return vision::PinholeCamera::fromVerticalFieldOfView(width_, height_, fovy_rad);
 }
 
 }  // namespace servowalk::perception

@@ -19,6 +19,8 @@ struct PinholeCamera {
 
   // Intrinsics from the image size and the horizontal field of view (rad).
   static PinholeCamera fromFieldOfView(int width, int height, double hfov);
+  // The same from the vertical field of view (rad), as MuJoCo states a camera's.
+  static PinholeCamera fromVerticalFieldOfView(int width, int height, double vfov);
   static PinholeCamera fromSpec(const model::CameraSpec& spec) {
     return fromFieldOfView(spec.width, spec.height, spec.hfov);
   }
