@@ -17,22 +17,6 @@ namespace {
 constexpr double kStep = 1e-6;
 constexpr double kFdTolerance = 1e-6;
 
-Eigen::VectorXd randomVector(int n, std::mt19937& rng) {
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  Eigen::VectorXd v(n);
-  for (int i = 0; i < n; ++i) {
-    v[i] = gauss(rng);
-  }
-  return v;
-}
-
-Eigen::VectorXd stepped(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                        double t) {
-  Eigen::VectorXd out(model.nq);
-  integrate(model, q, t * v, out);
-  return out;
-}
-
 Model withRandomArmature(Model model, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(0.0, 0.2);
   for (int i = 6; i < model.nv; ++i) {
@@ -49,8 +33,8 @@ TEST_P(DynamicsTest, RneaEqualsMassMatrixTimesAccelerationPlusNonlinearEffects) 
   Data data(model);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(model, rng);
-    const Eigen::VectorXd v = randomVector(model.nv, rng);
-    const Eigen::VectorXd a = randomVector(model.nv, rng);
+    const Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
+    const Eigen::VectorXd a = testing::gaussianVector(model.nv, rng);
     forwardKinematics(model, data, q, v);
     crba(model, data);
     nonLinearEffects(model, data);
@@ -78,7 +62,7 @@ TEST_P(DynamicsTest, KineticEnergyEqualsSumOverBodies) {
   const Model model = withRandomArmature(named().model, rng);
   Data data(model);
   for (int trial = 0; trial < 20; ++trial) {
-    const Eigen::VectorXd v = randomVector(model.nv, rng);
+    const Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
     forwardKinematics(model, data, randomConfiguration(model, rng), v);
     crba(model, data);
     double energy = 0.5 * v.dot(model.armature.cwiseProduct(v));
@@ -112,9 +96,10 @@ TEST_P(DynamicsTest, GravityTermIsGradientOfPotentialEnergy) {
     const Eigen::VectorXd g = data.nle;
     for (int k = 0; k < model.nv; ++k) {
       const Eigen::VectorXd e = Eigen::VectorXd::Unit(model.nv, k);
-      const double expected = (potentialEnergy(model, data, stepped(model, q, e, kStep)) -
-                               potentialEnergy(model, data, stepped(model, q, e, -kStep))) /
-                              (2 * kStep);
+      const double expected =
+          (potentialEnergy(model, data, testing::stepped(model, q, e, kStep)) -
+           potentialEnergy(model, data, testing::stepped(model, q, e, -kStep))) /
+          (2 * kStep);
       ASSERT_NEAR(g[k], expected, kFdTolerance * (1.0 + std::abs(expected)))
           << named().name << " trial " << trial << " dof " << k;
     }
@@ -133,10 +118,10 @@ TEST_P(DynamicsTest, VelocityTermsConserveEnergy) {
   };
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(model, rng);
-    const Eigen::VectorXd v = randomVector(model.nv, rng);
-    const double vMdot_v =
-        (quadratic(stepped(model, q, v, kStep), v) - quadratic(stepped(model, q, v, -kStep), v)) /
-        (2 * kStep);
+    const Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
+    const double vMdot_v = (quadratic(testing::stepped(model, q, v, kStep), v) -
+                            quadratic(testing::stepped(model, q, v, -kStep), v)) /
+                           (2 * kStep);
     forwardKinematics(model, data, q, v);
     nonLinearEffects(model, data);
     EXPECT_NEAR(v.dot(data.nle), 0.5 * vMdot_v, kFdTolerance * (1.0 + std::abs(vMdot_v)))

@@ -17,29 +17,13 @@ namespace {
 constexpr double kStep = 1e-6;
 constexpr double kTolerance = 1e-6;
 
-Eigen::VectorXd randomVelocity(const Model& model, std::mt19937& rng) {
-  std::normal_distribution<double> gauss(0.0, 1.0);
-  Eigen::VectorXd v(model.nv);
-  for (int i = 0; i < model.nv; ++i) {
-    v[i] = gauss(rng);
-  }
-  return v;
-}
-
-Eigen::VectorXd step(const Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                     double t) {
-  Eigen::VectorXd out(model.nq);
-  integrate(model, q, t * v, out);
-  return out;
-}
-
 // The frame's velocity (in `reference`) estimated from its placements at q ⊖ εv and q ⊕ εv.
 Vector6d velocityByDifferences(const Model& model, Data& data, int frame, Reference reference,
                                const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv);
-  forwardKinematics(model, data, step(model, q, v, kStep), zero);
+  forwardKinematics(model, data, testing::stepped(model, q, v, kStep), zero);
   const SE3 plus = framePlacement(model, data, frame);
-  forwardKinematics(model, data, step(model, q, v, -kStep), zero);
+  forwardKinematics(model, data, testing::stepped(model, q, v, -kStep), zero);
   const SE3 minus = framePlacement(model, data, frame);
   forwardKinematics(model, data, q, zero);
   const SE3 now = framePlacement(model, data, frame);
@@ -95,7 +79,7 @@ TEST_P(KinematicsTest, FrameVelocityIsJacobianTimesVelocity) {
   Data data(model);
   std::mt19937 rng(12);
   const Eigen::VectorXd q = randomConfiguration(model, rng);
-  const Eigen::VectorXd v = randomVelocity(model, rng);
+  const Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
   for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
     for (Reference ref : {Reference::kLocal, Reference::kLocalWorldAligned}) {
       const Vector6d Jv = jacobianTimes(model, data, f, ref, q, v);
@@ -111,12 +95,12 @@ TEST_P(KinematicsTest, FrameJdotQdotMatchesFiniteDifferences) {
   std::mt19937 rng(seed);
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(model, rng);
-    const Eigen::VectorXd v = randomVelocity(model, rng);
+    const Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
     for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
       for (Reference ref : {Reference::kLocal, Reference::kLocalWorldAligned}) {
         const Vector6d expected =
-            (jacobianTimes(model, data, f, ref, step(model, q, v, kStep), v) -
-             jacobianTimes(model, data, f, ref, step(model, q, v, -kStep), v)) /
+            (jacobianTimes(model, data, f, ref, testing::stepped(model, q, v, kStep), v) -
+             jacobianTimes(model, data, f, ref, testing::stepped(model, q, v, -kStep), v)) /
             (2 * kStep);
         forwardKinematics(model, data, q, v);
         const Vector6d actual = frameJdotQdot(model, data, f, ref);
@@ -134,8 +118,8 @@ TEST_P(KinematicsTest, AccelerationPassGivesJacobianTimesAccelerationPlusBias) {
   Data data(model);
   std::mt19937 rng(14);
   const Eigen::VectorXd q = randomConfiguration(model, rng);
-  const Eigen::VectorXd v = randomVelocity(model, rng);
-  const Eigen::VectorXd a = randomVelocity(model, rng);
+  const Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
+  const Eigen::VectorXd a = testing::gaussianVector(model.nv, rng);
   Matrix6Xd J(6, model.nv);
   for (int f = 0; f < static_cast<int>(model.frames.size()); ++f) {
     forwardKinematics(model, data, q, v);
@@ -161,7 +145,7 @@ TEST_P(KinematicsTest, ComJacobianAndBiasMatchFiniteDifferences) {
   std::mt19937 rng(seed);
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(model, rng);
-    const Eigen::VectorXd v = randomVelocity(model, rng);
+    const Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
     forwardKinematics(model, data, q, v);
     centerOfMass(model, data);
     const Eigen::Matrix3Xd J_com = data.J_com;
@@ -169,8 +153,8 @@ TEST_P(KinematicsTest, ComJacobianAndBiasMatchFiniteDifferences) {
     EXPECT_LT((data.v_world_com - J_com * v).norm(), 1e-10 * (1.0 + data.v_world_com.norm()));
     for (int k = 0; k < model.nv; ++k) {
       const Eigen::VectorXd e = Eigen::VectorXd::Unit(model.nv, k);
-      const Eigen::Vector3d expected = (comAt(model, data, step(model, q, e, kStep)) -
-                                        comAt(model, data, step(model, q, e, -kStep))) /
+      const Eigen::Vector3d expected = (comAt(model, data, testing::stepped(model, q, e, kStep)) -
+                                        comAt(model, data, testing::stepped(model, q, e, -kStep))) /
                                        (2 * kStep);
       ASSERT_LT((J_com.col(k) - expected).norm(), kTolerance * (1.0 + expected.norm()))
           << named().name << " seed " << seed << " column " << k;
@@ -180,9 +164,9 @@ TEST_P(KinematicsTest, ComJacobianAndBiasMatchFiniteDifferences) {
       centerOfMass(model, data);
       return Eigen::Vector3d(data.J_com * v);
     };
-    const Eigen::Vector3d expected =
-        (comVelocity(step(model, q, v, kStep)) - comVelocity(step(model, q, v, -kStep))) /
-        (2 * kStep);
+    const Eigen::Vector3d expected = (comVelocity(testing::stepped(model, q, v, kStep)) -
+                                      comVelocity(testing::stepped(model, q, v, -kStep))) /
+                                     (2 * kStep);
     ASSERT_LT((bias - expected).norm(), kTolerance * (1.0 + expected.norm()))
         << named().name << " seed " << seed;
   }
@@ -193,7 +177,7 @@ TEST_P(KinematicsTest, IntegrateThenDifferenceReturnsTheVelocity) {
   std::mt19937 rng(16);
   for (int trial = 0; trial < 20; ++trial) {
     const Eigen::VectorXd q = randomConfiguration(model, rng);
-    Eigen::VectorXd v = randomVelocity(model, rng);
+    Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
     // The logarithm inverts the exponential only for rotations of angle below π.
     if (v.segment<3>(3).norm() > 3.0) {
       v.segment<3>(3) *= 3.0 / v.segment<3>(3).norm();
@@ -212,7 +196,7 @@ TEST_P(KinematicsTest, IntegrateFollowsTheBodyVelocity) {
   const Model& model = named().model;
   std::mt19937 rng(17);
   const Eigen::VectorXd q = randomConfiguration(model, rng);
-  const Eigen::VectorXd v = randomVelocity(model, rng);
+  const Eigen::VectorXd v = testing::gaussianVector(model.nv, rng);
   const double dt = 1e-7;
   Eigen::VectorXd q1(model.nq);
   integrate(model, q, dt * v, q1);

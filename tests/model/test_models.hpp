@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "random_urdf.hpp"
+#include "servowalk/model/configuration.hpp"
 #include "servowalk/model/urdf_loader.hpp"
 
 namespace servowalk::testing {
@@ -29,6 +30,24 @@ inline std::vector<NamedModel> testModels() {
                       model::parseUrdf(randomTreeUrdf(seed, 18), "random")});
   }
   return models;
+}
+
+// n independent standard normal samples.
+inline Eigen::VectorXd gaussianVector(int n, std::mt19937& rng) {
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  Eigen::VectorXd v(n);
+  for (int i = 0; i < n; ++i) {
+    v[i] = gauss(rng);
+  }
+  return v;
+}
+
+// q ⊕ t v: the configuration after moving at the constant velocity v for time t.
+inline Eigen::VectorXd stepped(const model::Model& model, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& v, double t) {
+  Eigen::VectorXd out(model.nq);
+  model::integrate(model, q, t * v, out);
+  return out;
 }
 
 // A test parameterised by the index of a model of testModels(), loaded once per suite.

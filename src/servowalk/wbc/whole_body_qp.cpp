@@ -36,8 +36,6 @@ WholeBodyQp::WholeBodyQp(const model::Model& model, std::vector<ContactSurface> 
     contacts_.push_back(std::move(c));
   }
   solver_.options().max_iterations = settings.max_iterations;
-  const qp::Dimensions dims = dimensionsFor(model, contactCount());
-  warm_start_.reserve(dims.variables + dims.equalities + dims.inequalities);
 }
 
 int WholeBodyQp::addTask(Task& task, const TaskGains& gains) {
@@ -71,8 +69,8 @@ qp::Status WholeBodyQp::solve(const model::Model& model, const model::Data& data
   buildContacts(model, data);
   buildDynamics(model, data);
   buildBounds(model, q, v, dt);
-  warm_start_.assign(solver_.result().active_set.begin(), solver_.result().active_set.end());
-  const qp::Result& result = solver_.solve(problem_, warm_start_);
+  // Warm start from the previous tick's active set (the solver allows this aliasing).
+  const qp::Result& result = solver_.solve(problem_, solver_.result().active_set);
   if (result.status == qp::Status::kOptimal) {
     extractSolution(model, data);
   }

@@ -92,7 +92,6 @@ class WholeBodyQp {
   JointLimitDamper damper_;
   qp::Problem problem_;
   qp::DualActiveSetSolver solver_;
-  std::vector<qp::ActiveConstraint> warm_start_;
   Eigen::VectorXd desired_;     // scratch: the constant part of one task's residual
   Eigen::MatrixXd weighted_J_;  // scratch: W J of one task
   Eigen::VectorXd qdd_;
