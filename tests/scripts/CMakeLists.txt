@@ -1,0 +1,6 @@
+# scripts/plot_run.py on a short stand run of the servowalk binary and on a synthetic
+# visual-servoing log (plot_run_test.sh).
+add_test(NAME plot_run
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/plot_run_test.sh" "$<TARGET_FILE:servowalk>"
+          "${PROJECT_SOURCE_DIR}")
+set_tests_properties(plot_run PROPERTIES TIMEOUT 300)
