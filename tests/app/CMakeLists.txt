@@ -4,3 +4,5 @@ add_dependencies(app_cli_test servowalk)
 
 servowalk_add_test(app_test SOURCES scenario_test.cpp run_metrics_test.cpp reference_plan_test.cpp
   LIBS servowalk_app)
+
+servowalk_add_test(app_visual_test SOURCES visual_scenario_test.cpp LIBS servowalk_app)

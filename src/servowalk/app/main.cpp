@@ -78,6 +78,7 @@ void printOutcome(const RunSummary& summary, const std::string& out_dir) {
 // Loads everything the run needs; throws config::LoadError (or another exception) on bad input.
 std::optional<ScenarioRunner> prepare(const RunArguments& arguments, Scenario& scenario) {
   scenario = servowalk::app::loadScenario(arguments.scenario, arguments.overrides);
+  scenario.outputs.dir = arguments.out_dir;
   std::optional<ScenarioRunner> runner(std::in_place, scenario);
   createOutDir(arguments.out_dir);
   if (scenario.outputs.scene) {
@@ -96,8 +97,7 @@ int runCommand(RunArguments arguments) {
   try {
     runner = prepare(arguments, scenario);
     if (scenario.outputs.log) {
-      log.emplace(arguments.out_dir + "/log.csv", runner->module().model,
-                  ScenarioRunner::logColumns());
+      log.emplace(arguments.out_dir + "/log.csv", runner->module().model, runner->logColumns());
     }
   } catch (const servowalk::config::LoadError& error) {
     std::cerr << error.what() << "\n";

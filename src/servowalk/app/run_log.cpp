@@ -1,5 +1,6 @@
 #include "servowalk/app/run_log.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace servowalk::app {
@@ -48,7 +49,11 @@ RunLog::RunLog(const std::string& path, const model::Model& model,
 
 void RunLog::writeVector(const Eigen::Ref<const Eigen::VectorXd>& values) {
   for (Eigen::Index i = 0; i < values.size(); ++i) {
-    std::fprintf(file_.get(), ",%.9g", values[i]);
+    if (std::isfinite(values[i])) {
+      std::fprintf(file_.get(), ",%.9g", values[i]);
+    } else {
+      std::fputc(',', file_.get());
+    }
   }
 }
 

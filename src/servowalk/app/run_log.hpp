@@ -28,7 +28,7 @@ struct LogRow {
 // log.csv: a header naming every column (q_*, v_*, tau_*, com_*, zmp_*, the measured contact
 // forces left_f*/right_f*, then the caller's `extra` columns: the controller's references,
 // task errors and QP forces), then one row per control tick. Columns with no value (the ZMP in
-// the air) are empty.
+// the air, a non-finite extra value) are empty.
 class RunLog {
  public:
   // Creates the file and writes the header; throws std::runtime_error naming the path.

@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "servowalk/app/yaml_pose.hpp"
 #include "servowalk/config/load_error.hpp"
 #include "servowalk/config/yaml_reader.hpp"
 
@@ -109,14 +110,6 @@ ComSway readSway(const config::YamlReader& sway) {
   return out;
 }
 
-Eigen::Matrix3d rotationFromRpyDeg(const Eigen::Vector3d& rpy_deg) {
-  const Eigen::Vector3d rpy = rpy_deg * std::numbers::pi / 180.0;
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
 Reach readReach(const config::YamlReader& reach) {
   Reach out;
   out.hand = readSide(reach, "hand");
@@ -127,7 +120,7 @@ Reach readReach(const config::YamlReader& reach) {
     ReachTarget target;
     target.p_world_target = element.vector("position", 3, -5.0, 5.0);
     if (element.has("rpy_deg")) {
-      target.R_world_target = rotationFromRpyDeg(element.vector("rpy_deg", 3, -360.0, 360.0));
+      target.R_world_target = readRotationRpyDeg(element, "rpy_deg");
     }
     target.duration = element.number("duration", 0.0, 3600.0);
     if (target.duration < out.move_time) {
@@ -310,6 +303,12 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
                          "controller.contact_ramp_time");
       }
     }
+  }
+  scenario.visual = readVisual(reader);
+  const auto& reach = scenario.tasks.reach;
+  if (reach && scenario.visual && scenario.visual->hand_pbvs &&
+      scenario.visual->hand_pbvs->hand == reach->hand) {
+    reader.child("tasks").fail("hand_pbvs", "drives the same hand as tasks.reach");
   }
   if (reader.has("criteria")) {
     scenario.criteria = readCriteria(reader.child("criteria"));

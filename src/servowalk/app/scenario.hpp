@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "servowalk/app/visual_scenario.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
 #include "servowalk/wbc/controller.hpp"
 
@@ -39,6 +40,9 @@ struct Outputs {
   bool log = true;       // log.csv, one row per control tick
   bool scene = true;     // scene.xml, the generated MuJoCo scene
   bool progress = true;  // a progress line on stdout
+  // Where the run's files go (set from the command line, not the file); empty: the files
+  // other than summary.json and log.csv (camera frames, perception.csv) are not written.
+  std::string dir;
 };
 
 // A sinusoidal CoM motion about its initial position, world frame:
@@ -151,6 +155,7 @@ struct Scenario {
   // (τ = kp (q_d - q) + kd (q̇_d - q̇) + τ_qp), which removes their sag under load.
   bool feedforward_torque = true;
   Tasks tasks;
+  std::optional<Visual> visual;  // the target, its perception and the visual servoing tasks
   Criteria criteria;
   Outputs outputs;
 

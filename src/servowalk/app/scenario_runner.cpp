@@ -10,6 +10,7 @@
 
 #include "servowalk/app/reference_plan.hpp"
 #include "servowalk/app/run_metrics.hpp"
+#include "servowalk/app/visual_servo.hpp"
 #include "servowalk/app/walk_metrics.hpp"
 #include "servowalk/app/walk_plan.hpp"
 #include "servowalk/config/load_error.hpp"
@@ -58,6 +59,15 @@ std::optional<double> zmpMargin(const model::RobotModule& module, const model::D
     return std::nullopt;
   }
   return polygon.signedDistance(contacts.p_world_zmp);
+}
+
+// The scene's physics options, with the scenario's tagged target when it has one.
+sim::SceneOptions sceneOptions(const Scenario& scenario) {
+  sim::SceneOptions options = scenario.physics;
+  if (scenario.visual) {
+    perception::addTaggedTarget(VisualServo::targetSpec(scenario.visual->target), options);
+  }
+  return options;
 }
 
 model::RobotModule loadModule(const Scenario& scenario) {
@@ -127,7 +137,7 @@ wbc::ControllerSettings freeHands(wbc::ControllerSettings settings) {
   return settings;
 }
 
-std::vector<std::string> extraColumns() {
+std::vector<std::string> extraColumns(const Scenario& scenario) {
   std::vector<std::string> out{"com_ref_x", "com_ref_y", "com_ref_z"};
   for (const NamedTask& task : kTasks) {
     if (task.frame) {
@@ -143,6 +153,11 @@ std::vector<std::string> extraColumns() {
         "left_foot_ref_x", "left_foot_ref_y", "left_foot_ref_z", "right_foot_ref_x",
         "right_foot_ref_y", "right_foot_ref_z"}) {
     out.emplace_back(column);
+  }
+  if (scenario.visual) {
+    for (std::string& column : VisualServo::logColumns()) {
+      out.push_back(std::move(column));
+    }
   }
   return out;
 }
@@ -164,8 +179,12 @@ class ControlLoop {
         data_(module.model),
         metrics_(module.model, scenario.criteria, ticks),
         measured_{sim::halfSittingOnFloor(module), Eigen::VectorXd::Zero(module.model.nv)},
-        extra_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(extraColumns().size()))) {
+        extra_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(extraColumns(scenario).size()))) {
     simulation_.setState(measured_.q, measured_.v);
+    if (scenario.visual) {
+      visual_ = std::make_unique<VisualServo>(*scenario.visual, module, simulation, controller_,
+                                              scenario.outputs.dir);
+    }
     controller_.reset(measured_, 0.0);
     plan_.start(controller_, scenario.controller.hand.weight);
     if (const auto& walk = scenario.tasks.walk) {
@@ -198,10 +217,17 @@ class ControlLoop {
       walk_->apply(controller_, time, data_.p_world_com, data_.v_world_com);
       simulation_.setExternalForce(torso_body_, walk_->pushAt(time));
     }
+    if (visual_) {
+      updateMeasuredModel();
+      visual_->update(time, simulation_, data_);
+    }
     const Clock::time_point start = Clock::now();
     const wbc::Command& command = controller_.tick(measured_, time);
     const double tick_us = microseconds(Clock::now() - start);
     const sim::FloorContacts contacts = measure(tick, time, tick_us);
+    if (visual_) {
+      visual_->moveTarget(time + scenario_.control_period, simulation_);
+    }
     if (!fell_) {
       const sim::HoldResult held = hold(command);
       metrics_.addTorqueRatio(held.max_torque_ratio);
@@ -260,6 +286,9 @@ class ControlLoop {
     if (walk_) {
       summary.walk = walk_metrics_->result(walk_->generator().steps(), walk_->mpcFailures());
     }
+    if (visual_) {
+      summary.visual = visual_->result();
+    }
     summary.failures = failures(summary);
     summary.success = summary.failures.empty();
     return summary;
@@ -296,6 +325,9 @@ class ControlLoop {
       ++sway_samples_;
     }
     measureReach(time);
+    if (visual_) {
+      visual_->measure(time, simulation_, data_);
+    }
     if (walk_) {
       const std::array<Eigen::Vector2d, 2> soles{
           model::framePlacement(module_.model, data_, module_.left_foot.frame).p.head<2>(),
@@ -370,6 +402,9 @@ class ControlLoop {
       extra_.segment<3>(k) = controller_.foot(foot).reference().p;
       k += 3;
     }
+    if (visual_) {
+      extra_.tail(visual_->logRow().size()) = visual_->logRow();
+    }
   }
 
   std::vector<std::string> failures(const RunSummary& summary) const {
@@ -404,6 +439,9 @@ class ControlLoop {
                     millimetres(criteria.max_com_rms_error));
     }
     reachFailures(summary, out);
+    if (summary.visual) {
+      visual_->failures(*summary.visual, out);
+    }
     if (summary.max_contact_force_step_n >
         summary.contact_ramp_step_n + criteria.force_jump_tolerance) {
       std::ostringstream what;
@@ -478,6 +516,7 @@ class ControlLoop {
   ReferencePlan plan_;
   std::optional<WalkPlan> walk_;
   std::optional<WalkMetrics> walk_metrics_;
+  std::unique_ptr<VisualServo> visual_;
   int torso_body_ = 0;
   sim::PositionControl position_;
   sim::TorqueControl torque_;
@@ -501,14 +540,14 @@ class ControlLoop {
 
 }  // namespace
 
-std::vector<std::string> ScenarioRunner::logColumns() {
-  return extraColumns();
+std::vector<std::string> ScenarioRunner::logColumns() const {
+  return extraColumns(scenario_);
 }
 
 ScenarioRunner::ScenarioRunner(const Scenario& scenario)
     : scenario_(scenario),
       module_(loadModule(scenario)),
-      scene_mjcf_(sim::writeSceneMjcf(module_, scenario.physics)),
+      scene_mjcf_(sim::writeSceneMjcf(module_, sceneOptions(scenario))),
       simulation_(scene_mjcf_, "MuJoCo scene generated from " + module_.file) {
   if (scenario.mode == "position") {
     checkPdStability();

@@ -31,7 +31,7 @@ class ScenarioRunner {
   [[nodiscard]] const std::string& sceneMjcf() const { return scene_mjcf_; }
   [[nodiscard]] const model::RobotModule& module() const { return module_; }
   // Names of the controller's log columns (RunLog's extra columns).
-  [[nodiscard]] static std::vector<std::string> logColumns();
+  [[nodiscard]] std::vector<std::string> logColumns() const;
 
   // Runs until the scenario's duration or a fall; logs every tick to `log` when not null.
   [[nodiscard]] RunSummary run(RunLog* log, const Progress& progress);

@@ -103,6 +103,61 @@ std::string walkResult(const std::optional<WalkResult>& walk) {
   return out;
 }
 
+std::string imageStats(const std::optional<perception::ImagePerceptionStats>& image) {
+  if (!image) {
+    return "null";
+  }
+  const auto mean = [](double sum, std::int64_t count) {
+    return count > 0 ? number(sum / static_cast<double>(count)) : std::string("null");
+  };
+  return "{\"frames\": " + std::to_string(image->frames) +
+         ", \"detections\": " + std::to_string(image->detections) +
+         ", \"truth_visible\": " + std::to_string(image->truth_visible) +
+         ", \"compared\": " + std::to_string(image->compared) +
+         ",\n      \"mean_position_error_m\": " +
+         mean(image->sum_position_error_m, image->compared) +
+         ", \"max_position_error_m\": " + number(image->max_position_error_m) +
+         ",\n      \"mean_orientation_error_rad\": " +
+         mean(image->sum_orientation_error_rad, image->compared) +
+         ", \"max_orientation_error_rad\": " + number(image->max_orientation_error_rad) +
+         ",\n      \"mean_pixel_error_px\": " + mean(image->sum_pixel_error_px, image->compared) +
+         ", \"max_pixel_error_px\": " + number(image->max_pixel_error_px) +
+         ",\n      \"mean_frame_time_s\": " + mean(image->sum_total_s, image->frames) +
+         ", \"max_frame_time_s\": " + number(image->max_total_s) + "}";
+}
+
+std::string visualResult(const std::optional<VisualResult>& visual) {
+  if (!visual) {
+    return "null";
+  }
+  return "{\n    \"backend\": " + quoted(visual->backend) +
+         ",\n    \"camera_width\": " + std::to_string(visual->camera_width) +
+         ",\n    \"camera_height\": " + std::to_string(visual->camera_height) +
+         ",\n    \"settling_time_s\": " + optionalNumber(visual->settling_time_s) +
+         ",\n    \"max_hand_position_error_m\": " +
+         optionalNumber(visual->max_hand_position_error_m) +
+         ",\n    \"max_hand_orientation_error_rad\": " +
+         optionalNumber(visual->max_hand_orientation_error_rad) +
+         ",\n    \"max_gaze_error_px\": " + optionalNumber(visual->max_gaze_error_px) +
+         ",\n    \"seen\": " + boolean(visual->seen) +
+         ",\n    \"visible_fraction\": " + number(visual->visible_fraction) +
+         ",\n    \"lost_time_s\": " + number(visual->lost_time_s) +
+         ",\n    \"lost_events\": " + std::to_string(visual->lost_events) +
+         ",\n    \"captures\": " + std::to_string(visual->captures) +
+         ",\n    \"image\": " + imageStats(visual->image) + "\n  }";
+}
+
+// The final visual-servoing errors, at the top level of the summary (null without them).
+std::string visualErrors(const std::optional<VisualResult>& visual) {
+  const auto field = [&](std::optional<double> VisualResult::*member) {
+    return visual ? optionalNumber((*visual).*member) : std::string("null");
+  };
+  return "  \"hand_position_error_m\": " + field(&VisualResult::hand_position_error_m) +
+         ",\n  \"hand_orientation_error_rad\": " +
+         field(&VisualResult::hand_orientation_error_rad) +
+         ",\n  \"gaze_error_px\": " + field(&VisualResult::gaze_error_px) + ",\n";
+}
+
 }  // namespace
 
 void writeSummaryJson(const RunSummary& s, const std::string& path) {
@@ -132,6 +187,7 @@ void writeSummaryJson(const RunSummary& s, const std::string& path) {
        << "  \"contact_ramp_step_n\": " << number(s.contact_ramp_step_n) << ",\n"
        << "  \"reach\": " << reachErrors(s.reach) << ",\n"
        << "  \"walk\": " << walkResult(s.walk) << ",\n"
+       << visualErrors(s.visual) << "  \"visual\": " << visualResult(s.visual) << ",\n"
        << "  \"tasks\": " << taskErrors(s.tasks) << "\n}\n";
   std::ofstream out(path);
   out << json.str();

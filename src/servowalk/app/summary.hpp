@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "servowalk/app/run_metrics.hpp"
+#include "servowalk/app/visual_result.hpp"
 #include "servowalk/app/walk_metrics.hpp"
 
 namespace servowalk::app {
@@ -52,7 +53,8 @@ struct RunSummary {
   // contact ramp allows over one tick (N).
   double max_contact_force_step_n = 0.0;
   double contact_ramp_step_n = 0.0;
-  std::optional<WalkResult> walk;  // tasks.walk's figures; null without a walk
+  std::optional<WalkResult> walk;      // tasks.walk's figures; null without a walk
+  std::optional<VisualResult> visual;  // visual servoing's figures; null without its tasks
 };
 
 // Writes `summary` as JSON to `path`; throws std::runtime_error naming the path on failure.

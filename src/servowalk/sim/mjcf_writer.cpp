@@ -72,8 +72,10 @@ class MjcfWriter {
     writeHeader();
     out_ << "  <worldbody>\n";
     writeWorld();
-    out_ << options_.extra_worldbody;
     writeBody(0, 2);
+    // After the robot: its MuJoCo body ids stay our body indices + 1 (Simulation and
+    // FootContactSensor rely on it).
+    out_ << options_.extra_worldbody;
     out_ << "  </worldbody>\n";
     writeActuators();
     out_ << "</mujoco>\n";

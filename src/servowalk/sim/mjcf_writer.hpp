@@ -21,7 +21,7 @@ struct SceneOptions {
   int offscreen_height = 480;   // px
   int shadow_size = 1024;       // px, shadow map (small: llvmpipe renders it on the CPU)
   // MJCF elements of the scene's objects (for example a tagged target), added verbatim inside
-  // <asset> and <worldbody>.
+  // <asset> and <worldbody> (after the robot's bodies).
   std::string extra_assets;
   std::string extra_worldbody;
 };

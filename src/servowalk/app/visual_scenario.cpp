@@ -1,0 +1,163 @@
+#include "servowalk/app/visual_scenario.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+#include "servowalk/app/yaml_pose.hpp"
+
+namespace servowalk::app {
+
+namespace {
+
+constexpr double kMaxTime = 3600.0;  // s
+
+Interval readInterval(const config::YamlReader& interval) {
+  return {interval.number("start", 0.0, kMaxTime), interval.number("duration", 0.0, kMaxTime)};
+}
+
+Target readTarget(const config::YamlReader& target) {
+  Target out;
+  out.X_world_target = readPose(target, 20.0);
+  out.tag_size = target.numberOr("tag_size", out.tag_size, 0.01, 2.0);
+  out.border = target.numberOr("border", out.border, 0.0, 1.0);
+  if (out.border < out.tag_size / 8.0) {
+    target.fail("border", "must be at least one tag cell (tag_size / 8) for the tag to decode");
+  }
+  out.tag_id = target.has("tag_id") ? target.integer("tag_id", 0, 586) : out.tag_id;
+  if (target.has("motion")) {
+    const config::YamlReader motion = target.child("motion");
+    out.velocity_world = motion.vector("velocity", 3, -2.0, 2.0);
+    out.moving = readInterval(motion);
+  }
+  if (target.has("hidden")) {
+    out.hidden = readInterval(target.child("hidden"));
+  }
+  return out;
+}
+
+perception::GroundTruthOptions readGroundTruth(const config::YamlReader& truth) {
+  perception::GroundTruthOptions out;
+  out.rate_hz = truth.numberOr("rate_hz", out.rate_hz, 0.1, 1000.0);
+  out.latency_s = truth.numberOr("latency_s", out.latency_s, 0.0, 1.0);
+  out.pixel_noise_px = truth.numberOr("pixel_noise_px", out.pixel_noise_px, 0.0, 100.0);
+  out.seed = truth.has("seed") ? truth.integer("seed", 0, 1 << 30) : out.seed;
+  return out;
+}
+
+perception::ImagePerceptionOptions readImage(const config::YamlReader& image) {
+  perception::ImagePerceptionOptions out;
+  out.width = image.has("width") ? image.integer("width", 16, 640) : out.width;
+  out.height = image.has("height") ? image.integer("height", 16, 480) : out.height;
+  if ((out.width == 0) != (out.height == 0)) {
+    image.fail(out.width == 0 ? "width" : "height", "give both width and height, or neither");
+  }
+  out.rate_hz = image.numberOr("rate_hz", out.rate_hz, 0.1, 200.0);
+  out.latency_s = image.numberOr("latency_s", out.latency_s, 0.0, 1.0);
+  out.save_every = image.has("save_every") ? image.integer("save_every", 0, 1000000) : 0;
+  return out;
+}
+
+Perception readPerception(const config::YamlReader& perception) {
+  Perception out;
+  out.backend = perception.choice("backend", {"ground_truth", "image"}) == "image"
+                    ? PerceptionBackend::kImage
+                    : PerceptionBackend::kGroundTruth;
+  if (perception.has("ground_truth")) {
+    out.ground_truth = readGroundTruth(perception.child("ground_truth"));
+  }
+  if (perception.has("image")) {
+    out.image = readImage(perception.child("image"));
+  }
+  vision::TargetTracker::Settings& tracker = out.tracker;
+  tracker.lost_after = perception.numberOr("lost_after", tracker.lost_after, 0.01, 60.0);
+  tracker.velocity_time_constant =
+      perception.numberOr("velocity_time_constant", tracker.velocity_time_constant, 0.001, 60.0);
+  tracker.extrapolate_for =
+      perception.numberOr("extrapolate_for", tracker.extrapolate_for, 0.0, 60.0);
+  return out;
+}
+
+wbc::TaskSetting readGains(const config::YamlReader& task, const wbc::TaskSetting& fallback) {
+  return {task.numberOr("stiffness", fallback.stiffness, 0.0, 1e5),
+          task.numberOr("weight", fallback.weight, 0.0, 1e6)};
+}
+
+Gaze readGaze(const config::YamlReader& gaze) {
+  Gaze out;
+  out.start = gaze.numberOr("start", out.start, 0.0, kMaxTime);
+  if (gaze.has("desired_px")) {
+    out.desired = gaze.vector("desired_px", 2, -1e4, 1e4);
+  }
+  out.gains = readGains(gaze, out.gains);
+  return out;
+}
+
+HandPbvs readHandPbvs(const config::YamlReader& pbvs) {
+  HandPbvs out;
+  out.hand =
+      pbvs.choice("hand", {"left", "right"}) == "left" ? wbc::Foot::kLeft : wbc::Foot::kRight;
+  out.start = pbvs.numberOr("start", out.start, 0.0, kMaxTime);
+  out.X_target_desired = readPose(pbvs.child("grasp"), 2.0);
+  out.gains = readGains(pbvs, out.gains);
+  return out;
+}
+
+VisualCriteria readVisualCriteria(const config::YamlReader& criteria) {
+  VisualCriteria out;
+  out.max_hand_position_error =
+      criteria.numberOr("max_hand_position_error", out.max_hand_position_error, 0.0, 10.0);
+  out.max_hand_orientation_error = criteria.numberOr(
+      "max_hand_orientation_error", out.max_hand_orientation_error, 0.0, std::numbers::pi);
+  out.max_gaze_error_px = criteria.numberOr("max_gaze_error_px", out.max_gaze_error_px, 0.0, 1e4);
+  out.max_settling_time =
+      criteria.numberOr("max_settling_time", out.max_settling_time, 0.0, kMaxTime);
+  return out;
+}
+
+}  // namespace
+
+model::SE3 Target::poseAt(double t) const {
+  const double moved = std::clamp(t - moving.start, 0.0, moving.duration);
+  model::SE3 X = X_world_target;
+  X.p += moved * velocity_world;
+  return X;
+}
+
+double Visual::servoStart() const {
+  return std::max(gaze ? gaze->start : 0.0, hand_pbvs ? hand_pbvs->start : 0.0);
+}
+
+std::optional<Visual> readVisual(const config::YamlReader& scenario) {
+  const bool has_tasks = scenario.has("tasks");
+  const bool gaze = has_tasks && scenario.child("tasks").has("gaze");
+  const bool pbvs = has_tasks && scenario.child("tasks").has("hand_pbvs");
+  if (!gaze && !pbvs) {
+    for (const char* key : {"target", "perception"}) {
+      if (scenario.has(key)) {
+        scenario.fail(key, "needs tasks.gaze or tasks.hand_pbvs to servo to it");
+      }
+    }
+    return std::nullopt;
+  }
+  for (const char* key : {"target", "perception"}) {
+    if (!scenario.has(key)) {
+      scenario.fail(key, "is required by tasks.gaze and tasks.hand_pbvs");
+    }
+  }
+  Visual out;
+  out.target = readTarget(scenario.child("target"));
+  out.perception = readPerception(scenario.child("perception"));
+  const config::YamlReader tasks = scenario.child("tasks");
+  if (gaze) {
+    out.gaze = readGaze(tasks.child("gaze"));
+  }
+  if (pbvs) {
+    out.hand_pbvs = readHandPbvs(tasks.child("hand_pbvs"));
+  }
+  if (scenario.has("criteria")) {
+    out.criteria = readVisualCriteria(scenario.child("criteria"));
+  }
+  return out;
+}
+
+}  // namespace servowalk::app

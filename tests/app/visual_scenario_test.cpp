@@ -1,0 +1,238 @@
+// Issue 5's demos end to end: the shipped reach_and_gaze scenarios run through ScenarioRunner
+// with both perception backends. Every error is measured against the simulator's ground truth
+// (the target's scripted pose, MuJoCo's camera pose, the palm on the simulated state).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "servowalk/app/scenario.hpp"
+#include "servowalk/app/scenario_runner.hpp"
+#include "servowalk/config/load_error.hpp"
+
+namespace servowalk::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kScenarios = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/";
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// log.csv as columns of numbers; an empty field is NaN.
+using Columns = std::map<std::string, std::vector<double>>;
+
+Columns readLog(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) {
+    names.push_back(name);
+  }
+  Columns columns;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string field;
+    for (const std::string& name : names) {
+      std::getline(row, field, ',');
+      columns[name].push_back(field.empty() ? std::nan("") : std::stod(field));
+    }
+  }
+  return columns;
+}
+
+class VisualScenarioTest : public ::testing::Test {
+ protected:
+  VisualScenarioTest()
+      : dir_(fs::temp_directory_path() /
+             ("servowalk_visual_" + std::to_string(getpid()) + "_" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+    fs::create_directories(dir_);
+  }
+  ~VisualScenarioTest() override { fs::remove_all(dir_); }
+
+  // Runs a shipped scenario with overrides, logging to dir_/log.csv.
+  RunSummary run(const std::string& name, std::vector<std::string> overrides) {
+    overrides.emplace_back("outputs.progress=false");
+    Scenario scenario = loadScenario(kScenarios + name, overrides);
+    scenario.outputs.dir = dir_.string();
+    ScenarioRunner runner(scenario);
+    RunLog log((dir_ / "log.csv").string(), runner.module().model, runner.logColumns());
+    return runner.run(&log, {});
+  }
+
+  Columns log() const { return readLog(dir_ / "log.csv"); }
+
+  fs::path dir_;
+};
+
+std::string failures(const RunSummary& summary) {
+  std::string out;
+  for (const std::string& failure : summary.failures) {
+    out += failure + "; ";
+  }
+  return out;
+}
+
+// Demo 1: ground truth; the issue's bounds are the scenario's criteria.
+TEST_F(VisualScenarioTest, GroundTruthReachesAndGazesWithinFiveSeconds) {
+  const RunSummary summary = run("reach_and_gaze.yaml", {});
+  ASSERT_TRUE(summary.success) << failures(summary);
+  ASSERT_TRUE(summary.visual);
+  const VisualResult& visual = *summary.visual;
+  EXPECT_FALSE(summary.fell);
+  ASSERT_TRUE(visual.settling_time_s);
+  EXPECT_LE(*visual.settling_time_s, 5.0);
+  EXPECT_LT(*visual.hand_position_error_m, 0.01);
+  EXPECT_LT(*visual.hand_orientation_error_rad, 3.0 * kDegree);
+  EXPECT_LT(*visual.gaze_error_px, 3.0);
+  EXPECT_DOUBLE_EQ(visual.visible_fraction, 1.0);
+  EXPECT_EQ(visual.captures, 240);  // 30 Hz for 8 s
+  // The log's true errors agree with the summary's final ones, and the hand started far off.
+  const Columns columns = log();
+  EXPECT_NEAR(columns.at("hand_error_pos").back(), *visual.hand_position_error_m, 1e-9);
+  EXPECT_GT(columns.at("hand_error_pos").front(), 0.3);
+  EXPECT_GT(columns.at("gaze_error_px").front(), 100.0);
+}
+
+// Demo 2: the image backend, under the issue's image bounds (2 cm, 5°, 5 px).
+TEST_F(VisualScenarioTest, ImageBackendReachesAndGazesWithinFiveSeconds) {
+  const RunSummary summary =
+      run("reach_and_gaze.yaml",
+          {"perception.backend=image", "criteria.max_hand_position_error=0.02",
+           "criteria.max_hand_orientation_error=0.0873", "criteria.max_gaze_error_px=5"});
+  ASSERT_TRUE(summary.success) << failures(summary);
+  const VisualResult& visual = *summary.visual;
+  EXPECT_EQ(visual.backend, "image");
+  ASSERT_TRUE(visual.settling_time_s);
+  EXPECT_LE(*visual.settling_time_s, 5.0);
+  EXPECT_LT(*visual.hand_position_error_m, 0.02);
+  EXPECT_LT(*visual.hand_orientation_error_rad, 5.0 * kDegree);
+  EXPECT_LT(*visual.gaze_error_px, 5.0);
+  ASSERT_TRUE(visual.image);
+  EXPECT_EQ(visual.image->frames, 240);
+  EXPECT_EQ(visual.image->detections, visual.image->frames);
+  EXPECT_TRUE(fs::exists(dir_ / "perception.csv"));
+}
+
+// Demo 3: the target slides 10 cm at 2 cm/s; the tracking errors stay bounded and the final
+// estimate is where the target really is.
+TEST_F(VisualScenarioTest, MovingTargetIsTrackedWithABoundedError) {
+  const RunSummary summary = run("reach_and_gaze_moving.yaml", {});
+  ASSERT_TRUE(summary.success) << failures(summary);
+  const VisualResult& visual = *summary.visual;
+  ASSERT_TRUE(visual.max_hand_position_error_m && visual.max_gaze_error_px);
+  EXPECT_LT(*visual.max_hand_position_error_m, 0.01);
+  EXPECT_LT(*visual.max_gaze_error_px, 12.0);
+  const Columns columns = log();
+  EXPECT_NEAR(columns.at("target_true_y").back() - columns.at("target_true_y").front(), 0.10, 1e-9);
+  for (const char* axis : {"x", "y", "z"}) {
+    EXPECT_NEAR(columns.at(std::string("target_est_") + axis).back(),
+                columns.at(std::string("target_true_") + axis).back(), 2e-3)
+        << axis;
+  }
+}
+
+// Demo 4: hidden from 1.0 s to 2.5 s, while the palm is on its way. Perception reports it
+// invisible, the tracker lost after 0.5 s; nothing is NaN, the palm moves on without a jump and
+// the run still succeeds.
+TEST_F(VisualScenarioTest, LostTargetHoldsSmoothlyAndServoingResumes) {
+  const RunSummary summary = run("reach_and_gaze_lost.yaml", {});
+  ASSERT_TRUE(summary.success) << failures(summary);
+  const VisualResult& visual = *summary.visual;
+  EXPECT_EQ(visual.lost_events, 1);
+  EXPECT_NEAR(visual.lost_time_s, 1.0, 0.05);
+  const Columns columns = log();
+  const std::vector<double>& time = columns.at("time");
+  double max_step = 0.0;
+  for (std::size_t i = 1; i < time.size(); ++i) {
+    const double step =
+        std::hypot(columns.at("right_hand_x")[i] - columns.at("right_hand_x")[i - 1],
+                   columns.at("right_hand_y")[i] - columns.at("right_hand_y")[i - 1],
+                   columns.at("right_hand_z")[i] - columns.at("right_hand_z")[i - 1]);
+    max_step = std::max(max_step, step);
+    if (time[i] > 1.1 && time[i] < 2.5) {
+      EXPECT_EQ(columns.at("target_visible")[i], 0.0) << time[i];
+    }
+  }
+  // The palm's top speed on the way (0.5 m/s) moves it 2.5 mm a tick.
+  EXPECT_LT(max_step, 0.0025);
+  for (const auto& [name, values] : columns) {
+    if (name.rfind("q_", 0) == 0 || name.rfind("v_", 0) == 0 || name.rfind("tau_", 0) == 0) {
+      for (const double value : values) {
+        ASSERT_TRUE(std::isfinite(value)) << name;
+      }
+    }
+  }
+}
+
+// A target the camera never sees: the visual tasks stay off, the robot stands still, and the
+// run reports it and fails (exit 1 from the command line).
+TEST_F(VisualScenarioTest, TargetNeverSeenLeavesTheRobotStandingAndFails) {
+  const RunSummary summary =
+      run("reach_and_gaze.yaml", {"target.position=[-1.0, 0.0, 1.0]", "duration=2"});
+  EXPECT_FALSE(summary.success);
+  EXPECT_FALSE(summary.fell);
+  EXPECT_FALSE(summary.visual->seen);
+  EXPECT_FALSE(summary.visual->gaze_error_px);
+  ASSERT_FALSE(summary.failures.empty());
+  EXPECT_NE(failures(summary).find("never saw the target"), std::string::npos);
+  const Columns columns = log();
+  EXPECT_NEAR(columns.at("right_hand_x").back(), columns.at("right_hand_x").front(), 1e-3);
+  EXPECT_NEAR(columns.at("right_hand_z").back(), columns.at("right_hand_z").front(), 1e-3);
+}
+
+// Bad visual-servoing input names its file and key.
+void expectLoadError(const std::vector<std::string>& overrides, const std::string& key) {
+  try {
+    (void)loadScenario(kScenarios + "reach_and_gaze.yaml", overrides);
+    ADD_FAILURE() << "no error for " << key;
+  } catch (const config::LoadError& error) {
+    const std::string what = error.what();
+    EXPECT_NE(what.find("reach_and_gaze.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find(key), std::string::npos) << what;
+  }
+}
+
+TEST(VisualScenarioInput, BadValuesNameTheirKey) {
+  expectLoadError({"perception.backend=camera"}, "perception.backend");
+  expectLoadError({"perception.image.width=320"}, "perception.image");
+  expectLoadError({"perception.ground_truth.rate_hz=0"}, "perception.ground_truth.rate_hz");
+  expectLoadError({"perception.lost_aftr=1"}, "perception.lost_aftr");
+  expectLoadError({"target.border=0.001"}, "target.border");
+  expectLoadError({"target.tag_id=600"}, "target.tag_id");
+  expectLoadError({"tasks.hand_pbvs.hand=middle"}, "tasks.hand_pbvs.hand");
+  expectLoadError({"tasks.hand_pbvs.grasp.position=[1, 2]"}, "tasks.hand_pbvs.grasp.position");
+  expectLoadError({"tasks.gaze.desired_px=[1, 2, 3]"}, "tasks.gaze.desired_px");
+  expectLoadError({"criteria.max_gaze_error_px=-1"}, "criteria.max_gaze_error_px");
+  expectLoadError({"tasks.reach={hand: right, targets: [{position: [0.3, -0.2, 0.8], "
+                   "duration: 2}]}"},
+                  "tasks.hand_pbvs");
+}
+
+TEST(VisualScenarioInput, TargetAndTasksComeTogether) {
+  const std::string stand = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/stand.yaml";
+  try {
+    (void)loadScenario(stand, {"target={position: [1, 0, 1]}"});
+    ADD_FAILURE() << "a target without visual tasks was accepted";
+  } catch (const config::LoadError& error) {
+    EXPECT_NE(std::string(error.what()).find("target"), std::string::npos) << error.what();
+  }
+  try {
+    (void)loadScenario(stand, {"tasks.gaze={start: 0.5}"});
+    ADD_FAILURE() << "a gaze task without a target was accepted";
+  } catch (const config::LoadError& error) {
+    EXPECT_NE(std::string(error.what()).find("target"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace servowalk::app
