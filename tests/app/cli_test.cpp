@@ -258,9 +258,29 @@ TEST_F(CliTest, TurnsInPlaceAtTheReferenceRate) {
   EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
 }
 
-TEST_F(CliTest, DefaultScenarioSucceeds) {
-  const Outcome outcome = run("'" + kSourceDir + "/scenarios/default.yaml'");
+TEST_F(CliTest, ShowcaseScenarioSucceeds) {
+  const Outcome outcome = run("'" + kSourceDir + "/scenarios/showcase.yaml'");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
+}
+
+// Issue 7: the main job, scenarios/mission.yaml with its default image perception: the robot
+// turns toward the target 2 m away, walks, stops and places its hand, within the issue's
+// bounds (2 cm, 5°, 10 px), against ground truth.
+TEST_F(CliTest, MissionWalksToTheTargetItSeesAndPlacesItsHand) {
+  const Outcome outcome =
+      run("'" + kSourceDir + "/scenarios/mission.yaml' --set outputs.progress=false");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
+  const std::string summary = readFile(dir_ / "out/summary.json");
+  EXPECT_NE(summary.find("\"backend\": \"image\""), std::string::npos) << summary;
+  EXPECT_TRUE(jsonTrue(summary, "target_visible_at_start")) << summary;
+  EXPECT_LT(jsonNumber(summary, "hand_position_error_m"), 0.02) << summary;
+  EXPECT_LT(jsonNumber(summary, "hand_orientation_error_rad"), 0.0873) << summary;
+  EXPECT_LT(jsonNumber(summary, "gaze_error_px"), 10.0) << summary;
+  EXPECT_GE(jsonNumber(summary, "steps"), 4.0) << summary;
+  EXPECT_GT(jsonNumber(summary, "path_length_m"), 1.2) << summary;
+  EXPECT_FALSE(std::isnan(jsonNumber(summary, "time_to_reach_s"))) << summary;
+  EXPECT_GE(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
+  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
 }
 
 TEST_F(CliTest, SummaryHasTheControllerFigures) {

@@ -190,6 +190,44 @@ TEST_F(VisualScenarioTest, TargetNeverSeenLeavesTheRobotStandingAndFails) {
   EXPECT_NEAR(columns.at("right_hand_z").back(), columns.at("right_hand_z").front(), 1e-3);
 }
 
+// Issue 7, the short end-to-end run: the mission with ground-truth perception and the target
+// 1.1 m away, 15° to the left: a few steps, then the hand; the mission's bounds.
+TEST_F(VisualScenarioTest, ShortMissionWalksAFewStepsThenPlacesTheHand) {
+  const RunSummary summary =
+      run("mission.yaml",
+          {"perception.backend=ground_truth", "target.position=[1.05, 0.28, 0.95]", "duration=16"});
+  ASSERT_TRUE(summary.success) << failures(summary);
+  ASSERT_TRUE(summary.visual && summary.mission && summary.walk);
+  EXPECT_TRUE(summary.visual->visible_at_start);
+  EXPECT_LT(*summary.visual->hand_position_error_m, 0.02);
+  EXPECT_LT(*summary.visual->hand_orientation_error_rad, 5.0 * kDegree);
+  EXPECT_LT(*summary.visual->gaze_error_px, 10.0);
+  EXPECT_GE(summary.walk->steps, 2);
+  EXPECT_GT(summary.mission->path_length_m, 0.4);
+  EXPECT_EQ(summary.qp_failures, 0);
+  EXPECT_GE(summary.min_zmp_margin_m.value_or(-1.0), 0.0);
+  // The coupling's reference stayed within its bounds: k_v t_x_limit and k_theta theta_limit.
+  const Columns columns = log();
+  for (std::size_t i = 0; i < columns.at("time").size(); ++i) {
+    ASSERT_LE(std::abs(columns.at("coupling_vx")[i]), 0.5 * 0.4 + 1e-12);
+    ASSERT_LE(std::abs(columns.at("coupling_yaw_rate")[i]), 1.5 * 0.6 + 1e-12);
+  }
+}
+
+// The mission with a target the camera cannot see at the start (behind the robot): it stands
+// still, never walks, and the summary says so.
+TEST_F(VisualScenarioTest, MissionWithTheTargetOutOfSightStandsStill) {
+  const RunSummary summary =
+      run("mission.yaml",
+          {"perception.backend=ground_truth", "target.position=[-2.0, 0.0, 0.95]", "duration=4"});
+  EXPECT_FALSE(summary.success);
+  EXPECT_FALSE(summary.fell);
+  EXPECT_FALSE(summary.visual->visible_at_start);
+  EXPECT_FALSE(summary.visual->seen);
+  EXPECT_EQ(summary.walk->steps, 0);
+  EXPECT_LT(summary.mission->path_length_m, 0.01);
+}
+
 // Bad visual-servoing input names its file and key.
 void expectLoadError(const std::vector<std::string>& overrides, const std::string& key) {
   try {
@@ -213,9 +251,26 @@ TEST(VisualScenarioInput, BadValuesNameTheirKey) {
   expectLoadError({"tasks.hand_pbvs.grasp.position=[1, 2]"}, "tasks.hand_pbvs.grasp.position");
   expectLoadError({"tasks.gaze.desired_px=[1, 2, 3]"}, "tasks.gaze.desired_px");
   expectLoadError({"criteria.max_gaze_error_px=-1"}, "criteria.max_gaze_error_px");
+  expectLoadError({"target.yaw=1", "target.rpy_deg=[0, 0, 0]"}, "target.yaw");
   expectLoadError({"tasks.reach={hand: right, targets: [{position: [0.3, -0.2, 0.8], "
                    "duration: 2}]}"},
                   "tasks.hand_pbvs");
+}
+
+TEST(VisualScenarioInput, CouplingNeedsBothTasksAndAWalkWithoutSegments) {
+  const std::string mission = kScenarios + "mission.yaml";
+  const auto expectError = [&](const std::vector<std::string>& overrides, const std::string& key) {
+    try {
+      (void)loadScenario(mission, overrides);
+      ADD_FAILURE() << "no error for " << key;
+    } catch (const config::LoadError& error) {
+      EXPECT_NE(std::string(error.what()).find(key), std::string::npos) << error.what();
+    }
+  };
+  expectError({"tasks.walk.segments=[{velocity: [0.1, 0, 0], duration: 1}]"},
+              "tasks.walk.segments");
+  expectError({"tasks.coupling.stop_t_x=0.5"}, "tasks.coupling.stop_t_x");
+  expectError({"tasks.coupling.k_v=-1"}, "tasks.coupling.k_v");
 }
 
 TEST(VisualScenarioInput, TargetAndTasksComeTogether) {

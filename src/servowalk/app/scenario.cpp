@@ -154,7 +154,9 @@ bool isMultiple(double value, double period) {
 Walk readWalk(const config::YamlReader& walk) {
   Walk out;
   out.start = walk.numberOr("start", out.start, 0.0, 3600.0);
-  for (const config::YamlReader& element : walk.child("segments").elements()) {
+  const std::vector<config::YamlReader> segments =
+      walk.has("segments") ? walk.child("segments").elements() : std::vector<config::YamlReader>{};
+  for (const config::YamlReader& element : segments) {
     WalkSegment segment;
     const Eigen::VectorXd velocity = element.vector("velocity", 3, -2.0, 2.0);
     segment.velocity = velocity;
@@ -164,9 +166,6 @@ Walk readWalk(const config::YamlReader& walk) {
       element.fail("measure", "must be at most duration");
     }
     out.segments.push_back(segment);
-  }
-  if (out.segments.empty()) {
-    walk.fail("segments", "needs at least one segment");
   }
   if (walk.has("push")) {
     const config::YamlReader push = walk.child("push");
@@ -305,6 +304,14 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     }
   }
   scenario.visual = readVisual(reader);
+  if (const auto& walk = scenario.tasks.walk) {
+    const bool coupled = scenario.visual && scenario.visual->coupling;
+    if (coupled == !walk->segments.empty()) {
+      reader.child("tasks").child("walk").fail(
+          "segments", coupled ? "must be absent: tasks.coupling sets the walk's velocity"
+                              : "needs at least one segment (or tasks.coupling)");
+    }
+  }
   const auto& reach = scenario.tasks.reach;
   if (reach && scenario.visual && scenario.visual->hand_pbvs &&
       scenario.visual->hand_pbvs->hand == reach->hand) {

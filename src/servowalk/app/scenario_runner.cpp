@@ -11,6 +11,7 @@
 #include "servowalk/app/reference_plan.hpp"
 #include "servowalk/app/run_metrics.hpp"
 #include "servowalk/app/visual_servo.hpp"
+#include "servowalk/app/visual_walk.hpp"
 #include "servowalk/app/walk_metrics.hpp"
 #include "servowalk/app/walk_plan.hpp"
 #include "servowalk/config/load_error.hpp"
@@ -159,6 +160,11 @@ std::vector<std::string> extraColumns(const Scenario& scenario) {
       out.push_back(std::move(column));
     }
   }
+  if (scenario.visual && scenario.visual->coupling) {
+    for (std::string& column : VisualWalk::logColumns()) {
+      out.push_back(std::move(column));
+    }
+  }
   return out;
 }
 
@@ -184,6 +190,9 @@ class ControlLoop {
     if (scenario.visual) {
       visual_ = std::make_unique<VisualServo>(*scenario.visual, module, simulation, controller_,
                                               scenario.outputs.dir);
+      if (scenario.visual->coupling) {
+        visual_walk_.emplace(*scenario.visual->coupling);
+      }
     }
     controller_.reset(measured_, 0.0);
     plan_.start(controller_, scenario.controller.hand.weight);
@@ -210,16 +219,19 @@ class ControlLoop {
     const double time = tick * scenario_.control_period;
     simulation_.state(measured_.q, measured_.v);
     plan_.apply(controller_, time);
+    if (visual_) {
+      visual_->update(time, simulation_);
+      if (visual_walk_) {
+        updateMeasuredModel();
+        visual_walk_->update(time, data_.p_world_com, *visual_, *walk_);
+      }
+    }
     if (walk_) {
       if (scenario_.tasks.walk->com_feedback == ComFeedback::kMeasured) {
         updateMeasuredModel();
       }
       walk_->apply(controller_, time, data_.p_world_com, data_.v_world_com);
       simulation_.setExternalForce(torso_body_, walk_->pushAt(time));
-    }
-    if (visual_) {
-      updateMeasuredModel();
-      visual_->update(time, simulation_, data_);
     }
     const Clock::time_point start = Clock::now();
     const wbc::Command& command = controller_.tick(measured_, time);
@@ -288,6 +300,9 @@ class ControlLoop {
     }
     if (visual_) {
       summary.visual = visual_->result();
+    }
+    if (visual_walk_) {
+      summary.mission = visual_walk_->result();
     }
     summary.failures = failures(summary);
     summary.success = summary.failures.empty();
@@ -403,7 +418,10 @@ class ControlLoop {
       k += 3;
     }
     if (visual_) {
-      extra_.tail(visual_->logRow().size()) = visual_->logRow();
+      const Eigen::Index coupling = visual_walk_ ? visual_walk_->logRow().size() : 0;
+      extra_.segment(extra_.size() - coupling - visual_->logRow().size(),
+                     visual_->logRow().size()) = visual_->logRow();
+      extra_.tail(coupling) = visual_walk_ ? visual_walk_->logRow() : Eigen::VectorXd();
     }
   }
 
@@ -517,6 +535,7 @@ class ControlLoop {
   std::optional<WalkPlan> walk_;
   std::optional<WalkMetrics> walk_metrics_;
   std::unique_ptr<VisualServo> visual_;
+  std::optional<VisualWalk> visual_walk_;
   int torso_body_ = 0;
   sim::PositionControl position_;
   sim::TorqueControl torque_;

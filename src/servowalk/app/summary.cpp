@@ -139,12 +139,24 @@ std::string visualResult(const std::optional<VisualResult>& visual) {
          ",\n    \"max_hand_orientation_error_rad\": " +
          optionalNumber(visual->max_hand_orientation_error_rad) +
          ",\n    \"max_gaze_error_px\": " + optionalNumber(visual->max_gaze_error_px) +
+         ",\n    \"time_to_reach_s\": " + optionalNumber(visual->time_to_reach_s) +
          ",\n    \"seen\": " + boolean(visual->seen) +
+         ",\n    \"target_visible_at_start\": " + boolean(visual->visible_at_start) +
          ",\n    \"visible_fraction\": " + number(visual->visible_fraction) +
-         ",\n    \"lost_time_s\": " + number(visual->lost_time_s) +
+         ",\n    \"target_lost_s\": " + number(visual->lost_time_s) +
          ",\n    \"lost_events\": " + std::to_string(visual->lost_events) +
          ",\n    \"captures\": " + std::to_string(visual->captures) +
          ",\n    \"image\": " + imageStats(visual->image) + "\n  }";
+}
+
+std::string missionResult(const RunSummary& s) {
+  if (!s.mission) {
+    return "null";
+  }
+  return "{\"steps\": " + std::to_string(s.walk ? s.walk->steps : 0) + ", \"time_to_reach_s\": " +
+         optionalNumber(s.visual ? s.visual->time_to_reach_s : std::nullopt) +
+         ", \"path_length_m\": " + number(s.mission->path_length_m) +
+         ", \"walking_time_s\": " + number(s.mission->walking_time_s) + "}";
 }
 
 // The final visual-servoing errors, at the top level of the summary (null without them).
@@ -188,6 +200,7 @@ void writeSummaryJson(const RunSummary& s, const std::string& path) {
        << "  \"reach\": " << reachErrors(s.reach) << ",\n"
        << "  \"walk\": " << walkResult(s.walk) << ",\n"
        << visualErrors(s.visual) << "  \"visual\": " << visualResult(s.visual) << ",\n"
+       << "  \"mission\": " << missionResult(s) << ",\n"
        << "  \"tasks\": " << taskErrors(s.tasks) << "\n}\n";
   std::ofstream out(path);
   out << json.str();

@@ -6,6 +6,7 @@
 
 #include "servowalk/app/run_metrics.hpp"
 #include "servowalk/app/visual_result.hpp"
+#include "servowalk/app/visual_walk.hpp"
 #include "servowalk/app/walk_metrics.hpp"
 
 namespace servowalk::app {
@@ -53,8 +54,9 @@ struct RunSummary {
   // contact ramp allows over one tick (N).
   double max_contact_force_step_n = 0.0;
   double contact_ramp_step_n = 0.0;
-  std::optional<WalkResult> walk;      // tasks.walk's figures; null without a walk
-  std::optional<VisualResult> visual;  // visual servoing's figures; null without its tasks
+  std::optional<WalkResult> walk;        // tasks.walk's figures; null without a walk
+  std::optional<VisualResult> visual;    // visual servoing's figures; null without its tasks
+  std::optional<MissionResult> mission;  // the coupled walk's figures; null without coupling
 };
 
 // Writes `summary` as JSON to `path`; throws std::runtime_error naming the path on failure.

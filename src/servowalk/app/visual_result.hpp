@@ -28,7 +28,11 @@ struct VisualResult {
   std::optional<double> max_hand_position_error_m;
   std::optional<double> max_hand_orientation_error_rad;
   std::optional<double> max_gaze_error_px;
+  // s from the later task's start to the first instant every error was within the criteria
+  // (the time to reach); null when never.
+  std::optional<double> time_to_reach_s;
   bool seen = false;              // perception delivered the target at least once
+  bool visible_at_start = false;  // the first capture saw it
   double visible_fraction = 0.0;  // share of the ticks whose delivered observation saw it
   double lost_time_s = 0.0;       // time the tracker declared the target lost, after first seen
   int lost_events = 0;            // times it went from tracked to lost

@@ -1,6 +1,7 @@
 #include "servowalk/app/visual_scenario.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "servowalk/app/yaml_pose.hpp"
@@ -15,9 +16,28 @@ Interval readInterval(const config::YamlReader& interval) {
   return {interval.number("start", 0.0, kMaxTime), interval.number("duration", 0.0, kMaxTime)};
 }
 
+// The tag frame of a target whose tagged face (z) looks horizontally along `yaw` (rad, world),
+// y up.
+Eigen::Matrix3d faceLookingAlong(double yaw) {
+  Eigen::Matrix3d R;
+  R.col(2) = Eigen::Vector3d(std::cos(yaw), std::sin(yaw), 0.0);
+  R.col(1) = Eigen::Vector3d::UnitZ();
+  R.col(0) = R.col(1).cross(R.col(2));
+  return R;
+}
+
 Target readTarget(const config::YamlReader& target) {
   Target out;
   out.X_world_target = readPose(target, 20.0);
+  if (target.has("yaw")) {
+    if (target.has("rpy_deg")) {
+      target.fail("yaw", "give either yaw or rpy_deg");
+    }
+    out.X_world_target.R = faceLookingAlong(target.number("yaw", -10.0, 10.0));
+  } else if (!target.has("rpy_deg")) {
+    const Eigen::Vector3d& p = out.X_world_target.p;
+    out.X_world_target.R = faceLookingAlong(std::atan2(-p.y(), -p.x()));
+  }
   out.tag_size = target.numberOr("tag_size", out.tag_size, 0.01, 2.0);
   out.border = target.numberOr("border", out.border, 0.0, 1.0);
   if (out.border < out.tag_size / 8.0) {
@@ -102,6 +122,30 @@ HandPbvs readHandPbvs(const config::YamlReader& pbvs) {
   return out;
 }
 
+VisualCoupling readCoupling(const config::YamlReader& coupling) {
+  VisualCoupling out;
+  coupling::CouplingSettings& law = out.law;
+  law.k_v = coupling.numberOr("k_v", law.k_v, 0.0, 10.0);
+  law.k_theta = coupling.numberOr("k_theta", law.k_theta, 0.0, 10.0);
+  law.t_x_limit = coupling.numberOr("t_x_limit", law.t_x_limit, 1e-3, 10.0);
+  law.theta_limit = coupling.numberOr("theta_limit", law.theta_limit, 1e-3, std::numbers::pi);
+  law.start_t_x = coupling.numberOr("start_t_x", law.start_t_x, 0.0, 10.0);
+  law.start_theta = coupling.numberOr("start_theta", law.start_theta, 0.0, std::numbers::pi);
+  law.stop_t_x = coupling.numberOr("stop_t_x", law.stop_t_x, 0.0, 10.0);
+  law.stop_theta = coupling.numberOr("stop_theta", law.stop_theta, 0.0, std::numbers::pi);
+  if (law.stop_t_x > law.start_t_x) {
+    coupling.fail("stop_t_x", "must be at most start_t_x (the dead zone's hysteresis)");
+  }
+  if (law.stop_theta > law.start_theta) {
+    coupling.fail("stop_theta", "must be at most start_theta (the dead zone's hysteresis)");
+  }
+  out.reach_distance = coupling.numberOr("reach_distance", out.reach_distance, 0.0, 2.0);
+  out.max_acceleration = coupling.numberOr("max_acceleration", out.max_acceleration, 1e-3, 100.0);
+  out.max_yaw_acceleration =
+      coupling.numberOr("max_yaw_acceleration", out.max_yaw_acceleration, 1e-3, 100.0);
+  return out;
+}
+
 VisualCriteria readVisualCriteria(const config::YamlReader& criteria) {
   VisualCriteria out;
   out.max_hand_position_error =
@@ -153,6 +197,15 @@ std::optional<Visual> readVisual(const config::YamlReader& scenario) {
   }
   if (pbvs) {
     out.hand_pbvs = readHandPbvs(tasks.child("hand_pbvs"));
+  }
+  if (tasks.has("coupling")) {
+    if (!gaze || !pbvs) {
+      tasks.fail("coupling", "needs both tasks.gaze and tasks.hand_pbvs");
+    }
+    if (!tasks.has("walk")) {
+      tasks.fail("coupling", "needs tasks.walk (its pattern generator settings)");
+    }
+    out.coupling = readCoupling(tasks.child("coupling"));
   }
   if (scenario.has("criteria")) {
     out.criteria = readVisualCriteria(scenario.child("criteria"));

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "servowalk/config/yaml_reader.hpp"
+#include "servowalk/coupling/visual_walking_coupling.hpp"
 #include "servowalk/model/se3.hpp"
 #include "servowalk/perception/ground_truth_perception.hpp"
 #include "servowalk/perception/image_perception.hpp"
@@ -75,21 +76,40 @@ struct VisualCriteria {
   double max_settling_time = 5.0;
 };
 
+// Walking driven by the visual errors (tasks.coupling; design.md §5): the seed's law on the
+// PBVS forward error and the gaze yaw, with its direction-preserving bound and the start/stop
+// dead zones. While walking the hand task is off (the arm stays in the posture); once the robot
+// stands within reach it finishes the task standing.
+struct VisualCoupling {
+  coupling::CouplingSettings law;
+  // m: the forward distance from the CoM at which the hand's goal is comfortably within reach.
+  // The law and the decision use t_x = (forward distance of the hand's goal from the CoM) -
+  // reach_distance: the seed's PBVS t_x with the arm's reach taken out, measured from the body
+  // so that the arm's own motion does not drive the walk.
+  double reach_distance = 0.35;
+  // Rate limits on the velocity reference sent to the pattern generator (m/s², rad/s²): the
+  // law's output changes as fast as the visual errors do, the walk takes steps.
+  double max_acceleration = 0.1;
+  double max_yaw_acceleration = 0.2;
+};
+
 // The parts of a scenario that visual servoing adds.
 struct Visual {
   Target target;
   Perception perception;
   std::optional<Gaze> gaze;
   std::optional<HandPbvs> hand_pbvs;
+  std::optional<VisualCoupling> coupling;
   VisualCriteria criteria;
 
   // Start of the later of the two tasks, s.
   [[nodiscard]] double servoStart() const;
 };
 
-// Reads `target`, `perception`, `tasks.gaze`, `tasks.hand_pbvs` and the visual criteria from a
-// scenario; nullopt when the scenario has neither task. A task without `target` (or the
-// reverse) is a config::LoadError naming the key.
+// Reads `target`, `perception`, `tasks.gaze`, `tasks.hand_pbvs`, `tasks.coupling` and the
+// visual criteria from a scenario; nullopt when the scenario has neither task. A task without
+// `target` (or the reverse), or a coupling without both tasks, is a config::LoadError naming
+// the key.
 [[nodiscard]] std::optional<Visual> readVisual(const config::YamlReader& scenario);
 
 }  // namespace servowalk::app

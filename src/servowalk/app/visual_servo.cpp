@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
 
 namespace servowalk::app {
@@ -58,6 +59,7 @@ VisualServo::VisualServo(const Visual& visual, const model::RobotModule& module,
                               ? module.left_hand
                               : module.right_hand),
       hand_frame_(pbvs_.frame()),
+      model_data_(controller.model()),
       row_(Eigen::VectorXd::Constant(kColumnCount, kNaN)),
       period_(controller.settings().dt) {
   const std::string& name = targetSpec(visual.target).name;
@@ -94,10 +96,12 @@ void VisualServo::moveTarget(double t, sim::Simulation& simulation) const {
   body_.setPose(simulation, X);
 }
 
-void VisualServo::update(double t, sim::Simulation& simulation, const model::Data& measured) {
+void VisualServo::update(double t, sim::Simulation& simulation) {
   observation_ = ground_truth_ ? &ground_truth_->update(simulation) : &image_->update(simulation);
-  tracker_.recordCameraPose(t,
-                            model::framePlacement(module_.model, measured, module_.camera.frame));
+  model::forwardKinematics(controller_.model(), model_data_, controller_.integratedConfiguration(),
+                           controller_.integratedVelocity());
+  X_world_camera_ = model::framePlacement(controller_.model(), model_data_, module_.camera.frame);
+  tracker_.recordCameraPose(t, X_world_camera_);
   tracker_.observe(*observation_);
   if (tracker_.hasEstimate()) {
     const model::SE3 X_world_target = tracker_.pose(t);
@@ -106,6 +110,9 @@ void VisualServo::update(double t, sim::Simulation& simulation, const model::Dat
     pbvs_.setTarget(X_world_target, v_world_target);
   }
   setWeights(t);
+  if (!visible_at_start_) {
+    visible_at_start_ = observation_->visible;
+  }
   ++ticks_;
   visible_ticks_ += observation_->visible ? 1 : 0;
   if (tracker_.hasEstimate()) {
@@ -123,9 +130,16 @@ void VisualServo::setWeights(double t) {
     controller_.gains(gaze_).weights.setConstant(on ? visual_.gaze->gains.weight : 0.0);
   }
   if (visual_.hand_pbvs) {
-    const bool on = seen && t >= visual_.hand_pbvs->start;
+    const bool on = seen && hand_enabled_ && t >= visual_.hand_pbvs->start;
     controller_.gains(pbvs_).weights.setConstant(on ? visual_.hand_pbvs->gains.weight : 0.0);
   }
+}
+
+std::optional<model::SE3> VisualServo::desiredHandPose(double t) const {
+  if (!tracker_.hasEstimate() || !visual_.hand_pbvs) {
+    return std::nullopt;
+  }
+  return tracker_.pose(t) * visual_.hand_pbvs->X_target_desired;
 }
 
 VisualServo::Truth VisualServo::truth(double t, const sim::Simulation& simulation,
@@ -167,6 +181,8 @@ void VisualServo::measure(double t, const sim::Simulation& simulation,
     const bool within = withinCriteria(now);
     if (!within) {
       last_violation_ = t;
+    } else if (!first_within_) {
+      first_within_ = t - start;
     }
     violated_at_end_ = !within;
   }
@@ -227,7 +243,9 @@ VisualResult VisualServo::result() const {
   out.max_hand_position_error_m = max_position_error_;
   out.max_hand_orientation_error_rad = max_orientation_error_;
   out.max_gaze_error_px = max_gaze_error_;
+  out.time_to_reach_s = first_within_;
   out.seen = tracker_.hasEstimate();
+  out.visible_at_start = visible_at_start_.value_or(false);
   out.visible_fraction = ticks_ > 0 ? static_cast<double>(visible_ticks_) / ticks_ : 0.0;
   out.lost_time_s = lost_ticks_ * period_;
   out.lost_events = lost_events_;

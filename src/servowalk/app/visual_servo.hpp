@@ -24,7 +24,9 @@ namespace servowalk::app {
 // TargetTracker, and the IBVS gaze (camera frame) and PBVS hand tasks, added to the
 // controller's QP. Each control tick, before the controller's: perception captures on its
 // schedule; the observation, placed in the world with the camera pose of its capture time
-// (the measured state's kinematics), updates the tracker, whose estimate becomes both tasks'
+// (the controller's own kinematics of its integrated state: the world the tasks servo in, so
+// that a drift of the controller's floating base from the real one does not bias them),
+// updates the tracker, whose estimate becomes both tasks'
 // target. A task has weight 0 before its start and until the target was first seen; when the
 // target is lost the tracker holds its last estimate, so the robot holds still (docs/scenario.md).
 class VisualServo {
@@ -40,13 +42,25 @@ class VisualServo {
   ~VisualServo();
 
   // Before the controller's tick at time t (s): perception, tracker, the tasks' targets and
-  // weights. `measured` holds the kinematics of the simulator's state at t.
-  void update(double t, sim::Simulation& simulation, const model::Data& measured);
+  // weights.
+  void update(double t, sim::Simulation& simulation);
   // After the controller's tick, on the same state: the errors against ground truth.
   void measure(double t, const sim::Simulation& simulation, const model::Data& measured);
   // Puts the target where the scenario has it at time t (s); call before the physics steps
   // that lead to t.
   void moveTarget(double t, sim::Simulation& simulation) const;
+
+  // The hand's desired pose (world) from the tracker's estimate at time t; nullopt before the
+  // target was first seen.
+  [[nodiscard]] std::optional<model::SE3> desiredHandPose(double t) const;
+  // True when the target was seen and then lost at time t, or was never seen.
+  [[nodiscard]] bool targetLost(double t) const { return tracker_.lost(t); }
+  // Gates the hand task (on by default): its weight is 0 while disabled.
+  void enableHand(bool enabled) { hand_enabled_ = enabled; }
+  [[nodiscard]] bool handEnabled() const { return hand_enabled_; }
+  [[nodiscard]] int handFrame() const { return hand_frame_; }
+  // The head camera's pose (world) in the controller's kinematics at the last update.
+  [[nodiscard]] const model::SE3& cameraPose() const { return X_world_camera_; }
 
   // The log columns of the last tick (logColumns() order).
   [[nodiscard]] const Eigen::VectorXd& logRow() const { return row_; }
@@ -82,6 +96,8 @@ class VisualServo {
   vision::ImagePointTask gaze_;
   vision::PbvsTask pbvs_;
   int hand_frame_;
+  model::Data model_data_;  // the controller's kinematics at its integrated state
+  model::SE3 X_world_camera_;
   const vision::TargetObservation* observation_ = nullptr;
   Eigen::VectorXd row_;
   // Running figures.
@@ -92,6 +108,9 @@ class VisualServo {
   int lost_ticks_ = 0;
   int lost_events_ = 0;
   std::optional<double> last_violation_;
+  std::optional<double> first_within_;
+  std::optional<bool> visible_at_start_;
+  bool hand_enabled_ = true;
   bool violated_at_end_ = true;
   std::optional<Truth> last_truth_;
   std::optional<double> max_position_error_;

@@ -86,6 +86,9 @@ double WalkPlan::segmentStart(int i) const {
 }
 
 Eigen::Vector3d WalkPlan::velocityAt(double t) const {
+  if (commanded_) {
+    return *commanded_;
+  }
   const int i = segmentAt(t);
   return i < 0 ? Eigen::Vector3d::Zero() : walk_.segments[i].velocity;
 }

@@ -31,8 +31,11 @@ class WalkPlan {
   bool apply(wbc::WholeBodyController& controller, double t, const Eigen::Vector3d& p_world_com,
              const Eigen::Vector3d& v_world_com);
 
-  // The reference velocity at t (walking frame: vx, vy m/s, yaw rate rad/s) and its segment
-  // index (-1 outside every segment).
+  // Sets the velocity reference from now on, in place of the segments' (walking frame: vx, vy
+  // m/s, yaw rate rad/s); tasks.coupling calls it every tick.
+  void command(const Eigen::Vector3d& velocity) { commanded_ = velocity; }
+  // The reference velocity at t (walking frame: vx, vy m/s, yaw rate rad/s; the commanded one
+  // once command() was called) and its segment index (-1 outside every segment).
   [[nodiscard]] Eigen::Vector3d velocityAt(double t) const;
   [[nodiscard]] int segmentAt(double t) const;
   // Seconds when segment i begins.
@@ -62,6 +65,7 @@ class WalkPlan {
   std::array<bool, 2> in_contact_{true, true};
   std::array<bool, 2> releasing_{false, false};
   int mpc_failures_ = 0;
+  std::optional<Eigen::Vector3d> commanded_;
 };
 
 }  // namespace servowalk::app

@@ -1,8 +1,7 @@
-# The main job (README, scripts/main.sh): a short showcase of what servowalk does so far. The
+# A short showcase of the standing whole-body controller (the main job is mission.yaml). The
 # HRP-4-class robot stands in half-sitting under the whole-body controller (acceleration-
 # resolved QP, position mode: the integrated joint positions drive the joint servos), sways
 # its CoM 3 cm sideways at 0.5 Hz while its right palm reaches two points in front of it.
-# Later stages grow this file into the full mission without changing the command.
 # Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
