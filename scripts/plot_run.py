@@ -335,6 +335,9 @@ def plot_footsteps(log: Log, summary: dict) -> Figure:
     ax.plot(log["com_x"], log["com_y"], color="tab:orange", lw=1.8, label="CoM (measured)")
     ax.plot(log["com_x"][0], log["com_y"][0], "o", color="tab:orange", ms=7, label="CoM start")
     ax.plot(log["com_x"][-1], log["com_y"][-1], "s", color="tab:orange", ms=7, label="CoM end")
+    if TARGET_TRUE[0] in log:
+        ax.plot(log[TARGET_TRUE[0]], log[TARGET_TRUE[1]], "*", color="black", ms=14,
+                label="target (tag centre)")
     handles, _ = ax.get_legend_handles_labels()
     handles += [Patch(facecolor=FOOT_COLOURS[foot], alpha=0.3, edgecolor=FOOT_COLOURS[foot],
                       label=f"{foot} sole at its reference, stance n") for foot in FEET]
@@ -521,6 +524,7 @@ def run(out_dir: Path, only: list[str] | None) -> None:
     selected = [plot for plot in PLOTS if not only or plot.name in only]
     candidates = [plot for plot in selected if plot.kind != VISUAL or "gaze_u" in header]
     needed = {name for plot in candidates for name in plot.columns}
+    needed |= set(TARGET_TRUE) & set(header)  # the footsteps plot draws the target if any
     missing = sorted(needed - set(header))
     if missing:
         raise InputError(f"{log_path}: missing column(s) {', '.join(missing)}")

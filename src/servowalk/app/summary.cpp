@@ -74,7 +74,9 @@ std::string reachErrors(const std::vector<ReachError>& reach) {
 }
 
 std::string vector3(const Eigen::Vector3d& v) {
-  return "[" + number(v.x()) + ", " + number(v.y()) + ", " + number(v.z()) + "]";
+  std::ostringstream out;
+  out << "[" << number(v.x()) << ", " << number(v.y()) << ", " << number(v.z()) << "]";
+  return out.str();
 }
 
 std::string walkResult(const std::optional<WalkResult>& walk) {
@@ -110,53 +112,57 @@ std::string imageStats(const std::optional<perception::ImagePerceptionStats>& im
   const auto mean = [](double sum, std::int64_t count) {
     return count > 0 ? number(sum / static_cast<double>(count)) : std::string("null");
   };
-  return "{\"frames\": " + std::to_string(image->frames) +
-         ", \"detections\": " + std::to_string(image->detections) +
-         ", \"truth_visible\": " + std::to_string(image->truth_visible) +
-         ", \"compared\": " + std::to_string(image->compared) +
-         ",\n      \"mean_position_error_m\": " +
-         mean(image->sum_position_error_m, image->compared) +
-         ", \"max_position_error_m\": " + number(image->max_position_error_m) +
-         ",\n      \"mean_orientation_error_rad\": " +
-         mean(image->sum_orientation_error_rad, image->compared) +
-         ", \"max_orientation_error_rad\": " + number(image->max_orientation_error_rad) +
-         ",\n      \"mean_pixel_error_px\": " + mean(image->sum_pixel_error_px, image->compared) +
-         ", \"max_pixel_error_px\": " + number(image->max_pixel_error_px) +
-         ",\n      \"mean_frame_time_s\": " + mean(image->sum_total_s, image->frames) +
-         ", \"max_frame_time_s\": " + number(image->max_total_s) + "}";
+  std::ostringstream out;
+  out << "{\"frames\": " << image->frames << ", \"detections\": " << image->detections
+      << ", \"truth_visible\": " << image->truth_visible << ", \"compared\": " << image->compared
+      << ",\n      \"mean_position_error_m\": "
+      << mean(image->sum_position_error_m, image->compared)
+      << ", \"max_position_error_m\": " << number(image->max_position_error_m)
+      << ",\n      \"mean_orientation_error_rad\": "
+      << mean(image->sum_orientation_error_rad, image->compared)
+      << ", \"max_orientation_error_rad\": " << number(image->max_orientation_error_rad)
+      << ",\n      \"mean_pixel_error_px\": " << mean(image->sum_pixel_error_px, image->compared)
+      << ", \"max_pixel_error_px\": " << number(image->max_pixel_error_px)
+      << ",\n      \"mean_frame_time_s\": " << mean(image->sum_total_s, image->frames)
+      << ", \"max_frame_time_s\": " << number(image->max_total_s) << "}";
+  return out.str();
 }
 
 std::string visualResult(const std::optional<VisualResult>& visual) {
   if (!visual) {
     return "null";
   }
-  return "{\n    \"backend\": " + quoted(visual->backend) +
-         ",\n    \"camera_width\": " + std::to_string(visual->camera_width) +
-         ",\n    \"camera_height\": " + std::to_string(visual->camera_height) +
-         ",\n    \"settling_time_s\": " + optionalNumber(visual->settling_time_s) +
-         ",\n    \"max_hand_position_error_m\": " +
-         optionalNumber(visual->max_hand_position_error_m) +
-         ",\n    \"max_hand_orientation_error_rad\": " +
-         optionalNumber(visual->max_hand_orientation_error_rad) +
-         ",\n    \"max_gaze_error_px\": " + optionalNumber(visual->max_gaze_error_px) +
-         ",\n    \"time_to_reach_s\": " + optionalNumber(visual->time_to_reach_s) +
-         ",\n    \"seen\": " + boolean(visual->seen) +
-         ",\n    \"target_visible_at_start\": " + boolean(visual->visible_at_start) +
-         ",\n    \"visible_fraction\": " + number(visual->visible_fraction) +
-         ",\n    \"target_lost_s\": " + number(visual->lost_time_s) +
-         ",\n    \"lost_events\": " + std::to_string(visual->lost_events) +
-         ",\n    \"captures\": " + std::to_string(visual->captures) +
-         ",\n    \"image\": " + imageStats(visual->image) + "\n  }";
+  std::ostringstream out;
+  out << "{\n    \"backend\": " << quoted(visual->backend)
+      << ",\n    \"camera_width\": " << visual->camera_width
+      << ",\n    \"camera_height\": " << visual->camera_height
+      << ",\n    \"settling_time_s\": " << optionalNumber(visual->settling_time_s)
+      << ",\n    \"max_hand_position_error_m\": "
+      << optionalNumber(visual->max_hand_position_error_m)
+      << ",\n    \"max_hand_orientation_error_rad\": "
+      << optionalNumber(visual->max_hand_orientation_error_rad)
+      << ",\n    \"max_gaze_error_px\": " << optionalNumber(visual->max_gaze_error_px)
+      << ",\n    \"time_to_reach_s\": " << optionalNumber(visual->time_to_reach_s)
+      << ",\n    \"seen\": " << boolean(visual->seen)
+      << ",\n    \"target_visible_at_start\": " << boolean(visual->visible_at_start)
+      << ",\n    \"visible_fraction\": " << number(visual->visible_fraction)
+      << ",\n    \"target_lost_s\": " << number(visual->lost_time_s)
+      << ",\n    \"lost_events\": " << visual->lost_events
+      << ",\n    \"captures\": " << visual->captures
+      << ",\n    \"image\": " << imageStats(visual->image) << "\n  }";
+  return out.str();
 }
 
 std::string missionResult(const RunSummary& s) {
   if (!s.mission) {
     return "null";
   }
-  return "{\"steps\": " + std::to_string(s.walk ? s.walk->steps : 0) + ", \"time_to_reach_s\": " +
-         optionalNumber(s.visual ? s.visual->time_to_reach_s : std::nullopt) +
-         ", \"path_length_m\": " + number(s.mission->path_length_m) +
-         ", \"walking_time_s\": " + number(s.mission->walking_time_s) + "}";
+  std::ostringstream out;
+  out << "{\"steps\": " << (s.walk ? s.walk->steps : 0) << ", \"time_to_reach_s\": "
+      << optionalNumber(s.visual ? s.visual->time_to_reach_s : std::nullopt)
+      << ", \"path_length_m\": " << number(s.mission->path_length_m)
+      << ", \"walking_time_s\": " << number(s.mission->walking_time_s) << "}";
+  return out.str();
 }
 
 // The final visual-servoing errors, at the top level of the summary (null without them).
@@ -164,10 +170,11 @@ std::string visualErrors(const std::optional<VisualResult>& visual) {
   const auto field = [&](std::optional<double> VisualResult::*member) {
     return visual ? optionalNumber((*visual).*member) : std::string("null");
   };
-  return "  \"hand_position_error_m\": " + field(&VisualResult::hand_position_error_m) +
-         ",\n  \"hand_orientation_error_rad\": " +
-         field(&VisualResult::hand_orientation_error_rad) +
-         ",\n  \"gaze_error_px\": " + field(&VisualResult::gaze_error_px) + ",\n";
+  std::ostringstream out;
+  out << "  \"hand_position_error_m\": " << field(&VisualResult::hand_position_error_m)
+      << ",\n  \"hand_orientation_error_rad\": " << field(&VisualResult::hand_orientation_error_rad)
+      << ",\n  \"gaze_error_px\": " << field(&VisualResult::gaze_error_px) << ",\n";
+  return out.str();
 }
 
 }  // namespace
