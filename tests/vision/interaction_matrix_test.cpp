@@ -35,6 +35,38 @@ Eigen::Vector3d pointInCamera(const Eigen::Vector3d& P0, const model::Vector6d& 
   return R.transpose() * (P0 - p);
 }
 
+// Chaumette & Hutchinson 2006, eq. (11), written out, at random points.
+TEST(PointInteractionMatrix, EqualsTheClosedFormAtRandomPoints) {
+  std::mt19937 rng(51);
+  std::uniform_real_distribution<double> image(-0.8, 0.8);
+  std::uniform_real_distribution<double> depth(0.1, 5.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    const double x = image(rng);
+    const double y = image(rng);
+    const double Z = depth(rng);
+    Matrix26d expected;
+    expected << -1 / Z, 0, x / Z, x * y, -(1 + x * x), y,  //
+        0, -1 / Z, y / Z, 1 + y * y, -x * y, -x;
+    EXPECT_LT((pointInteractionMatrix(x, y, Z) - expected).norm(), 1e-12) << "trial " << trial;
+  }
+}
+
+// L_θu = I - θ/2 [u]x + (1 - sinc θ / sinc²(θ/2)) [u]x² (Chaumette & Hutchinson 2006, §4),
+// u a unit axis, at random angles up to just below π.
+TEST(ThetaUInteractionMatrix, EqualsTheClosedFormAtRandomAngles) {
+  std::mt19937 rng(52);
+  std::uniform_real_distribution<double> angle(0.01, 3.1);
+  const auto sinc = [](double a) { return std::sin(a) / a; };
+  for (int trial = 0; trial < 50; ++trial) {
+    const double theta = angle(rng);
+    const Eigen::Vector3d u = gaussian3(rng).normalized();
+    const Eigen::Matrix3d ux = model::skew(u);
+    const Eigen::Matrix3d expected = Eigen::Matrix3d::Identity() - theta / 2.0 * ux +
+                                     (1.0 - sinc(theta) / std::pow(sinc(theta / 2.0), 2)) * ux * ux;
+    EXPECT_LT((thetaUInteractionMatrix(theta * u) - expected).norm(), 1e-10) << "theta " << theta;
+  }
+}
+
 TEST(PointInteractionMatrix, PredictsTheImageVelocityOfAStaticPoint) {
   std::mt19937 rng(41);
   for (int trial = 0; trial < 50; ++trial) {
