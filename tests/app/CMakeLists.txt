@@ -6,3 +6,7 @@ servowalk_add_test(app_test SOURCES scenario_test.cpp run_metrics_test.cpp refer
   LIBS servowalk_app)
 
 servowalk_add_test(app_visual_test SOURCES visual_scenario_test.cpp LIBS servowalk_app)
+
+servowalk_add_test(app_campaign_test SOURCES campaign_test.cpp LIBS servowalk_app)
+target_compile_definitions(app_campaign_test PRIVATE SERVOWALK_BINARY="$<TARGET_FILE:servowalk>")
+add_dependencies(app_campaign_test servowalk)

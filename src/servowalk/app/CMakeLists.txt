@@ -13,6 +13,9 @@ add_library(servowalk_app STATIC
   visual_scenario.cpp
   visual_servo.cpp
   visual_walk.cpp
+  campaign.cpp
+  campaign_runner.cpp
+  summary_reader.cpp
 )
 target_include_directories(servowalk_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_coupling servowalk_vision servowalk_sim servowalk_walking servowalk_wbc servowalk_model servowalk_config)

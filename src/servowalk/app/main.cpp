@@ -1,16 +1,21 @@
 // servowalk: the command line. `servowalk run SCENARIO.yaml [--out DIR] [--set key=value ...]`
 // runs a scenario and writes DIR/summary.json and DIR/log.csv. Exit codes: 0 the scenario's
 // success criteria hold, 1 the run completed but failed them, 2 bad input (one line on stderr
-// naming the file and the key).
+// naming the file and the key). `servowalk campaign CAMPAIGN.yaml [--out DIR] [--shard i/N]
+// [--jobs J]` runs many scenario runs as child processes and writes a table and a success rate;
+// `servowalk campaign CAMPAIGN.yaml --merge [--out DIR]` merges the shards' tables.
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
 
+#include "servowalk/app/campaign.hpp"
+#include "servowalk/app/campaign_runner.hpp"
 #include "servowalk/app/run_log.hpp"
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/scenario_runner.hpp"
@@ -112,6 +117,76 @@ int runCommand(RunArguments arguments) {
   return summary.success ? 0 : kExitFailed;
 }
 
+struct CampaignArguments {
+  std::string campaign;
+  std::string out_dir;
+  std::string shard = "0/1";
+  int jobs = 0;
+  bool merge = false;
+  const CLI::Option* jobs_option = nullptr;  // --jobs given: else one run per available core
+};
+
+CLI::App* addCampaignCommand(CLI::App& cli, CampaignArguments& arguments) {
+  CLI::App* campaign = cli.add_subcommand(
+      "campaign", "run a scenario many times (a grid, random placements) in parallel processes");
+  campaign->add_option("campaign", arguments.campaign, "campaign YAML (docs/scenario.md)")
+      ->required();
+  campaign->add_option("--out", arguments.out_dir,
+                       "output directory (default: out/campaign_<campaign name>)");
+  CLI::Option* shard = campaign->add_option(
+      "--shard", arguments.shard, "run only the runs k with k % N == i (default 0/1: all)");
+  CLI::Option* jobs =
+      campaign->add_option("--jobs", arguments.jobs, "runs at once (default: one per core)");
+  arguments.jobs_option = jobs;
+  campaign
+      ->add_flag("--merge", arguments.merge,
+                 "merge DIR/table-*-of-N.csv into DIR/table.csv and DIR/summary.json")
+      ->excludes(shard)
+      ->excludes(jobs);
+  return campaign;
+}
+
+int campaignCommand(CampaignArguments arguments) {
+  namespace app = servowalk::app;
+  app::Campaign campaign;
+  app::CampaignOptions options;
+  try {
+    options.shard = app::parseShard(arguments.shard);
+    const bool jobs_given = arguments.jobs_option->count() > 0;
+    if (jobs_given && (arguments.jobs < 1 || arguments.jobs > 4096)) {
+      throw std::invalid_argument("--jobs: must be within [1, 4096] (got " +
+                                  std::to_string(arguments.jobs) + ")");
+    }
+    campaign = app::loadCampaign(arguments.campaign);
+  } catch (const servowalk::config::LoadError& error) {
+    std::cerr << error.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "servowalk campaign: " << error.what() << "\n";
+    return kExitBadInput;
+  }
+  if (arguments.out_dir.empty()) {
+    arguments.out_dir = (std::filesystem::path("out") /
+                         ("campaign_" + std::filesystem::path(arguments.campaign).stem().string()))
+                            .string();
+  }
+  try {
+    if (arguments.merge) {
+      const app::CampaignTotals totals = app::mergeCampaign(campaign, arguments.out_dir);
+      std::printf("campaign: merged %d shards: %d of %d runs succeeded (%.1f %%) -> %s/table.csv\n",
+                  totals.shards, totals.successes, totals.runs,
+                  100.0 * totals.successes / std::max(1, totals.runs), arguments.out_dir.c_str());
+      return 0;
+    }
+    options.out_dir = arguments.out_dir;
+    options.jobs = arguments.jobs_option->count() > 0 ? arguments.jobs : app::availableCores();
+    return app::runCampaignShard(campaign, options, std::cout);
+  } catch (const servowalk::config::LoadError& error) {
+    std::cerr << error.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
 // Parses the command line and runs the chosen command; returns the exit code.
 int parseAndRun(int argc, char** argv) {
   CLI::App cli{"servowalk: humanoid whole-body control, simulated in MuJoCo"};
@@ -122,6 +197,8 @@ int parseAndRun(int argc, char** argv) {
   run->add_option("--out", arguments.out_dir, "output directory (default: out/<scenario name>)");
   run->add_option("--set", arguments.overrides, "override a scenario key: dotted.key=value")
       ->allow_extra_args(false);
+  CampaignArguments campaign_arguments;
+  CLI::App* campaign = addCampaignCommand(cli, campaign_arguments);
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -130,6 +207,9 @@ int parseAndRun(int argc, char** argv) {
     }
     std::cerr << "servowalk: " << error.what() << " (see servowalk run --help)\n";
     return kExitBadInput;
+  }
+  if (campaign->parsed()) {
+    return campaignCommand(campaign_arguments);
   }
   return runCommand(arguments);
 }

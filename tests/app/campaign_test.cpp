@@ -1,0 +1,690 @@
+// Campaigns (issue 7): the run plan (grid order, random draws as a pure function of seed and
+// index, shards), bad campaign files and options, the summary reader against the project's own
+// summary writer and on invalid text, the runner on a stand-in binary (exit codes, crashes,
+// null fields), and one small campaign through the built `servowalk` in two shards and a merge.
+#include "servowalk/app/campaign.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "servowalk/app/campaign_runner.hpp"
+#include "servowalk/app/summary.hpp"
+#include "servowalk/app/summary_reader.hpp"
+#include "servowalk/config/load_error.hpp"
+
+namespace {
+
+namespace app = servowalk::app;
+namespace fs = std::filesystem;
+
+const std::string kSourceDir = SERVOWALK_SOURCE_DIR;
+const std::string kStand = kSourceDir + "/scenarios/stand.yaml";
+const char* const kFile = "dir/camp.yaml";
+
+app::Campaign parse(const std::string& text) {
+  return app::parseCampaign(text, kFile);
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeFile(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+}
+
+// "key=value" -> value.
+std::string valueOf(const std::string& override) {
+  return override.substr(override.find('=') + 1);
+}
+
+// The numbers of a "[a, b, c]" or "a" override value.
+std::vector<double> numbers(const std::string& value) {
+  std::string text = value;
+  for (char& c : text) {
+    c = (c == '[' || c == ']' || c == ',') ? ' ' : c;
+  }
+  std::stringstream stream(text);
+  std::vector<double> out;
+  for (double x = 0.0; stream >> x;) {
+    out.push_back(x);
+  }
+  return out;
+}
+
+// A temporary folder per test.
+class TempDir {
+ public:
+  TempDir()
+      : path_(fs::temp_directory_path() /
+              ("servowalk_campaign_test_" + std::to_string(getpid()) + "_" +
+               ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// ---- the plan ----
+
+TEST(CampaignPlan, GridRunsAreTheCartesianProductInFileOrderFirstKeySlowest) {
+  const app::Campaign campaign = parse(
+      "scenario: s.yaml\n"
+      "set: [\"duration=2\"]\n"
+      "grid:\n"
+      "  b.y: [\"1\", \"2\", \"3\"]\n"
+      "  a.x: [\"[1.5, -0.5, 0.95]\", [2, 0.5]]\n");
+  EXPECT_EQ(campaign.scenario, "dir/s.yaml");  // relative to the campaign file
+  ASSERT_EQ(campaign.size(), 6);
+  const std::vector<std::vector<std::string>> expected = {
+      {"b.y=1", "a.x=[1.5, -0.5, 0.95]"}, {"b.y=1", "a.x=[2, 0.5]"},
+      {"b.y=2", "a.x=[1.5, -0.5, 0.95]"}, {"b.y=2", "a.x=[2, 0.5]"},
+      {"b.y=3", "a.x=[1.5, -0.5, 0.95]"}, {"b.y=3", "a.x=[2, 0.5]"}};
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(app::runOverrides(campaign, k), expected[k]) << "run " << k;
+    const std::vector<std::string> all = app::allOverrides(campaign, k);
+    ASSERT_EQ(all.size(), 3U);
+    EXPECT_EQ(all[0], "duration=2");  // the common ones first, so that the run's own win
+  }
+  EXPECT_THROW(static_cast<void>(app::runOverrides(campaign, 6)), std::out_of_range);
+  EXPECT_THROW(static_cast<void>(app::runOverrides(campaign, -1)), std::out_of_range);
+}
+
+const char* const kRandomCampaign =
+    "scenario: /abs/s.yaml\n"
+    "grid:\n"
+    "  g: [\"1\", \"2\"]\n"
+    "random:\n"
+    "  count: COUNT\n"
+    "  seed: SEED\n"
+    "  keys:\n"
+    "    target.position: {min: [1.2, -1.0, 0.9], max: [2.2, 1.0, 1.0]}\n"
+    "    target.yaw: {min: 3.0, max: 3.3}\n"
+    "    fixed: {min: 0.25, max: 0.25}\n";
+
+app::Campaign randomCampaign(int count, int seed) {
+  std::string text = kRandomCampaign;
+  text.replace(text.find("COUNT"), 5, std::to_string(count));
+  text.replace(text.find("SEED"), 4, std::to_string(seed));
+  return parse(text);
+}
+
+TEST(CampaignPlan, RandomRunsFollowTheGridAndStayWithinTheirBounds) {
+  const app::Campaign campaign = randomCampaign(40, 7);
+  EXPECT_EQ(campaign.scenario, "/abs/s.yaml");
+  ASSERT_EQ(campaign.size(), 42);
+  std::set<std::string> distinct;
+  for (int k = 2; k < campaign.size(); ++k) {
+    const std::vector<std::string> overrides = app::runOverrides(campaign, k);
+    ASSERT_EQ(overrides.size(), 3U);  // the grid's keys are not part of the random runs
+    ASSERT_EQ(overrides[0].rfind("target.position=[", 0), 0U) << overrides[0];
+    ASSERT_EQ(overrides[1].rfind("target.yaw=", 0), 0U) << overrides[1];
+    EXPECT_EQ(overrides[2], "fixed=0.25");
+    const std::vector<double> p = numbers(valueOf(overrides[0]));
+    ASSERT_EQ(p.size(), 3U) << overrides[0];
+    EXPECT_GE(p[0], 1.2);
+    EXPECT_LE(p[0], 2.2);
+    EXPECT_GE(p[1], -1.0);
+    EXPECT_LE(p[1], 1.0);
+    EXPECT_GE(p[2], 0.9);
+    EXPECT_LE(p[2], 1.0);
+    const double yaw = std::stod(valueOf(overrides[1]));
+    EXPECT_GE(yaw, 3.0);
+    EXPECT_LE(yaw, 3.3);
+    distinct.insert(overrides[0]);
+  }
+  EXPECT_EQ(distinct.size(), 40U);
+}
+
+// Every shard must compute the same overrides for run k without coordination: the draws depend
+// on (seed, k) only, not on how many runs there are or which were computed before.
+TEST(CampaignPlan, RandomDrawsArePureFunctionsOfSeedAndIndex) {
+  const app::Campaign a = randomCampaign(40, 7);
+  const app::Campaign b = randomCampaign(10, 7);
+  for (int k = 11; k >= 2; --k) {  // backwards: no hidden state carried from run to run
+    EXPECT_EQ(app::runOverrides(a, k), app::runOverrides(b, k)) << "run " << k;
+    EXPECT_EQ(app::runOverrides(a, k), app::runOverrides(a, k)) << "run " << k;
+  }
+  const app::Campaign other_seed = randomCampaign(40, 8);
+  int same = 0;
+  for (int k = 2; k < 42; ++k) {
+    same += app::runOverrides(a, k) == app::runOverrides(other_seed, k) ? 1 : 0;
+  }
+  EXPECT_EQ(same, 0);
+}
+
+// The documented recipe (docs/scenario.md), so that another implementation can reproduce a
+// campaign: std::mt19937_64 seeded with seed * 1000003 + k, u = (x >> 11) 2^-53 per component,
+// keys in file order, value = min + u (max - min), printed to 6 significant digits.
+TEST(CampaignPlan, RandomDrawsFollowTheDocumentedRecipe) {
+  const app::Campaign campaign = randomCampaign(5, 3);
+  for (int k = 2; k < 7; ++k) {
+    std::mt19937_64 engine(3ULL * 1000003ULL + static_cast<std::uint64_t>(k));
+    const auto draw = [&](double min, double max) {
+      return min + static_cast<double>(engine() >> 11) * 0x1.0p-53 * (max - min);
+    };
+    const double x = draw(1.2, 2.2);
+    const double y = draw(-1.0, 1.0);
+    const double z = draw(0.9, 1.0);
+    const double yaw = draw(3.0, 3.3);
+    const std::vector<std::string> overrides = app::runOverrides(campaign, k);
+    const std::vector<double> p = numbers(valueOf(overrides[0]));
+    ASSERT_EQ(p.size(), 3U);
+    // 6 significant digits: a relative rounding of 5e-6 at most.
+    EXPECT_NEAR(p[0], x, 1e-5 * std::abs(x)) << overrides[0];
+    EXPECT_NEAR(p[1], y, 1e-5 * std::max(1.0, std::abs(y))) << overrides[0];
+    EXPECT_NEAR(p[2], z, 1e-5 * std::abs(z)) << overrides[0];
+    EXPECT_NEAR(std::stod(valueOf(overrides[1])), yaw, 1e-5 * yaw) << overrides[1];
+  }
+}
+
+TEST(CampaignPlan, ShardsPartitionTheRunsExactlyOnce) {
+  for (const int runs : {1, 7, 52, 1000}) {
+    for (const int count : {1, 2, 3, 5, 8, 60, 1001}) {
+      std::vector<int> seen(static_cast<std::size_t>(runs), 0);
+      for (int i = 0; i < count; ++i) {
+        for (const int k : app::shardIndices(runs, {i, count})) {
+          ASSERT_GE(k, 0);
+          ASSERT_LT(k, runs);
+          EXPECT_EQ(k % count, i);
+          ++seen[static_cast<std::size_t>(k)];
+        }
+      }
+      for (int k = 0; k < runs; ++k) {
+        ASSERT_EQ(seen[static_cast<std::size_t>(k)], 1)
+            << "run " << k << " of " << runs << " in " << count << " shards";
+      }
+    }
+  }
+}
+
+TEST(CampaignPlan, ShardOptionParsesIOfN) {
+  EXPECT_EQ(app::parseShard("0/1").index, 0);
+  EXPECT_EQ(app::parseShard("0/1").count, 1);
+  EXPECT_EQ(app::parseShard("2/3").index, 2);
+  EXPECT_EQ(app::parseShard("2/3").count, 3);
+  EXPECT_EQ(app::parseShard("9/10").index, 9);
+  for (const std::string bad : {"", "1", "1/", "/2", "2/2", "3/2", "-1/2", "1/0", "0/0", "a/b",
+                                "1/2/3", " 1/2", "1/2 ", "+1/2", "1/99999999999"}) {
+    try {
+      static_cast<void>(app::parseShard(bad));
+      ADD_FAILURE() << "accepted '" << bad << "'";
+    } catch (const std::invalid_argument& error) {
+      EXPECT_NE(std::string(error.what()).find("--shard"), std::string::npos) << error.what();
+    }
+  }
+}
+
+// ---- bad campaign files ----
+
+struct BadCampaign {
+  const char* name;
+  const char* text;
+  const char* key;  // what the one-line error must name
+};
+
+class BadCampaignTest : public ::testing::TestWithParam<BadCampaign> {};
+
+TEST_P(BadCampaignTest, IsOneLoadErrorNamingFileAndKey) {
+  const BadCampaign& bad = GetParam();
+  try {
+    static_cast<void>(parse(bad.text));
+    ADD_FAILURE() << "accepted:\n" << bad.text;
+  } catch (const servowalk::config::LoadError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind(std::string(kFile) + ": ", 0), 0U) << message;
+    EXPECT_NE(message.find(bad.key), std::string::npos)
+        << "does not name " << bad.key << ": " << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+}
+
+const BadCampaign kBadCampaigns[] = {
+    {"UnknownKey", "scenario: s.yaml\ngrid: {a: [\"1\"]}\ngird: {a: [\"1\"]}\n", "gird"},
+    {"UnknownRandomKeyField",
+     "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.y: {min: 1, max: 2, mean: 1}}}\n",
+     "random.keys.t.y.mean"},
+    {"MissingScenario", "grid: {a: [\"1\"]}\n", "scenario"},
+    {"NeitherGridNorRandom", "scenario: s.yaml\nset: [\"a=1\"]\n", "grid"},
+    {"EmptyGridList", "scenario: s.yaml\ngrid:\n  a.b: []\n", "grid.a.b"},
+    {"GridValuesNotAList", "scenario: s.yaml\ngrid:\n  a.b: 3\n", "grid.a.b"},
+    {"GridWithoutKeys", "scenario: s.yaml\ngrid: {}\n", "grid"},
+    {"GridKeyWithEquals", "scenario: s.yaml\ngrid: {\"a=b\": [\"1\"]}\n", "a=b"},
+    {"SetEntryWithoutEquals", "scenario: s.yaml\nset: [\"duration\"]\ngrid: {a: [\"1\"]}\n",
+     "set[0]"},
+    {"SetNotAList", "scenario: s.yaml\nset: \"duration=1\"\ngrid: {a: [\"1\"]}\n", "set"},
+    {"RandomMinAboveMax",
+     "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.y: {min: 2, max: 1}}}\n",
+     "random.keys.t.y.min"},
+    {"RandomVectorMinAboveMax",
+     "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.p: {min: [0, 2], max: [1, 1]}}}\n",
+     "random.keys.t.p.min"},
+    {"RandomSizeMismatch",
+     "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.p: {min: [1, 2, 3], max: [2, 3]}}}\n",
+     "random.keys.t.p.max"},
+    {"RandomScalarAgainstVector",
+     "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.p: {min: 1, max: [2, 3]}}}\n",
+     "random.keys.t.p.max"},
+    {"RandomMissingMax", "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.p: {min: 1}}}\n",
+     "random.keys.t.p.max"},
+    {"RandomCountTooLarge",
+     "scenario: s.yaml\nrandom: {count: 100001, seed: 1, keys: {t.y: {min: 1, max: 2}}}\n",
+     "random.count"},
+    {"RandomCountNegative",
+     "scenario: s.yaml\nrandom: {count: -1, seed: 1, keys: {t.y: {min: 1, max: 2}}}\n",
+     "random.count"},
+    {"RandomCountNotAnInteger",
+     "scenario: s.yaml\nrandom: {count: 2.5, seed: 1, keys: {t.y: {min: 1, max: 2}}}\n",
+     "random.count"},
+    {"RandomWithoutRuns",
+     "scenario: s.yaml\nrandom: {count: 0, seed: 1, keys: {t.y: {min: 1, max: 2}}}\n",
+     "random.count"},
+    {"RandomMissingSeed", "scenario: s.yaml\nrandom: {count: 2, keys: {t.y: {min: 1, max: 2}}}\n",
+     "random.seed"},
+    {"RandomWithoutKeys", "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {}}\n",
+     "random.keys"},
+    {"RandomKeyNotAMap", "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.y: [1, 2]}}\n",
+     "random.keys.t.y"},
+    {"YamlSyntax", "scenario: s.yaml\ngrid: {a: [\"1\"\n", "line"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Cases, BadCampaignTest, ::testing::ValuesIn(kBadCampaigns),
+                         [](const ::testing::TestParamInfo<BadCampaign>& info) {
+                           return std::string(info.param.name);
+                         });
+
+TEST(CampaignPlan, MissingCampaignFileIsALoadErrorNamingIt) {
+  try {
+    static_cast<void>(app::loadCampaign("/nonexistent/campaign.yaml"));
+    ADD_FAILURE() << "loaded a missing file";
+  } catch (const servowalk::config::LoadError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("/nonexistent/campaign.yaml: ", 0), 0U)
+        << error.what();
+  }
+}
+
+// ---- the summary reader ----
+
+TEST(SummaryReader, ReadsFieldsByKeyPath) {
+  const app::SummaryReader json = app::SummaryReader::parse(
+      " {\"success\": true, \"fell\": false, \"x\": -1.5e-3, \"big\": 2E+3, \"zero\": 0,\n"
+      "  \"mission\": null, \"visual\": {\"a\": {\"b\": 2, \"c\": []}},\n"
+      "  \"s\": \"q\\\"b\\\\\\u00e9\\ud83d\\ude00\\n\", \"list\": [1, [2, {}], \"x\", null],\n"
+      "  \"n\": nan, \"m\": -nan, \"i\": inf, \"j\": -inf} \n");
+  EXPECT_EQ(json.boolean("success"), true);
+  EXPECT_EQ(json.boolean("fell"), false);
+  EXPECT_EQ(json.number("x"), -1.5e-3);
+  EXPECT_EQ(json.number("big"), 2000.0);
+  EXPECT_EQ(json.number("zero"), 0.0);
+  EXPECT_EQ(json.number("visual.a.b"), 2.0);
+  EXPECT_EQ(json.string("s"), "q\"b\\\xc3\xa9\xf0\x9f\x98\x80\n");
+  EXPECT_TRUE(json.has("mission"));
+  EXPECT_FALSE(json.number("mission").has_value());
+  EXPECT_FALSE(json.has("mission.steps"));  // through a null: absent, not an error
+  EXPECT_FALSE(json.number("mission.steps").has_value());
+  EXPECT_FALSE(json.has("absent"));
+  EXPECT_FALSE(json.number("visual.a.absent").has_value());
+  EXPECT_TRUE(std::isnan(*json.number("n")));
+  EXPECT_TRUE(std::isnan(*json.number("m")));
+  EXPECT_EQ(json.number("i"), INFINITY);
+  EXPECT_EQ(json.number("j"), -INFINITY);
+  EXPECT_THROW(static_cast<void>(json.number("success")), app::JsonError);  // wrong type
+  EXPECT_THROW(static_cast<void>(json.boolean("x")), app::JsonError);
+  EXPECT_THROW(static_cast<void>(json.number("x.y")), app::JsonError);  // through a number
+  EXPECT_THROW(static_cast<void>(json.number("list.a")), app::JsonError);
+}
+
+// The oracle is the project's own writer: what writeSummaryJson prints, the reader reads back.
+TEST(SummaryReader, ReadsBackWhatTheSummaryWriterWrites) {
+  TempDir dir;
+  app::RunSummary summary;
+  summary.scenario = "scenarios/with \"quotes\".yaml";
+  summary.success = true;
+  summary.failures = {"a \"quoted\" failure", "another"};
+  summary.sim_time_s = 2.5;
+  summary.wall_time_s = 0.25;
+  summary.realtime_factor = 10.0;
+  summary.min_zmp_margin_m = 1.25e-7;
+  summary.tasks = {{"posture", 0.5, std::nullopt}, {"right_hand", 0.01, 0.02}};
+  summary.walk = app::WalkResult{};
+  summary.walk->steps = 16;
+  summary.visual = app::VisualResult{};
+  summary.visual->hand_position_error_m = 1e-4;
+  summary.visual->hand_orientation_error_rad = 3.5e-5;
+  summary.visual->time_to_reach_s = 14.25;
+  summary.mission = app::MissionResult{1.86, 12.0};
+  const std::string path = (dir.path() / "summary.json").string();
+  app::writeSummaryJson(summary, path);
+  const app::SummaryReader json = app::SummaryReader::loadFile(path);
+  EXPECT_EQ(json.boolean("success"), true);
+  EXPECT_EQ(json.boolean("fell"), false);
+  EXPECT_EQ(json.string("scenario"), summary.scenario);
+  EXPECT_EQ(json.number("sim_time_s"), 2.5);
+  EXPECT_EQ(json.number("wall_time_s"), 0.25);
+  EXPECT_EQ(json.number("realtime_factor"), 10.0);
+  EXPECT_EQ(json.number("min_zmp_margin_m"), 1.25e-7);
+  EXPECT_EQ(json.number("hand_position_error_m"), 1e-4);
+  EXPECT_EQ(json.number("hand_orientation_error_rad"), 3.5e-5);
+  EXPECT_FALSE(json.number("gaze_error_px").has_value());  // null
+  EXPECT_TRUE(json.has("gaze_error_px"));
+  EXPECT_EQ(json.number("mission.steps"), 16.0);
+  EXPECT_EQ(json.number("mission.time_to_reach_s"), 14.25);
+  EXPECT_EQ(json.number("mission.path_length_m"), 1.86);
+  EXPECT_EQ(json.number("tasks.right_hand.orientation_rad"), 0.02);
+
+  app::RunSummary standing;  // no visual tasks, no mission
+  app::writeSummaryJson(standing, path);
+  const app::SummaryReader plain = app::SummaryReader::loadFile(path);
+  EXPECT_FALSE(plain.number("hand_position_error_m").has_value());
+  EXPECT_FALSE(plain.number("mission.steps").has_value());
+  EXPECT_EQ(plain.boolean("success"), false);
+}
+
+TEST(SummaryReader, RejectsTextThatIsNotJson) {
+  const std::vector<std::string> bad = {
+      "",
+      "   ",
+      "{",
+      "{\"a\": 1,}",
+      "[1, 2,]",
+      "{a: 1}",
+      "{'a': 1}",
+      "{\"a\" 1}",
+      "{\"a\": 1 \"b\": 2}",
+      "01",
+      "1.",
+      ".5",
+      "-",
+      "1e",
+      "1e+",
+      "+1",
+      "0x10",
+      "1e999",
+      "NaN",
+      "Infinity",
+      "tru",
+      "nul",
+      "\"abc",
+      "\"a\nb\"",
+      "\"a\tb\"",
+      "\"\\x\"",
+      "\"\\u12g4\"",
+      "\"\\ud800\"",
+      "\"\\ude00\"",
+      "\"\\ud800\\u0041\"",
+      "{\"a\": 1} x",
+      "{\"a\": 1}{}",
+      "{\"a\": 1, \"a\": 2}",
+      "// comment\n{}",
+      "{\"a\": [1, 2}",
+      std::string(65, '[') + std::string(65, ']'),
+  };
+  for (const std::string& text : bad) {
+    EXPECT_THROW(static_cast<void>(app::SummaryReader::parse(text)), app::JsonError) << text;
+  }
+  // Depth 64 is still fine, and so are the other scalars at the top level.
+  EXPECT_NO_THROW(
+      static_cast<void>(app::SummaryReader::parse(std::string(64, '[') + std::string(64, ']'))));
+  for (const std::string good : {"0", "-0.5e-2", "\"x\"", "null", "true", "[]", "{}"}) {
+    EXPECT_NO_THROW(static_cast<void>(app::SummaryReader::parse(good))) << good;
+  }
+  try {
+    static_cast<void>(app::SummaryReader::parse("{\n  \"a\": 1,\n  \"b\": 01\n}"));
+    ADD_FAILURE();
+  } catch (const app::JsonError& error) {
+    EXPECT_NE(std::string(error.what()).find("line 3"), std::string::npos) << error.what();
+  }
+  EXPECT_THROW(static_cast<void>(app::SummaryReader::loadFile("/nonexistent/summary.json")),
+               app::JsonError);
+}
+
+TEST(CampaignTable, CsvRoundTripsQuotedFields) {
+  const std::string field = "a=\"x, y\";b=[1, 2]";
+  EXPECT_EQ(app::csvQuoted(field), "\"a=\"\"x, y\"\";b=[1, 2]\"");
+  const auto records = app::parseCsv("i,o,e\r\n0," + app::csvQuoted(field) + ",\n1,\"l1\nl2\",3");
+  ASSERT_EQ(records.size(), 3U);
+  EXPECT_EQ(records[0], (std::vector<std::string>{"i", "o", "e"}));
+  EXPECT_EQ(records[1], (std::vector<std::string>{"0", field, ""}));
+  EXPECT_EQ(records[2], (std::vector<std::string>{"1", "l1\nl2", "3"}));
+  EXPECT_THROW(static_cast<void>(app::parseCsv("a,\"b\n")), std::invalid_argument);
+  EXPECT_THROW(static_cast<void>(app::parseCsv("a,\"b\"c\n")), std::invalid_argument);
+}
+
+// ---- the runner on a stand-in binary: exit codes 0 and 1, a crash, null fields ----
+
+// A shell script standing in for `servowalk run`: it writes a summary.json as the real one
+// would and exits by the run's duration override: 1 s succeeds, 2 s fails, 3 s dies by SIGKILL
+// before writing anything.
+const char* const kFakeRun = R"(#!/bin/sh
+out=""
+duration=""
+progress=""
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --out) out="$2"; shift 2 ;;
+    --set)
+      case "$2" in
+        duration=*) duration="${2#duration=}" ;;
+        outputs.progress=false) progress=off ;;
+      esac
+      shift 2 ;;
+    *) shift ;;
+  esac
+done
+echo "fake run $duration progress $progress"
+echo "fake stderr" >&2
+[ "$duration" = 3 ] && kill -KILL $$
+success=true
+[ "$duration" = 2 ] && success=false
+cat > "$out/summary.json" <<EOF
+{"success": $success, "fell": false, "hand_position_error_m": null,
+ "hand_orientation_error_rad": 0.25, "gaze_error_px": 1.5,
+ "sim_time_s": $duration, "wall_time_s": 0.5, "realtime_factor": 2,
+ "mission": {"steps": 3, "time_to_reach_s": null, "path_length_m": 1.75}}
+EOF
+[ "$success" = true ] || exit 1
+exit 0
+)";
+
+TEST(CampaignRunner, RecordsExitCodesCrashesAndSummaryFields) {
+  TempDir dir;
+  const fs::path fake = dir.path() / "fake_servowalk";
+  writeFile(fake, kFakeRun);
+  ASSERT_EQ(chmod(fake.c_str(), 0755), 0);
+  const app::Campaign campaign =
+      parse("scenario: " + kStand + "\ngrid:\n  duration: [\"1\", \"2\", \"3\", \"1\"]\n");
+  app::CampaignOptions options;
+  options.out_dir = (dir.path() / "out").string();
+  options.shard = {0, 1};
+  options.jobs = 3;
+  options.executable = fake.string();
+  std::ostringstream progress;
+  EXPECT_EQ(app::runCampaignShard(campaign, options, progress), 1) << progress.str();
+  const std::string lines = progress.str();
+  EXPECT_NE(lines.find("campaign: 4/4 done, index "), std::string::npos) << lines;
+  EXPECT_NE(lines.find("index 2 exit -1 (signal 9"), std::string::npos) << lines;
+  EXPECT_EQ(readFile(dir.path() / "out/runs/0/stdout.txt"), "fake run 1 progress off\n");
+  EXPECT_EQ(readFile(dir.path() / "out/runs/0/stderr.txt"), "fake stderr\n");
+
+  const auto rows = app::parseCsv(readFile(dir.path() / "out/table-0-of-1.csv"));
+  ASSERT_EQ(rows.size(), 5U);
+  const std::vector<std::string> success = {
+      "0", "duration=1", "0", "true", "false", "", "0.25", "1.5", "3", "", "1.75", "1", "0.5", "2"};
+  EXPECT_EQ(rows[1], success);
+  EXPECT_EQ(rows[2][2], "1");
+  EXPECT_EQ(rows[2][3], "false");
+  const std::vector<std::string> crashed = {"2", "duration=3", "-1", "", "", "", "",
+                                            "",  "",           "",   "", "", "", ""};
+  EXPECT_EQ(rows[3], crashed);
+  EXPECT_EQ(rows[4][0], "3");
+  EXPECT_EQ(rows[4][2], "0");
+
+  const app::SummaryReader summary =
+      app::SummaryReader::loadFile((dir.path() / "out/summary-0-of-1.json").string());
+  EXPECT_EQ(summary.number("runs"), 4.0);
+  EXPECT_EQ(summary.number("successes"), 2.0);
+  EXPECT_EQ(summary.number("success_rate"), 0.5);
+  EXPECT_EQ(summary.number("shard"), 0.0);
+  EXPECT_EQ(summary.number("shards"), 1.0);
+  EXPECT_NE(readFile(dir.path() / "out/summary-0-of-1.json").find("\"failures\": [1, 2]"),
+            std::string::npos);
+}
+
+TEST(CampaignRunner, ABadOverrideStopsTheCampaignBeforeAnyRun) {
+  TempDir dir;
+  const app::Campaign campaign =
+      parse("scenario: " + kStand + "\ngrid:\n  duration: [\"1\", \"-4\"]\n");
+  app::CampaignOptions options;
+  options.out_dir = (dir.path() / "out").string();
+  options.executable = "/nonexistent/servowalk";
+  std::ostringstream progress;
+  try {
+    static_cast<void>(app::runCampaignShard(campaign, options, progress));
+    ADD_FAILURE() << "ran a campaign with a bad override";
+  } catch (const servowalk::config::LoadError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind(std::string(kFile) + ": run 1: ", 0), 0U) << message;
+    EXPECT_NE(message.find("duration"), std::string::npos) << message;
+  }
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+// ---- one campaign through the binary ----
+
+struct Outcome {
+  int exit_code = -1;
+  std::string stdout_text;
+  std::string stderr_text;
+};
+
+Outcome runBinary(const fs::path& dir, const std::string& arguments) {
+  const std::string command = std::string("'") + SERVOWALK_BINARY + "' campaign " + arguments +
+                              " > '" + (dir / "stdout").string() + "' 2> '" +
+                              (dir / "stderr").string() + "'";
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir / "stdout"),
+          readFile(dir / "stderr")};
+}
+
+void expectOneLine(const Outcome& outcome, const std::string& start, const std::string& names) {
+  EXPECT_EQ(outcome.exit_code, 2) << outcome.stdout_text << outcome.stderr_text;
+  const std::string& line = outcome.stderr_text;
+  ASSERT_FALSE(line.empty());
+  EXPECT_EQ(line.find('\n'), line.size() - 1) << "not one line: " << line;
+  EXPECT_EQ(line.rfind(start, 0), 0U) << "does not start with " << start << ": " << line;
+  EXPECT_NE(line.find(names), std::string::npos) << "does not name " << names << ": " << line;
+}
+
+// Four half-second stands, two of which fail a criterion no stand meets (ZMP 1 m inside the
+// soles), run as two shards of two processes each, then merged.
+TEST(CampaignCli, TwoShardsMergeIntoOneTableAndSuccessRate) {
+  TempDir dir;
+  const fs::path campaign = dir.path() / "stand_campaign.yaml";
+  writeFile(campaign, "scenario: " + kStand +
+                          "\nset: [\"duration=0.5\", \"outputs.log=false\", "
+                          "\"outputs.scene=false\"]\ngrid:\n  controller.posture.weight: [\"0.1\", "
+                          "\"10\"]\n  criteria.min_zmp_margin: [\"0.0\", \"1.0\"]\n");
+  const std::string out = (dir.path() / "out").string();
+  const std::string base = "'" + campaign.string() + "' --out '" + out + "'";
+
+  const Outcome first = runBinary(dir.path(), base + " --shard 0/2 --jobs 2");
+  EXPECT_EQ(first.exit_code, 0) << first.stdout_text << first.stderr_text;
+  EXPECT_NE(first.stdout_text.find("campaign: 2/2 done, index "), std::string::npos)
+      << first.stdout_text;
+
+  // A merge before every shard has run names the missing table.
+  expectOneLine(runBinary(dir.path(), base + " --merge"), out + "/table-1-of-2.csv", "missing");
+
+  const Outcome second = runBinary(dir.path(), base + " --shard 1/2 --jobs 2");
+  EXPECT_EQ(second.exit_code, 1) << second.stdout_text << second.stderr_text;
+
+  const Outcome merged = runBinary(dir.path(), base + " --merge");
+  ASSERT_EQ(merged.exit_code, 0) << merged.stdout_text << merged.stderr_text;
+  const auto rows = app::parseCsv(readFile(dir.path() / "out/table.csv"));
+  ASSERT_EQ(rows.size(), 5U);
+  const std::string table = readFile(dir.path() / "out/table.csv");
+  EXPECT_EQ(table.substr(0, table.find('\n')), app::kCampaignTableHeader);
+  const std::vector<std::string> overrides = {
+      "controller.posture.weight=0.1;criteria.min_zmp_margin=0.0",
+      "controller.posture.weight=0.1;criteria.min_zmp_margin=1.0",
+      "controller.posture.weight=10;criteria.min_zmp_margin=0.0",
+      "controller.posture.weight=10;criteria.min_zmp_margin=1.0"};
+  for (int k = 0; k < 4; ++k) {
+    const auto& row = rows[static_cast<std::size_t>(k) + 1];
+    ASSERT_EQ(row.size(), 14U);
+    EXPECT_EQ(row[0], std::to_string(k));
+    EXPECT_EQ(row[1], overrides[static_cast<std::size_t>(k)]);
+    EXPECT_EQ(row[2], k % 2 == 0 ? "0" : "1") << "run " << k;
+    EXPECT_EQ(row[3], k % 2 == 0 ? "true" : "false") << "run " << k;
+    EXPECT_EQ(row[4], "false");
+    EXPECT_EQ(row[5], "");  // no visual task, no mission: empty fields
+    EXPECT_EQ(row[8], "");
+    EXPECT_NEAR(std::stod(row[11]), 0.5, 1e-9);
+    EXPECT_GT(std::stod(row[12]), 0.0);
+    EXPECT_TRUE(fs::exists(dir.path() / "out/runs" / std::to_string(k) / "summary.json"));
+    EXPECT_FALSE(fs::exists(dir.path() / "out/runs" / std::to_string(k) / "log.csv"));
+  }
+  const app::SummaryReader summary =
+      app::SummaryReader::loadFile((dir.path() / "out/summary.json").string());
+  EXPECT_EQ(summary.number("runs"), 4.0);
+  EXPECT_EQ(summary.number("successes"), 2.0);
+  EXPECT_EQ(summary.number("success_rate"), 0.5);
+  EXPECT_EQ(summary.number("shards"), 2.0);
+  EXPECT_NE(readFile(dir.path() / "out/summary.json").find("\"failures\": [1, 3]"),
+            std::string::npos);
+
+  // Tables that do not add up: of another shard count, or of another campaign.
+  writeFile(dir.path() / "out/table-0-of-3.csv", std::string(app::kCampaignTableHeader) + "\n");
+  expectOneLine(runBinary(dir.path(), base + " --merge"), out, "shard counts (2, 3)");
+  fs::remove(dir.path() / "out/table-0-of-3.csv");
+  const fs::path second_table = dir.path() / "out/table-1-of-2.csv";
+  std::string text = readFile(second_table);
+  text.replace(text.find("weight=10"), 9, "weight=11");
+  writeFile(second_table, text);
+  expectOneLine(runBinary(dir.path(), base + " --merge"), second_table.string(), "overrides");
+}
+
+TEST(CampaignCli, BadInputIsOneLineAndExitTwo) {
+  TempDir dir;
+  const fs::path campaign = dir.path() / "bad.yaml";
+  writeFile(campaign, "scenario: " + kStand + "\ngrid:\n  duration: [\"0.5\"]\nrandon: 1\n");
+  expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "'"), campaign.string(), "randon");
+
+  writeFile(campaign, "scenario: " + kStand + "\ngrid:\n  controller.postur.weight: [\"1\"]\n");
+  const std::string out = (dir.path() / "out").string();
+  expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "' --out '" + out + "'"),
+                campaign.string() + ": run 0: ", "controller.postur");
+  EXPECT_FALSE(fs::exists(out));
+
+  writeFile(campaign, "scenario: " + kStand + "\ngrid:\n  duration: [\"0.5\"]\n");
+  expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "' --shard 2/2"),
+                "servowalk campaign: --shard", "2/2");
+  expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "' --jobs 0"),
+                "servowalk campaign: --jobs", "0");
+  expectOneLine(runBinary(dir.path(), "'" + (dir.path() / "missing.yaml").string() + "'"),
+                (dir.path() / "missing.yaml").string(), "cannot open");
+  writeFile(campaign, "scenario: absent.yaml\ngrid:\n  duration: [\"0.5\"]\n");
+  expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "'"),
+                campaign.string() + ": scenario: ", "absent.yaml");
+}
+
+}  // namespace
