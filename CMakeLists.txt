@@ -16,9 +16,10 @@ option(SERVOWALK_BUILD_BENCH "Build the benchmarks" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports Eigen's vectorised fixed-size code as out of bounds or uninitialised with
-# AVX-512 (GCC bug 106247, Eigen issue 2506): false positives that would drown real warnings.
+# AVX-512 (GCC bug 106247, Eigen issue 2506), and std::string concatenation as overlapping
+# memcpy (GCC bug 105329): false positives that would drown real warnings.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
-  add_compile_options(-Wno-array-bounds -Wno-maybe-uninitialized)
+  add_compile_options(-Wno-array-bounds -Wno-maybe-uninitialized -Wno-restrict)
 endif()
 if(SERVOWALK_NATIVE)
   add_compile_options(-march=native)

@@ -90,3 +90,5 @@ outputs:
   log: true
   scene: true
   progress: true
+  video: true                           # video.mp4 from an external camera (25 fps, 640 x 480)
+  screenshots: true                     # screenshot_external.png, screenshot_head.png at the end

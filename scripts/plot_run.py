@@ -470,10 +470,47 @@ def plot_visual_errors(log: Log, summary: dict) -> Figure:
     return fig
 
 
+COUPLING_COLUMNS = ("coupling_t_x", "coupling_theta_gaze", "coupling_vx_unbounded",
+                    "coupling_yaw_rate_unbounded", "coupling_vx", "coupling_yaw_rate",
+                    "walk_vx_ref", "walk_yaw_rate_ref", "coupling_walking", "coupling_hand_on")
+
+
+def plot_coupling(log: Log, summary: dict) -> Figure:
+    """The mission's coupling: the visual errors it reads, and the walking reference it makes
+    from them before the direction-preserving bound, after it, and as sent (rate-limited)."""
+    fig = new_figure("Visual servoing to walking: the coupling", summary)
+    axes = time_axes(fig, 3)
+    t = log["time"]
+    for ax in axes:
+        for start, end in intervals(t, log["coupling_walking"] == 1):
+            ax.axvspan(start, end, color="tab:green", alpha=0.08, lw=0)
+        for start, end in intervals(t, log["coupling_hand_on"] == 1):
+            ax.axvspan(start, end, color="tab:purple", alpha=0.08, lw=0)
+    axes[0].plot(t, log["coupling_t_x"], label="t_x - reach distance (m)")
+    axes[0].plot(t, log["coupling_theta_gaze"], label="gaze yaw (rad)")
+    axes[0].set_title("Visual errors in the walking frame")
+    for ax, unbounded, bounded, sent, title, unit in (
+            (axes[1], "coupling_vx_unbounded", "coupling_vx", "walk_vx_ref",
+             "Forward velocity reference", "m/s"),
+            (axes[2], "coupling_yaw_rate_unbounded", "coupling_yaw_rate", "walk_yaw_rate_ref",
+             "Yaw rate reference", "rad/s")):
+        ax.plot(t, log[unbounded], ":", color="0.4", label="law, unbounded")
+        ax.plot(t, log[bounded], color="tab:blue", label="bounded (direction kept), gated")
+        ax.plot(t, log[sent], "--", color="tab:orange", label="sent to the walk (rate-limited)")
+        ax.set_title(title)
+        ax.set_ylabel(unit)
+    handles, _ = axes[1].get_legend_handles_labels()
+    handles += [Patch(color="tab:green", alpha=0.2, label="walking"),
+                Patch(color="tab:purple", alpha=0.2, label="hand task on")]
+    axes[1].legend(handles=handles, loc="best", fontsize=9)
+    axes[0].legend(loc="best", fontsize=9)
+    return fig
+
+
 # ---------------------------------------------------------------------------------------
 # Command line
 
-ALWAYS, WALKING, VISUAL = "any", "walking", "visual-servoing"
+ALWAYS, WALKING, VISUAL, COUPLED = "any", "walking", "visual-servoing", "coupled"
 
 
 @dataclass(frozen=True)
@@ -499,6 +536,7 @@ PLOTS = (
     Plot("visual_errors", VISUAL, ("time", "hand_error_pos", "hand_error_rot", "gaze_error_px",
                                    "target_visible", "target_lost") + TARGET_EST + TARGET_TRUE,
          plot_visual_errors),
+    Plot("coupling", COUPLED, ("time",) + COUPLING_COLUMNS, plot_coupling),
 )
 
 
@@ -522,7 +560,9 @@ def run(out_dir: Path, only: list[str] | None) -> None:
             raise InputError(f"{path}: no such file")
     header, summary = read_header(log_path), read_summary(summary_path)
     selected = [plot for plot in PLOTS if not only or plot.name in only]
-    candidates = [plot for plot in selected if plot.kind != VISUAL or "gaze_u" in header]
+    candidates = [plot for plot in selected
+                  if (plot.kind != VISUAL or "gaze_u" in header)
+                  and (plot.kind != COUPLED or "coupling_t_x" in header)]
     needed = {name for plot in candidates for name in plot.columns}
     needed |= set(TARGET_TRUE) & set(header)  # the footsteps plot draws the target if any
     missing = sorted(needed - set(header))

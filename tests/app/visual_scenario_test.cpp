@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -226,6 +227,33 @@ TEST_F(VisualScenarioTest, MissionWithTheTargetOutOfSightStandsStill) {
   EXPECT_FALSE(summary.visual->seen);
   EXPECT_EQ(summary.walk->steps, 0);
   EXPECT_LT(summary.mission->path_length_m, 0.01);
+}
+
+// outputs.video and outputs.screenshots: ffprobe (from Debian's ffmpeg, independent of our
+// writer) finds H.264 at the asked size with a frame every 1/25 s from 0 to 1 s inclusive
+// (26); both screenshots are PNGs.
+TEST_F(VisualScenarioTest, RecordsAVideoAndScreenshots) {
+  const RunSummary summary =
+      run("reach_and_gaze.yaml", {"duration=1", "outputs.video=true", "outputs.screenshots=true",
+                                  "outputs.video_size=[320, 240]"});
+  ASSERT_TRUE(summary.failures.empty() ||
+              summary.failures.front().find("video") == std::string::npos)
+      << failures(summary);
+  const std::string probe =
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" +
+      (dir_ / "video.mp4").string() + "' > '" + (dir_ / "probe.txt").string() + "'";
+  ASSERT_EQ(std::system(probe.c_str()), 0);
+  std::ifstream in(dir_ / "probe.txt");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, "h264,320,240,26");
+  for (const char* name : {"screenshot_external.png", "screenshot_head.png"}) {
+    std::ifstream png(dir_ / name, std::ios::binary);
+    char magic[8] = {};
+    png.read(magic, 8);
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << name;
+  }
 }
 
 // Bad visual-servoing input names its file and key.

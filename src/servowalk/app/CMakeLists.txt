@@ -16,6 +16,7 @@ add_library(servowalk_app STATIC
   campaign.cpp
   campaign_runner.cpp
   summary_reader.cpp
+  run_recorder.cpp
 )
 target_include_directories(servowalk_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_coupling servowalk_vision servowalk_sim servowalk_walking servowalk_wbc servowalk_model servowalk_config)

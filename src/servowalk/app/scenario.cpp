@@ -231,6 +231,20 @@ Outputs readOutputs(const config::YamlReader& outputs) {
   out.log = outputs.booleanOr("log", out.log);
   out.scene = outputs.booleanOr("scene", out.scene);
   out.progress = outputs.booleanOr("progress", out.progress);
+  out.video = outputs.booleanOr("video", out.video);
+  out.video_fps = outputs.numberOr("video_fps", out.video_fps, 1.0, 120.0);
+  if (outputs.has("video_size")) {
+    const Eigen::VectorXd size = outputs.vector("video_size", 2, 16.0, 1920.0);
+    out.video_width = static_cast<int>(std::lround(size[0]));
+    out.video_height = static_cast<int>(std::lround(size[1]));
+    if (out.video_width % 2 != 0 || out.video_height % 2 != 0) {
+      outputs.fail("video_size", "must be even (H.264 with 4:2:0 chroma)");
+    }
+  }
+  if (outputs.has("video_camera")) {
+    out.video_camera = outputs.vector("video_camera", 3, -100.0, 100.0);
+  }
+  out.screenshots = outputs.booleanOr("screenshots", out.screenshots);
   return out;
 }
 

@@ -40,6 +40,12 @@ struct Outputs {
   bool log = true;       // log.csv, one row per control tick
   bool scene = true;     // scene.xml, the generated MuJoCo scene
   bool progress = true;  // a progress line on stdout
+  bool video = false;    // video.mp4 from the external camera (RunRecorder)
+  double video_fps = 25.0;
+  int video_width = 640;  // px
+  int video_height = 480;
+  std::optional<Eigen::Vector3d> video_camera;  // m, world; default: beside the path
+  bool screenshots = false;  // screenshot_external.png and screenshot_head.png at the end
   // Where the run's files go (set from the command line, not the file); empty: the files
   // other than summary.json and log.csv (camera frames, perception.csv) are not written.
   std::string dir;

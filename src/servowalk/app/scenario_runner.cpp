@@ -10,6 +10,7 @@
 
 #include "servowalk/app/reference_plan.hpp"
 #include "servowalk/app/run_metrics.hpp"
+#include "servowalk/app/run_recorder.hpp"
 #include "servowalk/app/visual_servo.hpp"
 #include "servowalk/app/visual_walk.hpp"
 #include "servowalk/app/walk_metrics.hpp"
@@ -62,11 +63,20 @@ std::optional<double> zmpMargin(const model::RobotModule& module, const model::D
   return polygon.signedDistance(contacts.p_world_zmp);
 }
 
-// The scene's physics options, with the scenario's tagged target when it has one.
-sim::SceneOptions sceneOptions(const Scenario& scenario) {
+// Whether the run renders a video or screenshots (it needs an output folder).
+bool recordsPictures(const Scenario& scenario) {
+  return (scenario.outputs.video || scenario.outputs.screenshots) && !scenario.outputs.dir.empty();
+}
+
+// The scene's physics options, with the scenario's tagged target when it has one and the
+// external camera when the run records pictures.
+sim::SceneOptions sceneOptions(const Scenario& scenario, const model::RobotModule& module) {
   sim::SceneOptions options = scenario.physics;
   if (scenario.visual) {
     perception::addTaggedTarget(VisualServo::targetSpec(scenario.visual->target), options);
+  }
+  if (recordsPictures(scenario)) {
+    addVideoCamera(scenario, module, options);
   }
   return options;
 }
@@ -194,6 +204,9 @@ class ControlLoop {
         visual_walk_.emplace(*scenario.visual->coupling);
       }
     }
+    if (recordsPictures(scenario)) {
+      recorder_ = std::make_unique<RunRecorder>(scenario, module, simulation);
+    }
     controller_.reset(measured_, 0.0);
     plan_.start(controller_, scenario.controller.hand.weight);
     if (const auto& walk = scenario.tasks.walk) {
@@ -245,6 +258,9 @@ class ControlLoop {
       metrics_.addTorqueRatio(held.max_torque_ratio);
       diverged_ = held.status != sim::StepStatus::kOk;
     }
+    if (recorder_) {
+      recorder_->step(time + scenario_.control_period, simulation_);
+    }
     if (log != nullptr) {
       fillExtra(command, tick_us);
       const Eigen::VectorXd& tau =
@@ -257,6 +273,9 @@ class ControlLoop {
 
   // Final task errors, on the simulator's last state.
   void finish() {
+    if (recorder_ && !recorder_->finish(simulation_, recorder_error_)) {
+      recorder_.reset();
+    }
     simulation_.state(measured_.q, measured_.v);
     updateMeasuredModel();
     for (int i = 0; i < static_cast<int>(kTasks.size()); ++i) {
@@ -457,6 +476,9 @@ class ControlLoop {
                     millimetres(criteria.max_com_rms_error));
     }
     reachFailures(summary, out);
+    if (!recorder_error_.empty()) {
+      out.push_back(recorder_error_);
+    }
     if (summary.visual) {
       visual_->failures(*summary.visual, out);
     }
@@ -536,6 +558,8 @@ class ControlLoop {
   std::optional<WalkMetrics> walk_metrics_;
   std::unique_ptr<VisualServo> visual_;
   std::optional<VisualWalk> visual_walk_;
+  std::unique_ptr<RunRecorder> recorder_;
+  std::string recorder_error_;
   int torso_body_ = 0;
   sim::PositionControl position_;
   sim::TorqueControl torque_;
@@ -566,7 +590,7 @@ std::vector<std::string> ScenarioRunner::logColumns() const {
 ScenarioRunner::ScenarioRunner(const Scenario& scenario)
     : scenario_(scenario),
       module_(loadModule(scenario)),
-      scene_mjcf_(sim::writeSceneMjcf(module_, sceneOptions(scenario))),
+      scene_mjcf_(sim::writeSceneMjcf(module_, sceneOptions(scenario, module_))),
       simulation_(scene_mjcf_, "MuJoCo scene generated from " + module_.file) {
   if (scenario.mode == "position") {
     checkPdStability();
