@@ -33,7 +33,10 @@ target:                                 # the tag's frame: origin at its centre,
   border: 0.025                         # m, white margin
 perception:
   backend: image                        # image | ground_truth
-  image: {rate_hz: 30, latency_s: 0.0}  # render size: the camera's (640 x 480)
+  # Render size: the camera's (640 x 480). quad_decimate 2: AprilTag searches quads on a
+  # half-size image (10 ms a frame instead of 19), our corner refit stays at full size; measured
+  # on this mission, the same pose accuracy (mean 0.07 mm) and every frame detected.
+  image: {rate_hz: 30, latency_s: 0.0, quad_decimate: 2}
   ground_truth: {rate_hz: 30, latency_s: 0.0, pixel_noise_px: 0.0}
   lost_after: 0.5                       # s without a detection: the target is lost
 tasks:

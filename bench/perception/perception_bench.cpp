@@ -63,12 +63,14 @@ void BM_Render(benchmark::State& state) {
 }
 BENCHMARK(BM_Render)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);
 
-// Detection and pose on one rendered frame, with and without the corner refinement.
+// Detection and pose on one rendered frame, with and without the corner refinement, with
+// AprilTag's quad search on the full image or a half-size one (quad_decimate 2).
 void BM_DetectAndPose(benchmark::State& state) {
   Fixture fixture(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   (void)fixture.perception->capture(fixture.scene.simulation());
   TagDetectorOptions options;
   options.refine_corners = state.range(2) != 0;
+  options.quad_decimate = static_cast<float>(state.range(3));
   TagDetector detector(fixture.scene.spec().tag_id, fixture.scene.spec().tag_size_m, options);
   const GrayImage& image = fixture.perception->renderer().gray();
   for (auto _ : state) {
@@ -76,9 +78,11 @@ void BM_DetectAndPose(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_DetectAndPose)
-    ->Args({320, 240, 1})
-    ->Args({640, 480, 1})
-    ->Args({640, 480, 0})
+    ->Args({320, 240, 1, 1})
+    ->Args({320, 240, 1, 2})
+    ->Args({640, 480, 1, 1})
+    ->Args({640, 480, 1, 2})
+    ->Args({640, 480, 0, 1})
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

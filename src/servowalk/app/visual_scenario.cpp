@@ -74,6 +74,8 @@ perception::ImagePerceptionOptions readImage(const config::YamlReader& image) {
   out.rate_hz = image.numberOr("rate_hz", out.rate_hz, 0.1, 200.0);
   out.latency_s = image.numberOr("latency_s", out.latency_s, 0.0, 1.0);
   out.save_every = image.has("save_every") ? image.integer("save_every", 0, 1000000) : 0;
+  out.detector.quad_decimate = static_cast<float>(
+      image.numberOr("quad_decimate", out.detector.quad_decimate, 1.0, 4.0));
   return out;
 }
 
