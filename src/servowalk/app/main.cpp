@@ -8,11 +8,15 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 #include <optional>
+#include <string>
 
 #include "servowalk/app/campaign.hpp"
 #include "servowalk/app/campaign_runner.hpp"
@@ -50,31 +54,57 @@ void createOutDir(const std::string& out_dir) {
   }
 }
 
-// Prints the simulated time about once a simulated second (in place on a terminal).
+// Progress of a run: on a terminal, a bar redrawn in place about every 0.1 simulated second
+// with the simulated time and the speed so far; otherwise one line a simulated second.
 ScenarioRunner::Progress progressPrinter(const Scenario& scenario) {
   if (!scenario.outputs.progress) {
     return {};
   }
   const bool terminal = isatty(fileno(stdout)) != 0;
   const double every = terminal ? 0.1 : 1.0;
+  const auto start = std::chrono::steady_clock::now();
   return [=, next = 0.0](double time) mutable {
     if (time + 1e-9 < next) {
       return;
     }
     next += every;
-    std::printf(terminal ? "\rservowalk: t = %6.2f / %.2f s" : "servowalk: t = %6.2f / %.2f s\n",
-                time, scenario.duration);
+    if (!terminal) {
+      std::printf("servowalk: t = %6.2f / %.2f s\n", time, scenario.duration);
+      std::fflush(stdout);
+      return;
+    }
+    constexpr int kWidth = 30;
+    const double done = std::clamp(time / std::max(scenario.duration, 1e-9), 0.0, 1.0);
+    const int filled = static_cast<int>(done * kWidth);
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::printf("\rservowalk: [%s%s] %3.0f %% t = %6.2f / %.2f s, %.1fx real time ",
+                std::string(filled, '#').c_str(), std::string(kWidth - filled, '.').c_str(),
+                100.0 * done, time, scenario.duration, time / std::max(wall, 1e-9));
     std::fflush(stdout);
   };
 }
 
+// The outcome's line: what the run was for (visual errors, walking steps, or the CoM drift
+// of a standing run), then one line per failed criterion.
 void printOutcome(const RunSummary& summary, const std::string& out_dir) {
-  std::printf(
-      "\rservowalk: %s after %.2f s simulated in %.2f s (%.1fx real time): CoM drift "
-      "%.2f mm, min ZMP margin %.1f mm, max |tau|/tau_max %.2f -> %s/summary.json\n",
-      summary.success ? "success" : "FAILED", summary.sim_time_s, summary.wall_time_s,
-      summary.realtime_factor, summary.com_drift_m * 1e3,
-      summary.min_zmp_margin_m.value_or(NAN) * 1e3, summary.max_torque_ratio, out_dir.c_str());
+  std::printf("\rservowalk: %s after %.2f s simulated in %.2f s (%.1fx real time): ",
+              summary.success ? "success" : "FAILED", summary.sim_time_s, summary.wall_time_s,
+              summary.realtime_factor);
+  if (summary.walk) {
+    std::printf("%d steps, ", summary.walk->steps);
+  } else {
+    std::printf("CoM drift %.2f mm, ", summary.com_drift_m * 1e3);
+  }
+  if (summary.visual && summary.visual->hand_position_error_m) {
+    std::printf("hand %.1f mm %.2f deg, ", *summary.visual->hand_position_error_m * 1e3,
+                *summary.visual->hand_orientation_error_rad * 180.0 / std::numbers::pi);
+  }
+  if (summary.visual && summary.visual->gaze_error_px) {
+    std::printf("gaze %.2f px, ", *summary.visual->gaze_error_px);
+  }
+  std::printf("min ZMP margin %.1f mm -> %s/summary.json\n",
+              summary.min_zmp_margin_m.value_or(NAN) * 1e3, out_dir.c_str());
   for (const std::string& failure : summary.failures) {
     std::printf("servowalk:   %s\n", failure.c_str());
   }
