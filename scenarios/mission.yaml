@@ -67,6 +67,8 @@ tasks:
     reach_distance: 0.35                # m, forward distance of a comfortable reach from the CoM
     max_acceleration: 0.1               # m/s^2 on the walk's velocity reference
     max_yaw_acceleration: 0.2           # rad/s^2 (without: it fell turning and slowing at once)
+    search_yaw_rate: 0.3                # rad/s: a target not in view at the start is looked for
+    search_angle: 6.2832                # rad, turning in place (left), then it stands
   walk:                                 # the pattern generator (Herdt et al. 2010)
     start: 0.5                          # s
     step_height: 0.05                   # m

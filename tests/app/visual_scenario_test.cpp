@@ -215,12 +215,12 @@ TEST_F(VisualScenarioTest, ShortMissionWalksAFewStepsThenPlacesTheHand) {
   }
 }
 
-// The mission with a target the camera cannot see at the start (behind the robot): it stands
+// The mission with a target the camera cannot see at the start and searching off: it stands
 // still, never walks, and the summary says so.
-TEST_F(VisualScenarioTest, MissionWithTheTargetOutOfSightStandsStill) {
+TEST_F(VisualScenarioTest, MissionWithTheTargetOutOfSightAndNoSearchStandsStill) {
   const RunSummary summary =
-      run("mission.yaml",
-          {"perception.backend=ground_truth", "target.position=[-2.0, 0.0, 0.95]", "duration=4"});
+      run("mission.yaml", {"perception.backend=ground_truth", "target.position=[-2.0, 0.0, 0.95]",
+                           "tasks.coupling.search_yaw_rate=0", "duration=4"});
   EXPECT_FALSE(summary.success);
   EXPECT_FALSE(summary.fell);
   EXPECT_FALSE(summary.visual->visible_at_start);
@@ -254,6 +254,25 @@ TEST_F(VisualScenarioTest, RecordsAVideoAndScreenshots) {
     png.read(magic, 8);
     EXPECT_EQ(std::string(magic + 1, 3), "PNG") << name;
   }
+}
+
+// The mission's search: a target 1.8 m away, 70° to the left, out of view at the start. The
+// robot turns in place (0.3 rad/s, left) until it sees it, then the coupling walks it there
+// and the hand is placed. (The ZMP touches a sole's edge, by 0.0003 mm, in this run: issue 6's
+// thin margins; the hand and the gaze are checked, not the whole success.)
+TEST_F(VisualScenarioTest, MissionSearchesForATargetOutOfViewThenReachesIt) {
+  const RunSummary summary =
+      run("mission.yaml", {"perception.backend=ground_truth", "target.position=[0.6, 1.7, 0.95]"});
+  ASSERT_TRUE(summary.visual && summary.mission);
+  EXPECT_FALSE(summary.fell);
+  EXPECT_FALSE(summary.visual->visible_at_start);
+  EXPECT_TRUE(summary.visual->seen);
+  EXPECT_GT(summary.mission->search_turn_rad, 0.3);
+  EXPECT_LT(summary.mission->search_turn_rad, 1.5);
+  ASSERT_TRUE(summary.visual->hand_position_error_m && summary.visual->gaze_error_px);
+  EXPECT_LT(*summary.visual->hand_position_error_m, 0.02);
+  EXPECT_LT(*summary.visual->gaze_error_px, 10.0);
+  EXPECT_EQ(summary.qp_failures, 0);
 }
 
 // Bad visual-servoing input names its file and key.

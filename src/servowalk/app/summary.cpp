@@ -161,7 +161,8 @@ std::string missionResult(const RunSummary& s) {
   out << "{\"steps\": " << (s.walk ? s.walk->steps : 0) << ", \"time_to_reach_s\": "
       << optionalNumber(s.visual ? s.visual->time_to_reach_s : std::nullopt)
       << ", \"path_length_m\": " << number(s.mission->path_length_m)
-      << ", \"walking_time_s\": " << number(s.mission->walking_time_s) << "}";
+      << ", \"walking_time_s\": " << number(s.mission->walking_time_s)
+      << ", \"search_turn_rad\": " << number(s.mission->search_turn_rad) << "}";
   return out.str();
 }
 

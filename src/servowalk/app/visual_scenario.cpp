@@ -74,8 +74,8 @@ perception::ImagePerceptionOptions readImage(const config::YamlReader& image) {
   out.rate_hz = image.numberOr("rate_hz", out.rate_hz, 0.1, 200.0);
   out.latency_s = image.numberOr("latency_s", out.latency_s, 0.0, 1.0);
   out.save_every = image.has("save_every") ? image.integer("save_every", 0, 1000000) : 0;
-  out.detector.quad_decimate = static_cast<float>(
-      image.numberOr("quad_decimate", out.detector.quad_decimate, 1.0, 4.0));
+  out.detector.quad_decimate =
+      static_cast<float>(image.numberOr("quad_decimate", out.detector.quad_decimate, 1.0, 4.0));
   return out;
 }
 
@@ -145,6 +145,8 @@ VisualCoupling readCoupling(const config::YamlReader& coupling) {
   out.max_acceleration = coupling.numberOr("max_acceleration", out.max_acceleration, 1e-3, 100.0);
   out.max_yaw_acceleration =
       coupling.numberOr("max_yaw_acceleration", out.max_yaw_acceleration, 1e-3, 100.0);
+  out.search_yaw_rate = coupling.numberOr("search_yaw_rate", out.search_yaw_rate, -1.0, 1.0);
+  out.search_angle = coupling.numberOr("search_angle", out.search_angle, 0.0, 100.0);
   return out;
 }
 

@@ -91,6 +91,10 @@ struct VisualCoupling {
   // law's output changes as fast as the visual errors do, the walk takes steps.
   double max_acceleration = 0.1;
   double max_yaw_acceleration = 0.2;
+  // Turning in place to look for a target not seen yet (rad/s, positive to the left; 0: stand
+  // still), up to search_angle (rad) of turn.
+  double search_yaw_rate = 0.0;
+  double search_angle = 6.2832;
 };
 
 // The parts of a scenario that visual servoing adds.

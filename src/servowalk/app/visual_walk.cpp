@@ -61,6 +61,13 @@ void VisualWalk::update(double t, const Eigen::Vector3d& p_world_com_measured, V
     decision_.update({0.0, 0.0});
   }
   const double dt = std::max(t - last_t_, 0.0);
+  // Never seen yet: turn in place to look for it, up to search_angle.
+  const bool searching = !desired && coupling_.search_yaw_rate != 0.0 &&
+                         result_.search_turn_rad < coupling_.search_angle;
+  if (searching) {
+    reference.yaw_rate = coupling_.search_yaw_rate;
+    result_.search_turn_rad += std::abs(commanded_.z()) * dt;
+  }
   const Eigen::Vector3d limits(coupling_.max_acceleration * dt, coupling_.max_acceleration * dt,
                                coupling_.max_yaw_acceleration * dt);
   const Eigen::Vector3d target(reference.vx, reference.vy, reference.yaw_rate);
@@ -69,7 +76,7 @@ void VisualWalk::update(double t, const Eigen::Vector3d& p_world_com_measured, V
   const bool standing =
       walk.generator().phase() == walking::WalkingPatternGenerator::Phase::kStanding;
   servo.enableHand(standing && !walking);
-  if (walking && t > last_t_) {
+  if ((walking || searching) && t > last_t_) {
     result_.walking_time_s += t - last_t_;
   }
   last_t_ = t;

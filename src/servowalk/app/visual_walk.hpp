@@ -14,8 +14,9 @@ namespace servowalk::app {
 
 // What the coupled walk did over a run.
 struct MissionResult {
-  double path_length_m = 0.0;   // the measured CoM's path on the floor (x-y)
-  double walking_time_s = 0.0;  // time the coupling asked to walk
+  double path_length_m = 0.0;    // the measured CoM's path on the floor (x-y)
+  double walking_time_s = 0.0;   // time the coupling asked to walk (or to turn, searching)
+  double search_turn_rad = 0.0;  // yaw turned in place looking for a target not seen yet
 };
 
 // The seed's coupling of visual servoing and walking, run every control tick before the
@@ -25,8 +26,9 @@ struct MissionResult {
 // heading; all in the controller's world, as the tracker's estimate) go
 // through coupling::couplingLaw (bounded, direction kept) into the walk's velocity reference,
 // gated by coupling::WalkDecision and rate-limited. The hand task is on only while the generator
-// stands and the decision is not to walk. A target not seen yet, or lost, stops the walk (the robot
-// then stands, gazing at the last estimate).
+// stands and the decision is not to walk. A target lost stops the walk (the robot then stands,
+// gazing at the last estimate); one never seen yet makes the robot turn in place at
+// search_yaw_rate, up to search_angle, then stand (search_yaw_rate 0: it stands at once).
 class VisualWalk {
  public:
   [[nodiscard]] static std::vector<std::string> logColumns();
