@@ -1,12 +1,14 @@
-servowalk_add_test(app_cli_test SOURCES cli_test.cpp LIBS servowalk_config)
+servowalk_add_test(app_cli_test SOURCES cli_test.cpp LIBS servowalk_config servowalk_test_files)
 target_compile_definitions(app_cli_test PRIVATE SERVOWALK_BINARY="$<TARGET_FILE:servowalk>")
 add_dependencies(app_cli_test servowalk)
 
 servowalk_add_test(app_test SOURCES scenario_test.cpp run_metrics_test.cpp reference_plan_test.cpp
   LIBS servowalk_app)
 
-servowalk_add_test(app_visual_test SOURCES visual_scenario_test.cpp LIBS servowalk_app)
+servowalk_add_test(app_visual_test SOURCES visual_scenario_test.cpp
+  LIBS servowalk_app servowalk_test_files)
 
-servowalk_add_test(app_campaign_test SOURCES campaign_test.cpp LIBS servowalk_app)
+servowalk_add_test(app_campaign_test SOURCES campaign_test.cpp
+  LIBS servowalk_app servowalk_test_files)
 target_compile_definitions(app_campaign_test PRIVATE SERVOWALK_BINARY="$<TARGET_FILE:servowalk>")
 add_dependencies(app_campaign_test servowalk)

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "scratch_directory.hpp"
 #include "servowalk/app/campaign_runner.hpp"
 #include "servowalk/app/summary.hpp"
 #include "servowalk/app/summary_reader.hpp"
@@ -37,16 +38,8 @@ app::Campaign parse(const std::string& text) {
   return app::parseCampaign(text, kFile);
 }
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void writeFile(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+using servowalk::testing::readTextFile;
+using servowalk::testing::writeTextFile;
 
 // "key=value" -> value.
 std::string valueOf(const std::string& override) {
@@ -68,20 +61,11 @@ std::vector<double> numbers(const std::string& value) {
 }
 
 // A temporary folder per test.
-class TempDir {
+class TempDir : public servowalk::testing::ScratchDirectory {
  public:
   TempDir()
-      : path_(fs::temp_directory_path() /
-              ("servowalk_campaign_test_" + std::to_string(getpid()) + "_" +
-               ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
+      : ScratchDirectory("servowalk_campaign_test",
+                         ::testing::UnitTest::GetInstance()->current_test_info()->name()) {}
 };
 
 // ---- the plan ----
@@ -508,7 +492,7 @@ exit 0
 TEST(CampaignRunner, RecordsExitCodesCrashesAndSummaryFields) {
   TempDir dir;
   const fs::path fake = dir.path() / "fake_servowalk";
-  writeFile(fake, kFakeRun);
+  writeTextFile(fake, kFakeRun);
   ASSERT_EQ(chmod(fake.c_str(), 0755), 0);
   const app::Campaign campaign =
       parse("scenario: " + kStand + "\ngrid:\n  duration: [\"1\", \"2\", \"3\", \"1\"]\n");
@@ -522,10 +506,10 @@ TEST(CampaignRunner, RecordsExitCodesCrashesAndSummaryFields) {
   const std::string lines = progress.str();
   EXPECT_NE(lines.find("campaign: 4/4 done, index "), std::string::npos) << lines;
   EXPECT_NE(lines.find("index 2 exit -1 (signal 9"), std::string::npos) << lines;
-  EXPECT_EQ(readFile(dir.path() / "out/runs/0/stdout.txt"), "fake run 1 progress off\n");
-  EXPECT_EQ(readFile(dir.path() / "out/runs/0/stderr.txt"), "fake stderr\n");
+  EXPECT_EQ(readTextFile(dir.path() / "out/runs/0/stdout.txt"), "fake run 1 progress off\n");
+  EXPECT_EQ(readTextFile(dir.path() / "out/runs/0/stderr.txt"), "fake stderr\n");
 
-  const auto rows = app::parseCsv(readFile(dir.path() / "out/table-0-of-1.csv"));
+  const auto rows = app::parseCsv(readTextFile(dir.path() / "out/table-0-of-1.csv"));
   ASSERT_EQ(rows.size(), 5U);
   const std::vector<std::string> success = {
       "0", "duration=1", "0", "true", "false", "", "0.25", "1.5", "3", "", "1.75", "1", "0.5", "2"};
@@ -545,7 +529,7 @@ TEST(CampaignRunner, RecordsExitCodesCrashesAndSummaryFields) {
   EXPECT_EQ(summary.number("success_rate"), 0.5);
   EXPECT_EQ(summary.number("shard"), 0.0);
   EXPECT_EQ(summary.number("shards"), 1.0);
-  EXPECT_NE(readFile(dir.path() / "out/summary-0-of-1.json").find("\"failures\": [1, 2]"),
+  EXPECT_NE(readTextFile(dir.path() / "out/summary-0-of-1.json").find("\"failures\": [1, 2]"),
             std::string::npos);
 }
 
@@ -581,8 +565,8 @@ Outcome runBinary(const fs::path& dir, const std::string& arguments) {
                               " > '" + (dir / "stdout").string() + "' 2> '" +
                               (dir / "stderr").string() + "'";
   const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir / "stdout"),
-          readFile(dir / "stderr")};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readTextFile(dir / "stdout"),
+          readTextFile(dir / "stderr")};
 }
 
 void expectOneLine(const Outcome& outcome, const std::string& start, const std::string& names) {
@@ -599,10 +583,11 @@ void expectOneLine(const Outcome& outcome, const std::string& start, const std::
 TEST(CampaignCli, TwoShardsMergeIntoOneTableAndSuccessRate) {
   TempDir dir;
   const fs::path campaign = dir.path() / "stand_campaign.yaml";
-  writeFile(campaign, "scenario: " + kStand +
-                          "\nset: [\"duration=0.5\", \"outputs.log=false\", "
-                          "\"outputs.scene=false\"]\ngrid:\n  controller.posture.weight: [\"0.1\", "
-                          "\"10\"]\n  criteria.min_zmp_margin: [\"0.0\", \"1.0\"]\n");
+  writeTextFile(campaign,
+                "scenario: " + kStand +
+                    "\nset: [\"duration=0.5\", \"outputs.log=false\", "
+                    "\"outputs.scene=false\"]\ngrid:\n  controller.posture.weight: [\"0.1\", "
+                    "\"10\"]\n  criteria.min_zmp_margin: [\"0.0\", \"1.0\"]\n");
   const std::string out = (dir.path() / "out").string();
   const std::string base = "'" + campaign.string() + "' --out '" + out + "'";
 
@@ -619,9 +604,9 @@ TEST(CampaignCli, TwoShardsMergeIntoOneTableAndSuccessRate) {
 
   const Outcome merged = runBinary(dir.path(), base + " --merge");
   ASSERT_EQ(merged.exit_code, 0) << merged.stdout_text << merged.stderr_text;
-  const auto rows = app::parseCsv(readFile(dir.path() / "out/table.csv"));
+  const auto rows = app::parseCsv(readTextFile(dir.path() / "out/table.csv"));
   ASSERT_EQ(rows.size(), 5U);
-  const std::string table = readFile(dir.path() / "out/table.csv");
+  const std::string table = readTextFile(dir.path() / "out/table.csv");
   EXPECT_EQ(table.substr(0, table.find('\n')), app::kCampaignTableHeader);
   const std::vector<std::string> overrides = {
       "controller.posture.weight=0.1;criteria.min_zmp_margin=0.0",
@@ -649,40 +634,40 @@ TEST(CampaignCli, TwoShardsMergeIntoOneTableAndSuccessRate) {
   EXPECT_EQ(summary.number("successes"), 2.0);
   EXPECT_EQ(summary.number("success_rate"), 0.5);
   EXPECT_EQ(summary.number("shards"), 2.0);
-  EXPECT_NE(readFile(dir.path() / "out/summary.json").find("\"failures\": [1, 3]"),
+  EXPECT_NE(readTextFile(dir.path() / "out/summary.json").find("\"failures\": [1, 3]"),
             std::string::npos);
 
   // Tables that do not add up: of another shard count, or of another campaign.
-  writeFile(dir.path() / "out/table-0-of-3.csv", std::string(app::kCampaignTableHeader) + "\n");
+  writeTextFile(dir.path() / "out/table-0-of-3.csv", std::string(app::kCampaignTableHeader) + "\n");
   expectOneLine(runBinary(dir.path(), base + " --merge"), out, "shard counts (2, 3)");
   fs::remove(dir.path() / "out/table-0-of-3.csv");
   const fs::path second_table = dir.path() / "out/table-1-of-2.csv";
-  std::string text = readFile(second_table);
+  std::string text = readTextFile(second_table);
   text.replace(text.find("weight=10"), 9, "weight=11");
-  writeFile(second_table, text);
+  writeTextFile(second_table, text);
   expectOneLine(runBinary(dir.path(), base + " --merge"), second_table.string(), "overrides");
 }
 
 TEST(CampaignCli, BadInputIsOneLineAndExitTwo) {
   TempDir dir;
   const fs::path campaign = dir.path() / "bad.yaml";
-  writeFile(campaign, "scenario: " + kStand + "\ngrid:\n  duration: [\"0.5\"]\nrandon: 1\n");
+  writeTextFile(campaign, "scenario: " + kStand + "\ngrid:\n  duration: [\"0.5\"]\nrandon: 1\n");
   expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "'"), campaign.string(), "randon");
 
-  writeFile(campaign, "scenario: " + kStand + "\ngrid:\n  controller.postur.weight: [\"1\"]\n");
+  writeTextFile(campaign, "scenario: " + kStand + "\ngrid:\n  controller.postur.weight: [\"1\"]\n");
   const std::string out = (dir.path() / "out").string();
   expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "' --out '" + out + "'"),
                 campaign.string() + ": run 0: ", "controller.postur");
   EXPECT_FALSE(fs::exists(out));
 
-  writeFile(campaign, "scenario: " + kStand + "\ngrid:\n  duration: [\"0.5\"]\n");
+  writeTextFile(campaign, "scenario: " + kStand + "\ngrid:\n  duration: [\"0.5\"]\n");
   expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "' --shard 2/2"),
                 "servowalk campaign: --shard", "2/2");
   expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "' --jobs 0"),
                 "servowalk campaign: --jobs", "0");
   expectOneLine(runBinary(dir.path(), "'" + (dir.path() / "missing.yaml").string() + "'"),
                 (dir.path() / "missing.yaml").string(), "cannot open");
-  writeFile(campaign, "scenario: absent.yaml\ngrid:\n  duration: [\"0.5\"]\n");
+  writeTextFile(campaign, "scenario: absent.yaml\ngrid:\n  duration: [\"0.5\"]\n");
   expectOneLine(runBinary(dir.path(), "'" + campaign.string() + "'"),
                 campaign.string() + ": scenario: ", "absent.yaml");
 }

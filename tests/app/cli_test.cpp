@@ -15,22 +15,16 @@
 #include <string>
 #include <vector>
 
+#include "scratch_directory.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const std::string kSourceDir = SERVOWALK_SOURCE_DIR;
 
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void writeFile(const fs::path& path, const std::string& text) {
-  std::ofstream(path) << text;
-}
+using servowalk::testing::readTextFile;
+using servowalk::testing::writeTextFile;
 
 // A number field of summary.json; NaN when absent.
 double jsonNumber(const std::string& json, const std::string& key) {
@@ -52,13 +46,9 @@ struct Outcome {
 class CliTest : public ::testing::Test {
  protected:
   CliTest()
-      : dir_(fs::temp_directory_path() /
-             ("servowalk_cli_test_" + std::to_string(getpid()) + "_" +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  ~CliTest() override { fs::remove_all(dir_); }
+      : scratch_("servowalk_cli_test",
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name()),
+        dir_(scratch_.path()) {}
 
   Outcome run(const std::string& arguments) const {
     const std::string command = std::string("'") + SERVOWALK_BINARY + "' run " + arguments +
@@ -66,28 +56,28 @@ class CliTest : public ::testing::Test {
                                 (dir_ / "stdout").string() + "' 2> '" + (dir_ / "stderr").string() +
                                 "'";
     const int status = std::system(command.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(dir_ / "stdout"),
-            readFile(dir_ / "stderr")};
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readTextFile(dir_ / "stdout"),
+            readTextFile(dir_ / "stderr")};
   }
 
   // A scenario in the test's folder standing `module` (a path) for `duration` seconds.
   fs::path writeScenario(const std::string& module, const std::string& extra = "") const {
     const fs::path path = dir_ / "scenario.yaml";
-    writeFile(path, "robot: " + module +
-                        "\nmode: position\nduration: 1.0\nphysics: {timestep: 0.001, "
-                        "integrator: Euler}\ncontrol: {period: 0.005}\ninitial: {posture: "
-                        "half_sitting}\noutputs: {progress: false}\n" +
-                        extra);
+    writeTextFile(path, "robot: " + module +
+                            "\nmode: position\nduration: 1.0\nphysics: {timestep: 0.001, "
+                            "integrator: Euler}\ncontrol: {period: 0.005}\ninitial: {posture: "
+                            "half_sitting}\noutputs: {progress: false}\n" +
+                            extra);
     return path;
   }
 
   // biped12 copied into the test's folder with `edit` applied to its URDF and module texts.
   fs::path writeBiped(const std::function<void(std::string& urdf, std::string& module)>& edit) {
-    std::string urdf = readFile(kSourceDir + "/robots/biped12/biped12.urdf");
-    std::string module = readFile(kSourceDir + "/robots/biped12/module.yaml");
+    std::string urdf = readTextFile(kSourceDir + "/robots/biped12/biped12.urdf");
+    std::string module = readTextFile(kSourceDir + "/robots/biped12/module.yaml");
     edit(urdf, module);
-    writeFile(dir_ / "biped12.urdf", urdf);
-    writeFile(dir_ / "module.yaml", module);
+    writeTextFile(dir_ / "biped12.urdf", urdf);
+    writeTextFile(dir_ / "module.yaml", module);
     return writeScenario("module.yaml");
   }
 
@@ -103,13 +93,14 @@ class CliTest : public ::testing::Test {
     EXPECT_NE(line.find(key), std::string::npos) << "does not name " << key << ": " << line;
   }
 
+  servowalk::testing::ScratchDirectory scratch_;
   fs::path dir_;
 };
 
 TEST_F(CliTest, StandingInHalfSittingFor2SecondsSucceeds) {
   const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --set duration=2");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
-  const std::string summary = readFile(dir_ / "out/summary.json");
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
   EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
   EXPECT_FALSE(jsonTrue(summary, "fell"));
   EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 2.0, 1e-9);
@@ -128,7 +119,7 @@ class ShippedScenarioTest : public CliTest, public ::testing::WithParamInterface
     const Outcome outcome =
         run("'" + kSourceDir + "/scenarios/" + name + ".yaml' --set mode=" + GetParam());
     EXPECT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
-    const std::string summary = readFile(dir_ / "out/summary.json");
+    const std::string summary = readTextFile(dir_ / "out/summary.json");
     EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
     EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
     EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
@@ -222,7 +213,7 @@ TEST_F(CliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
   const Outcome outcome =
       run("'" + kSourceDir + "/scenarios/walk_forward.yaml' --set outputs.progress=false");
   ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
-  const std::string summary = readFile(dir_ / "out/summary.json");
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
   EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
   EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 15.0, 1e-9);
   EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
@@ -246,7 +237,7 @@ TEST_F(CliTest, TurnsInPlaceAtTheReferenceRate) {
   const Outcome outcome =
       run("'" + kSourceDir + "/scenarios/walk_turn.yaml' --set outputs.progress=false");
   ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
-  const std::string summary = readFile(dir_ / "out/summary.json");
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
   EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
   EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
   EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
@@ -270,7 +261,7 @@ TEST_F(CliTest, MissionWalksToTheTargetItSeesAndPlacesItsHand) {
   const Outcome outcome =
       run("'" + kSourceDir + "/scenarios/mission.yaml' --set outputs.progress=false");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
-  const std::string summary = readFile(dir_ / "out/summary.json");
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
   EXPECT_NE(summary.find("\"backend\": \"image\""), std::string::npos) << summary;
   EXPECT_TRUE(jsonTrue(summary, "target_visible_at_start")) << summary;
   EXPECT_LT(jsonNumber(summary, "hand_position_error_m"), 0.02) << summary;
@@ -286,7 +277,7 @@ TEST_F(CliTest, MissionWalksToTheTargetItSeesAndPlacesItsHand) {
 TEST_F(CliTest, SummaryHasTheControllerFigures) {
   const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --set duration=0.5");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stderr_text;
-  const std::string summary = readFile(dir_ / "out/summary.json");
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
   for (const char* key : {"qp_failures", "max_joint_limit_violation_rad", "max_torque_ratio",
                           "min_zmp_margin_m", "realtime_factor", "wall_time_s"}) {
     EXPECT_FALSE(std::isnan(jsonNumber(summary, key))) << key << " in " << summary;
@@ -330,19 +321,19 @@ TEST_F(CliTest, TheSecondRobotStandsToo) {
       run("'" + writeScenario(kSourceDir + "/robots/biped12/module.yaml").string() +
           "' --set duration=2");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
-  EXPECT_TRUE(jsonTrue(readFile(dir_ / "out/summary.json"), "success"));
+  EXPECT_TRUE(jsonTrue(readTextFile(dir_ / "out/summary.json"), "success"));
 }
 
 TEST_F(CliTest, FailedCriterionExitsWithOne) {
   const Outcome outcome = run(
       "'" + kSourceDir + "/scenarios/stand.yaml' --set duration=1 --set criteria.max_com_drift=0");
   EXPECT_EQ(outcome.exit_code, 1) << outcome.stderr_text;
-  EXPECT_FALSE(jsonTrue(readFile(dir_ / "out/summary.json"), "success"));
+  EXPECT_FALSE(jsonTrue(readTextFile(dir_ / "out/summary.json"), "success"));
 }
 
 TEST_F(CliTest, MalformedYamlIsBadInput) {
   const fs::path scenario = dir_ / "scenario.yaml";
-  writeFile(scenario, "robot: [unclosed\nduration: 1\n");
+  writeTextFile(scenario, "robot: [unclosed\nduration: 1\n");
   expectBadInput(run("'" + scenario.string() + "'"), scenario, "line");
 }
 
@@ -425,7 +416,7 @@ TEST_F(CliTest, RobotWithLimpServosFallsAndExitsWithOne) {
   const Outcome outcome =
       run("'" + scenario.string() + "' --set duration=3 --set controller.feedforward_torque=false");
   EXPECT_EQ(outcome.exit_code, 1) << outcome.stdout_text << outcome.stderr_text;
-  const std::string summary = readFile(dir_ / "out/summary.json");
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
   EXPECT_TRUE(jsonTrue(summary, "fell")) << summary;
   EXPECT_LT(jsonNumber(summary, "sim_time_s"), 3.0);  // the run stops at the fall
 }

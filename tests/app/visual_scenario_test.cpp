@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "scratch_directory.hpp"
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/scenario_runner.hpp"
 #include "servowalk/config/load_error.hpp"
@@ -53,12 +54,9 @@ Columns readLog(const fs::path& path) {
 class VisualScenarioTest : public ::testing::Test {
  protected:
   VisualScenarioTest()
-      : dir_(fs::temp_directory_path() /
-             ("servowalk_visual_" + std::to_string(getpid()) + "_" +
-              ::testing::UnitTest::GetInstance()->current_test_info()->name())) {
-    fs::create_directories(dir_);
-  }
-  ~VisualScenarioTest() override { fs::remove_all(dir_); }
+      : scratch_("servowalk_visual",
+                 ::testing::UnitTest::GetInstance()->current_test_info()->name()),
+        dir_(scratch_.path()) {}
 
   // Runs a shipped scenario with overrides, logging to dir_/log.csv.
   RunSummary run(const std::string& name, std::vector<std::string> overrides) {
@@ -72,6 +70,7 @@ class VisualScenarioTest : public ::testing::Test {
 
   Columns log() const { return readLog(dir_ / "log.csv"); }
 
+  servowalk::testing::ScratchDirectory scratch_;
   fs::path dir_;
 };
 

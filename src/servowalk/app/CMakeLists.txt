@@ -5,6 +5,7 @@ add_library(servowalk_app STATIC
   run_metrics.cpp
   run_log.cpp
   summary.cpp
+  json_text.cpp
   reference_plan.cpp
   scenario_runner.cpp
   walk_plan.cpp

@@ -23,6 +23,7 @@
 #include <system_error>
 #include <thread>
 
+#include "servowalk/app/json_text.hpp"
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/summary_reader.hpp"
 #include "servowalk/config/load_error.hpp"
@@ -53,23 +54,6 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
     out += (i == 0 ? "" : separator) + items[i];
   }
   return out;
-}
-
-std::string jsonQuoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
 }
 
 std::string jsonIndices(const std::vector<int>& indices) {

@@ -5,26 +5,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "servowalk/app/json_text.hpp"
+
 namespace servowalk::app {
 
 namespace {
-
-std::string quoted(const std::string& text) {
-  std::string out = "\"";
-  for (const char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\u%04x", c);
-      out += escaped;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
 
 std::string number(double value) {
   char text[32];
@@ -39,7 +24,7 @@ std::string boolean(bool value) {
 std::string list(const std::vector<std::string>& items) {
   std::string out = "[";
   for (std::size_t i = 0; i < items.size(); ++i) {
-    out += (i == 0 ? "" : ", ") + quoted(items[i]);
+    out += (i == 0 ? "" : ", ") + jsonQuoted(items[i]);
   }
   return out + "]";
 }
@@ -53,8 +38,8 @@ std::string taskErrors(const std::vector<TaskError>& tasks) {
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const TaskError& task = tasks[i];
     const bool posture = task.name == "posture";
-    out += std::string(i == 0 ? "\n" : ",\n") + "    " + quoted(task.name) + ": {" +
-           quoted(posture ? "error_rad" : "position_m") + ": " + number(task.error);
+    out += std::string(i == 0 ? "\n" : ",\n") + "    " + jsonQuoted(task.name) + ": {" +
+           jsonQuoted(posture ? "error_rad" : "position_m") + ": " + number(task.error);
     if (task.orientation_error) {
       out += ", \"orientation_rad\": " + number(*task.orientation_error);
     }
@@ -133,7 +118,7 @@ std::string visualResult(const std::optional<VisualResult>& visual) {
     return "null";
   }
   std::ostringstream out;
-  out << "{\n    \"backend\": " << quoted(visual->backend)
+  out << "{\n    \"backend\": " << jsonQuoted(visual->backend)
       << ",\n    \"camera_width\": " << visual->camera_width
       << ",\n    \"camera_height\": " << visual->camera_height
       << ",\n    \"settling_time_s\": " << optionalNumber(visual->settling_time_s)
@@ -183,9 +168,9 @@ std::string visualErrors(const std::optional<VisualResult>& visual) {
 void writeSummaryJson(const RunSummary& s, const std::string& path) {
   std::ostringstream json;
   json << "{\n"
-       << "  \"scenario\": " << quoted(s.scenario) << ",\n"
-       << "  \"robot\": " << quoted(s.robot) << ",\n"
-       << "  \"mode\": " << quoted(s.mode) << ",\n"
+       << "  \"scenario\": " << jsonQuoted(s.scenario) << ",\n"
+       << "  \"robot\": " << jsonQuoted(s.robot) << ",\n"
+       << "  \"mode\": " << jsonQuoted(s.mode) << ",\n"
        << "  \"success\": " << boolean(s.success) << ",\n"
        << "  \"fell\": " << boolean(s.fell) << ",\n"
        << "  \"diverged\": " << boolean(s.diverged) << ",\n"
