@@ -27,9 +27,6 @@
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/summary_reader.hpp"
 #include "servowalk/config/load_error.hpp"
-
-extern char** environ;
-
 namespace servowalk::app {
 
 const char* const kCampaignTableHeader =
@@ -162,6 +159,7 @@ pid_t spawnRun(const Campaign& campaign, const CampaignOptions& options, int k,
   arguments.push_back("--set");
   arguments.push_back("outputs.progress=false");
   std::vector<char*> argv;
+  argv.reserve(arguments.size() + 1);
   for (std::string& argument : arguments) {
     argv.push_back(argument.data());
   }

@@ -213,6 +213,7 @@ class ControlLoop {
       walk_.emplace(*walk, scenario.control_period);
       walk_->start(controller_);
       std::vector<double> starts;
+      starts.reserve(walk->segments.size());
       for (int i = 0; i < static_cast<int>(walk->segments.size()); ++i) {
         starts.push_back(walk_->segmentStart(i));
       }
@@ -338,7 +339,7 @@ class ControlLoop {
   // force steps, CoM tracking and reach errors.
   sim::FloorContacts measure(int tick, double time, double tick_us) {
     updateMeasuredModel();
-    const sim::FloorContacts contacts = sensor_.measure(simulation_);
+    sim::FloorContacts contacts = sensor_.measure(simulation_);
     last_margin_ = zmpMargin(module_, data_, contacts);
     metrics_.addTick(time, measured_.q, data_.p_world_com, last_margin_, tick_us);
     if (tick == 0) {

@@ -391,7 +391,9 @@ const SummaryReader::Value* SummaryReader::find(const std::string& path) const {
     }
     if (value->kind != Value::Kind::kObject) {
       const std::string parent = begin == 0 ? "the document" : path.substr(0, begin - 1);
-      throw JsonError(path + ": " + parent + " is " + kindName(value->kind) + ", not an object");
+      std::string what = path;
+      what.append(": ").append(parent).append(" is ").append(kindName(value->kind));
+      throw JsonError(what.append(", not an object"));
     }
     const Value* next = nullptr;
     for (const auto& member : value->members) {

@@ -76,6 +76,8 @@ perception::ImagePerceptionOptions readImage(const config::YamlReader& image) {
   out.save_every = image.has("save_every") ? image.integer("save_every", 0, 1000000) : 0;
   out.detector.quad_decimate =
       static_cast<float>(image.numberOr("quad_decimate", out.detector.quad_decimate, 1.0, 4.0));
+  out.detector.threads =
+      image.has("threads") ? image.integer("threads", 1, 64) : out.detector.threads;
   return out;
 }
 
