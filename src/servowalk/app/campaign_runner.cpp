@@ -27,6 +27,7 @@
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/summary_reader.hpp"
 #include "servowalk/config/load_error.hpp"
+
 namespace servowalk::app {
 
 const char* const kCampaignTableHeader =
