@@ -1,4 +1,4 @@
-# The mission (issue 7; the README's main job through scenarios/default.yaml): the HRP-4-class
+# The mission (issue 7; the main job of the README and scripts/main.sh): the HRP-4-class
 # robot starts in half-sitting; a target carrying an AprilTag stands 2 m away and 24 degrees to
 # its right, its tag at hand height (0.95 m) and its face toward the robot. The head camera
 # sees it; the gaze (IBVS) turns the head toward it and the coupling (design.md §5) turns and
