@@ -32,6 +32,7 @@ import numpy as np  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import Patch, Polygon  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 
 FIGURE_SIZE_IN = (12.0, 8.0)  # at DPI: 1200 x 800 px
 DPI = 100
@@ -311,6 +312,29 @@ def sole_outline(stance: Stance, yaw: float, size: tuple[float, float]) -> np.nd
     return corners @ rotation.T + [stance.x, stance.y]
 
 
+def convex_hull(points: np.ndarray) -> np.ndarray:
+    """The convex hull (counter-clockwise) of 2D points, by Andrew's monotone chain."""
+    ordered = sorted(map(tuple, points))
+
+    def half(sequence):
+        chain: list[tuple[float, float]] = []
+        for p in sequence:
+            while len(chain) >= 2 and np.cross(np.subtract(chain[-1], chain[-2]),
+                                               np.subtract(p, chain[-2])) <= 0:
+                chain.pop()
+            chain.append(p)
+        return chain[:-1]
+
+    return np.array(half(ordered) + half(reversed(ordered)))
+
+
+def double_supports(stances_in_order: list[Stance]) -> list[tuple[Stance, Stance]]:
+    """Pairs of stances of the two feet that overlap in time: the double supports."""
+    ordered = sorted(stances_in_order, key=lambda stance: stance.start)
+    return [(a, b) for a, b in zip(ordered, ordered[1:])
+            if a.foot != b.foot and b.start < a.end]
+
+
 def plot_footsteps(log: Log, summary: dict) -> Figure:
     """Top view: CoM and ZMP paths and the sole rectangles at each stance, numbered in order.
 
@@ -321,9 +345,17 @@ def plot_footsteps(log: Log, summary: dict) -> Figure:
     fig = new_figure("Footsteps (top view)", summary)
     ax = fig.subplots()
     t, yaw = log["time"], heading(log)
-    for number, stance in enumerate(stances(log), start=1):
-        touchdown = np.searchsorted(t, stance.start)
-        outline = sole_outline(stance, yaw[touchdown], sole_size(summary, stance.foot))
+    all_stances = stances(log)
+
+    def outline_of(stance: Stance) -> np.ndarray:
+        return sole_outline(stance, yaw[np.searchsorted(t, stance.start)],
+                            sole_size(summary, stance.foot))
+
+    for a, b in double_supports(all_stances):
+        hull = convex_hull(np.vstack([outline_of(a), outline_of(b)]))
+        ax.add_patch(Polygon(hull, closed=True, fill=False, edgecolor="0.45", lw=0.8, ls="--"))
+    for number, stance in enumerate(all_stances, start=1):
+        outline = outline_of(stance)
         colour = FOOT_COLOURS[stance.foot]
         ax.add_patch(Polygon(outline, closed=True, facecolor=colour, edgecolor=colour,
                              alpha=0.12, lw=0))
@@ -341,6 +373,8 @@ def plot_footsteps(log: Log, summary: dict) -> Figure:
     handles, _ = ax.get_legend_handles_labels()
     handles += [Patch(facecolor=FOOT_COLOURS[foot], alpha=0.3, edgecolor=FOOT_COLOURS[foot],
                       label=f"{foot} sole at its reference, stance n") for foot in FEET]
+    handles.append(Line2D([], [], color="0.45", lw=0.8, ls="--",
+                          label="support polygon, double support"))
     ax.legend(handles=handles, loc="best", fontsize=9)
     ax.set_aspect("equal", adjustable="datalim")
     ax.autoscale_view()
