@@ -15,18 +15,19 @@ namespace servowalk::app {
 namespace {
 
 // The default external camera position (m, world): on the robot's right of the segment from
-// the start (the origin) to the target, 2.5 m from its point three quarters of the way, 1.4 m
-// high: the end of the run, where the hand meets the target, is seen from the side and ahead.
+// the start (the origin) to the target, 2 m from its point 45 % of the way, 1.5 m high: the
+// end of the run, where the hand meets the target, is seen over the robot's right shoulder,
+// with the tagged face (which looks back along the path) in view.
 Eigen::Vector3d defaultCameraPosition(const Scenario& scenario) {
   const Eigen::Vector2d goal =
       scenario.visual ? Eigen::Vector2d(scenario.visual->target.X_world_target.p.head<2>())
                       : Eigen::Vector2d(1.0, 0.0);
-  const Eigen::Vector2d ahead = 0.75 * goal;
+  const Eigen::Vector2d along_path = 0.45 * goal;
   const Eigen::Vector2d along =
       goal.norm() > 1e-6 ? Eigen::Vector2d(goal.normalized()) : Eigen::Vector2d::UnitX();
   const Eigen::Vector2d right(along.y(), -along.x());
-  const Eigen::Vector2d p = ahead + 2.5 * right + 0.6 * along;
-  return {p.x(), p.y(), 1.4};
+  const Eigen::Vector2d p = along_path + 2.0 * right;
+  return {p.x(), p.y(), 1.5};
 }
 
 }  // namespace

@@ -19,8 +19,8 @@ inline constexpr const char* kVideoCameraName = "video_camera";
 
 // Adds the external camera of `outputs.video`/`outputs.screenshots` to a scene: fixed in the
 // world, turned toward the robot's root body (MuJoCo's "targetbody" mode), at the scenario's
-// video_camera position or, by default, 2.5 m to the right of the path from the robot's start
-// to the target (1 m ahead without a target), ahead of its end, 1.4 m high. Enlarges the
+// video_camera position or, by default, 2 m to the right of the path from the robot's start
+// to the target (1 m ahead without a target), 45 % of the way along, 1.5 m high. Enlarges the
 // scene's offscreen buffer to the video size.
 void addVideoCamera(const Scenario& scenario, const model::RobotModule& module,
                     sim::SceneOptions& scene);
