@@ -34,9 +34,11 @@ target:                                 # the tag's frame: origin at its centre,
 perception:
   backend: image                        # image | ground_truth
   # Render size: the camera's (640 x 480). quad_decimate 2: AprilTag searches quads on a
-  # half-size image (10 ms a frame instead of 19), our corner refit stays at full size; measured
-  # on this mission, the same pose accuracy (mean 0.07 mm) and every frame detected.
-  image: {rate_hz: 30, latency_s: 0.0, quad_decimate: 2}
+  # half-size image, our corner refit stays at full size; min_white_black_diff 40: its
+  # threshold skips the floor checker's edges (38 grey levels) around the tag. Measured on this
+  # mission: the same pose accuracy (mean 0.07 mm), every frame detected, 2.6x real time
+  # instead of 1.6x.
+  image: {rate_hz: 30, latency_s: 0.0, quad_decimate: 2, min_white_black_diff: 40}
   ground_truth: {rate_hz: 30, latency_s: 0.0, pixel_noise_px: 0.0}
   lost_after: 0.5                       # s without a detection: the target is lost
 tasks:

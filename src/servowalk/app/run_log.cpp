@@ -1,5 +1,6 @@
 #include "servowalk/app/run_log.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,13 +48,22 @@ RunLog::RunLog(const std::string& path, const model::Model& model,
   std::fputs(header(model, extra_columns).c_str(), file_.get());
 }
 
+void RunLog::writeNumber(double value) {
+  // ",%.9g" through std::to_chars (same text, several times faster than printf); empty when
+  // not finite.
+  char text[32] = {','};
+  std::size_t size = 1;
+  if (std::isfinite(value)) {
+    const std::to_chars_result result =
+        std::to_chars(text + 1, text + sizeof(text), value, std::chars_format::general, 9);
+    size = static_cast<std::size_t>(result.ptr - text);
+  }
+  std::fwrite(text, 1, size, file_.get());
+}
+
 void RunLog::writeVector(const Eigen::Ref<const Eigen::VectorXd>& values) {
   for (Eigen::Index i = 0; i < values.size(); ++i) {
-    if (std::isfinite(values[i])) {
-      std::fprintf(file_.get(), ",%.9g", values[i]);
-    } else {
-      std::fputc(',', file_.get());
-    }
+    writeNumber(values[i]);
   }
 }
 
@@ -69,7 +79,7 @@ void RunLog::write(const LogRow& row) {
     std::fputs(",,", file_.get());
   }
   if (row.zmp_margin) {
-    std::fprintf(file_.get(), ",%.9g", *row.zmp_margin);
+    writeNumber(*row.zmp_margin);
   } else {
     std::fputs(",", file_.get());
   }

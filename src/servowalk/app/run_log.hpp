@@ -41,6 +41,7 @@ class RunLog {
   struct FileCloser {
     void operator()(std::FILE* file) const { std::fclose(file); }
   };
+  void writeNumber(double value);
   void writeVector(const Eigen::Ref<const Eigen::VectorXd>& values);
 
   std::unique_ptr<std::FILE, FileCloser> file_;

@@ -244,6 +244,7 @@ TagDetector::TagDetector(int tag_id, double tag_size_m, const TagDetectorOptions
   apriltag_->detector->quad_decimate = options.quad_decimate;
   apriltag_->detector->nthreads = options.threads;
   apriltag_->detector->decode_sharpening = options.decode_sharpening;
+  apriltag_->detector->qtp.min_white_black_diff = options.min_white_black_diff;
   apriltag_->detector->refine_edges = true;
 }
 

@@ -15,6 +15,10 @@ struct TagDetectorOptions {
   float quad_decimate = 1.0f;  // AprilTag's quad search on a 1/decimate image (faster, coarser)
   int threads = 1;             // AprilTag's worker threads
   double decode_sharpening = 0.25;    // AprilTag's default
+  // Grey levels a region's extremes must differ by for AprilTag's threshold to look for edges
+  // in it (its default 5); a higher value skips low-contrast texture (a floor's checker)
+  // around a black-on-white tag, which is most of the quad search's time.
+  int min_white_black_diff = 5;
   int max_hamming = 1;                // accept a code with at most this many corrected bits
   double min_decision_margin = 20.0;  // reject weaker decodes (AprilTag's margin, grey levels)
   // Re-fit the four edges with sub-pixel step-edge location on the image, then refine the pose
