@@ -235,9 +235,9 @@ TEST_F(VisualScenarioTest, RecordsAVideoAndScreenshots) {
   const RunSummary summary =
       run("reach_and_gaze.yaml", {"duration=1", "outputs.video=true", "outputs.screenshots=true",
                                   "outputs.video_size=[320, 240]"});
-  ASSERT_TRUE(summary.failures.empty() ||
-              summary.failures.front().find("video") == std::string::npos)
-      << failures(summary);
+  for (const std::string& failure : summary.failures) {
+    ASSERT_EQ(failure.find("video"), std::string::npos) << failure;
+  }
   const std::string probe =
       "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
       "stream=codec_name,width,height,nb_read_frames -of csv=p=0 '" +

@@ -9,13 +9,8 @@
 namespace servowalk::perception {
 namespace {
 
+using testing::allFinite;
 using testing::PerceptionScene;
-
-bool allFinite(const vision::TargetObservation& o) {
-  return std::isfinite(o.stamp) && o.pixel.allFinite() && o.normalised.allFinite() &&
-         std::isfinite(o.depth) && o.X_camera_target.R.allFinite() &&
-         o.X_camera_target.p.allFinite();
-}
 
 // Runs the backend on a 5 ms tick for `seconds`, advancing MuJoCo's clock only (the robot is
 // not simulated: poses stay those of mj_forward).

@@ -15,13 +15,8 @@
 namespace servowalk::perception {
 namespace {
 
+using testing::allFinite;
 using testing::PerceptionScene;
-
-bool allFinite(const vision::TargetObservation& o) {
-  return std::isfinite(o.stamp) && o.pixel.allFinite() && o.normalised.allFinite() &&
-         std::isfinite(o.depth) && o.X_camera_target.R.allFinite() &&
-         o.X_camera_target.p.allFinite();
-}
 
 double degrees(double rad) {
   return rad * 180.0 / M_PI;

@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -12,8 +13,16 @@
 #include "servowalk/sim/simulation.hpp"
 #include "servowalk/sim/standing_pose.hpp"
 #include "servowalk/vision/pinhole_camera.hpp"
+#include "servowalk/vision/target_observation.hpp"
 
 namespace servowalk::perception::testing {
+
+// Every field of an observation is finite (visible or not, none may be NaN).
+inline bool allFinite(const vision::TargetObservation& o) {
+  return std::isfinite(o.stamp) && o.pixel.allFinite() && o.normalised.allFinite() &&
+         std::isfinite(o.depth) && o.X_camera_target.R.allFinite() &&
+         o.X_camera_target.p.allFinite();
+}
 
 // hrp4like standing still in half-sitting on the floor (no physics steps: poses come from
 // mj_forward) with a tagged target, which tests place relative to the head camera.

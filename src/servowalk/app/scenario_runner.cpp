@@ -193,6 +193,7 @@ class ControlLoop {
         sensor_(simulation, module.model.frames[module.left_foot.frame].body,
                 module.model.frames[module.right_foot.frame].body),
         data_(module.model),
+        integrated_data_(module.model),
         metrics_(module.model, scenario.criteria, ticks),
         measured_{sim::halfSittingOnFloor(module), Eigen::VectorXd::Zero(module.model.nv)},
         extra_(Eigen::VectorXd::Zero(static_cast<Eigen::Index>(extraColumns(scenario).size()))) {
@@ -232,19 +233,22 @@ class ControlLoop {
   bool tick(int tick, RunLog* log) {
     const double time = tick * scenario_.control_period;
     simulation_.state(measured_.q, measured_.v);
+    updateMeasuredModel();
+    if (visual_ || walk_) {
+      model::forwardKinematics(module_.model, integrated_data_,
+                               controller_.integratedConfiguration(),
+                               controller_.integratedVelocity());
+      model::centerOfMass(module_.model, integrated_data_);
+    }
     plan_.apply(controller_, time);
     if (visual_) {
-      visual_->update(time, simulation_);
+      visual_->update(time, simulation_, integrated_data_);
       if (visual_walk_) {
-        updateMeasuredModel();
         visual_walk_->update(time, data_.p_world_com, *visual_, *walk_);
       }
     }
     if (walk_) {
-      if (scenario_.tasks.walk->com_feedback == ComFeedback::kMeasured) {
-        updateMeasuredModel();
-      }
-      walk_->apply(controller_, time, data_.p_world_com, data_.v_world_com);
+      walk_->apply(controller_, time, data_, integrated_data_);
       simulation_.setExternalForce(torso_body_, walk_->pushAt(time));
     }
     const Clock::time_point start = Clock::now();
@@ -335,10 +339,9 @@ class ControlLoop {
     model::centerOfMass(module_.model, data_);
   }
 
-  // The user-facing figures of the tick, on the simulator's state: CoM, ZMP, fall, contact
-  // force steps, CoM tracking and reach errors.
+  // The user-facing figures of the tick, on the simulator's state (whose kinematics data_
+  // holds): CoM, ZMP, fall, contact force steps, CoM tracking and reach errors.
   sim::FloorContacts measure(int tick, double time, double tick_us) {
-    updateMeasuredModel();
     sim::FloorContacts contacts = sensor_.measure(simulation_);
     last_margin_ = zmpMargin(module_, data_, contacts);
     metrics_.addTick(time, measured_.q, data_.p_world_com, last_margin_, tick_us);
@@ -441,7 +444,9 @@ class ControlLoop {
       const Eigen::Index coupling = visual_walk_ ? visual_walk_->logRow().size() : 0;
       extra_.segment(extra_.size() - coupling - visual_->logRow().size(),
                      visual_->logRow().size()) = visual_->logRow();
-      extra_.tail(coupling) = visual_walk_ ? visual_walk_->logRow() : Eigen::VectorXd();
+    }
+    if (visual_walk_) {
+      extra_.tail(visual_walk_->logRow().size()) = visual_walk_->logRow();
     }
   }
 
@@ -565,7 +570,8 @@ class ControlLoop {
   sim::PositionControl position_;
   sim::TorqueControl torque_;
   sim::FootContactSensor sensor_;
-  model::Data data_;  // kinematics of the measured state
+  model::Data data_;             // kinematics of the measured state
+  model::Data integrated_data_;  // kinematics of the controller's integrated state
   RunMetrics metrics_;
   wbc::RobotState measured_;
   Eigen::VectorXd extra_;  // the log's controller columns

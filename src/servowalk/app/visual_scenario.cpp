@@ -78,9 +78,9 @@ perception::ImagePerceptionOptions readImage(const config::YamlReader& image) {
       static_cast<float>(image.numberOr("quad_decimate", out.detector.quad_decimate, 1.0, 4.0));
   out.detector.threads =
       image.has("threads") ? image.integer("threads", 1, 64) : out.detector.threads;
-  out.detector.min_white_black_diff =
-      image.has("min_white_black_diff") ? image.integer("min_white_black_diff", 0, 255)
-                                        : out.detector.min_white_black_diff;
+  out.detector.min_white_black_diff = image.has("min_white_black_diff")
+                                          ? image.integer("min_white_black_diff", 0, 255)
+                                          : out.detector.min_white_black_diff;
   return out;
 }
 

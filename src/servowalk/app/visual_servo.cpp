@@ -6,7 +6,6 @@
 #include <numbers>
 #include <sstream>
 
-#include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
 
 namespace servowalk::app {
@@ -53,27 +52,26 @@ VisualServo::VisualServo(const Visual& visual, const model::RobotModule& module,
       body_(simulation, targetSpec(visual.target).name),
       s_desired_(visual.gaze && visual.gaze->desired ? camera_.toNormalised(*visual.gaze->desired)
                                                      : Eigen::Vector2d::Zero()),
+      px_desired_(camera_.toPixel(s_desired_)),
       tracker_(visual.perception.tracker),
       gaze_(module.model, module.camera.frame),
       pbvs_(module.model, visual.hand_pbvs && visual.hand_pbvs->hand == wbc::Foot::kLeft
                               ? module.left_hand
                               : module.right_hand),
       hand_frame_(pbvs_.frame()),
-      model_data_(controller.model()),
       row_(Eigen::VectorXd::Constant(kColumnCount, kNaN)),
       period_(controller.settings().dt) {
-  const std::string& name = targetSpec(visual.target).name;
+  const perception::TaggedTargetSpec spec = targetSpec(visual.target);
   if (visual.perception.backend == PerceptionBackend::kImage) {
     perception::ImagePerceptionOptions options = visual.perception.image;
     if (!out_dir.empty()) {
       options.frame_dir = out_dir + "/frames";
       options.log_path = out_dir + "/perception.csv";
     }
-    image_ = std::make_unique<perception::ImagePerception>(simulation, targetSpec(visual.target),
-                                                           camera_, options);
+    image_ = std::make_unique<perception::ImagePerception>(simulation, spec, camera_, options);
   } else {
     ground_truth_ = std::make_unique<perception::GroundTruthPerception>(
-        simulation, name, camera_, visual.perception.ground_truth);
+        simulation, spec.name, camera_, visual.perception.ground_truth);
   }
   gaze_.setDesired(s_desired_);
   if (visual.gaze) {
@@ -96,11 +94,9 @@ void VisualServo::moveTarget(double t, sim::Simulation& simulation) const {
   body_.setPose(simulation, X);
 }
 
-void VisualServo::update(double t, sim::Simulation& simulation) {
+void VisualServo::update(double t, sim::Simulation& simulation, const model::Data& integrated) {
   observation_ = ground_truth_ ? &ground_truth_->update(simulation) : &image_->update(simulation);
-  model::forwardKinematics(controller_.model(), model_data_, controller_.integratedConfiguration(),
-                           controller_.integratedVelocity());
-  X_world_camera_ = model::framePlacement(controller_.model(), model_data_, module_.camera.frame);
+  X_world_camera_ = model::framePlacement(controller_.model(), integrated, module_.camera.frame);
   tracker_.recordCameraPose(t, X_world_camera_);
   tracker_.observe(*observation_);
   if (tracker_.hasEstimate()) {
@@ -164,9 +160,9 @@ VisualServo::Truth VisualServo::truth(double t, const sim::Simulation& simulatio
 
 bool VisualServo::withinCriteria(const Truth& truth) const {
   const VisualCriteria& criteria = visual_.criteria;
-  const Eigen::Vector2d desired = camera_.toPixel(s_desired_);
-  const bool gaze_ok = !visual_.gaze || (truth.gaze_pixel && (*truth.gaze_pixel - desired).norm() <=
-                                                                 criteria.max_gaze_error_px);
+  const bool gaze_ok =
+      !visual_.gaze ||
+      (truth.gaze_pixel && (*truth.gaze_pixel - px_desired_).norm() <= criteria.max_gaze_error_px);
   const bool hand_ok =
       !visual_.hand_pbvs || (truth.hand_position_error <= criteria.max_hand_position_error &&
                              truth.hand_orientation_error <= criteria.max_hand_orientation_error);
@@ -192,8 +188,7 @@ void VisualServo::measure(double t, const sim::Simulation& simulation,
       max_orientation_error_ = larger(max_orientation_error_, now.hand_orientation_error);
     }
     if (visual_.gaze && now.gaze_pixel) {
-      max_gaze_error_ =
-          larger(max_gaze_error_, (*now.gaze_pixel - camera_.toPixel(s_desired_)).norm());
+      max_gaze_error_ = larger(max_gaze_error_, (*now.gaze_pixel - px_desired_).norm());
     }
   }
   last_truth_ = now;
@@ -202,12 +197,11 @@ void VisualServo::measure(double t, const sim::Simulation& simulation,
 
 void VisualServo::fillRow(double t, const Truth& truth) {
   row_.setConstant(kNaN);
-  const Eigen::Vector2d desired = camera_.toPixel(s_desired_);
   if (truth.gaze_pixel) {
     row_.segment<2>(0) = *truth.gaze_pixel;
-    row_[4] = (*truth.gaze_pixel - desired).norm();
+    row_[4] = (*truth.gaze_pixel - px_desired_).norm();
   }
-  row_.segment<2>(2) = desired;
+  row_.segment<2>(2) = px_desired_;
   if (visual_.hand_pbvs) {
     row_[5] = truth.hand_position_error;
     row_[6] = truth.hand_orientation_error;
@@ -234,7 +228,7 @@ VisualResult VisualServo::result() const {
       out.hand_orientation_error_rad = last_truth_->hand_orientation_error;
     }
     if (visual_.gaze && last_truth_->gaze_pixel) {
-      out.gaze_error_px = (*last_truth_->gaze_pixel - camera_.toPixel(s_desired_)).norm();
+      out.gaze_error_px = (*last_truth_->gaze_pixel - px_desired_).norm();
     }
   }
   if (!violated_at_end_) {

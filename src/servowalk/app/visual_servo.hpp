@@ -42,8 +42,8 @@ class VisualServo {
   ~VisualServo();
 
   // Before the controller's tick at time t (s): perception, tracker, the tasks' targets and
-  // weights.
-  void update(double t, sim::Simulation& simulation);
+  // weights. `integrated`: the kinematics of the controller's integrated state at t.
+  void update(double t, sim::Simulation& simulation, const model::Data& integrated);
   // After the controller's tick, on the same state: the errors against ground truth.
   void measure(double t, const sim::Simulation& simulation, const model::Data& measured);
   // Puts the target where the scenario has it at time t (s); call before the physics steps
@@ -89,14 +89,14 @@ class VisualServo {
   vision::PinholeCamera camera_;
   int camera_id_;  // MuJoCo's head camera
   perception::TargetBody body_;
-  Eigen::Vector2d s_desired_;
+  Eigen::Vector2d s_desired_;   // normalised
+  Eigen::Vector2d px_desired_;  // the same, px
   std::unique_ptr<perception::GroundTruthPerception> ground_truth_;
   std::unique_ptr<perception::ImagePerception> image_;
   vision::TargetTracker tracker_;
   vision::ImagePointTask gaze_;
   vision::PbvsTask pbvs_;
   int hand_frame_;
-  model::Data model_data_;  // the controller's kinematics at its integrated state
   model::SE3 X_world_camera_;
   const vision::TargetObservation* observation_ = nullptr;
   Eigen::VectorXd row_;

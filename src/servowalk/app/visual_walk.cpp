@@ -24,8 +24,11 @@ std::vector<std::string> VisualWalk::logColumns() {
 
 VisualWalk::VisualWalk(const VisualCoupling& coupling)
     : coupling_(coupling),
+      unbounded_law_(coupling.law),
       decision_(coupling.law),
-      row_(Eigen::VectorXd::Constant(kColumnCount, std::numeric_limits<double>::quiet_NaN())) {}
+      row_(Eigen::VectorXd::Constant(kColumnCount, std::numeric_limits<double>::quiet_NaN())) {
+  unbounded_law_.t_x_limit = unbounded_law_.theta_limit = std::numeric_limits<double>::infinity();
+}
 
 void VisualWalk::update(double t, const Eigen::Vector3d& p_world_com_measured, VisualServo& servo,
                         WalkPlan& walk) {
@@ -51,9 +54,7 @@ void VisualWalk::update(double t, const Eigen::Vector3d& p_world_com_measured, V
     errors = coupling::visualErrors(X_world_walk, X_world_walk.p, desired->p, servo.cameraPose());
     errors.t_x -= coupling_.reach_distance;
     walking = decision_.update(errors);
-    coupling::CouplingSettings unlimited = coupling_.law;
-    unlimited.t_x_limit = unlimited.theta_limit = std::numeric_limits<double>::infinity();
-    unbounded = coupling::couplingLaw(errors, unlimited);
+    unbounded = coupling::couplingLaw(errors, unbounded_law_);
     if (walking) {
       reference = coupling::couplingLaw(errors, coupling_.law);
     }

@@ -45,6 +45,7 @@ class VisualWalk {
 
  private:
   VisualCoupling coupling_;
+  coupling::CouplingSettings unbounded_law_;  // the law without its bounds, for the log
   coupling::WalkDecision decision_;
   Eigen::VectorXd row_;
   Eigen::Vector3d commanded_ = Eigen::Vector3d::Zero();  // the rate-limited reference

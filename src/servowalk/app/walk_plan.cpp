@@ -3,9 +3,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "servowalk/model/center_of_mass.hpp"
-#include "servowalk/model/forward_kinematics.hpp"
-
 namespace servowalk::app {
 
 namespace {
@@ -60,7 +57,6 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
   Eigen::Vector3d p_plan = p_world_com;
   p_plan.z() = floor_z + mpc.com_height;
   generator_.emplace(settings_, feet[0], feet[1], p_plan);
-  model_data_.emplace(controller.model());
   in_contact_ = {true, true};
   releasing_ = {false, false};
 }
@@ -104,25 +100,20 @@ bool WalkPlan::plannedContact(int side) const {
   return generator_->references().feet[side].in_contact;
 }
 
-bool WalkPlan::apply(wbc::WholeBodyController& controller, double t,
-                     const Eigen::Vector3d& p_world_com, const Eigen::Vector3d& v_world_com) {
+bool WalkPlan::apply(wbc::WholeBodyController& controller, double t, const model::Data& measured,
+                     const model::Data& integrated) {
   walking::WalkingPatternGenerator& generator = *generator_;
   bool ok = true;
   if (t > 0.0) {
     switch (walk_.com_feedback) {
-      case ComFeedback::kModel: {
+      case ComFeedback::kModel:
         // The integrated state this tick solves at; controller.data() is a tick older, and
         // feeding its CoM back would pull the plan back by a tick's motion at every sample.
-        model::forwardKinematics(controller.model(), *model_data_,
-                                 controller.integratedConfiguration(),
-                                 controller.integratedVelocity());
-        model::centerOfMass(controller.model(), *model_data_);
-        generator.setMeasuredCom(model_data_->p_world_com.head<2>(),
-                                 model_data_->v_world_com.head<2>());
+        generator.setMeasuredCom(integrated.p_world_com.head<2>(),
+                                 integrated.v_world_com.head<2>());
         break;
-      }
       case ComFeedback::kMeasured:
-        generator.setMeasuredCom(p_world_com.head<2>(), v_world_com.head<2>());
+        generator.setMeasuredCom(measured.p_world_com.head<2>(), measured.v_world_com.head<2>());
         break;
       case ComFeedback::kNone:
         break;

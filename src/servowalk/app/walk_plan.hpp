@@ -25,11 +25,12 @@ class WalkPlan {
   // the MPC's CoM height is the CoM's height above the soles unless the scenario sets it, and
   // the nearest lateral footstep distance the initial stance's unless set.
   void start(wbc::WholeBodyController& controller);
-  // Sets the references for time t (s). `p_world_com`, `v_world_com`: the CoM that is fed
-  // back to the generator when the scenario's com_feedback is `measured` (world, m, m/s).
-  // Returns false when the MPC failed on this tick (the generator then keeps its last plan).
-  bool apply(wbc::WholeBodyController& controller, double t, const Eigen::Vector3d& p_world_com,
-             const Eigen::Vector3d& v_world_com);
+  // Sets the references for time t (s). `measured` and `integrated`: kinematics and CoM of the
+  // simulator's state and of the controller's integrated state at t (the one this tick solves
+  // at); the scenario's com_feedback picks which CoM is fed back to the generator. Returns
+  // false when the MPC failed on this tick (the generator then keeps its last plan).
+  bool apply(wbc::WholeBodyController& controller, double t, const model::Data& measured,
+             const model::Data& integrated);
 
   // Sets the velocity reference from now on, in place of the segments' (walking frame: vx, vy
   // m/s, yaw rate rad/s); tasks.coupling calls it every tick.
@@ -56,7 +57,6 @@ class WalkPlan {
   double dt_;
   walking::PatternSettings settings_;
   std::optional<walking::WalkingPatternGenerator> generator_;
-  std::optional<model::Data> model_data_;       // kinematics of the controller's integrated state
   std::array<model::SE3, 2> X_world_foot0_;     // initial sole poses
   std::array<Eigen::Matrix3d, 2> R_yaw0_foot_;  // initial sole orientations, yaw removed
   Eigen::Matrix3d R_yaw0_torso_ = Eigen::Matrix3d::Identity();
