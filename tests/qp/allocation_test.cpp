@@ -12,7 +12,8 @@ namespace servowalk::qp {
 namespace {
 
 // Every path of solve(), counted with the test support's malloc wrapper: cold, warm from its
-// own result (aliasing), warm from a list, factor reuse, infeasible, not convex, invalid.
+// own result (aliasing, verified as it is), warm from a list (changed, with bounds fixed or
+// freed, or falling back to G&I), factor reuse, infeasible, not convex, invalid.
 TEST(DualActiveSetSolver, DoesNotAllocateInSolveOnceSized) {
   const Problem controller = testing::controllerProblem(1);
   const Problem next_tick = testing::controllerProblem(1, 0.01, 2);
@@ -31,6 +32,10 @@ TEST(DualActiveSetSolver, DoesNotAllocateInSolveOnceSized) {
   DualActiveSetSolver large_solver(shape.dimensions);
   std::vector<ActiveConstraint> warm;
   warm.reserve(200);
+  std::vector<ActiveConstraint> every_bound;
+  for (int i = 0; i < shape.dimensions.variables; ++i) {
+    every_bound.push_back({ConstraintKind::kBound, Side::kLower, i});
+  }
 
   servowalk::testing::AllocationCounter counter;
   EXPECT_EQ(controller_solver.solve(controller).status, Status::kOptimal);
@@ -41,6 +46,10 @@ TEST(DualActiveSetSolver, DoesNotAllocateInSolveOnceSized) {
             Status::kOptimal);
   EXPECT_TRUE(controller_solver.result().reused_factorization);
   EXPECT_EQ(large_solver.solve(large).status, Status::kOptimal);
+  EXPECT_EQ(large_solver.solve(large, large_solver.result().active_set).status, Status::kOptimal);
+  EXPECT_TRUE(large_solver.result().warm_start_verified);
+  EXPECT_EQ(large_solver.solve(large, every_bound).status, Status::kOptimal);
+  EXPECT_FALSE(large_solver.result().warm_start_verified);
   EXPECT_EQ(large_solver.solve(infeasible).status, Status::kInfeasible);
   EXPECT_EQ(large_solver.solve(indefinite).status, Status::kNotConvex);
   EXPECT_EQ(large_solver.solve(invalid).status, Status::kInvalidInput);

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -53,21 +54,120 @@ Problem nextTick(std::mt19937& rng, const Problem& problem) {
   return next;
 }
 
-TEST(WarmStart, FromItsOwnActiveSetReturnsTheColdSolutionWithoutIterating) {
+bool tookFastPath(const Result& result) {
+  return result.warm_start_verified;
+}
+
+void expectSameMultipliers(const Result& actual, const Result& expected, unsigned seed) {
+  const auto agree = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& e) {
+    return (a - e).lpNorm<Eigen::Infinity>() <= 1e-9 * (1.0 + e.lpNorm<Eigen::Infinity>());
+  };
+  EXPECT_TRUE(agree(actual.y_equality, expected.y_equality)) << "seed " << seed;
+  EXPECT_TRUE(agree(actual.y_inequality, expected.y_inequality)) << "seed " << seed;
+  EXPECT_TRUE(agree(actual.y_bound, expected.y_bound)) << "seed " << seed;
+}
+
+TEST(WarmStart, FromItsOwnActiveSetIsVerifiedAndEqualsTheColdSolveTo1e9) {
+  int fast = 0;
   for (unsigned seed = 0; seed < 300; ++seed) {
     std::mt19937 rng(seed);
     const Problem problem = randomProblem(rng, 1 + seed % 80);
     DualActiveSetSolver solver(problem.dimensions());
     const Result cold = solver.solve(problem);
     const Result& warm = solver.solve(problem, solver.result().active_set);  // aliases
-    expectSameSolution(warm, cold, seed);
-    // Only the equalities are added again (with steps); no inequality enters or leaves.
-    const auto equalities = std::count_if(
-        warm.active_set.begin(), warm.active_set.end(),
-        [](const ActiveConstraint& c) { return c.kind == ConstraintKind::kEquality; });
-    EXPECT_EQ(warm.iterations, equalities) << "seed " << seed;
+    ASSERT_EQ(warm.status, cold.status) << "seed " << seed;
+    if (cold.status != Status::kOptimal) {
+      continue;
+    }
+    // 1e-9: both solve the same equality-constrained QP, by different factorisations.
+    const double scale = 1.0 + cold.x.lpNorm<Eigen::Infinity>();
+    EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-9 * scale) << "seed " << seed;
+    expectSameMultipliers(warm, cold, seed);
     EXPECT_EQ(warm.active_set.size(), cold.active_set.size()) << "seed " << seed;
+    fast += tookFastPath(warm) ? 1 : 0;
+    EXPECT_EQ(warm.iterations, 0) << "seed " << seed;
   }
+  // A set dependent by the fast path's standard or needing more refinement may fall back;
+  // almost every own set is verified as it is.
+  EXPECT_GE(fast, 280);
+}
+
+TEST(WarmStart, GuessMissingABindingConstraintIsCorrectedToTheColdSolution) {
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const Problem problem = randomProblem(rng, 1 + seed % 80);
+    const Result cold = coldSolve(problem);
+    std::vector<ActiveConstraint> guess = cold.active_set;
+    const auto binding = std::find_if(guess.begin(), guess.end(), [](const ActiveConstraint& c) {
+      return c.kind != ConstraintKind::kEquality;
+    });
+    if (binding == guess.end()) {
+      continue;
+    }
+    guess.erase(binding);  // its optimum on the rest violates it (or has a multiplier < 0)
+    DualActiveSetSolver solver(problem.dimensions());
+    expectSameSolution(solver.solve(problem, guess), cold, seed);
+  }
+}
+
+TEST(WarmStart, GuessWithAnInactiveConstraintIsCorrectedToTheColdSolution) {
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    const Problem problem = randomProblem(rng, 1 + seed % 80);
+    const Result cold = coldSolve(problem);
+    const Dimensions d = problem.dimensions();
+    std::vector<ActiveConstraint> guess = cold.active_set;
+    for (int i = 0; i < d.inequalities; ++i) {
+      if (cold.y_inequality(i) == 0.0 && std::isfinite(problem.u(i))) {
+        guess.insert(guess.begin(), {ConstraintKind::kInequality, Side::kUpper, i});
+        break;
+      }
+    }
+    DualActiveSetSolver solver(d);
+    expectSameSolution(solver.solve(problem, guess), cold, seed);
+  }
+}
+
+TEST(WarmStart, DependentGuessFallsBackToTheColdSolution) {
+  for (unsigned seed = 0; seed < 100; ++seed) {
+    std::mt19937 rng(seed);
+    Problem problem = randomProblem(rng, 10 + seed % 60);
+    const Dimensions d = problem.dimensions();
+    if (d.inequalities < 3) {
+      continue;
+    }
+    // Row 2 = row 0 + row 1 with bounds that make it hold with equality where both do.
+    problem.C.row(2) = problem.C.row(0) + problem.C.row(1);
+    problem.l(0) = problem.u(0);
+    problem.l(1) = problem.u(1);
+    problem.l(2) = problem.u(2) = problem.u(0) + problem.u(1);
+    const Result cold = coldSolve(problem);
+    const std::vector<ActiveConstraint> guess{{ConstraintKind::kInequality, Side::kUpper, 0},
+                                              {ConstraintKind::kInequality, Side::kUpper, 1},
+                                              {ConstraintKind::kInequality, Side::kUpper, 2}};
+    DualActiveSetSolver solver(d);
+    const Result& warm = solver.solve(problem, guess);
+    expectSameSolution(warm, cold, seed);
+    EXPECT_FALSE(tookFastPath(warm)) << "seed " << seed;
+  }
+}
+
+TEST(WarmStart, GuessInfeasibleForAnotherRowIsNotAccepted) {
+  // One variable, x ≥ 1 guessed active, but row 0 asks x ≥ 2: the guess's x = 1 violates it.
+  Problem problem({1, 0, 1});
+  problem.H(0, 0) = 1.0;
+  problem.g(0) = 0.0;
+  problem.C(0, 0) = 1.0;
+  problem.l(0) = 2.0;
+  problem.x_lower(0) = 1.0;
+  DualActiveSetSolver solver(problem.dimensions());
+  const Result& warm = solver.solve(
+      problem, std::vector<ActiveConstraint>{{ConstraintKind::kBound, Side::kLower, 0}});
+  ASSERT_EQ(warm.status, Status::kOptimal);
+  EXPECT_GE(warm.iterations, 1);  // the bound dropped or the row added
+  EXPECT_DOUBLE_EQ(warm.x(0), 2.0);
+  EXPECT_EQ(warm.y_bound(0), 0.0);
+  EXPECT_DOUBLE_EQ(warm.y_inequality(0), 2.0);
 }
 
 TEST(WarmStart, FromThePreviousTickMatchesAColdSolve) {

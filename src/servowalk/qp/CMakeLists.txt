@@ -2,6 +2,7 @@ add_library(servowalk_qp
   active_set_factor.cpp
   dual_active_set_solver.cpp
   problem.cpp
+  range_space_solver.cpp
   status.cpp
   triangular_inverse.cpp)
 target_include_directories(servowalk_qp PUBLIC ${PROJECT_SOURCE_DIR}/src)

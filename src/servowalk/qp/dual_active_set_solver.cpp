@@ -11,6 +11,10 @@ namespace servowalk::qp {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Changes (one constraint added or dropped) tried on a warm start before G&I take over.
+constexpr int kMaxGuessChanges = 8;
+// Steps of iterative refinement allowed to bring a warm start's Nᵀx = b to the tolerance.
+constexpr int kMaxRefinements = 3;
 
 // A constraint in G&I's one-sided form nᵀx ≥ b is sign·(row of the block)·x ≥ sign·bound.
 double sign(const ActiveConstraint& c) {
@@ -28,6 +32,18 @@ double boundOf(const Problem& p, const ActiveConstraint& c) {
       return lower ? p.x_lower(c.index) : p.x_upper(c.index);
   }
   return kInfinity;
+}
+
+double rowNorm(const Problem& p, const ActiveConstraint& c) {
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      return p.A.row(c.index).norm();
+    case ConstraintKind::kInequality:
+      return p.C.row(c.index).norm();
+    case ConstraintKind::kBound:
+      return 1.0;
+  }
+  return 1.0;
 }
 
 double rowTimes(const Problem& p, const ActiveConstraint& c, const Eigen::VectorXd& x) {
@@ -76,6 +92,9 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   result_.y_bound.setZero(n);
   result_.active_set.clear();
   result_.active_set.reserve(n);
+  range_.resize(n, kMaxGuessChanges);
+  guess_.clear();
+  guess_.reserve(n);
   H_factored_.setZero(n, n);
   L_.setZero(n, n);
   L_inverse_transpose_.setZero(n, n);
@@ -92,6 +111,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   row_gap_.setZero(m);
   Cx_.setZero(m);
   z_.setZero(n);
+  x_fixed_.setZero(n);
   r_.setZero(n);
   b_active_.setZero(n);
 }
@@ -100,6 +120,7 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
                                          std::span<const ActiveConstraint> warm_start) {
   result_.iterations = 0;
   result_.reused_factorization = false;
+  result_.warm_start_verified = false;
   solved_on_active_set_at_ = -1;
   if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
       !std::isfinite(options_.regularisation)) {
@@ -108,10 +129,20 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   if (!factorHessian(problem.H)) {
     return finish(problem, Status::kNotConvex);
   }
+  constexpr double kTinyNorm = std::numeric_limits<double>::min();
+  row_inverse_norm_ = problem.C.rowwise().norm().cwiseMax(kTinyNorm).cwiseInverse();
+  std::span<const ActiveConstraint> guess = warm_start;
+  if (!warm_start.empty() && isInRange(warm_start)) {
+    if (solveOnGuess(problem, warm_start)) {
+      result_.warm_start_verified = true;
+      return finish(problem, Status::kOptimal);
+    }
+    guess = guess_;
+  }
   startUnconstrained(problem);
   Status status = addEqualities(problem);
-  if (status == Status::kOptimal && !warm_start.empty()) {
-    status = warmStart(problem, warm_start);
+  if (status == Status::kOptimal && !guess.empty()) {
+    status = warmStart(problem, guess);
   }
   if (status == Status::kOptimal) {
     status = iterate(problem);
@@ -128,6 +159,7 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
     return true;
   }
   has_factor_ = false;
+  has_inverse_ = false;
   H_factored_ = H;
   regularisation_factored_ = options_.regularisation;
   L_ = H;
@@ -138,23 +170,216 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
       L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
     return false;
   }
-  invertTransposedLower(L_, L_inverse_transpose_, inverse_workspace_);
   has_factor_ = true;
   return true;
 }
 
-void DualActiveSetSolver::startUnconstrained(const Problem& problem) {
-  // x = −H⁻¹ g = −L⁻ᵀ L⁻¹ g, the minimiser with no constraint (G&I 1983, §4, step 0).
-  z_.noalias() = L_inverse_transpose_.transpose().triangularView<Eigen::Lower>() * problem.g;
-  result_.x.noalias() = L_inverse_transpose_.triangularView<Eigen::Upper>() * z_;
-  result_.x = -result_.x;
-  factor_.reset(L_inverse_transpose_);
+void DualActiveSetSolver::invertFactor() {
+  if (!has_inverse_) {
+    invertTransposedLower(L_, L_inverse_transpose_, inverse_workspace_);
+    has_inverse_ = true;
+  }
+}
+
+void DualActiveSetSolver::clearActiveSet() {
   active_.clear();
   std::fill(row_active_.begin(), row_active_.end(), 0);
   std::fill(bound_active_.begin(), bound_active_.end(), 0);
   std::fill(equality_active_.begin(), equality_active_.end(), 0);
-  constexpr double kTinyNorm = std::numeric_limits<double>::min();
-  row_inverse_norm_ = problem.C.rowwise().norm().cwiseMax(kTinyNorm).cwiseInverse();
+}
+
+bool DualActiveSetSolver::isInRange(std::span<const ActiveConstraint> warm_start) const {
+  return std::all_of(warm_start.begin(), warm_start.end(), [&](const ActiveConstraint& c) {
+    return c.index >= 0 && c.index < blockSize(dimensions_, c.kind);
+  });
+}
+
+bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
+                                       std::span<const ActiveConstraint> warm_start) {
+  // The equalities and the guessed rows (in the order G&I's warm start takes them), then the
+  // guessed bounds: active_ holds the range-space solver's normals first.
+  clearActiveSet();
+  const auto n = static_cast<std::size_t>(dimensions_.variables);
+  const auto take = [&](const ActiveConstraint& c) {
+    if (active_.size() == n) {
+      return false;
+    }
+    active_.push_back(c);
+    activeFlag(c) = 1;
+    return true;
+  };
+  for (int i = 0; i < dimensions_.equalities; ++i) {
+    if (!take({ConstraintKind::kEquality, Side::kLower, i})) {
+      return false;
+    }
+  }
+  for (const bool bounds : {false, true}) {
+    for (const ActiveConstraint& c : warm_start) {
+      if ((c.kind == ConstraintKind::kBound) == bounds && isUsable(problem, c) && !take(c)) {
+        return false;
+      }
+    }
+  }
+  bool factored = false;
+  for (int changes = 0;; ++changes) {
+    if (!factored && !factorGuess(problem)) {
+      guess_.assign(active_.begin(), active_.end());
+      return false;
+    }
+    factored = true;
+    solveGuess(problem);
+    const GuessChange change = changeGuess(problem, changes);
+    if (change == GuessChange::kNone) {
+      break;
+    }
+    factored = change == GuessChange::kFactorKept;
+  }
+  guess_.assign(active_.begin(), active_.end());
+  return isVerifiedOptimal(problem);
+}
+
+bool DualActiveSetSolver::factorGuess(const Problem& problem) {
+  if (!range_.factorHessian(problem.H, options_.regularisation, bound_active_, L_)) {
+    return false;
+  }
+  x_fixed_.setZero();
+  int rows = 0;
+  for (const ActiveConstraint& c : active_) {
+    if (c.kind == ConstraintKind::kBound) {
+      x_fixed_(c.index) = boundOf(problem, c);
+    } else {
+      setGuessNormal(problem, c, rows++);
+    }
+  }
+  if (!range_.factor(rows, options_.dependency_tolerance)) {
+    return false;
+  }
+  range_.setCost(problem.H, problem.g, x_fixed_);
+  return true;
+}
+
+void DualActiveSetSolver::solveGuess(const Problem& problem) {
+  // b̂ = b − N_Bᵀ x̄_B is the residual's opposite at x = x̄_B on B and 0 on F.
+  const int rows = range_.activeCount();
+  for (int j = 0; j < rows; ++j) {
+    b_active_(j) = -residual(problem, active_[j], x_fixed_);
+  }
+  result_.x = x_fixed_;
+  range_.solve(b_active_.head(rows), result_.x, u_.head(rows));
+  solveBoundMultipliers(problem);
+}
+
+void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {
+  // Row i of H x + g = N u for each variable held at a bound: sign·u_i = (Hx + g − N_rows u)_i.
+  const int rows = range_.activeCount();
+  if (static_cast<std::size_t>(rows) == active_.size()) {
+    return;
+  }
+  r_.noalias() = problem.H.selfadjointView<Eigen::Lower>() * result_.x;
+  r_ += problem.g + options_.regularisation * result_.x;
+  for (int j = 0; j < rows; ++j) {
+    const ActiveConstraint& c = active_[j];
+    if (c.kind == ConstraintKind::kEquality) {
+      r_ -= u_(j) * problem.A.row(c.index).transpose();
+    } else {
+      r_ -= (sign(c) * u_(j)) * problem.C.row(c.index).transpose();
+    }
+  }
+  for (std::size_t j = rows; j < active_.size(); ++j) {
+    const ActiveConstraint& c = active_[j];
+    u_(static_cast<Eigen::Index>(j)) = sign(c) * r_(c.index);
+  }
+}
+
+DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem& problem,
+                                                                  int changes) {
+  // Drops the most negative multiplier or else adds the most violated constraint, as a
+  // primal-dual active-set method would.
+  const int worst = mostNegativeMultiplier(problem);
+  ActiveConstraint violated;
+  if (worst < 0 && !findMostViolated(problem, violated)) {
+    return GuessChange::kNone;
+  }
+  if (changes == kMaxGuessChanges || result_.iterations >= options_.max_iterations) {
+    return GuessChange::kNone;
+  }
+  ++result_.iterations;
+  if (worst >= 0) {
+    const ActiveConstraint dropped = active_[worst];
+    activeFlag(dropped) = 0;
+    active_.erase(active_.begin() + worst);
+    const bool kept = dropped.kind != ConstraintKind::kBound && range_.remove(worst);
+    return kept ? GuessChange::kFactorKept : GuessChange::kRefactor;
+  }
+  if (violated.kind == ConstraintKind::kBound) {
+    if (active_.size() == static_cast<std::size_t>(dimensions_.variables)) {
+      return GuessChange::kNone;
+    }
+    active_.push_back(violated);
+    activeFlag(violated) = 1;
+    return GuessChange::kRefactor;
+  }
+  const int rows = range_.activeCount();
+  if (rows == range_.freeCount()) {
+    return GuessChange::kNone;
+  }
+  setGuessNormal(problem, violated, rows);
+  if (!range_.append(options_.dependency_tolerance)) {
+    return GuessChange::kNone;
+  }
+  active_.insert(active_.begin() + rows, violated);
+  activeFlag(violated) = 1;
+  return GuessChange::kFactorKept;
+}
+
+bool DualActiveSetSolver::isVerifiedOptimal(const Problem& problem) {
+  // KKT at the guess: H x + g = N u holds by construction; after iterative refinement every
+  // active constraint must hold to the primal tolerance, no other be violated, and no
+  // droppable multiplier be negative: the checks G&I end on.
+  const auto q = static_cast<Eigen::Index>(active_.size());
+  if (!refineOnGuess(problem) || !u_.head(q).allFinite() || mostNegativeMultiplier(problem) >= 0) {
+    return false;
+  }
+  ActiveConstraint violated;
+  return !findMostViolated(problem, violated);
+}
+
+bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
+  // Solving again for b̂ − (Nᵀx − b) removes most of the error that the conditioning of
+  // L⁻¹N_F (cond(H)^½) puts into Nᵀx = b; refined once at least, as G&I's polish is. The
+  // bounds in the set hold exactly.
+  const int rows = range_.activeCount();
+  for (int step = 0;; ++step) {
+    bool holds = result_.x.allFinite();
+    for (int j = 0; j < rows; ++j) {
+      const double s = residual(problem, active_[j], result_.x);
+      b_active_(j) -= s;
+      holds = holds && std::abs(s) <= options_.primal_tolerance * rowNorm(problem, active_[j]);
+    }
+    if ((holds && step > 0) || step == kMaxRefinements) {
+      return holds;
+    }
+    range_.solve(b_active_.head(rows), result_.x, u_.head(rows));
+    solveBoundMultipliers(problem);
+  }
+}
+
+void DualActiveSetSolver::setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j) {
+  if (c.kind == ConstraintKind::kEquality) {
+    range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0);
+  } else {
+    range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c));
+  }
+}
+
+void DualActiveSetSolver::startUnconstrained(const Problem& problem) {
+  // x = −H⁻¹ g = −L⁻ᵀ L⁻¹ g, the minimiser with no constraint (G&I 1983, §4, step 0).
+  invertFactor();
+  z_.noalias() = L_inverse_transpose_.transpose().triangularView<Eigen::Lower>() * problem.g;
+  result_.x.noalias() = L_inverse_transpose_.triangularView<Eigen::Upper>() * z_;
+  result_.x = -result_.x;
+  factor_.reset(L_inverse_transpose_);
+  clearActiveSet();
 }
 
 Status DualActiveSetSolver::addEqualities(const Problem& problem) {
@@ -208,9 +433,7 @@ void DualActiveSetSolver::solveOnActiveSet(const Problem& problem) {
   // One step of iterative refinement: solving again for b + (b − Nᵀx) removes most of the
   // error that J's conditioning (cond(H)^½) puts into Nᵀx = b.
   const int q = factor_.activeCount();
-  for (int j = 0; j < q; ++j) {
-    b_active_(j) = sign(active_[j]) * boundOf(problem, active_[j]);
-  }
+  fillActiveRightHandSide(problem);
   factor_.solveOnActiveSet(problem.g, b_active_.head(q), result_.x, u_.head(q));
   for (int j = 0; j < q; ++j) {
     b_active_(j) -= residual(problem, active_[j], result_.x);
@@ -219,18 +442,30 @@ void DualActiveSetSolver::solveOnActiveSet(const Problem& problem) {
   solved_on_active_set_at_ = result_.iterations;
 }
 
+void DualActiveSetSolver::fillActiveRightHandSide(const Problem& problem) {
+  for (std::size_t j = 0; j < active_.size(); ++j) {
+    b_active_(static_cast<Eigen::Index>(j)) = sign(active_[j]) * boundOf(problem, active_[j]);
+  }
+}
+
+int DualActiveSetSolver::mostNegativeMultiplier(const Problem& problem) const {
+  int worst = -1;
+  double most_negative = 0.0;
+  for (std::size_t j = 0; j < active_.size(); ++j) {
+    const double u = u_(static_cast<Eigen::Index>(j));
+    if (u < most_negative && isDroppable(problem, active_[j])) {
+      most_negative = u;
+      worst = static_cast<int>(j);
+    }
+  }
+  return worst;
+}
+
 void DualActiveSetSolver::dropNegativeMultipliers(const Problem& problem) {
   // A warm active set may hold constraints whose multiplier is negative on the new data;
   // dropping the most negative until none is left restores G&I's dual feasibility.
   for (;;) {
-    int worst = -1;
-    double most_negative = 0.0;
-    for (int j = 0; j < factor_.activeCount(); ++j) {
-      if (u_(j) < most_negative && isDroppable(problem, active_[j])) {
-        most_negative = u_(j);
-        worst = j;
-      }
-    }
+    const int worst = mostNegativeMultiplier(problem);
     if (worst < 0) {
       return;
     }
@@ -445,9 +680,9 @@ const Result& DualActiveSetSolver::finish(const Problem& problem, Status status)
   result.active_set.clear();
   result.objective = kInfinity;
   if (status != Status::kInvalidInput && status != Status::kNotConvex) {
-    for (int j = 0; j < factor_.activeCount(); ++j) {
+    for (std::size_t j = 0; j < active_.size(); ++j) {
       const ActiveConstraint& c = active_[j];
-      const double y = sign(c) * u_(j);
+      const double y = sign(c) * u_(static_cast<Eigen::Index>(j));
       switch (c.kind) {
         case ConstraintKind::kEquality:
           result.y_equality(c.index) = y;
@@ -467,8 +702,9 @@ const Result& DualActiveSetSolver::finish(const Problem& problem, Status status)
   } else {
     result.x.setZero();
   }
-  const bool finite = result.x.allFinite() && u_.head(factor_.activeCount()).allFinite() &&
-                      std::isfinite(result.objective);
+  const auto q = static_cast<Eigen::Index>(active_.size());
+  const bool finite =
+      result.x.allFinite() && u_.head(q).allFinite() && std::isfinite(result.objective);
   result.status = (status == Status::kOptimal && !finite) ? Status::kNumericalFailure : status;
   return result;
 }

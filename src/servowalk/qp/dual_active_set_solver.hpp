@@ -8,6 +8,7 @@
 #include "servowalk/qp/active_set_factor.hpp"
 #include "servowalk/qp/options.hpp"
 #include "servowalk/qp/problem.hpp"
+#include "servowalk/qp/range_space_solver.hpp"
 #include "servowalk/qp/result.hpp"
 #include "servowalk/qp/status.hpp"
 
@@ -45,8 +46,22 @@ class DualActiveSetSolver {
   // How adding one violated constraint ended: it holds now (added, or found to hold after
   // recomputing x), or the solve stops with a status.
   enum class Step { kAdded, kStopped };
+  // How a change to a warm start left the range-space factors: none was made (the guess is
+  // to be checked as it is), kept and updated, or to be factored again (B changed).
+  enum class GuessChange { kNone, kFactorKept, kRefactor };
 
   bool factorHessian(const Eigen::MatrixXd& H);
+  void invertFactor();
+  void clearActiveSet();
+  [[nodiscard]] bool isInRange(std::span<const ActiveConstraint> warm_start) const;
+  bool solveOnGuess(const Problem& problem, std::span<const ActiveConstraint> warm_start);
+  bool factorGuess(const Problem& problem);
+  void solveGuess(const Problem& problem);
+  void solveBoundMultipliers(const Problem& problem);
+  GuessChange changeGuess(const Problem& problem, int changes);
+  [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
+  bool refineOnGuess(const Problem& problem);
+  void setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j);
   void startUnconstrained(const Problem& problem);
   Status addEqualities(const Problem& problem);
   Status warmStart(const Problem& problem, std::span<const ActiveConstraint> warm_start);
@@ -55,6 +70,8 @@ class DualActiveSetSolver {
   bool findMostViolated(const Problem& problem, ActiveConstraint& violated);
   Step addConstraint(const Problem& problem, const ActiveConstraint& constraint, Status& status);
   void solveOnActiveSet(const Problem& problem);
+  void fillActiveRightHandSide(const Problem& problem);
+  [[nodiscard]] int mostNegativeMultiplier(const Problem& problem) const;
   void dropNegativeMultipliers(const Problem& problem);
   const Result& finish(const Problem& problem, Status status);
 
@@ -79,6 +96,13 @@ class DualActiveSetSolver {
   Eigen::MatrixXd inverse_workspace_;    // ⌈n/2⌉×⌈n/2⌉ scratch of invertTransposedLower
   double regularisation_factored_ = 0.0;
   bool has_factor_ = false;
+  bool has_inverse_ = false;  // L_inverse_transpose_ is that of L_ (formed when first needed)
+
+  // A warm start is first solved on as given (with a few changes) by the range-space method
+  // and kept if it passes the optimality checks; otherwise G&I start from guess_, the guess
+  // as it was changed.
+  RangeSpaceSolver range_;
+  std::vector<ActiveConstraint> guess_;
 
   // Active set: constraints in order of entry and their multipliers u (Hx + g = N u, G&I's
   // sign convention: u ≥ 0 for inequalities held in their one-sided form nᵀx ≥ b).
@@ -95,6 +119,7 @@ class DualActiveSetSolver {
   Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
   Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
   Eigen::VectorXd z_;                 // n, scratch (unconstrained start, objective)
+  Eigen::VectorXd x_fixed_;           // n, a warm start's bounds x̄_B on B, 0 on F
   Eigen::VectorXd r_;                 // n, dual step direction of the active multipliers
   Eigen::VectorXd b_active_;          // n, right-hand sides of the active constraints
 };

@@ -1,0 +1,225 @@
+#include "servowalk/qp/range_space_solver.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Householder>
+#include <Eigen/Jacobi>
+#include <algorithm>
+
+namespace servowalk::qp {
+namespace {
+
+// X ← L⁻¹X by blocks of 32 rows, so that Eigen's triangular solves and products keep their
+// packing buffers small enough for the stack (a single solve with a 150-variable L takes
+// them from the heap).
+void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> X) {
+  constexpr Eigen::Index kBlock = 32;
+  const Eigen::Index n = L.rows();
+  for (Eigen::Index k = 0; k < n; k += kBlock) {
+    const Eigen::Index b = std::min(kBlock, n - k);
+    L.block(k, k, b, b).triangularView<Eigen::Lower>().solveInPlace(X.middleRows(k, b));
+    const Eigen::Index rest = n - k - b;
+    if (rest > 0) {
+      X.bottomRows(rest).noalias() -= L.block(k + b, k, rest, b) * X.middleRows(k, b);
+    }
+  }
+}
+
+}  // namespace
+
+void RangeSpaceSolver::resize(int n, int max_changes) {
+  n_ = n;
+  nf_ = 0;
+  q_ = 0;
+  free_.clear();
+  free_.reserve(n);
+  L_.setZero(n, n);
+  M_.setZero(n, n);
+  R_.setZero(n, n);
+  V_.setZero(n, n);
+  // n reflections when factored, then at most n rotations or one reflection per change.
+  max_operations_ = n * (1 + max_changes);
+  operations_.clear();
+  operations_.reserve(max_operations_);
+  reflections_ = 0;
+  c_.setZero(n);
+  w_.setZero(n);
+  y_.setZero(n);
+  t_.setZero(n);
+}
+
+bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisation,
+                                     const std::vector<int>& fixed, const Eigen::MatrixXd& L_H) {
+  q_ = 0;
+  free_.clear();
+  for (int i = 0; i < n_; ++i) {
+    if (fixed[i] == 0) {
+      free_.push_back(i);
+    }
+  }
+  nf_ = static_cast<int>(free_.size());
+  auto L = L_.topLeftCorner(nf_, nf_);
+  if (nf_ == 0 || free_.back() == nf_ - 1) {
+    // F = {0, …, nf−1}: the Cholesky factor of H_FF is the leading block of H's.
+    L = L_H.topLeftCorner(nf_, nf_);
+    return true;
+  }
+  for (int k = 0; k < nf_; ++k) {
+    for (int i = k; i < nf_; ++i) {
+      L(i, k) = H(free_[i], free_[k]);
+    }
+  }
+  L.diagonal().array() += regularisation;
+  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L);
+  return llt.info() == Eigen::Success;
+}
+
+void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
+  for (int k = 0; k < nf_; ++k) {
+    M_(k, j) = sign * row(free_[k]);
+  }
+}
+
+bool RangeSpaceSolver::factor(int q, double dependency_tolerance) {
+  // Right-looking Householder QR of M in V_: w = τ Tᵀv, T ← T − v wᵀ on the trailing block.
+  q_ = 0;
+  operations_.clear();
+  reflections_ = 0;
+  if (q > nf_) {
+    return false;
+  }
+  solveLowerInPlace(L_.topLeftCorner(nf_, nf_), M_.topLeftCorner(nf_, q));
+  V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
+  const double tolerance = dependency_tolerance * dependency_tolerance;
+  for (int j = 0; j < q; ++j) {
+    auto tail = V_.col(j).segment(j, nf_ - j);
+    if (!(tail.squaredNorm() > tolerance * M_.col(j).head(nf_).squaredNorm())) {
+      return false;
+    }
+    Operation o{true, j, j};
+    double beta = 0.0;
+    tail.makeHouseholderInPlace(o.tau, beta);
+    R_.col(j).head(j) = V_.col(j).head(j);
+    R_(j, j) = beta;
+    V_(j, j) = 1.0;
+    const auto v = V_.col(j).segment(j, nf_ - j);
+    auto T = V_.block(j, j + 1, nf_ - j, q - j - 1);
+    auto w = w_.head(q - j - 1);
+    w.noalias() = T.transpose() * v;
+    w *= o.tau;
+    T.noalias() -= v * w.transpose();
+    operations_.push_back(o);
+  }
+  reflections_ = q;
+  q_ = q;
+  return true;
+}
+
+bool RangeSpaceSolver::append(double dependency_tolerance) {
+  if (reflections_ == n_ || static_cast<int>(operations_.size()) >= max_operations_) {
+    return false;
+  }
+  auto m = M_.col(q_).head(nf_);
+  L_.topLeftCorner(nf_, nf_).triangularView<Eigen::Lower>().solveInPlace(m);
+  w_.head(nf_) = m;
+  applyQTranspose(w_);
+  const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
+  if (!(outside > dependency_tolerance * dependency_tolerance * m.squaredNorm())) {
+    return false;
+  }
+  R_.col(q_).head(q_) = w_.head(q_);
+  R_(q_, q_) = reflectTail(w_, q_);
+  ++q_;
+  return true;
+}
+
+double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
+  Operation o{true, reflections_, start};
+  auto column = V_.col(reflections_).segment(start, nf_ - start);
+  column = v.segment(start, nf_ - start);
+  double beta = 0.0;
+  column.makeHouseholderInPlace(o.tau, beta);
+  column(0) = 1.0;
+  operations_.push_back(o);
+  ++reflections_;
+  return beta;
+}
+
+bool RangeSpaceSolver::remove(int k) {
+  // Deleting column k leaves R upper Hessenberg from column k on; rotations G on rows
+  // (j, j+1) restore it and Q ← Q G keeps L⁻¹N_F = Q R (G&I 1983, §4, dropping).
+  if (static_cast<int>(operations_.size()) + q_ > max_operations_) {
+    q_ = 0;
+    return false;
+  }
+  for (int j = k; j < q_ - 1; ++j) {
+    R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
+    M_.col(j).head(nf_) = M_.col(j + 1).head(nf_);
+  }
+  for (int j = k; j < q_ - 1; ++j) {
+    Eigen::JacobiRotation<double> G;
+    G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
+    R_(j + 1, j) = 0.0;
+    R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
+    operations_.push_back({false, j, 0, 0.0, G.c(), G.s()});
+  }
+  --q_;
+  return true;
+}
+
+void RangeSpaceSolver::apply(const Operation& o, Eigen::VectorXd& v, bool transpose) const {
+  if (o.is_reflection) {
+    // P = I − τ [1; e] [1; e]ᵀ on entries start..nf−1, its own inverse.
+    const auto vector = V_.col(o.index).segment(o.start, nf_ - o.start);
+    auto part = v.segment(o.start, nf_ - o.start);
+    const double s = o.tau * vector.dot(part);
+    part -= s * vector;
+    return;
+  }
+  const Eigen::JacobiRotation<double> G(o.c, o.s);
+  v.applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
+}
+
+void RangeSpaceSolver::applyQTranspose(Eigen::VectorXd& v) const {
+  for (const Operation& o : operations_) {
+    apply(o, v, true);
+  }
+}
+
+void RangeSpaceSolver::applyQ(Eigen::VectorXd& v) const {
+  for (auto o = operations_.rbegin(); o != operations_.rend(); ++o) {
+    apply(*o, v, false);
+  }
+}
+
+void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
+                               const Eigen::VectorXd& x_fixed) {
+  if (nf_ == n_) {
+    c_ = g;
+  } else {
+    y_.noalias() = H.selfadjointView<Eigen::Lower>() * x_fixed;
+    for (int k = 0; k < nf_; ++k) {
+      c_(k) = g(free_[k]) + y_(free_[k]);
+    }
+  }
+  L_.topLeftCorner(nf_, nf_).triangularView<Eigen::Lower>().solveInPlace(c_.head(nf_));
+}
+
+void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
+                             Eigen::Ref<Eigen::VectorXd> u) {
+  const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
+  w_.head(nf_) = c_.head(nf_);
+  applyQTranspose(w_);
+  u = b_hat;
+  R.transpose().solveInPlace(u);
+  y_.head(q_) = u;
+  y_.segment(q_, nf_ - q_) = -w_.segment(q_, nf_ - q_);
+  applyQ(y_);
+  L_.topLeftCorner(nf_, nf_).triangularView<Eigen::Lower>().transpose().solveInPlace(y_.head(nf_));
+  for (int k = 0; k < nf_; ++k) {
+    x(free_[k]) = y_(k);
+  }
+  u += w_.head(q_);
+  R.solveInPlace(u);
+}
+
+}  // namespace servowalk::qp

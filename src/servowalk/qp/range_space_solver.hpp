@@ -1,0 +1,84 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace servowalk::qp {
+
+// The equality-constrained QP  min ½ xᵀHx + gᵀx  subject to  Nᵀx = b  and  x_B = x̄_B  on a
+// guessed active set: q normals N and the variables B held at a bound. Eliminating x_B
+// leaves the free variables F, with H_FF = L Lᵀ, and the QR of M = L⁻¹N_F = Q [R; 0] gives
+//   u = R⁻¹ (R⁻ᵀ b̂ + Q₁ᵀ c),  x_F = L⁻ᵀ Q [R⁻ᵀ b̂; −Q₂ᵀ c],  c = L⁻¹ (g_F + H_FB x̄_B),
+// b̂ = b − N_Bᵀ x̄_B: G&I's (1983, §3) x = J₁R⁻ᵀb − J₂J₂ᵀg and u = R⁻¹(R⁻ᵀb + J₁ᵀg) with
+// J = L⁻ᵀQ never formed. Q stays a product of reflections and rotations, so a set costs
+// O(|F|²q) against O(n³) for J. A normal is appended by one more reflection and removed by a
+// sweep of Givens rotations on R (as G&I 1983, §4, drop one), both recorded in Q; a change
+// of B means factoring again. Sized once; nothing allocates after resize().
+class RangeSpaceSolver {
+ public:
+  // Sizes for n variables and up to max_changes appends and removals after each factor().
+  void resize(int n, int max_changes);
+  [[nodiscard]] int activeCount() const { return q_; }
+
+  // Factors H_FF + regularisation·I over the variables with fixed[i] == 0 (H's lower
+  // triangle read), or takes the leading block of L_H (the factor of H + regularisation·I)
+  // when F is {0, …, |F|−1}; false if it is not positive definite. Empties the set of
+  // normals.
+  bool factorHessian(const Eigen::MatrixXd& H, double regularisation, const std::vector<int>& fixed,
+                     const Eigen::MatrixXd& L_H);
+  [[nodiscard]] int freeCount() const { return nf_; }
+  // Writes sign·row restricted to the free variables as the j-th normal, before factor()
+  // (j < q) or append() (j = activeCount()).
+  void setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign);
+  // Factors the q normals set; false if one of them has a part outside the span of those
+  // before it below `dependency_tolerance`·‖L⁻¹nⱼ‖ (as G&I judge it).
+  bool factor(int q, double dependency_tolerance);
+  // Appends the normal set at activeCount() (< |F|); false, and the set unchanged, if it is
+  // dependent on the others.
+  bool append(double dependency_tolerance);
+  // Removes the k-th normal (0-based, in order of entry); false, and the factors unusable,
+  // once max_changes changes have been made since factor().
+  bool remove(int k);
+  // Stores c for solve(), from x_fixed: x̄_B on B and 0 on F.
+  void setCost(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::VectorXd& x_fixed);
+  // Writes x_F into x (x_B untouched) and u for the right-hand sides b̂ of the normals.
+  void solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
+             Eigen::Ref<Eigen::VectorXd> u);
+
+ private:
+  // One factor of Q = O₁ O₂ ⋯: reflection `index` (stored in column `index` of V_, acting on
+  // entries start..|F|−1), or a Givens rotation G of entries (index, index + 1).
+  struct Operation {
+    bool is_reflection = true;
+    int index = 0;
+    int start = 0;
+    double tau = 0.0;
+    double c = 1.0;
+    double s = 0.0;
+  };
+
+  // Makes the reflection that zeroes v below entry start (v(start) becomes β) and records it.
+  double reflectTail(Eigen::VectorXd& v, int start);
+  // v ← O v (or Oᵀv), on the first |F| entries of v.
+  void apply(const Operation& o, Eigen::VectorXd& v, bool transpose) const;
+  void applyQTranspose(Eigen::VectorXd& v) const;
+  void applyQ(Eigen::VectorXd& v) const;
+
+  std::vector<int> free_;  // the free variables F in increasing order, |F| = nf_ of them
+  Eigen::MatrixXd L_;      // n×n storage of the lower Cholesky factor of H_FF
+  Eigen::MatrixXd M_;      // n×n storage of M = L⁻¹N_F, its first q columns in use
+  Eigen::MatrixXd R_;      // n×n storage of R, its top-left q×q upper triangle in use
+  Eigen::MatrixXd V_;      // n×n: reflection j's vector below (start, j), 1 at start implied
+  std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
+  int reflections_ = 0;                // columns of V_ in use
+  Eigen::VectorXd c_;                  // n, c (first nf_ entries)
+  Eigen::VectorXd w_;                  // n, scratch
+  Eigen::VectorXd y_;                  // n, scratch
+  Eigen::VectorXd t_;                  // n, scratch of the reflections
+  int max_operations_ = 0;
+  int n_ = 0;
+  int nf_ = 0;
+  int q_ = 0;
+};
+
+}  // namespace servowalk::qp
