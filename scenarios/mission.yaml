@@ -77,7 +77,7 @@ tasks:
     step_time: 0.8                      # s: 0.7 single + 0.1 double support
     mpc_period: 0.1                     # s
     horizon: 16                         # samples
-    zmp_margin_x: 0.02                  # m
+    zmp_margin_x: 0.04                  # m (walk_forward.yaml says why)
     zmp_margin_y: 0.02                  # m
     com_feedback: model                 # model | measured | none
 criteria:

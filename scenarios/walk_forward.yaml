@@ -32,7 +32,10 @@ tasks:
     step_time: 0.8                      # s: 0.7 single + 0.1 double support
     mpc_period: 0.1                     # s
     horizon: 16                         # samples
-    zmp_margin_x: 0.02                  # m, MPC's ZMP margin inside the sole, along its length
+    # m, the MPC's ZMP margin inside the sole along its length: the swing leg's dynamics, which
+    # the LIPM ignores, move the ZMP by up to 2 cm along the sole (at 0.02 the first single
+    # support put the controller's own ZMP on the toe); 0.04 leaves 8 mm of margin.
+    zmp_margin_x: 0.04
     zmp_margin_y: 0.02                  # m, across
     com_feedback: model                 # model | measured | none
 criteria:

@@ -4,7 +4,7 @@
 # heading rate (the measured torso's yaw) over the last 4.8 s (three gait cycles) within 10 %
 # of the reference, each foot slipping less than 1 cm while in contact, the CoM within 1 cm of
 # the soles' centre at the end, and the ZMP inside the support polygon.
-# Known failure: the ZMP touches a sole's edge (margin -0.007 mm, docs/scenario.md, walking).
+# Known failure: the force-jump criterion at touchdown (docs/scenario.md, walking).
 # Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
@@ -28,7 +28,7 @@ tasks:
     step_time: 0.8                      # s: 0.7 single + 0.1 double support
     mpc_period: 0.1                     # s
     horizon: 16                         # samples
-    zmp_margin_x: 0.02                  # m
+    zmp_margin_x: 0.04                  # m (walk_forward.yaml says why)
     zmp_margin_y: 0.02                  # m
     com_feedback: model                 # model | measured | none
 criteria:

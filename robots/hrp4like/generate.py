@@ -91,11 +91,15 @@ MIRRORED = {"HIP_Y", "HIP_R", "ANKLE_R", "SHOULDER_R", "SHOULDER_Y", "WRIST_Y", 
 # Position-mode PD gains and reflected rotor inertia. JVRC-1 (62 kg) uses hip 5000/30, knee
 # 6000/50, ankle 3000/20, waist 5000/32, arms 1100-1200/70-80; the gravity load scales with
 # mass x length (39/62 x 1.51/1.71 = 0.56), so ours are those x ~0.6 (arm kd x 0.4: the arm
-# links are light and the explicit-PD margin below stays > 2.5x).
+# links are light and the explicit-PD margin below stays > 2.5x). The leg joints' kd is 60:
+# in single support the whole robot swings on the stance ankle's servo (about 14 kg m^2 on
+# kp 1800), and at kd 12 that mode was damped at 4 %: its ±20 mrad sway put the real ZMP
+# 1-3 cm off the model's, onto the sole's edge. kd 60 (20 %) keeps the explicit-PD margin
+# at 2x (ANKLE_R) and the real ZMP within about 1 cm of the model's (docs/scenario.md).
 # Armature = rotor inertia x gear ratio^2, e.g. a 1e-5 kg m^2 rotor through 100:1 = 0.1 kg m^2.
 GAINS = {  # (kp Nm/rad, kd Nm s/rad, armature kg m^2)
-    "HIP_Y": (3000, 18, 0.08), "HIP_R": (3000, 18, 0.12), "HIP_P": (3000, 18, 0.12),
-    "KNEE_P": (3600, 30, 0.12), "ANKLE_P": (1800, 12, 0.08), "ANKLE_R": (1800, 12, 0.06),
+    "HIP_Y": (3000, 60, 0.08), "HIP_R": (3000, 60, 0.12), "HIP_P": (3000, 60, 0.12),
+    "KNEE_P": (3600, 60, 0.12), "ANKLE_P": (1800, 60, 0.08), "ANKLE_R": (1800, 60, 0.06),
     "CHEST_P": (3000, 20, 0.10), "CHEST_Y": (3000, 20, 0.08),
     "NECK_Y": (300, 5, 0.01), "NECK_P": (300, 5, 0.01),
     "SHOULDER_P": (700, 30, 0.05), "SHOULDER_R": (700, 30, 0.05), "SHOULDER_Y": (700, 30, 0.04),

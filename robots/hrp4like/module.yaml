@@ -26,18 +26,18 @@ half_sitting_deg:                # joints not listed are at 0
   L_SHOULDER_R: 10
   L_ELBOW_P: -30
 joints:                          # every actuated joint, in command-vector order; kp Nm/rad, kd Nm s/rad, armature kg m^2
-  R_HIP_Y: {kp: 3000, kd: 18, armature: 0.08}
-  R_HIP_R: {kp: 3000, kd: 18, armature: 0.12}
-  R_HIP_P: {kp: 3000, kd: 18, armature: 0.12}
-  R_KNEE_P: {kp: 3600, kd: 30, armature: 0.12}
-  R_ANKLE_P: {kp: 1800, kd: 12, armature: 0.08}
-  R_ANKLE_R: {kp: 1800, kd: 12, armature: 0.06}
-  L_HIP_Y: {kp: 3000, kd: 18, armature: 0.08}
-  L_HIP_R: {kp: 3000, kd: 18, armature: 0.12}
-  L_HIP_P: {kp: 3000, kd: 18, armature: 0.12}
-  L_KNEE_P: {kp: 3600, kd: 30, armature: 0.12}
-  L_ANKLE_P: {kp: 1800, kd: 12, armature: 0.08}
-  L_ANKLE_R: {kp: 1800, kd: 12, armature: 0.06}
+  R_HIP_Y: {kp: 3000, kd: 60, armature: 0.08}
+  R_HIP_R: {kp: 3000, kd: 60, armature: 0.12}
+  R_HIP_P: {kp: 3000, kd: 60, armature: 0.12}
+  R_KNEE_P: {kp: 3600, kd: 60, armature: 0.12}
+  R_ANKLE_P: {kp: 1800, kd: 60, armature: 0.08}
+  R_ANKLE_R: {kp: 1800, kd: 60, armature: 0.06}
+  L_HIP_Y: {kp: 3000, kd: 60, armature: 0.08}
+  L_HIP_R: {kp: 3000, kd: 60, armature: 0.12}
+  L_HIP_P: {kp: 3000, kd: 60, armature: 0.12}
+  L_KNEE_P: {kp: 3600, kd: 60, armature: 0.12}
+  L_ANKLE_P: {kp: 1800, kd: 60, armature: 0.08}
+  L_ANKLE_R: {kp: 1800, kd: 60, armature: 0.06}
   CHEST_P: {kp: 3000, kd: 20, armature: 0.1}
   CHEST_Y: {kp: 3000, kd: 20, armature: 0.08}
   NECK_Y: {kp: 300, kd: 5, armature: 0.01}

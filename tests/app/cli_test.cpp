@@ -188,15 +188,19 @@ INSTANTIATE_TEST_SUITE_P(Modes, ShippedScenarioTest, ::testing::Values("position
                            return info.param;
                          });
 
-// A number list field of summary.json ("key": [a, b, c]); empty when absent.
-std::vector<double> jsonNumbers(const std::string& json, const std::string& key) {
-  std::smatch match;
+// The number list fields of summary.json named `key` ("key": [a, b, c]), the first one or all
+// of them concatenated; empty when absent.
+std::vector<double> jsonNumbers(const std::string& json, const std::string& key, bool all = false) {
   const std::regex pattern("\"" + key + "\": \\[([^\\]]*)\\]");
   std::vector<double> out;
-  if (std::regex_search(json, match, pattern)) {
-    std::stringstream list(match[1]);
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), pattern);
+       it != std::sregex_iterator(); ++it) {
+    std::stringstream list((*it)[1]);
     for (std::string item; std::getline(list, item, ',');) {
       out.push_back(std::stod(item));
+    }
+    if (!all) {
+      break;
     }
   }
   return out;
@@ -230,9 +234,8 @@ TEST_F(CliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
 }
 
 // Issue 6, demo 2: scenarios/walk_turn.yaml, turning in place at 0.3 rad/s for 6 s, then
-// stopping. Asserted: no fall, no QP or MPC failure, the heading rate within 10 %, no walking
-// off, slip below 1 cm, the CoM centred at the end. The ZMP touches a sole's edge (margin
-// -0.007 mm) and fails the run's `success`: reported in docs/scenario.md, not asserted.
+// stopping. Asserted: no fall, no QP or MPC failure, the ZMP inside the soles, the heading
+// rate within 10 %, no walking off, slip below 1 cm, the CoM centred at the end.
 TEST_F(CliTest, TurnsInPlaceAtTheReferenceRate) {
   const Outcome outcome =
       run("'" + kSourceDir + "/scenarios/walk_turn.yaml' --set outputs.progress=false");
@@ -245,6 +248,54 @@ TEST_F(CliTest, TurnsInPlaceAtTheReferenceRate) {
   ASSERT_EQ(velocity.size(), 3U) << summary;
   EXPECT_NEAR(velocity[2], 0.3, 0.03) << summary;
   EXPECT_LT(std::hypot(velocity[0], velocity[1]), 0.01) << summary;
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
+  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
+  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
+}
+
+// Issue 6, demo 4: scenarios/walk_mixed.yaml, a reference that changes every 2 s through
+// forward, turning, forward while turning, backward and sideways walking. Asserted: no fall,
+// no QP or MPC failure, the ZMP inside the soles, slip below 1 cm, the CoM centred at the
+// end, and every segment moving in its reference's direction.
+TEST_F(CliTest, WalksThroughAReferenceThatChangesEveryTwoSeconds) {
+  const Outcome outcome =
+      run("'" + kSourceDir + "/scenarios/walk_mixed.yaml' --set outputs.progress=false");
+  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
+  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
+  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 17.0, 1e-9);
+  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
+  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
+  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
+  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
+  const std::vector<double> references = jsonNumbers(summary, "reference", true);
+  const std::vector<double> velocities = jsonNumbers(summary, "mean_velocity", true);
+  ASSERT_EQ(references.size(), 18U) << summary;
+  ASSERT_EQ(velocities.size(), 18U) << summary;
+  for (std::size_t i = 0; i < references.size(); ++i) {
+    if (references[i] != 0.0) {
+      EXPECT_GT(velocities[i] / references[i], 0.5) << "segment " << i / 3 << "\n" << summary;
+    }
+  }
+}
+
+// Issue 6, demo 5: scenarios/walk_push.yaml, a 30 N lateral push of 0.1 s while walking at
+// 0.2 m/s. Asserted: no fall, no QP or MPC failure, the walk goes on at the reference
+// velocity after the push (within 10 %), slip below 1 cm, the CoM centred at the end. The ZMP
+// reaches the sole's edge during the push (docs/scenario.md, Walking): not asserted.
+TEST_F(CliTest, RecoversFromALateralPushAndKeepsWalking) {
+  const Outcome outcome =
+      run("'" + kSourceDir + "/scenarios/walk_push.yaml' --set outputs.progress=false");
+  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
+  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
+  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 15.0, 1e-9);
+  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
+  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+  const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
+  ASSERT_EQ(velocity.size(), 3U) << summary;
+  EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
   EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
   EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
 }
