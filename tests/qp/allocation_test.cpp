@@ -32,6 +32,8 @@ TEST(DualActiveSetSolver, DoesNotAllocateInSolveOnceSized) {
   DualActiveSetSolver large_solver(shape.dimensions);
   std::vector<ActiveConstraint> warm;
   warm.reserve(200);
+  std::vector<ActiveConstraint> rows_only;
+  rows_only.reserve(200);
   std::vector<ActiveConstraint> every_bound;
   for (int i = 0; i < shape.dimensions.variables; ++i) {
     every_bound.push_back({ConstraintKind::kBound, Side::kLower, i});
@@ -48,6 +50,14 @@ TEST(DualActiveSetSolver, DoesNotAllocateInSolveOnceSized) {
   EXPECT_EQ(large_solver.solve(large).status, Status::kOptimal);
   EXPECT_EQ(large_solver.solve(large, large_solver.result().active_set).status, Status::kOptimal);
   EXPECT_TRUE(large_solver.result().warm_start_verified);
+  // Without its bounds, on the same H: the range-space factors from the stored L⁻ᵀ.
+  for (const ActiveConstraint& c : large_solver.result().active_set) {
+    if (c.kind != ConstraintKind::kBound) {
+      rows_only.push_back(c);
+    }
+  }
+  EXPECT_EQ(large_solver.solve(large).status, Status::kOptimal);
+  EXPECT_EQ(large_solver.solve(large, rows_only).status, Status::kOptimal);
   EXPECT_EQ(large_solver.solve(large, every_bound).status, Status::kOptimal);
   EXPECT_FALSE(large_solver.result().warm_start_verified);
   EXPECT_EQ(large_solver.solve(infeasible).status, Status::kInfeasible);

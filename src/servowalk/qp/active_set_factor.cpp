@@ -45,8 +45,13 @@ const Eigen::VectorXd& ActiveSetFactor::primalDirection() {
 }
 
 void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) const {
+  // Back substitution by columns (an axpy on a contiguous column each): at these sizes
+  // (q ≤ 70) it is about twice as fast as Eigen's blocked triangular solve.
   r = d_.head(q_);
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(r);
+  for (int j = q_ - 1; j >= 0; --j) {
+    r(j) /= R_(j, j);
+    r.head(j) -= r(j) * R_.col(j).head(j);
+  }
 }
 
 void ActiveSetFactor::append() {

@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "servowalk/qp/triangular_inverse.hpp"
@@ -13,6 +14,14 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Changes (one constraint added or dropped) tried on a warm start before G&I take over.
 constexpr int kMaxGuessChanges = 8;
+// Multiply-adds of a warm start's range-space factors with the bounds eliminated (Cholesky of
+// H_FF, L⁻¹N_F, its QR) against with the bounds as normals (H's Cholesky at hand).
+bool isEliminationCheaper(double n, double bounds, double rows) {
+  const double free = n - bounds;
+  const double q = rows + bounds;
+  return free * free * free / 6.0 + free * free * rows / 2.0 + free * rows * rows <
+         n * n * q / 2.0 + n * q * q;
+}
 // Steps of iterative refinement allowed to bring a warm start's Nᵀx = b to the tolerance.
 constexpr int kMaxRefinements = 3;
 
@@ -106,6 +115,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   u_.setZero(n);
   row_active_.assign(m, 0);
   bound_active_.assign(n, 0);
+  fixed_.assign(n, 0);
   equality_active_.assign(dimensions.equalities, 0);
   row_inverse_norm_.setZero(m);
   row_gap_.setZero(m);
@@ -239,19 +249,42 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
 }
 
 bool DualActiveSetSolver::factorGuess(const Problem& problem) {
-  if (!range_.factorHessian(problem.H, options_.regularisation, bound_active_, L_)) {
+  const auto bounds = std::count_if(active_.begin(), active_.end(), [](const ActiveConstraint& c) {
+    return c.kind == ConstraintKind::kBound;
+  });
+  const auto q = static_cast<std::ptrdiff_t>(active_.size());
+  eliminating_bounds_ = isEliminationCheaper(dimensions_.variables, static_cast<double>(bounds),
+                                             static_cast<double>(q - bounds));
+  std::fill(fixed_.begin(), fixed_.end(), 0);
+  if (eliminating_bounds_) {
+    // The normals first, then the fixed bounds (guess_ is free scratch here).
+    guess_.clear();
+    for (const bool bound : {false, true}) {
+      std::copy_if(
+          active_.begin(), active_.end(), std::back_inserter(guess_),
+          [&](const ActiveConstraint& c) { return (c.kind == ConstraintKind::kBound) == bound; });
+    }
+    active_.assign(guess_.begin(), guess_.end());
+    for (const ActiveConstraint& c : active_) {
+      if (c.kind == ConstraintKind::kBound) {
+        fixed_[c.index] = 1;
+      }
+    }
+  }
+  if (!range_.factorHessian(problem.H, options_.regularisation, fixed_, L_)) {
     return false;
   }
   x_fixed_.setZero();
-  int rows = 0;
+  int columns = 0;
   for (const ActiveConstraint& c : active_) {
-    if (c.kind == ConstraintKind::kBound) {
+    if (eliminating_bounds_ && c.kind == ConstraintKind::kBound) {
       x_fixed_(c.index) = boundOf(problem, c);
     } else {
-      setGuessNormal(problem, c, rows++);
+      setGuessNormal(problem, c, columns++);
     }
   }
-  if (!range_.factor(rows, options_.dependency_tolerance)) {
+  if (!range_.factor(columns, options_.dependency_tolerance,
+                     has_inverse_ ? &L_inverse_transpose_ : nullptr)) {
     return false;
   }
   range_.setCost(problem.H, problem.g, x_fixed_);
@@ -308,10 +341,11 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
     const ActiveConstraint dropped = active_[worst];
     activeFlag(dropped) = 0;
     active_.erase(active_.begin() + worst);
-    const bool kept = dropped.kind != ConstraintKind::kBound && range_.remove(worst);
+    const bool fixed = eliminating_bounds_ && dropped.kind == ConstraintKind::kBound;
+    const bool kept = !fixed && range_.remove(worst);
     return kept ? GuessChange::kFactorKept : GuessChange::kRefactor;
   }
-  if (violated.kind == ConstraintKind::kBound) {
+  if (eliminating_bounds_ && violated.kind == ConstraintKind::kBound) {
     if (active_.size() == static_cast<std::size_t>(dimensions_.variables)) {
       return GuessChange::kNone;
     }
@@ -365,10 +399,16 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
 }
 
 void DualActiveSetSolver::setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j) {
-  if (c.kind == ConstraintKind::kEquality) {
-    range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0);
-  } else {
-    range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c));
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0);
+      return;
+    case ConstraintKind::kInequality:
+      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c));
+      return;
+    case ConstraintKind::kBound:
+      range_.setUnitNormal(j, c.index, sign(c));
+      return;
   }
 }
 

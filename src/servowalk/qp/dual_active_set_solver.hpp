@@ -103,6 +103,9 @@ class DualActiveSetSolver {
   // as it was changed.
   RangeSpaceSolver range_;
   std::vector<ActiveConstraint> guess_;
+  // Whether the guess's bounds are eliminated (fixed_[i] = 1 on them) or are normals.
+  bool eliminating_bounds_ = false;
+  std::vector<int> fixed_;
 
   // Active set: constraints in order of entry and their multipliers u (Hx + g = N u, G&I's
   // sign convention: u ≥ 0 for inequalities held in their one-sided form nᵀx ≥ b).

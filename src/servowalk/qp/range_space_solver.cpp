@@ -24,6 +24,22 @@ void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Ei
   }
 }
 
+// X = Uᵀ B for an upper triangular U (strict lower triangle zero), by 32 × 32 blocks of X
+// (as above for the stack): each block is U(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain matrix
+// product, about twice as fast here as the triangular solve with L.
+void multiplyByUpperTranspose(const Eigen::MatrixXd& U, const Eigen::Ref<const Eigen::MatrixXd>& B,
+                              Eigen::Ref<Eigen::MatrixXd> X) {
+  constexpr Eigen::Index kBlock = 32;
+  const Eigen::Index n = U.rows();
+  for (Eigen::Index r = 0; r < n; r += kBlock) {
+    const Eigen::Index b = std::min(kBlock, n - r);
+    for (Eigen::Index c = 0; c < B.cols(); c += kBlock) {
+      const Eigen::Index w = std::min(kBlock, B.cols() - c);
+      X.block(r, c, b, w).noalias() = U.block(0, r, r + b, b).transpose() * B.block(0, c, r + b, w);
+    }
+  }
+}
+
 }  // namespace
 
 void RangeSpaceSolver::resize(int n, int max_changes) {
@@ -42,6 +58,8 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   operations_.reserve(max_operations_);
   reflections_ = 0;
   c_.setZero(n);
+  qc_.setZero(n);
+  applied_ = 0;
   w_.setZero(n);
   y_.setZero(n);
   t_.setZero(n);
@@ -79,7 +97,13 @@ void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>&
   }
 }
 
-bool RangeSpaceSolver::factor(int q, double dependency_tolerance) {
+void RangeSpaceSolver::setUnitNormal(int j, int i, double sign) {
+  M_.col(j).head(nf_).setZero();
+  M_(i, j) = sign;
+}
+
+bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
+                              const Eigen::MatrixXd* L_inverse_transpose) {
   // Right-looking Householder QR of M in V_: w = τ Tᵀv, T ← T − v wᵀ on the trailing block.
   q_ = 0;
   operations_.clear();
@@ -87,8 +111,13 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance) {
   if (q > nf_) {
     return false;
   }
-  solveLowerInPlace(L_.topLeftCorner(nf_, nf_), M_.topLeftCorner(nf_, q));
-  V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
+  if (L_inverse_transpose != nullptr && nf_ == n_) {
+    multiplyByUpperTranspose(*L_inverse_transpose, M_.leftCols(q), V_.leftCols(q));
+    M_.leftCols(q) = V_.leftCols(q);
+  } else {
+    solveLowerInPlace(L_.topLeftCorner(nf_, nf_), M_.topLeftCorner(nf_, q));
+    V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
+  }
   const double tolerance = dependency_tolerance * dependency_tolerance;
   for (int j = 0; j < q; ++j) {
     auto tail = V_.col(j).segment(j, nf_ - j);
@@ -202,23 +231,28 @@ void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H, const Eigen::VectorXd& 
     }
   }
   L_.topLeftCorner(nf_, nf_).triangularView<Eigen::Lower>().solveInPlace(c_.head(nf_));
+  qc_.head(nf_) = c_.head(nf_);
+  applied_ = 0;
 }
 
 void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
                              Eigen::Ref<Eigen::VectorXd> u) {
   const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
-  w_.head(nf_) = c_.head(nf_);
-  applyQTranspose(w_);
+  // Qᵀc is kept: operations appended since the last solve are applied to it only.
+  for (; applied_ < operations_.size(); ++applied_) {
+    apply(operations_[applied_], qc_, true);
+  }
+  const auto& w = qc_;
   u = b_hat;
   R.transpose().solveInPlace(u);
   y_.head(q_) = u;
-  y_.segment(q_, nf_ - q_) = -w_.segment(q_, nf_ - q_);
+  y_.segment(q_, nf_ - q_) = -w.segment(q_, nf_ - q_);
   applyQ(y_);
   L_.topLeftCorner(nf_, nf_).triangularView<Eigen::Lower>().transpose().solveInPlace(y_.head(nf_));
   for (int k = 0; k < nf_; ++k) {
     x(free_[k]) = y_(k);
   }
-  u += w_.head(q_);
+  u += w.head(q_);
   R.solveInPlace(u);
 }
 

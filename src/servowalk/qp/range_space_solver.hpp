@@ -30,16 +30,20 @@ class RangeSpaceSolver {
   // Writes sign·row restricted to the free variables as the j-th normal, before factor()
   // (j < q) or append() (j = activeCount()).
   void setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign);
+  // Writes sign·e_i as the j-th normal; only when no variable is fixed.
+  void setUnitNormal(int j, int i, double sign);
   // Factors the q normals set; false if one of them has a part outside the span of those
-  // before it below `dependency_tolerance`·‖L⁻¹nⱼ‖ (as G&I judge it).
-  bool factor(int q, double dependency_tolerance);
+  // before it below `dependency_tolerance`·‖L⁻¹nⱼ‖ (as G&I judge it). L_inverse_transpose,
+  // when not null, is H's L⁻ᵀ (with a zero strict lower triangle), used if no variable is
+  // fixed.
+  bool factor(int q, double dependency_tolerance, const Eigen::MatrixXd* L_inverse_transpose);
   // Appends the normal set at activeCount() (< |F|); false, and the set unchanged, if it is
   // dependent on the others.
   bool append(double dependency_tolerance);
   // Removes the k-th normal (0-based, in order of entry); false, and the factors unusable,
   // once max_changes changes have been made since factor().
   bool remove(int k);
-  // Stores c for solve(), from x_fixed: x̄_B on B and 0 on F.
+  // Stores c for solve(), from x_fixed: x̄_B on B and 0 on F; after every factor().
   void setCost(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::VectorXd& x_fixed);
   // Writes x_F into x (x_B untouched) and u for the right-hand sides b̂ of the normals.
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
@@ -72,9 +76,11 @@ class RangeSpaceSolver {
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   int reflections_ = 0;                // columns of V_ in use
   Eigen::VectorXd c_;                  // n, c (first nf_ entries)
-  Eigen::VectorXd w_;                  // n, scratch
-  Eigen::VectorXd y_;                  // n, scratch
-  Eigen::VectorXd t_;                  // n, scratch of the reflections
+  Eigen::VectorXd qc_;                 // n, Qᵀc for the first applied_ operations
+  std::size_t applied_ = 0;
+  Eigen::VectorXd w_;  // n, scratch
+  Eigen::VectorXd y_;  // n, scratch
+  Eigen::VectorXd t_;  // n, scratch of the reflections
   int max_operations_ = 0;
   int n_ = 0;
   int nf_ = 0;
