@@ -35,6 +35,7 @@ TEST(DualActiveSetSolver, DoesNotAllocateInSolveOnceSized) {
   std::vector<ActiveConstraint> rows_only;
   rows_only.reserve(200);
   std::vector<ActiveConstraint> every_bound;
+  every_bound.reserve(shape.dimensions.variables);
   for (int i = 0; i < shape.dimensions.variables; ++i) {
     every_bound.push_back({ConstraintKind::kBound, Side::kLower, i});
   }

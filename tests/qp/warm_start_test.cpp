@@ -42,8 +42,9 @@ Problem randomProblem(std::mt19937& rng, int n) {
 Problem nextTick(std::mt19937& rng, const Problem& problem) {
   std::normal_distribution<double> normal(0.0, 0.05);
   Problem next = problem;
-  for (double& g : next.g.reshaped())
+  for (double& g : next.g.reshaped()) {
     g += normal(rng);
+  }
   const Eigen::VectorXd shift =
       Eigen::VectorXd::NullaryExpr(problem.g.size(), [&] { return normal(rng); });
   next.b += next.A * shift;
@@ -189,12 +190,14 @@ TEST(WarmStart, FromAnArbitraryActiveSetMatchesAColdSolve) {
     std::vector<ActiveConstraint> guess;
     std::bernoulli_distribution coin(0.3);
     for (int i = 0; i < d.inequalities; ++i) {
-      if (coin(rng))
+      if (coin(rng)) {
         guess.push_back({ConstraintKind::kInequality, coin(rng) ? Side::kUpper : Side::kLower, i});
+      }
     }
     for (int i = 0; i < d.variables; ++i) {
-      if (coin(rng))
+      if (coin(rng)) {
         guess.push_back({ConstraintKind::kBound, coin(rng) ? Side::kUpper : Side::kLower, i});
+      }
     }
     DualActiveSetSolver solver(d);
     expectSameSolution(solver.solve(problem, guess), coldSolve(problem), seed);
