@@ -85,10 +85,11 @@ class MjcfWriter {
  private:
   // <size>: room for 100 contacts (4 pyramid rows each) and the joint limits; a walk uses at
   // most 58 contacts, 234 constraint rows and 6718 stack numbers (d->maxuse_*). MuJoCo's
-  // default stack for njmax 2000 was 166 MB, zeroed twice at load: 0.25 s of every run.
+  // default stack for njmax 2000 was 166 MB, zeroed twice at load: 0.9 s of every run here.
+  // The stack (16 MB) leaves room for dense nefc x nefc work at the full njmax.
   void writeHeader() {
     out_ << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
-         << "  <size njmax=\"500\" nconmax=\"100\" nstack=\"500000\"/>\n"
+         << "  <size njmax=\"500\" nconmax=\"100\" nstack=\"2000000\"/>\n"
          << "  <option timestep=\"" << Numbers::one(options_.timestep) << "\" integrator=\""
          << integratorName(options_.integrator) << "\" gravity=\"" << Numbers::join(model_.gravity)
          << "\">\n";
