@@ -96,6 +96,8 @@ TEST(ScenarioTest, BadWalkValuesNameTheirKey) {
       {"control.period=0.03", "tasks.walk.mpc_period"},
       {"controller.contact_ramp_time=0.2", "tasks.walk.mpc_period"},
       {"tasks.walk.horizon=8", "tasks.walk.horizon"},
+      {"tasks.walk.velocity_window=0", "tasks.walk.velocity_window"},
+      {"tasks.walk.velocity_window=17", "tasks.walk.velocity_window"},
       {"tasks.walk.com_feedback=magic", "tasks.walk.com_feedback"},
       {"tasks.walk.segments=[]", "tasks.walk.segments"},
       {"tasks.walk.segments=[{velocity: [0.1, 0], duration: 1}]", "tasks.walk.segments"},

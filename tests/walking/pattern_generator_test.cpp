@@ -14,8 +14,9 @@ constexpr double kDt = 0.005;
 
 class PatternRun {
  public:
-  PatternRun()
-      : generator_(settings_, {Eigen::Vector2d(0.0, 0.09), 0.0, Side::kLeft},
+  explicit PatternRun(const PatternSettings& settings = {})
+      : settings_(settings),
+        generator_(settings_, {Eigen::Vector2d(0.0, 0.09), 0.0, Side::kLeft},
                    {Eigen::Vector2d(0.0, -0.09), 0.0, Side::kRight},
                    Eigen::Vector3d(0.0, 0.0, 0.78)) {}
 
@@ -115,6 +116,28 @@ TEST(WalkingPatternGenerator, TurnsAndWalksSideways) {
     EXPECT_EQ(run.generator().phase(), WalkingPatternGenerator::Phase::kStanding)
         << velocity.transpose();
   }
+}
+
+// Sideways at 0.1 m/s: tracking every sample's velocity (Herdt et al. 2010) trades the mean
+// velocity against the CoM's sway within each step and plans 0.030 m/s; tracking the mean over
+// a step (velocity_window = step_samples) plans 0.081 m/s, near
+// the reachable region's limit (0.14 m of stride per two 0.8 s steps, 0.0875 m/s), the ZMP
+// still inside the soles.
+TEST(WalkingPatternGenerator, StepAveragedVelocityWalksSidewaysCloserToTheReference) {
+  std::array<double, 2> planned{};
+  for (const int window : {1, 8}) {
+    PatternSettings settings;
+    settings.mpc.velocity_window = window;
+    PatternRun run(settings);
+    run.run(2.8, {0.0, 0.1, 0.0});
+    const double y0 = run.generator().references().com_position.y();
+    run.run(3.2, {0.0, 0.1, 0.0});  // four steps
+    planned[window == 1 ? 0 : 1] = (run.generator().references().com_position.y() - y0) / 3.2;
+    EXPECT_LE(run.worstZmpExcess(), 0.0) << "window " << window;
+  }
+  EXPECT_LT(planned[0], 0.05);
+  EXPECT_GT(planned[1], 0.07);
+  EXPECT_LT(planned[1], 0.0875);
 }
 
 // The swing feet's references are smooth across the MPC samples where they are re-planned:

@@ -128,6 +128,7 @@ struct Walk {
   // The MPC's cost weights (Herdt et al. 2010): α velocity tracking, β ZMP centring on the
   // footsteps, γ jerk.
   double velocity_weight = 1.0;
+  int velocity_window = 1;  // samples averaged in the velocity term (WalkingMpcSettings)
   double zmp_weight = 1e-6;
   double jerk_weight = 1e-5;
   std::optional<double> com_height;     // m above the floor; default: the half-sitting CoM's

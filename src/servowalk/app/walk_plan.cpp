@@ -42,6 +42,7 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
   mpc.com_height = walk_.com_height.value_or(p_world_com.z() - floor_z);
   mpc.gravity = controller.model().gravity.norm();
   mpc.velocity_weight = walk_.velocity_weight;
+  mpc.velocity_window = walk_.velocity_window;
   mpc.zmp_weight = walk_.zmp_weight;
   mpc.jerk_weight = walk_.jerk_weight;
   mpc.zmp_margin_x = walk_.zmp_margin_x;

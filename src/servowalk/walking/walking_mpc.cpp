@@ -1,5 +1,6 @@
 #include "servowalk/walking/walking_mpc.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -12,6 +13,16 @@ constexpr int kReachabilityRows = 5;
 
 Eigen::Matrix2d rotation(double yaw) {
   return Eigen::Rotation2Dd(yaw).toRotationMatrix();
+}
+
+// N x N moving average: row i averages samples max(1, i - window + 1) .. i (1-based).
+Eigen::MatrixXd movingAverage(int n, int window) {
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) {
+    const int first = std::max(0, i - window + 1);
+    W.row(i).segment(first, i - first + 1).setConstant(1.0 / (i - first + 1));
+  }
+  return W;
 }
 
 }  // namespace
@@ -27,7 +38,11 @@ WalkingMpc::WalkingMpc(const WalkingMpcSettings& settings)
       ref_x_(n_),
       ref_y_(n_),
       A_(n_, n_ + 2),
-      b_(n_) {}
+      b_(n_) {
+  W_ = movingAverage(n_, std::max(1, settings.velocity_window));
+  Pvu_tracked_ = W_ * prediction_.Pvu;
+  Pvs_tracked_ = W_ * prediction_.Pvs;
+}
 
 int WalkingMpc::supportIndex(const WalkingMpcInput& input, int sample) const {
   return (input.samples_in_step + sample) / settings_.step_samples;
@@ -65,7 +80,7 @@ void WalkingMpc::buildCost(const WalkingMpcInput& input) {
   const double beta = settings_.zmp_weight;
   // Hessian block of one axis: α [Pvu 0]ᵀ[Pvu 0] + β [Pzu -U]ᵀ[Pzu -U] + γ diag(I, 0).
   auto H = problem_.H.topLeftCorner(n_ + 2, n_ + 2);
-  A_.leftCols(n_) = P.Pvu;
+  A_.leftCols(n_) = Pvu_tracked_;
   A_.rightCols(2).setZero();
   H.noalias() = alpha * A_.transpose() * A_;
   A_.leftCols(n_) = P.Pzu;
@@ -78,9 +93,9 @@ void WalkingMpc::buildCost(const WalkingMpcInput& input) {
 
   const auto gradient = [&](const Eigen::Vector3d& c_hat, const Eigen::VectorXd& ref,
                             double support, Eigen::Ref<Eigen::VectorXd> g) {
-    b_.noalias() = P.Pvs * c_hat;
-    b_ -= ref;
-    g.head(n_).noalias() = alpha * P.Pvu.transpose() * b_;
+    b_.noalias() = Pvs_tracked_ * c_hat;
+    b_.noalias() -= W_ * ref;
+    g.head(n_).noalias() = alpha * Pvu_tracked_.transpose() * b_;
     g.tail(2).setZero();
     b_.noalias() = P.Pzs * c_hat;
     b_ -= support * U_current_;

@@ -17,12 +17,16 @@ struct WalkingMpcSettings {
   double gravity = 9.81;     // m/s^2
   int step_samples = 8;      // a step lasts step_samples T (0.7 s single + 0.1 s double support)
   double velocity_weight = 1.0;  // α
-  double zmp_weight = 1e-6;      // β (ZMP centring on the footsteps)
-  double jerk_weight = 1e-5;     // γ
-  double foot_length = 0.224;    // m, sole along the foot's x
-  double foot_width = 0.13;      // m
-  double zmp_margin_x = 0.02;    // m, security margin inside the sole
-  double zmp_margin_y = 0.02;    // m
+  // Samples over which the tracked CoM velocity is averaged: 1 tracks every sample's velocity
+  // (Herdt et al. 2010's cost); step_samples tracks the mean velocity over the last step (our
+  // variant: a moving average of the velocity rows), which lets the CoM sway within a step.
+  int velocity_window = 1;
+  double zmp_weight = 1e-6;    // β (ZMP centring on the footsteps)
+  double jerk_weight = 1e-5;   // γ
+  double foot_length = 0.224;  // m, sole along the foot's x
+  double foot_width = 0.13;    // m
+  double zmp_margin_x = 0.02;  // m, security margin inside the sole
+  double zmp_margin_y = 0.02;  // m
   // Reachable region of the next sole centre in the support foot's frame, for a left foot
   // placed from a right support (mirrored in y for a right foot): a convex pentagon, vertices
   // counter-clockwise (m).
@@ -81,6 +85,11 @@ class WalkingMpc {
   WalkingMpcSettings settings_;
   LipmPrediction prediction_;
   int n_;  // horizon
+  // The velocity term's rows: W Pvu and W Pvs, W the moving average over velocity_window
+  // (applied to the reference too).
+  Eigen::MatrixXd W_;
+  Eigen::MatrixXd Pvu_tracked_;
+  Eigen::MatrixXd Pvs_tracked_;
   qp::Problem problem_;
   qp::DualActiveSetSolver solver_;
   Eigen::MatrixXd U_;          // N x 2 selection: sample on footstep k
