@@ -20,7 +20,7 @@ add_library(servowalk_app STATIC
   run_recorder.cpp
 )
 target_include_directories(servowalk_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_coupling servowalk_vision servowalk_sim servowalk_walking servowalk_wbc servowalk_model servowalk_config)
+target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_coupling servowalk_vision servowalk_sim servowalk_walking servowalk_wbc servowalk_model servowalk_config Threads::Threads)
 
 add_executable(servowalk main.cpp)
 target_link_libraries(servowalk PRIVATE servowalk_app CLI11::CLI11)

@@ -1,7 +1,9 @@
 #include "servowalk/app/run_log.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace servowalk::app {
@@ -45,7 +47,74 @@ RunLog::RunLog(const std::string& path, const model::Model& model,
   if (!file_) {
     throw std::runtime_error(path + ": cannot create the log");
   }
-  std::fputs(header(model, extra_columns).c_str(), file_.get());
+  const std::string text = header(model, extra_columns);
+  std::fputs(text.c_str(), file_.get());
+  width_ = static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
+  ring_.assign(kRingRows * width_, 0.0);
+  writer_ = std::thread([this] { writerLoop(); });
+}
+
+RunLog::~RunLog() {
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  queued_.notify_one();
+  writer_.join();
+}
+
+void RunLog::write(const LogRow& row) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  written_.wait(lock, [this] { return head_ - tail_ < kRingRows; });
+  double* out = ring_.data() + (head_ % kRingRows) * width_;
+  lock.unlock();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const auto put = [&out](const Eigen::Ref<const Eigen::VectorXd>& values) {
+    out = std::copy(values.data(), values.data() + values.size(), out);
+  };
+  *out++ = row.time;
+  put(row.q);
+  put(row.v);
+  put(row.tau);
+  put(row.p_world_com);
+  *out++ = row.contacts.zmp_valid ? row.contacts.p_world_zmp.x() : nan;
+  *out++ = row.contacts.zmp_valid ? row.contacts.p_world_zmp.y() : nan;
+  *out++ = row.zmp_margin.value_or(nan);
+  put(row.contacts.left.force_world);
+  put(row.contacts.right.force_world);
+  put(row.extra);
+  lock.lock();
+  const bool batch_ready = ++head_ - tail_ == kBatchRows;
+  lock.unlock();
+  if (batch_ready) {
+    queued_.notify_one();
+  }
+}
+
+void RunLog::writerLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    queued_.wait(lock, [this] { return head_ - tail_ >= kBatchRows || closing_; });
+    if (head_ == tail_) {
+      return;  // closing, nothing left
+    }
+    const std::size_t last = head_;
+    lock.unlock();
+    for (std::size_t k = tail_; k < last; ++k) {
+      formatRow(ring_.data() + (k % kRingRows) * width_);
+    }
+    lock.lock();
+    tail_ = last;
+    written_.notify_one();
+  }
+}
+
+void RunLog::formatRow(const double* numbers) {
+  std::fprintf(file_.get(), "%.6f", numbers[0]);
+  for (std::size_t i = 1; i < width_; ++i) {
+    writeNumber(numbers[i]);
+  }
+  std::fputc('\n', file_.get());
 }
 
 void RunLog::writeNumber(double value) {
@@ -59,34 +128,6 @@ void RunLog::writeNumber(double value) {
     size = static_cast<std::size_t>(result.ptr - text);
   }
   std::fwrite(text, 1, size, file_.get());
-}
-
-void RunLog::writeVector(const Eigen::Ref<const Eigen::VectorXd>& values) {
-  for (Eigen::Index i = 0; i < values.size(); ++i) {
-    writeNumber(values[i]);
-  }
-}
-
-void RunLog::write(const LogRow& row) {
-  std::fprintf(file_.get(), "%.6f", row.time);
-  writeVector(row.q);
-  writeVector(row.v);
-  writeVector(row.tau);
-  writeVector(row.p_world_com);
-  if (row.contacts.zmp_valid) {
-    writeVector(row.contacts.p_world_zmp);
-  } else {
-    std::fputs(",,", file_.get());
-  }
-  if (row.zmp_margin) {
-    writeNumber(*row.zmp_margin);
-  } else {
-    std::fputs(",", file_.get());
-  }
-  writeVector(row.contacts.left.force_world);
-  writeVector(row.contacts.right.force_world);
-  writeVector(row.extra);
-  std::fputc('\n', file_.get());
 }
 
 }  // namespace servowalk::app
