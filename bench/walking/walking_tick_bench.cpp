@@ -13,8 +13,8 @@
 #include "servowalk/app/walk_plan.hpp"
 #include "servowalk/model/center_of_mass.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
-#include "servowalk/model/frames.hpp"
 #include "servowalk/model/robot_module.hpp"
+#include "servowalk/sim/standing_pose.hpp"
 #include "servowalk/wbc/controller.hpp"
 
 namespace {
@@ -23,22 +23,6 @@ using Clock = std::chrono::steady_clock;
 using servowalk::model::RobotModule;
 namespace app = servowalk::app;
 namespace wbc = servowalk::wbc;
-
-const RobotModule& robot() {
-  static const RobotModule module = servowalk::model::loadRobotModule(
-      std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  return module;
-}
-
-// Half-sitting with the soles on z = 0.
-wbc::RobotState standing() {
-  const auto& model = robot().model;
-  servowalk::model::Data data(model);
-  wbc::RobotState state{robot().half_sitting, Eigen::VectorXd::Zero(model.nv)};
-  servowalk::model::forwardKinematics(model, data, state.q, state.v);
-  state.q[2] -= servowalk::model::framePlacement(model, data, robot().left_foot.frame).p.z();
-  return state;
-}
 
 // The scenario walk_forward.yaml's walk: 0.2 m/s from 0.5 s on, for longer than any run.
 app::Walk forward() {
@@ -54,14 +38,17 @@ double percentile(std::vector<double>& values, double share) {
 }
 
 void BM_ControlTickWhileWalking(benchmark::State& bench) {
+  const RobotModule robot = servowalk::model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) +
+                                                              "/robots/hrp4like/module.yaml");
   wbc::ControllerSettings settings;
   settings.posture = {1.0, 0.1};
-  wbc::WholeBodyController controller(robot(), settings);
-  wbc::RobotState state = standing();
+  wbc::WholeBodyController controller(robot, settings);
+  wbc::RobotState state{servowalk::sim::halfSittingOnFloor(robot),
+                        Eigen::VectorXd::Zero(robot.model.nv)};
   controller.reset(state, 0.0);
   app::WalkPlan walk(forward(), settings.dt);
   walk.start(controller);
-  servowalk::model::Data data(robot().model);
+  servowalk::model::Data data(robot.model);
   std::vector<double> total_us;
   std::vector<double> controller_us;
   total_us.reserve(1 << 20);
@@ -70,8 +57,8 @@ void BM_ControlTickWhileWalking(benchmark::State& bench) {
   for (auto _ : bench) {
     const double t = settings.dt * k++;
     const Clock::time_point start = Clock::now();
-    servowalk::model::forwardKinematics(robot().model, data, state.q, state.v);
-    servowalk::model::centerOfMass(robot().model, data);
+    servowalk::model::forwardKinematics(robot.model, data, state.q, state.v);
+    servowalk::model::centerOfMass(robot.model, data);
     walk.apply(controller, t, data, data);
     const Clock::time_point middle = Clock::now();
     const wbc::Command& command = controller.tick(state, t);

@@ -206,6 +206,18 @@ std::vector<double> jsonNumbers(const std::string& json, const std::string& key,
   return out;
 }
 
+// What every shipped walk must show (issue 6, "throughout"): it ran to the end without a
+// fall, a QP or an MPC failure, its feet slipped less than 1 cm per stance, and it stopped with
+// its CoM within 1 cm of the centre of its soles.
+void expectWalkedAndStoppedCentred(const std::string& summary, double sim_time) {
+  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
+  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), sim_time, 1e-9);
+  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
+  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
+  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
+}
+
 // Issue 6, demo 1: scenarios/walk_forward.yaml in position mode (15 s simulated, about 1 s of
 // wall time). The outcomes the issue names: no fall, no QP or MPC failure, the ZMP inside the
 // support polygon, the mean forward velocity over the last 6 s of the segment within 10 % of
@@ -218,17 +230,12 @@ TEST_F(CliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
       run("'" + kSourceDir + "/scenarios/walk_forward.yaml' --set outputs.progress=false");
   ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
   const std::string summary = readTextFile(dir_ / "out/summary.json");
-  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
-  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 15.0, 1e-9);
-  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
-  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+  expectWalkedAndStoppedCentred(summary, 15.0);
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
   EXPECT_GE(jsonNumber(summary, "steps"), 12.0) << summary;
   const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
   ASSERT_EQ(velocity.size(), 3U) << summary;
   EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
-  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
-  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
   EXPECT_LE(jsonNumber(summary, "max_joint_limit_violation_rad"), 0.0) << summary;
   EXPECT_LT(jsonNumber(summary, "max_torque_ratio"), 1.0) << summary;
 }
@@ -241,16 +248,12 @@ TEST_F(CliTest, TurnsInPlaceAtTheReferenceRate) {
       run("'" + kSourceDir + "/scenarios/walk_turn.yaml' --set outputs.progress=false");
   ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
   const std::string summary = readTextFile(dir_ / "out/summary.json");
-  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
-  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
-  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+  expectWalkedAndStoppedCentred(summary, 11.0);
   const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
   ASSERT_EQ(velocity.size(), 3U) << summary;
   EXPECT_NEAR(velocity[2], 0.3, 0.03) << summary;
   EXPECT_LT(std::hypot(velocity[0], velocity[1]), 0.01) << summary;
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
-  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
-  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
 }
 
 // Issue 6, demo 4: scenarios/walk_mixed.yaml, a reference that changes every 2 s through
@@ -262,13 +265,8 @@ TEST_F(CliTest, WalksThroughAReferenceThatChangesEveryTwoSeconds) {
       run("'" + kSourceDir + "/scenarios/walk_mixed.yaml' --set outputs.progress=false");
   ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
   const std::string summary = readTextFile(dir_ / "out/summary.json");
-  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
-  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 17.0, 1e-9);
-  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
-  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+  expectWalkedAndStoppedCentred(summary, 17.0);
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
-  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
-  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
   const std::vector<double> references = jsonNumbers(summary, "reference", true);
   const std::vector<double> velocities = jsonNumbers(summary, "mean_velocity", true);
   ASSERT_EQ(references.size(), 18U) << summary;
@@ -289,15 +287,10 @@ TEST_F(CliTest, RecoversFromALateralPushAndKeepsWalking) {
       run("'" + kSourceDir + "/scenarios/walk_push.yaml' --set outputs.progress=false");
   ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
   const std::string summary = readTextFile(dir_ / "out/summary.json");
-  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
-  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), 15.0, 1e-9);
-  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
-  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+  expectWalkedAndStoppedCentred(summary, 15.0);
   const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
   ASSERT_EQ(velocity.size(), 3U) << summary;
   EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
-  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
-  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
 }
 
 TEST_F(CliTest, ShowcaseScenarioSucceeds) {
