@@ -293,6 +293,23 @@ TEST_F(CliTest, RecoversFromALateralPushAndKeepsWalking) {
   EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
 }
 
+// A push to the right at 3.7 s, early in the single support on the left foot, tips the robot
+// over that sole's inner edge. Open loop the plan never sees it and the robot falls; with
+// re-anchoring (tasks.walk.reanchor_dcm_error, on by default) the model takes the measured
+// base once the DCMs part by 2.5 cm, the plan steps to catch the robot, and the walk goes on.
+TEST_F(CliTest, ReanchorsTheModelAfterAPushItCouldNotRideOut) {
+  const std::string push = "'" + kSourceDir +
+                           "/scenarios/walk_push.yaml' --set outputs.progress=false --set "
+                           "tasks.walk.push.start=3.7 --set \"tasks.walk.push.force=[0,-30,0]\"";
+  ASSERT_EQ(run(push + " --set tasks.walk.reanchor_dcm_error=0").exit_code, 1);
+  EXPECT_TRUE(jsonTrue(readTextFile(dir_ / "out/summary.json"), "fell"));
+  const Outcome outcome = run(push);
+  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
+  const std::string summary = readTextFile(dir_ / "out/summary.json");
+  expectWalkedAndStoppedCentred(summary, 15.0);
+  EXPECT_GE(jsonNumber(summary, "reanchorings"), 1.0) << summary;
+}
+
 TEST_F(CliTest, ShowcaseScenarioSucceeds) {
   const Outcome outcome = run("'" + kSourceDir + "/scenarios/showcase.yaml'");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;

@@ -199,6 +199,8 @@ Walk readWalk(const config::YamlReader& walk) {
   if (walk.has("feet_distance")) {
     out.feet_distance = walk.number("feet_distance", 0.0, 1.0);
   }
+  out.reanchor_dcm_error = walk.numberOr("reanchor_dcm_error", out.reanchor_dcm_error, 0.0, 1.0);
+  out.reanchor_share = walk.numberOr("reanchor_share", out.reanchor_share, 0.0, 1.0);
   if (walk.has("com_feedback")) {
     const std::string feedback = walk.choice("com_feedback", {"model", "measured", "none"});
     out.com_feedback = feedback == "model"      ? ComFeedback::kModel

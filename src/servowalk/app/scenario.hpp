@@ -135,6 +135,12 @@ struct Walk {
   std::optional<double> feet_distance;  // m, nearest lateral sole-centre distance; default:
                                         // the initial stance's
   ComFeedback com_feedback = ComFeedback::kModel;
+  // Re-anchoring after a disturbance: while the simulator's DCM is more than
+  // reanchor_dcm_error (m, x-y) from the integrated model's (and until it is back within half
+  // of it), the controller removes reanchor_share of the measured − integrated floating base
+  // at each tick, so that the plan, fed back from the model, sees the push (0 m: off).
+  double reanchor_dcm_error = 0.025;
+  double reanchor_share = 0.1;
 
   // Total time of the segments, s.
   [[nodiscard]] double segmentsDuration() const;

@@ -159,14 +159,15 @@ std::vector<std::string> extraColumns(const Scenario& scenario) {
     }
   }
   for (const char* column :
-       {"qp_left_fz",       "qp_right_fz",      "qp_zmp_x",        "qp_zmp_y",
-        "qp_fallback",      "tick_us",          "right_hand_x",    "right_hand_y",
-        "right_hand_z",     "left_hand_x",      "left_hand_y",     "left_hand_z",
-        "left_foot_ref_x",  "left_foot_ref_y",  "left_foot_ref_z", "right_foot_ref_x",
-        "right_foot_ref_y", "right_foot_ref_z", "left_sole_x",     "left_sole_y",
-        "left_sole_z",      "right_sole_x",     "right_sole_y",    "right_sole_z",
-        "model_base_x",     "model_base_y",     "model_base_z",    "model_base_qx",
-        "model_base_qy",    "model_base_qz",    "model_base_qw",   "max_joint_error"}) {
+       {"qp_left_fz",         "qp_right_fz",      "qp_zmp_x",        "qp_zmp_y",
+        "qp_fallback",        "tick_us",          "right_hand_x",    "right_hand_y",
+        "right_hand_z",       "left_hand_x",      "left_hand_y",     "left_hand_z",
+        "left_foot_ref_x",    "left_foot_ref_y",  "left_foot_ref_z", "right_foot_ref_x",
+        "right_foot_ref_y",   "right_foot_ref_z", "left_sole_x",     "left_sole_y",
+        "left_sole_z",        "right_sole_x",     "right_sole_y",    "right_sole_z",
+        "model_base_x",       "model_base_y",     "model_base_z",    "model_base_qx",
+        "model_base_qy",      "model_base_qz",    "model_base_qw",   "max_joint_error",
+        "walk_dcm_divergence"}) {
     out.emplace_back(column);
   }
   if (scenario.visual) {
@@ -325,6 +326,7 @@ class ControlLoop {
     summary.contact_ramp_step_n = contact_ramp_step_;
     if (walk_) {
       summary.walk = walk_metrics_->result(walk_->generator().steps(), walk_->mpcFailures());
+      summary.walk->reanchorings = walk_->reanchorings();
     }
     if (visual_) {
       summary.visual = visual_->result();
@@ -452,6 +454,7 @@ class ControlLoop {
     extra_.segment<7>(k) = q_model.head<7>();
     k += 7;
     extra_[k++] = (measured_.q - q_model).tail(module_.model.nq - 7).cwiseAbs().maxCoeff();
+    extra_[k++] = walk_ ? walk_->dcmDivergence() : 0.0;
     if (visual_) {
       const Eigen::Index coupling = visual_walk_ ? visual_walk_->logRow().size() : 0;
       extra_.segment(extra_.size() - coupling - visual_->logRow().size(),

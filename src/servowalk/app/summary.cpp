@@ -70,6 +70,7 @@ std::string walkResult(const std::optional<WalkResult>& walk) {
   }
   std::string out = "{\n    \"steps\": " + std::to_string(walk->steps) +
                     ",\n    \"mpc_failures\": " + std::to_string(walk->mpc_failures) +
+                    ",\n    \"reanchorings\": " + std::to_string(walk->reanchorings) +
                     ",\n    \"segments\": [";
   for (std::size_t i = 0; i < walk->segments.size(); ++i) {
     const WalkSegmentResult& segment = walk->segments[i];

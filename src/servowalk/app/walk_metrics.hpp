@@ -30,6 +30,7 @@ struct WalkResult {
   double max_foot_slip_m = 0.0;
   double final_com_offset_m = 0.0;  // final CoM (x-y) from the centre of the two soles
   int mpc_failures = 0;
+  int reanchorings = 0;  // times the model was re-anchored on the measured base
 };
 
 // Accumulates the WalkResult tick by tick; allocation-free after construction.

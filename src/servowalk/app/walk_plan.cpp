@@ -20,6 +20,7 @@ Eigen::Matrix3d rotZ(double yaw) {
 WalkPlan::WalkPlan(const Walk& walk, double control_period) : walk_(walk), dt_(control_period) {}
 
 void WalkPlan::start(wbc::WholeBodyController& controller) {
+  base_correction_ = controller.settings().base_correction;
   std::array<walking::Footstep, 2> feet;
   for (int side = 0; side < 2; ++side) {
     X_world_foot0_[side] = controller.foot(static_cast<wbc::Foot>(side)).reference();
@@ -104,6 +105,7 @@ bool WalkPlan::plannedContact(int side) const {
 bool WalkPlan::apply(wbc::WholeBodyController& controller, double t, const model::Data& measured,
                      const model::Data& integrated) {
   walking::WalkingPatternGenerator& generator = *generator_;
+  reanchor(controller, measured, integrated);
   bool ok = true;
   if (t > 0.0) {
     switch (walk_.com_feedback) {
@@ -137,6 +139,25 @@ bool WalkPlan::apply(wbc::WholeBodyController& controller, double t, const model
   controller.torso().setReference({rotZ(r.heading) * R_yaw0_torso_, p_world_torso0_}, v_torso,
                                   model::Vector6d::Zero());
   return ok;
+}
+
+void WalkPlan::reanchor(wbc::WholeBodyController& controller, const model::Data& measured,
+                        const model::Data& integrated) {
+  const double omega = std::sqrt(settings_.mpc.gravity / settings_.mpc.com_height);
+  const auto dcm = [omega](const model::Data& data) -> Eigen::Vector2d {
+    return data.p_world_com.head<2>() + data.v_world_com.head<2>() / omega;
+  };
+  dcm_divergence_ = (dcm(measured) - dcm(integrated)).norm();
+  const double threshold = walk_.reanchor_dcm_error;
+  if (threshold <= 0.0) {
+    return;
+  }
+  const bool was = reanchoring_;
+  reanchoring_ = dcm_divergence_ > (reanchoring_ ? 0.5 * threshold : threshold);
+  if (reanchoring_ != was) {
+    reanchorings_ += reanchoring_ ? 1 : 0;
+    controller.setBaseCorrection(reanchoring_ ? walk_.reanchor_share : base_correction_);
+  }
 }
 
 void WalkPlan::applyFoot(wbc::WholeBodyController& controller, int side, double t) {

@@ -49,9 +49,15 @@ class WalkPlan {
   // The external force on the torso at t (world, N): the push, or zero.
   [[nodiscard]] Eigen::Vector3d pushAt(double t) const;
   [[nodiscard]] int mpcFailures() const { return mpc_failures_; }
+  // m, |ξ_measured − ξ_integrated| (x-y) at the last tick, and how many times the model was
+  // re-anchored on the measured base (Walk::reanchor_dcm_error).
+  [[nodiscard]] double dcmDivergence() const { return dcm_divergence_; }
+  [[nodiscard]] int reanchorings() const { return reanchorings_; }
 
  private:
   void applyFoot(wbc::WholeBodyController& controller, int side, double t);
+  void reanchor(wbc::WholeBodyController& controller, const model::Data& measured,
+                const model::Data& integrated);
 
   Walk walk_;
   double dt_;
@@ -65,6 +71,10 @@ class WalkPlan {
   std::array<bool, 2> in_contact_{true, true};
   std::array<bool, 2> releasing_{false, false};
   int mpc_failures_ = 0;
+  double base_correction_ = 0.0;  // the scenario's controller.base_correction
+  double dcm_divergence_ = 0.0;
+  bool reanchoring_ = false;
+  int reanchorings_ = 0;
   std::optional<Eigen::Vector3d> commanded_;
 };
 

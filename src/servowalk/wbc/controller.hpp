@@ -77,6 +77,9 @@ class WholeBodyController {
   // Kinematics and dynamics of the state the last tick solved at.
   [[nodiscard]] const model::Data& data() const { return data_; }
   [[nodiscard]] const Eigen::VectorXd& integratedConfiguration() const { return q_; }
+  // Position mode: the share of the measured − integrated floating base removed at each tick
+  // from now on (ControllerSettings::base_correction).
+  void setBaseCorrection(double share) { settings_.base_correction = share; }
   [[nodiscard]] const Eigen::VectorXd& integratedVelocity() const { return v_; }
   [[nodiscard]] const Command& command() const { return command_; }
   [[nodiscard]] int qpFailures() const { return qp_failures_; }
