@@ -170,8 +170,8 @@ void WalkingMpc::buildReachability(const WalkingMpcInput& input) {
   };
   addSteps(2 * n_, 0, input.support.position, input.support.yaw);
   if (input.double_support) {
-    problem_.l.segment<kReachabilityRows>(2 * n_).setConstant(-kInf);
-    problem_.u.segment<kReachabilityRows>(2 * n_).setConstant(kInf);
+    problem_.l.segment<kReachabilityRows>(Eigen::Index{2} * n_).setConstant(-kInf);
+    problem_.u.segment<kReachabilityRows>(Eigen::Index{2} * n_).setConstant(kInf);
   }
   addSteps(2 * n_ + kReachabilityRows, 1, Eigen::Vector2d::Zero(), yaws_[0]);
 }
