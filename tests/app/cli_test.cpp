@@ -293,6 +293,28 @@ TEST_F(CliTest, RecoversFromALateralPushAndKeepsWalking) {
   EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
 }
 
+// Issue 6 in torque mode: walk_forward and walk_turn with the QP's torques driving the joints.
+// The pattern generator is fed back from the state the QP solves at, the measured one in
+// torque mode (feeding the integrated state there made the QP jump at every MPC sample and the
+// robot fall at 2.5 s). walk_turn meets every criterion of its own, the force-jump one too.
+TEST_F(CliTest, WalksAndTurnsInTorqueMode) {
+  const Outcome forward = run("'" + kSourceDir +
+                              "/scenarios/walk_forward.yaml' --set outputs.progress=false --set "
+                              "mode=torque");
+  ASSERT_TRUE(forward.exit_code == 0 || forward.exit_code == 1) << forward.stderr_text;
+  std::string summary = readTextFile(dir_ / "out/summary.json");
+  expectWalkedAndStoppedCentred(summary, 15.0);
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
+  EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(0), 0.2, 0.02) << summary;
+  const Outcome turn = run("'" + kSourceDir +
+                           "/scenarios/walk_turn.yaml' --set outputs.progress=false --set "
+                           "mode=torque");
+  EXPECT_EQ(turn.exit_code, 0) << turn.stderr_text;
+  summary = readTextFile(dir_ / "out/summary.json");
+  expectWalkedAndStoppedCentred(summary, 11.0);
+  EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(2), 0.3, 0.03) << summary;
+}
+
 // A push to the right at 3.7 s, early in the single support on the left foot, tips the robot
 // over that sole's inner edge. Open loop the plan never sees it and the robot falls; with
 // re-anchoring (tasks.walk.reanchor_dcm_error, on by default) the model takes the measured

@@ -239,21 +239,25 @@ class ControlLoop {
     const double time = tick * scenario_.control_period;
     simulation_.state(measured_.q, measured_.v);
     updateMeasuredModel();
-    if (visual_ || walk_) {
+    // The state the controller's QP solves at: its integrated one in position mode, the
+    // measured one in torque mode. The walk and the visual tasks work in its world.
+    const bool torque_mode = scenario_.mode == "torque";
+    if ((visual_ || walk_) && !torque_mode) {
       model::forwardKinematics(module_.model, integrated_data_,
                                controller_.integratedConfiguration(),
                                controller_.integratedVelocity());
       model::centerOfMass(module_.model, integrated_data_);
     }
+    const model::Data& solved_data = torque_mode ? data_ : integrated_data_;
     plan_.apply(controller_, time);
     if (visual_) {
-      visual_->update(time, simulation_, integrated_data_);
+      visual_->update(time, simulation_, solved_data);
       if (visual_walk_) {
         visual_walk_->update(time, data_.p_world_com, *visual_, *walk_);
       }
     }
     if (walk_) {
-      walk_->apply(controller_, time, data_, integrated_data_);
+      walk_->apply(controller_, time, data_, solved_data);
       simulation_.setExternalForce(torso_body_, walk_->pushAt(time));
     }
     const Clock::time_point start = Clock::now();

@@ -26,8 +26,9 @@ class WalkPlan {
   // the nearest lateral footstep distance the initial stance's unless set.
   void start(wbc::WholeBodyController& controller);
   // Sets the references for time t (s). `measured` and `integrated`: kinematics and CoM of the
-  // simulator's state and of the controller's integrated state at t (the one this tick solves
-  // at); the scenario's com_feedback picks which CoM is fed back to the generator. Returns
+  // simulator's state and of the state this tick's QP solves at (the controller's integrated
+  // state in position mode, the measured one in torque mode); the scenario's com_feedback
+  // picks which CoM is fed back to the generator. Returns
   // false when the MPC failed on this tick (the generator then keeps its last plan).
   bool apply(wbc::WholeBodyController& controller, double t, const model::Data& measured,
              const model::Data& integrated);
