@@ -206,17 +206,27 @@ std::vector<double> jsonNumbers(const std::string& json, const std::string& key,
   return out;
 }
 
-// What every shipped walk must show (issue 6, "throughout"): it ran to the end without a
-// fall, a QP or an MPC failure, its feet slipped less than 1 cm per stance, and it stopped with
-// its CoM within 1 cm of the centre of its soles.
-void expectWalkedAndStoppedCentred(const std::string& summary, double sim_time) {
-  EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
-  EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), sim_time, 1e-9);
-  EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
-  EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
-  EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
-  EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
-}
+// The shipped walks (issue 6), run through the CLI.
+class WalkCliTest : public CliTest {
+ protected:
+  // Runs scenarios/<name> with `sets` (more " --set key=value") and returns summary.json after
+  // checking what every shipped walk must show ("throughout"): it ran to an outcome and to its
+  // end without a fall, a QP or an MPC failure, its feet slipped less than 1 cm per stance, and
+  // it stopped with its CoM within 1 cm of the centre of its soles.
+  std::string runWalk(const std::string& name, double sim_time, const std::string& sets = "") {
+    const Outcome outcome =
+        run("'" + kSourceDir + "/scenarios/" + name + "' --set outputs.progress=false" + sets);
+    EXPECT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
+    std::string summary = readTextFile(dir_ / "out/summary.json");
+    EXPECT_FALSE(jsonTrue(summary, "fell")) << summary;
+    EXPECT_NEAR(jsonNumber(summary, "sim_time_s"), sim_time, 1e-9);
+    EXPECT_EQ(jsonNumber(summary, "qp_failures"), 0.0) << summary;
+    EXPECT_EQ(jsonNumber(summary, "mpc_failures"), 0.0) << summary;
+    EXPECT_LT(jsonNumber(summary, "max_foot_slip_m"), 0.01) << summary;
+    EXPECT_LT(jsonNumber(summary, "final_com_offset_m"), 0.01) << summary;
+    return summary;
+  }
+};
 
 // Issue 6, demo 1: scenarios/walk_forward.yaml in position mode (15 s simulated, about 1 s of
 // wall time). The outcomes the issue names: no fall, no QP or MPC failure, the ZMP inside the
@@ -225,12 +235,8 @@ void expectWalkedAndStoppedCentred(const std::string& summary, double sim_time) 
 // CoM within 1 cm of the centre of its soles. The run's own `success` also needs the
 // force-jump criterion, which walking does not meet yet (docs/scenario.md, walking): it is
 // reported, not asserted.
-TEST_F(CliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
-  const Outcome outcome =
-      run("'" + kSourceDir + "/scenarios/walk_forward.yaml' --set outputs.progress=false");
-  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
-  const std::string summary = readTextFile(dir_ / "out/summary.json");
-  expectWalkedAndStoppedCentred(summary, 15.0);
+TEST_F(WalkCliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
+  const std::string summary = runWalk("walk_forward.yaml", 15.0);
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
   EXPECT_GE(jsonNumber(summary, "steps"), 12.0) << summary;
   const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
@@ -243,12 +249,8 @@ TEST_F(CliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
 // Issue 6, demo 2: scenarios/walk_turn.yaml, turning in place at 0.3 rad/s for 6 s, then
 // stopping. Asserted: no fall, no QP or MPC failure, the ZMP inside the soles, the heading
 // rate within 10 %, no walking off, slip below 1 cm, the CoM centred at the end.
-TEST_F(CliTest, TurnsInPlaceAtTheReferenceRate) {
-  const Outcome outcome =
-      run("'" + kSourceDir + "/scenarios/walk_turn.yaml' --set outputs.progress=false");
-  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
-  const std::string summary = readTextFile(dir_ / "out/summary.json");
-  expectWalkedAndStoppedCentred(summary, 11.0);
+TEST_F(WalkCliTest, TurnsInPlaceAtTheReferenceRate) {
+  const std::string summary = runWalk("walk_turn.yaml", 11.0);
   const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
   ASSERT_EQ(velocity.size(), 3U) << summary;
   EXPECT_NEAR(velocity[2], 0.3, 0.03) << summary;
@@ -260,12 +262,8 @@ TEST_F(CliTest, TurnsInPlaceAtTheReferenceRate) {
 // forward, turning, forward while turning, backward and sideways walking. Asserted: no fall,
 // no QP or MPC failure, the ZMP inside the soles, slip below 1 cm, the CoM centred at the
 // end, and every segment moving in its reference's direction.
-TEST_F(CliTest, WalksThroughAReferenceThatChangesEveryTwoSeconds) {
-  const Outcome outcome =
-      run("'" + kSourceDir + "/scenarios/walk_mixed.yaml' --set outputs.progress=false");
-  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
-  const std::string summary = readTextFile(dir_ / "out/summary.json");
-  expectWalkedAndStoppedCentred(summary, 17.0);
+TEST_F(WalkCliTest, WalksThroughAReferenceThatChangesEveryTwoSeconds) {
+  const std::string summary = runWalk("walk_mixed.yaml", 17.0);
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
   const std::vector<double> references = jsonNumbers(summary, "reference", true);
   const std::vector<double> velocities = jsonNumbers(summary, "mean_velocity", true);
@@ -282,12 +280,8 @@ TEST_F(CliTest, WalksThroughAReferenceThatChangesEveryTwoSeconds) {
 // 0.2 m/s. Asserted: no fall, no QP or MPC failure, the walk goes on at the reference
 // velocity after the push (within 10 %), slip below 1 cm, the CoM centred at the end. The ZMP
 // reaches the sole's edge during the push (docs/scenario.md, Walking): not asserted.
-TEST_F(CliTest, RecoversFromALateralPushAndKeepsWalking) {
-  const Outcome outcome =
-      run("'" + kSourceDir + "/scenarios/walk_push.yaml' --set outputs.progress=false");
-  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
-  const std::string summary = readTextFile(dir_ / "out/summary.json");
-  expectWalkedAndStoppedCentred(summary, 15.0);
+TEST_F(WalkCliTest, RecoversFromALateralPushAndKeepsWalking) {
+  const std::string summary = runWalk("walk_push.yaml", 15.0);
   const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
   ASSERT_EQ(velocity.size(), 3U) << summary;
   EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
@@ -297,21 +291,12 @@ TEST_F(CliTest, RecoversFromALateralPushAndKeepsWalking) {
 // The pattern generator is fed back from the state the QP solves at, the measured one in
 // torque mode (feeding the integrated state there made the QP jump at every MPC sample and the
 // robot fall at 2.5 s). walk_turn meets every criterion of its own, the force-jump one too.
-TEST_F(CliTest, WalksAndTurnsInTorqueMode) {
-  const Outcome forward = run("'" + kSourceDir +
-                              "/scenarios/walk_forward.yaml' --set outputs.progress=false --set "
-                              "mode=torque");
-  ASSERT_TRUE(forward.exit_code == 0 || forward.exit_code == 1) << forward.stderr_text;
-  std::string summary = readTextFile(dir_ / "out/summary.json");
-  expectWalkedAndStoppedCentred(summary, 15.0);
+TEST_F(WalkCliTest, WalksAndTurnsInTorqueMode) {
+  std::string summary = runWalk("walk_forward.yaml", 15.0, " --set mode=torque");
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
   EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(0), 0.2, 0.02) << summary;
-  const Outcome turn = run("'" + kSourceDir +
-                           "/scenarios/walk_turn.yaml' --set outputs.progress=false --set "
-                           "mode=torque");
-  EXPECT_EQ(turn.exit_code, 0) << turn.stderr_text;
-  summary = readTextFile(dir_ / "out/summary.json");
-  expectWalkedAndStoppedCentred(summary, 11.0);
+  summary = runWalk("walk_turn.yaml", 11.0, " --set mode=torque");
+  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;  // exit code 0
   EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(2), 0.3, 0.03) << summary;
 }
 
@@ -319,16 +304,15 @@ TEST_F(CliTest, WalksAndTurnsInTorqueMode) {
 // over that sole's inner edge. Open loop the plan never sees it and the robot falls; with
 // re-anchoring (tasks.walk.reanchor_dcm_error, on by default) the model takes the measured
 // base once the DCMs part by 2.5 cm, the plan steps to catch the robot, and the walk goes on.
-TEST_F(CliTest, ReanchorsTheModelAfterAPushItCouldNotRideOut) {
-  const std::string push = "'" + kSourceDir +
-                           "/scenarios/walk_push.yaml' --set outputs.progress=false --set "
-                           "tasks.walk.push.start=3.7 --set \"tasks.walk.push.force=[0,-30,0]\"";
-  ASSERT_EQ(run(push + " --set tasks.walk.reanchor_dcm_error=0").exit_code, 1);
+TEST_F(WalkCliTest, ReanchorsTheModelAfterAPushItCouldNotRideOut) {
+  const std::string push =
+      " --set tasks.walk.push.start=3.7 --set \"tasks.walk.push.force=[0,-30,0]\"";
+  ASSERT_EQ(run("'" + kSourceDir + "/scenarios/walk_push.yaml' --set outputs.progress=false" +
+                push + " --set tasks.walk.reanchor_dcm_error=0")
+                .exit_code,
+            1);
   EXPECT_TRUE(jsonTrue(readTextFile(dir_ / "out/summary.json"), "fell"));
-  const Outcome outcome = run(push);
-  ASSERT_TRUE(outcome.exit_code == 0 || outcome.exit_code == 1) << outcome.stderr_text;
-  const std::string summary = readTextFile(dir_ / "out/summary.json");
-  expectWalkedAndStoppedCentred(summary, 15.0);
+  const std::string summary = runWalk("walk_push.yaml", 15.0, push);
   EXPECT_GE(jsonNumber(summary, "reanchorings"), 1.0) << summary;
 }
 

@@ -187,8 +187,9 @@ Walk readWalk(const config::YamlReader& walk) {
     walk.fail("horizon", "must cover two steps (2 step_time / mpc_period samples)");
   }
   out.velocity_weight = walk.numberOr("velocity_weight", out.velocity_weight, 0.0, 1e6);
-  out.velocity_window =
-      walk.has("velocity_window") ? walk.integer("velocity_window", 1, out.horizon) : 1;
+  out.velocity_window = walk.has("velocity_window")
+                            ? walk.integer("velocity_window", 1, out.horizon)
+                            : out.velocity_window;
   out.zmp_weight = walk.numberOr("zmp_weight", out.zmp_weight, 0.0, 1e6);
   out.jerk_weight = walk.numberOr("jerk_weight", out.jerk_weight, 1e-12, 1e6);
   out.zmp_margin_x = walk.numberOr("zmp_margin_x", out.zmp_margin_x, 0.0, 0.1);

@@ -457,7 +457,8 @@ class ControlLoop {
     const Eigen::VectorXd& q_model = controller_.integratedConfiguration();
     extra_.segment<7>(k) = q_model.head<7>();
     k += 7;
-    extra_[k++] = (measured_.q - q_model).tail(module_.model.nq - 7).cwiseAbs().maxCoeff();
+    const Eigen::Index joints = module_.model.nq - 7;
+    extra_[k++] = (measured_.q.tail(joints) - q_model.tail(joints)).cwiseAbs().maxCoeff();
     extra_[k++] = walk_ ? walk_->dcmDivergence() : 0.0;
     if (visual_) {
       const Eigen::Index coupling = visual_walk_ ? visual_walk_->logRow().size() : 0;

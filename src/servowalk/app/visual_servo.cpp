@@ -94,9 +94,9 @@ void VisualServo::moveTarget(double t, sim::Simulation& simulation) const {
   body_.setPose(simulation, X);
 }
 
-void VisualServo::update(double t, sim::Simulation& simulation, const model::Data& integrated) {
+void VisualServo::update(double t, sim::Simulation& simulation, const model::Data& solved) {
   observation_ = ground_truth_ ? &ground_truth_->update(simulation) : &image_->update(simulation);
-  X_world_camera_ = model::framePlacement(controller_.model(), integrated, module_.camera.frame);
+  X_world_camera_ = model::framePlacement(controller_.model(), solved, module_.camera.frame);
   tracker_.recordCameraPose(t, X_world_camera_);
   tracker_.observe(*observation_);
   if (tracker_.hasEstimate()) {

@@ -24,8 +24,9 @@ namespace servowalk::app {
 // TargetTracker, and the IBVS gaze (camera frame) and PBVS hand tasks, added to the
 // controller's QP. Each control tick, before the controller's: perception captures on its
 // schedule; the observation, placed in the world with the camera pose of its capture time
-// (the controller's own kinematics of its integrated state: the world the tasks servo in, so
-// that a drift of the controller's floating base from the real one does not bias them),
+// (the controller's own kinematics of the state its QP solves at, the integrated one in
+// position mode: the world the tasks servo in, so that a drift of the controller's floating
+// base from the real one does not bias them),
 // updates the tracker, whose estimate becomes both tasks'
 // target. A task has weight 0 before its start and until the target was first seen; when the
 // target is lost the tracker holds its last estimate, so the robot holds still (docs/scenario.md).
@@ -42,8 +43,9 @@ class VisualServo {
   ~VisualServo();
 
   // Before the controller's tick at time t (s): perception, tracker, the tasks' targets and
-  // weights. `integrated`: the kinematics of the controller's integrated state at t.
-  void update(double t, sim::Simulation& simulation, const model::Data& integrated);
+  // weights. `solved`: the kinematics of the state the controller's QP solves at, at t (its
+  // integrated state in position mode, the measured one in torque mode).
+  void update(double t, sim::Simulation& simulation, const model::Data& solved);
   // After the controller's tick, on the same state: the errors against ground truth.
   void measure(double t, const sim::Simulation& simulation, const model::Data& measured);
   // Puts the target where the scenario has it at time t (s); call before the physics steps

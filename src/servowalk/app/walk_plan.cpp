@@ -59,6 +59,7 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
   Eigen::Vector3d p_plan = p_world_com;
   p_plan.z() = floor_z + mpc.com_height;
   generator_.emplace(settings_, feet[0], feet[1], p_plan);
+  omega_ = std::sqrt(mpc.gravity / mpc.com_height);
   in_contact_ = {true, true};
   releasing_ = {false, false};
 }
@@ -103,17 +104,16 @@ bool WalkPlan::plannedContact(int side) const {
 }
 
 bool WalkPlan::apply(wbc::WholeBodyController& controller, double t, const model::Data& measured,
-                     const model::Data& integrated) {
+                     const model::Data& solved) {
   walking::WalkingPatternGenerator& generator = *generator_;
-  reanchor(controller, measured, integrated);
+  reanchor(controller, measured, solved);
   bool ok = true;
   if (t > 0.0) {
     switch (walk_.com_feedback) {
       case ComFeedback::kModel:
-        // The integrated state this tick solves at; controller.data() is a tick older, and
-        // feeding its CoM back would pull the plan back by a tick's motion at every sample.
-        generator.setMeasuredCom(integrated.p_world_com.head<2>(),
-                                 integrated.v_world_com.head<2>());
+        // The state this tick solves at; controller.data() is a tick older, and feeding its
+        // CoM back would pull the plan back by a tick's motion at every sample.
+        generator.setMeasuredCom(solved.p_world_com.head<2>(), solved.v_world_com.head<2>());
         break;
       case ComFeedback::kMeasured:
         generator.setMeasuredCom(measured.p_world_com.head<2>(), measured.v_world_com.head<2>());
@@ -141,13 +141,13 @@ bool WalkPlan::apply(wbc::WholeBodyController& controller, double t, const model
   return ok;
 }
 
+Eigen::Vector2d WalkPlan::dcm(const model::Data& data) const {
+  return data.p_world_com.head<2>() + data.v_world_com.head<2>() / omega_;
+}
+
 void WalkPlan::reanchor(wbc::WholeBodyController& controller, const model::Data& measured,
-                        const model::Data& integrated) {
-  const double omega = std::sqrt(settings_.mpc.gravity / settings_.mpc.com_height);
-  const auto dcm = [omega](const model::Data& data) -> Eigen::Vector2d {
-    return data.p_world_com.head<2>() + data.v_world_com.head<2>() / omega;
-  };
-  dcm_divergence_ = (dcm(measured) - dcm(integrated)).norm();
+                        const model::Data& solved) {
+  dcm_divergence_ = (dcm(measured) - dcm(solved)).norm();
   const double threshold = walk_.reanchor_dcm_error;
   if (threshold <= 0.0) {
     return;

@@ -25,13 +25,13 @@ class WalkPlan {
   // the MPC's CoM height is the CoM's height above the soles unless the scenario sets it, and
   // the nearest lateral footstep distance the initial stance's unless set.
   void start(wbc::WholeBodyController& controller);
-  // Sets the references for time t (s). `measured` and `integrated`: kinematics and CoM of the
+  // Sets the references for time t (s). `measured` and `solved`: kinematics and CoM of the
   // simulator's state and of the state this tick's QP solves at (the controller's integrated
   // state in position mode, the measured one in torque mode); the scenario's com_feedback
-  // picks which CoM is fed back to the generator. Returns
-  // false when the MPC failed on this tick (the generator then keeps its last plan).
+  // picks which CoM is fed back to the generator. Returns false when the MPC failed on this
+  // tick (the generator then keeps its last plan).
   bool apply(wbc::WholeBodyController& controller, double t, const model::Data& measured,
-             const model::Data& integrated);
+             const model::Data& solved);
 
   // Sets the velocity reference from now on, in place of the segments' (walking frame: vx, vy
   // m/s, yaw rate rad/s); tasks.coupling calls it every tick.
@@ -50,7 +50,7 @@ class WalkPlan {
   // The external force on the torso at t (world, N): the push, or zero.
   [[nodiscard]] Eigen::Vector3d pushAt(double t) const;
   [[nodiscard]] int mpcFailures() const { return mpc_failures_; }
-  // m, |ξ_measured − ξ_integrated| (x-y) at the last tick, and how many times the model was
+  // m, |ξ_measured − ξ_solved| (x-y) at the last tick, and how many times the model was
   // re-anchored on the measured base (Walk::reanchor_dcm_error).
   [[nodiscard]] double dcmDivergence() const { return dcm_divergence_; }
   [[nodiscard]] int reanchorings() const { return reanchorings_; }
@@ -58,7 +58,9 @@ class WalkPlan {
  private:
   void applyFoot(wbc::WholeBodyController& controller, int side, double t);
   void reanchor(wbc::WholeBodyController& controller, const model::Data& measured,
-                const model::Data& integrated);
+                const model::Data& solved);
+  // The DCM ξ = c + ċ/ω of a state's CoM (x-y, m), ω of the MPC's LIPM.
+  [[nodiscard]] Eigen::Vector2d dcm(const model::Data& data) const;
 
   Walk walk_;
   double dt_;
@@ -72,6 +74,7 @@ class WalkPlan {
   std::array<bool, 2> in_contact_{true, true};
   std::array<bool, 2> releasing_{false, false};
   int mpc_failures_ = 0;
+  double omega_ = 1.0;            // 1/s, √(g/h) of the MPC's LIPM
   double base_correction_ = 0.0;  // the scenario's controller.base_correction
   double dcm_divergence_ = 0.0;
   bool reanchoring_ = false;
