@@ -23,6 +23,18 @@ TEST(ScenarioTest, OverridesReplaceValues) {
   EXPECT_EQ(scenario.physics.integrator, sim::Integrator::kRk4);
 }
 
+TEST(ScenarioTest, FloorCollisionIsTheFeetsUnlessAllIsAsked) {
+  EXPECT_EQ(loadScenario(kStand, {}).physics.floor_collision, sim::FloorCollision::kFeetOnly);
+  EXPECT_EQ(loadScenario(kStand, {"physics.floor_collision=all"}).physics.floor_collision,
+            sim::FloorCollision::kAllGeoms);
+  try {
+    (void)loadScenario(kStand, {"physics.floor_collision=knees"});
+    FAIL() << "no error";
+  } catch (const config::LoadError& error) {
+    EXPECT_EQ(error.where(), "physics.floor_collision");
+  }
+}
+
 TEST(ScenarioTest, OverrideWithoutValueNamesTheOption) {
   try {
     (void)loadScenario(kStand, {"duration"});

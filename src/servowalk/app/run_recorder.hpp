@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <string>
 
@@ -28,6 +29,8 @@ void addVideoCamera(const Scenario& scenario, const model::RobotModule& module,
 // Pictures of a run a person can look at (docs/scenario.md, outputs): an MP4 video from the
 // external camera (frames rendered headless and piped into Debian's ffmpeg, H.264), and at the
 // end screenshots from the external and the head camera (PNG). Renders on the CPU (OSMesa).
+// Its renderer is built on a second thread (llvmpipe compiles its pipeline then, ≈ 0.15 s) while
+// the run goes on, and waited for at the first frame.
 class RunRecorder {
  public:
   // Starts ffmpeg when a video is asked for; throws std::runtime_error naming what failed.
@@ -48,11 +51,13 @@ class RunRecorder {
   };
   static void screenshot(sim::Simulation& simulation, perception::OffscreenRenderer& renderer,
                          int camera_id, const std::string& path);
+  perception::OffscreenRenderer& renderer();
 
   Outputs outputs_;
   int video_camera_ = -1;
   Eigen::Vector2i head_size_;  // px, the head camera's image
-  perception::OffscreenRenderer renderer_;
+  std::future<std::unique_ptr<perception::OffscreenRenderer>> building_;
+  std::unique_ptr<perception::OffscreenRenderer> renderer_;
   std::unique_ptr<std::FILE, PipeCloser> ffmpeg_;
   std::int64_t frames_ = 0;
 };

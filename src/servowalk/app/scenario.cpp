@@ -33,6 +33,10 @@ sim::SceneOptions readPhysics(const config::YamlReader& physics) {
   options.integrator = integrator == "RK4"        ? sim::Integrator::kRk4
                        : integrator == "implicit" ? sim::Integrator::kImplicit
                                                   : sim::Integrator::kEuler;
+  const bool all_geoms =
+      physics.has("floor_collision") && physics.choice("floor_collision", {"feet", "all"}) == "all";
+  options.floor_collision =
+      all_geoms ? sim::FloorCollision::kAllGeoms : sim::FloorCollision::kFeetOnly;
   return options;
 }
 

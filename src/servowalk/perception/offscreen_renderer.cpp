@@ -5,11 +5,35 @@
 
 #include <cmath>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace servowalk::perception {
+
+namespace {
+
+// Serialises every renderer's OSMesa and MuJoCo rendering calls: MuJoCo's renderer keeps its
+// OpenGL function table in globals, which mjr_makeContext fills, so a renderer may be built on
+// one thread while another renders.
+std::mutex& glMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+void checkSize(const mjModel* m, int width, int height) {
+  if (width <= 0 || height <= 0 || width > m->vis.global.offwidth ||
+      height > m->vis.global.offheight) {
+    throw std::runtime_error(
+        "offscreen render size " + std::to_string(width) + "x" + std::to_string(height) +
+        " does not fit the scene's offscreen buffer " + std::to_string(m->vis.global.offwidth) +
+        "x" + std::to_string(m->vis.global.offheight) +
+        " (sim::SceneOptions::offscreen_width/height)");
+  }
+}
+
+}  // namespace
 
 struct OffscreenRenderer::Gl {
   OSMesaContext context = nullptr;
@@ -32,6 +56,7 @@ struct OffscreenRenderer::Gl {
     if (context == nullptr) {
       return;
     }
+    const std::lock_guard<std::mutex> lock(glMutex());
     OSMesaMakeCurrent(context, window.data(), GL_UNSIGNED_BYTE, width, height);
     if (made_context) {
       mjr_freeContext(&render_context);
@@ -52,14 +77,8 @@ struct OffscreenRenderer::Gl {
 OffscreenRenderer::OffscreenRenderer(const sim::Simulation& simulation, int width, int height)
     : gl_(std::make_unique<Gl>()), width_(width), height_(height) {
   const mjModel* m = simulation.mujocoModel();
-  if (width <= 0 || height <= 0 || width > m->vis.global.offwidth ||
-      height > m->vis.global.offheight) {
-    throw std::runtime_error(
-        "offscreen render size " + std::to_string(width) + "x" + std::to_string(height) +
-        " does not fit the scene's offscreen buffer " + std::to_string(m->vis.global.offwidth) +
-        "x" + std::to_string(m->vis.global.offheight) +
-        " (sim::SceneOptions::offscreen_width/height)");
-  }
+  checkSize(m, width, height);
+  const std::lock_guard<std::mutex> lock(glMutex());
   // A compatibility profile: MuJoCo 2.2's renderer uses the fixed-function pipeline.
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
@@ -96,17 +115,31 @@ OffscreenRenderer::OffscreenRenderer(const sim::Simulation& simulation, int widt
   gl_->scene.flags[mjRND_REFLECTION] = 0;
   gl_->scene.flags[mjRND_SKYBOX] = 0;
   gl_->camera.type = mjCAMERA_FIXED;
+  // Current in no thread, so that any thread may render with it.
+  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  allocateImages();
+}
 
-  bottom_up_.resize(static_cast<std::size_t>(width) * height * 3);
-  rgb_.resize(bottom_up_.size());
-  gray_.width = width;
-  gray_.height = height;
-  gray_.pixels.resize(static_cast<std::size_t>(width) * height);
+void OffscreenRenderer::resize(const sim::Simulation& simulation, int width, int height) {
+  checkSize(simulation.mujocoModel(), width, height);
+  width_ = width;
+  height_ = height;
+  allocateImages();
+}
+
+void OffscreenRenderer::allocateImages() {
+  const auto pixels = static_cast<std::size_t>(width_) * height_;
+  bottom_up_.resize(pixels * 3);
+  rgb_.resize(pixels * 3);
+  gray_.width = width_;
+  gray_.height = height_;
+  gray_.pixels.resize(pixels);
 }
 
 OffscreenRenderer::~OffscreenRenderer() = default;
 
 void OffscreenRenderer::render(sim::Simulation& simulation, int camera_id) {
+  const std::lock_guard<std::mutex> lock(glMutex());
   gl_->makeCurrent();
   gl_->camera.fixedcamid = camera_id;
   const mjrRect viewport = {0, 0, width_, height_};

@@ -15,7 +15,9 @@ namespace servowalk::perception {
 // offscreen buffer (the scene's <visual><global offwidth/offheight>, at least width x height)
 // holds the frame, rendered into its bottom-left width x height viewport without shadows,
 // reflections or skybox. Each renderer owns its GL context and makes it current to render, so
-// several may coexist in one thread. Not thread-safe.
+// several may coexist, in one thread or several: a renderer built on one thread may render on
+// another (its construction leaves its context current nowhere), and all renderers' GL calls
+// are serialised. One renderer must not be used from two threads at once.
 class OffscreenRenderer {
  public:
   // Throws std::runtime_error when OSMesa cannot create the context or the scene's offscreen
@@ -24,6 +26,10 @@ class OffscreenRenderer {
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  // Renders later frames at width x height, which must fit the offscreen buffer like the
+  // constructor's size (std::runtime_error otherwise). Allocates.
+  void resize(const sim::Simulation& simulation, int width, int height);
 
   // Renders MuJoCo camera `camera_id` as the simulator's current data shows it (the poses of
   // the last mj_step or mj_forward), into rgb() and gray(), rows top-down.
@@ -44,6 +50,8 @@ class OffscreenRenderer {
                                                  int camera_id) const;
 
  private:
+  void allocateImages();
+
   struct Gl;  // OSMesa and MuJoCo rendering state
   std::unique_ptr<Gl> gl_;
   int width_;

@@ -1,5 +1,6 @@
 add_library(servowalk_qp
   active_set_factor.cpp
+  cholesky.cpp
   dual_active_set_solver.cpp
   problem.cpp
   range_space_solver.cpp

@@ -6,6 +6,7 @@
 #include <iterator>
 #include <limits>
 
+#include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
 namespace servowalk::qp {
@@ -175,8 +176,8 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   L_ = H;
   L_.diagonal().array() += options_.regularisation;
   const double max_diagonal = L_.diagonal().cwiseAbs().maxCoeff();
-  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L_);
-  if (llt.info() != Eigen::Success ||
+  dense_size_ = choleskyInPlace(L_);
+  if (dense_size_ < 0 ||
       L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
     return false;
   }
@@ -186,7 +187,13 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
 
 void DualActiveSetSolver::invertFactor() {
   if (!has_inverse_) {
-    invertTransposedLower(L_, L_inverse_transpose_, inverse_workspace_);
+    // L = [A 0; 0 D], D diagonal: L⁻ᵀ = [A⁻ᵀ 0; 0 D⁻¹].
+    const Eigen::Index k = dense_size_;
+    L_inverse_transpose_.setZero();
+    invertTransposedLower(L_.topLeftCorner(k, k), L_inverse_transpose_.topLeftCorner(k, k),
+                          inverse_workspace_);
+    const Eigen::Index t = L_.rows() - k;
+    L_inverse_transpose_.diagonal().tail(t) = L_.diagonal().tail(t).cwiseInverse();
     has_inverse_ = true;
   }
 }
@@ -271,7 +278,7 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
       }
     }
   }
-  if (!range_.factorHessian(problem.H, options_.regularisation, fixed_, L_)) {
+  if (!range_.factorHessian(problem.H, options_.regularisation, fixed_, L_, dense_size_)) {
     return false;
   }
   x_fixed_.setZero();

@@ -1,28 +1,13 @@
 #include "servowalk/qp/range_space_solver.hpp"
 
-#include <Eigen/Cholesky>
 #include <Eigen/Householder>
 #include <Eigen/Jacobi>
 #include <algorithm>
 
+#include "servowalk/qp/cholesky.hpp"
+
 namespace servowalk::qp {
 namespace {
-
-// X ← L⁻¹X by blocks of 32 rows, so that Eigen's triangular solves and products keep their
-// packing buffers small enough for the stack (a single solve with a 150-variable L takes
-// them from the heap).
-void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> X) {
-  constexpr Eigen::Index kBlock = 32;
-  const Eigen::Index n = L.rows();
-  for (Eigen::Index k = 0; k < n; k += kBlock) {
-    const Eigen::Index b = std::min(kBlock, n - k);
-    L.block(k, k, b, b).triangularView<Eigen::Lower>().solveInPlace(X.middleRows(k, b));
-    const Eigen::Index rest = n - k - b;
-    if (rest > 0) {
-      X.bottomRows(rest).noalias() -= L.block(k + b, k, rest, b) * X.middleRows(k, b);
-    }
-  }
-}
 
 // X = Uᵀ B for an upper triangular U (strict lower triangle zero), by 32 × 32 blocks of X
 // (as above for the stack): each block is U(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain matrix
@@ -66,7 +51,8 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
 }
 
 bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisation,
-                                     const std::vector<int>& fixed, const Eigen::MatrixXd& L_H) {
+                                     const std::vector<int>& fixed, const Eigen::MatrixXd& L_H,
+                                     Eigen::Index L_H_dense) {
   q_ = 0;
   free_.clear();
   for (int i = 0; i < n_; ++i) {
@@ -79,6 +65,7 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
   if (nf_ == 0 || free_.back() == nf_ - 1) {
     // F = {0, …, nf−1}: the Cholesky factor of H_FF is the leading block of H's.
     L = L_H.topLeftCorner(nf_, nf_);
+    dense_ = std::min<Eigen::Index>(L_H_dense, nf_);
     return true;
   }
   for (int k = 0; k < nf_; ++k) {
@@ -87,8 +74,8 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
     }
   }
   L.diagonal().array() += regularisation;
-  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>, Eigen::Lower> llt(L);
-  return llt.info() == Eigen::Success;
+  dense_ = choleskyInPlace(L);
+  return dense_ >= 0;
 }
 
 void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
@@ -115,7 +102,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     multiplyByUpperTranspose(*L_inverse_transpose, M_.leftCols(q), V_.leftCols(q));
     M_.leftCols(q) = V_.leftCols(q);
   } else {
-    solveLowerInPlace(L_.topLeftCorner(nf_, nf_), M_.topLeftCorner(nf_, q));
+    solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, M_.topLeftCorner(nf_, q));
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
   }
   const double tolerance = dependency_tolerance * dependency_tolerance;

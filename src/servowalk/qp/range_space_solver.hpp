@@ -21,11 +21,11 @@ class RangeSpaceSolver {
   [[nodiscard]] int activeCount() const { return q_; }
 
   // Factors H_FF + regularisation·I over the variables with fixed[i] == 0 (H's lower
-  // triangle read), or takes the leading block of L_H (the factor of H + regularisation·I)
-  // when F is {0, …, |F|−1}; false if it is not positive definite. Empties the set of
-  // normals.
+  // triangle read), or takes the leading block of L_H (the factor of H + regularisation·I,
+  // diagonal from row L_H_dense on) when F is {0, …, |F|−1}; false if it is not positive
+  // definite. Empties the set of normals.
   bool factorHessian(const Eigen::MatrixXd& H, double regularisation, const std::vector<int>& fixed,
-                     const Eigen::MatrixXd& L_H);
+                     const Eigen::MatrixXd& L_H, Eigen::Index L_H_dense);
   [[nodiscard]] int freeCount() const { return nf_; }
   // Writes sign·row restricted to the free variables as the j-th normal, before factor()
   // (j < q) or append() (j = activeCount()).
@@ -84,6 +84,7 @@ class RangeSpaceSolver {
   int max_operations_ = 0;
   int n_ = 0;
   int nf_ = 0;
+  Eigen::Index dense_ = 0;  // L_ (over the free variables) is diagonal from this row on
   int q_ = 0;
 };
 

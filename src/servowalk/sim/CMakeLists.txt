@@ -3,6 +3,7 @@ add_library(servowalk_sim STATIC
   state_bridge.cpp
   simulation.cpp
   foot_contacts.cpp
+  floor_clearance.cpp
   position_servo.cpp
   position_control.cpp
   torque_control.cpp

@@ -3,7 +3,9 @@
 #include <mujoco/mujoco.h>
 
 #include <stdexcept>
+#include <string>
 
+#include "servowalk/sim/floor_clearance.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
 
 namespace servowalk::sim {
@@ -16,6 +18,30 @@ FootContactSensor::FootContactSensor(const Simulation& simulation, int left_foot
   if (floor_geom_ < 0) {
     throw std::invalid_argument("FootContactSensor: the scene has no geom named 'floor'");
   }
+  const mjModel* m = simulation.mujocoModel();
+  const int robot_root = m->body_rootid[left_mj_body_];
+  for (int geom = 0; geom < m->ngeom; ++geom) {
+    const int body = m->geom_bodyid[geom];
+    if (m->body_rootid[body] != robot_root || body == left_mj_body_ || body == right_mj_body_ ||
+        m->geom_group[geom] == kVisualGeomGroup || collidesWithFloor(simulation, geom)) {
+      continue;
+    }
+    if (!hasFloorClearance(simulation, geom)) {
+      const char* name = mj_id2name(m, mjOBJ_GEOM, geom);
+      throw std::invalid_argument("FootContactSensor: geom '" +
+                                  (name != nullptr ? std::string(name) : std::to_string(geom)) +
+                                  "' does not meet the floor in MuJoCo and is not a sphere, "
+                                  "capsule, cylinder or box");
+    }
+    unmodelled_geoms_.push_back(geom);
+  }
+}
+
+// MuJoCo's filter for a geom pair: the contype of either against the conaffinity of the other.
+bool FootContactSensor::collidesWithFloor(const Simulation& simulation, int geom) const {
+  const mjModel* m = simulation.mujocoModel();
+  return (m->geom_contype[geom] & m->geom_conaffinity[floor_geom_]) != 0 ||
+         (m->geom_contype[floor_geom_] & m->geom_conaffinity[geom]) != 0;
 }
 
 FloorContacts FootContactSensor::measure(const Simulation& simulation) const {
@@ -52,6 +78,11 @@ FloorContacts FootContactSensor::measure(const Simulation& simulation) const {
     moment_terms += p_world_contact.head<2>() * f_world_on_robot.z() -
                     p_world_contact.z() * f_world_on_robot.head<2>();
     out.total_normal_force += f_world_on_robot.z();
+  }
+  for (const int geom : unmodelled_geoms_) {
+    if (floorClearance(simulation, floor_geom_, geom) <= 0.0) {
+      ++out.other_contacts;
+    }
   }
   out.zmp_valid = out.total_normal_force > kMinNormalForce;
   if (out.zmp_valid) {

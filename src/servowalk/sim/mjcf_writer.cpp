@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace servowalk::sim {
@@ -176,12 +177,29 @@ class MjcfWriter {
          << Numbers::pose(geometry.X_body_geom) << " " << shapeAttributes(geometry) << " rgba=\""
          << Numbers::join(geometry.rgba) << "\"";
     if (geometry.collision) {
-      out_ << " contype=\"1\" conaffinity=\"" << (options_.self_collision ? 1 : 0)
-           << "\" friction=\"" << friction() << "\"";
+      out_ << collisionBits(geometry.body) << " friction=\"" << friction() << "\"";
     } else {
-      out_ << " contype=\"0\" conaffinity=\"0\" group=\"1\"";
+      out_ << " contype=\"0\" conaffinity=\"0\" group=\"" << kVisualGeomGroup << "\"";
     }
     out_ << "/>\n";
+  }
+
+  // contype and conaffinity. The floor keeps MuJoCo's defaults (1, 1); the robot's geoms meet
+  // each other through bit 2 when self_collision is on, and the floor through bit 1 in their
+  // contype: all of them, or with kFeetOnly the feet's only.
+  std::string collisionBits(int body) const {
+    const bool floor = options_.floor_collision == FloorCollision::kAllGeoms || isFoot(body);
+    const int self = options_.self_collision ? 2 : 0;
+    return " contype=\"" + std::to_string((floor ? 1 : 0) | self) + "\" conaffinity=\"" +
+           std::to_string(self) + "\"";
+  }
+
+  bool isFoot(int body) const {
+    if (module_ == nullptr) {
+      throw std::invalid_argument("SceneOptions::floor_collision kFeetOnly needs a robot module");
+    }
+    return body == model_.frames[module_->left_foot.frame].body ||
+           body == model_.frames[module_->right_foot.frame].body;
   }
 
   static std::string shapeAttributes(const Geometry& geometry) {

@@ -9,6 +9,14 @@ namespace servowalk::sim {
 // MuJoCo's time integrators available in 2.2.2.
 enum class Integrator { kEuler, kRk4, kImplicit };
 
+// Which of the robot's collision geoms MuJoCo collides with the floor: all of them, or only the
+// feet's. A floor contact of any other geom ends a run as a fall, so its physics is never used;
+// with kFeetOnly, FootContactSensor finds those contacts from the geoms' poses instead
+// (floor_clearance.hpp), and MuJoCo's collision detection, which otherwise takes a sixth of a
+// physics step on the robot's 19 geoms, skips them. kFeetOnly needs a robot module; with
+// self_collision on, the other geoms stay in MuJoCo's collision detection (for each other).
+enum class FloorCollision { kAllGeoms, kFeetOnly };
+
 // How the generated MuJoCo scene is built.
 struct SceneOptions {
   double timestep = 0.001;  // physics step, s
@@ -17,14 +25,18 @@ struct SceneOptions {
   // so that MuJoCo's M, qfrc_bias and Jacobians are those of the bare rigid-body tree.
   bool oracle = false;
   bool self_collision = false;  // collisions between the robot's own geoms
-  int offscreen_width = 640;    // px, size of the offscreen render buffer
-  int offscreen_height = 480;   // px
-  int shadow_size = 1024;       // px, shadow map (small: llvmpipe renders it on the CPU)
+  FloorCollision floor_collision = FloorCollision::kAllGeoms;
+  int offscreen_width = 640;   // px, size of the offscreen render buffer
+  int offscreen_height = 480;  // px
+  int shadow_size = 1024;      // px, shadow map (small: llvmpipe renders it on the CPU)
   // MJCF elements of the scene's objects (for example a tagged target), added verbatim inside
   // <asset> and <worldbody> (after the robot's bodies).
   std::string extra_assets;
   std::string extra_worldbody;
 };
+
+// The MuJoCo geom group of the robot's visual geoms (its collision geoms are in group 0).
+inline constexpr int kVisualGeomGroup = 1;
 
 // Name of the floor geom in every generated scene.
 inline constexpr const char* kFloorGeomName = "floor";

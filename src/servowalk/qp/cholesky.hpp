@@ -1,0 +1,25 @@
+#pragma once
+
+#include <Eigen/Core>
+
+namespace servowalk::qp {
+
+// The size k of the leading block of a symmetric n×n matrix (its lower triangle read) beyond
+// which it is diagonal: rows k…n−1 have no off-diagonal entry. In a whole-body QP these are the
+// contact-force variables, which only the constraints couple to the accelerations.
+[[nodiscard]] Eigen::Index denseLeadingSize(const Eigen::Ref<const Eigen::MatrixXd>& H);
+
+// H = L Lᵀ in place: L overwrites H's lower triangle (the strict upper triangle is left as it
+// is). Only the leading denseLeadingSize block is factored densely (Eigen's LLT); the diagonal
+// tail's factor is its square root. Returns that size, or −1 when H is not positive definite.
+// Allocation-free.
+[[nodiscard]] Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H);
+
+// X ← L⁻¹X for a Cholesky factor from choleskyInPlace whose rows from `dense` on are diagonal,
+// by blocks of 32 rows so that Eigen's triangular solves and products keep their packing
+// buffers small enough for the stack (one solve with a 150-variable L takes them from the
+// heap).
+void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
+                       Eigen::Ref<Eigen::MatrixXd> X);
+
+}  // namespace servowalk::qp

@@ -1,0 +1,50 @@
+#include "servowalk/sim/floor_clearance.hpp"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+
+namespace servowalk::sim {
+
+namespace {
+
+using RowMajor3d = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
+
+// The geom's extent from its centre along the unit direction whose components in the geom's
+// axes are `a`.
+double support(int type, const mjtNum* size, const Eigen::Vector3d& a) {
+  switch (type) {
+    case mjGEOM_SPHERE:
+      return size[0];
+    case mjGEOM_CAPSULE:  // radius, half-length along z
+      return size[0] + size[1] * std::abs(a.z());
+    case mjGEOM_CYLINDER:  // radius, half-height: the rim's point farthest along a
+      return size[1] * std::abs(a.z()) + size[0] * std::sqrt(std::max(0.0, 1.0 - a.z() * a.z()));
+    default:  // mjGEOM_BOX, half-sizes
+      return size[0] * std::abs(a.x()) + size[1] * std::abs(a.y()) + size[2] * std::abs(a.z());
+  }
+}
+
+}  // namespace
+
+bool hasFloorClearance(const Simulation& simulation, int geom) {
+  const int type = simulation.mujocoModel()->geom_type[geom];
+  return type == mjGEOM_SPHERE || type == mjGEOM_CAPSULE || type == mjGEOM_CYLINDER ||
+         type == mjGEOM_BOX;
+}
+
+double floorClearance(const Simulation& simulation, int plane, int geom) {
+  const mjModel* m = simulation.mujocoModel();
+  const mjData* d = simulation.mujocoData();
+  const Eigen::Map<const RowMajor3d> R_world_plane(d->geom_xmat + 9 * plane);
+  const Eigen::Map<const RowMajor3d> R_world_geom(d->geom_xmat + 9 * geom);
+  const Eigen::Vector3d n_world = R_world_plane.col(2);
+  const Eigen::Vector3d p_plane_geom = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * geom) -
+                                       Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * plane);
+  const Eigen::Vector3d n_geom = R_world_geom.transpose() * n_world;
+  return n_world.dot(p_plane_geom) - support(m->geom_type[geom], m->geom_size + 3 * geom, n_geom);
+}
+
+}  // namespace servowalk::sim

@@ -1,0 +1,74 @@
+// The Cholesky factorisation that factors a trailing diagonal block as a diagonal, and the
+// lower-triangular solve that uses it, against Eigen's dense LLT and triangular solve.
+#include "servowalk/qp/cholesky.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <random>
+
+namespace servowalk::qp {
+namespace {
+
+// A symmetric positive definite n×n matrix whose rows from `dense` on are diagonal.
+Eigen::MatrixXd structuredSpd(std::mt19937& rng, int n, int dense) {
+  std::normal_distribution<double> normal;
+  Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(dense, dense, [&] { return normal(rng); });
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  H.topLeftCorner(dense, dense) = B * B.transpose();
+  H.diagonal().array() += 0.1;
+  for (int i = dense; i < n; ++i) {
+    H(i, i) = 0.5 + std::abs(normal(rng));
+  }
+  return H;
+}
+
+TEST(CholeskyTest, FindsTheDiagonalTailAndFactorsLikeEigensLlt) {
+  std::mt19937 rng(3);
+  for (const auto& [n, dense] : std::vector<std::pair<int, int>>{
+           {1, 1}, {1, 0}, {5, 0}, {5, 5}, {70, 38}, {72, 40}, {36, 36}, {150, 100}}) {
+    const Eigen::MatrixXd H = structuredSpd(rng, n, dense);
+    Eigen::MatrixXd L = H;
+    // A dense block's last row may itself be decoupled (dense 1 is then 0).
+    const Eigen::Index expected = denseLeadingSize(H);
+    EXPECT_LE(expected, dense);
+    EXPECT_GE(expected, dense - 1);
+    ASSERT_EQ(choleskyInPlace(L), expected) << n << " " << dense;
+    const Eigen::MatrixXd L_lower = L.triangularView<Eigen::Lower>();
+    EXPECT_LT((L_lower * L_lower.transpose() - H).norm(), 1e-10 * H.norm()) << n << " " << dense;
+    const Eigen::MatrixXd L_eigen = Eigen::LLT<Eigen::MatrixXd>(H).matrixL();
+    EXPECT_LT((L_lower - L_eigen).norm(), 1e-10 * L_eigen.norm()) << n << " " << dense;
+  }
+}
+
+TEST(CholeskyTest, ReportsANonPositiveDefiniteBlockOrTail) {
+  std::mt19937 rng(4);
+  Eigen::MatrixXd tail_zero = structuredSpd(rng, 10, 6);
+  tail_zero(8, 8) = 0.0;
+  EXPECT_EQ(choleskyInPlace(tail_zero), -1);
+  Eigen::MatrixXd tail_negative = structuredSpd(rng, 10, 6);
+  tail_negative(9, 9) = -1.0;
+  EXPECT_EQ(choleskyInPlace(tail_negative), -1);
+  Eigen::MatrixXd block_indefinite = structuredSpd(rng, 10, 6);
+  block_indefinite(2, 2) = -5.0;
+  EXPECT_EQ(choleskyInPlace(block_indefinite), -1);
+}
+
+TEST(CholeskyTest, SolveMatchesEigensTriangularSolve) {
+  std::mt19937 rng(5);
+  std::normal_distribution<double> normal;
+  for (const auto& [n, dense] :
+       std::vector<std::pair<int, int>>{{70, 38}, {150, 100}, {40, 40}, {33, 0}, {64, 32}}) {
+    Eigen::MatrixXd L = structuredSpd(rng, n, dense);
+    const Eigen::Index k = choleskyInPlace(L);
+    ASSERT_GE(k, 0);
+    const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 44, [&] { return normal(rng); });
+    Eigen::MatrixXd X = B;
+    solveLowerInPlace(L, k, X);
+    const Eigen::MatrixXd expected = L.triangularView<Eigen::Lower>().solve(B);
+    EXPECT_LT((X - expected).norm(), 1e-10 * expected.norm()) << n << " " << dense;
+  }
+}
+
+}  // namespace
+}  // namespace servowalk::qp
