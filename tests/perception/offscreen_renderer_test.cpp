@@ -1,11 +1,9 @@
-// Rendering with a renderer built on another thread, and at a size changed after construction.
+// Rendering at a size changed after construction.
 #include "servowalk/perception/offscreen_renderer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <future>
-#include <memory>
 #include <stdexcept>
 
 #include "perception_scene.hpp"
@@ -24,18 +22,6 @@ std::pair<int, std::size_t> difference(const std::vector<std::uint8_t>& a,
     count += d > 0 ? 1 : 0;
   }
   return {largest, count};
-}
-
-TEST(OffscreenRendererTest, ARendererBuiltOnAnotherThreadRendersTheSameFrame) {
-  testing::PerceptionScene scene;
-  auto built = std::async(std::launch::async, [&scene] {
-    return std::make_unique<OffscreenRenderer>(scene.simulation(), 640, 480);
-  });
-  OffscreenRenderer here(scene.simulation(), 640, 480);
-  const std::unique_ptr<OffscreenRenderer> there = built.get();
-  here.render(scene.simulation(), scene.cameraId());
-  there->render(scene.simulation(), scene.cameraId());
-  EXPECT_EQ(difference(here.rgb(), there->rgb()).first, 0);
 }
 
 TEST(OffscreenRendererTest, ResizedRendersLikeARendererOfThatSize) {

@@ -54,15 +54,11 @@ RunRecorder::RunRecorder(const Scenario& scenario, const model::RobotModule& mod
                          const sim::Simulation& simulation)
     : outputs_(scenario.outputs),
       video_camera_(mj_name2id(simulation.mujocoModel(), mjOBJ_CAMERA, kVideoCameraName)),
-      head_size_(module.camera.width, module.camera.height) {
+      head_size_(module.camera.width, module.camera.height),
+      renderer_(simulation, outputs_.video_width, outputs_.video_height) {
   if (video_camera_ < 0) {
     throw std::runtime_error("the scene has no camera '" + std::string(kVideoCameraName) + "'");
   }
-  // Reads the model only, which the run does not change.
-  building_ = std::async(std::launch::async, [&simulation, width = outputs_.video_width,
-                                              height = outputs_.video_height] {
-    return std::make_unique<perception::OffscreenRenderer>(simulation, width, height);
-  });
   if (!outputs_.video) {
     return;
   }
@@ -79,20 +75,12 @@ RunRecorder::RunRecorder(const Scenario& scenario, const model::RobotModule& mod
 
 RunRecorder::~RunRecorder() = default;
 
-perception::OffscreenRenderer& RunRecorder::renderer() {
-  if (!renderer_) {
-    renderer_ = building_.get();
-  }
-  return *renderer_;
-}
-
 void RunRecorder::step(double t, sim::Simulation& simulation) {
   if (!ffmpeg_ || t + 1e-9 < static_cast<double>(frames_) / outputs_.video_fps) {
     return;
   }
-  perception::OffscreenRenderer& video = renderer();
-  video.render(simulation, video_camera_);
-  std::fwrite(video.rgb().data(), 1, video.rgb().size(), ffmpeg_.get());
+  renderer_.render(simulation, video_camera_);
+  std::fwrite(renderer_.rgb().data(), 1, renderer_.rgb().size(), ffmpeg_.get());
   ++frames_;
 }
 
@@ -108,11 +96,11 @@ void RunRecorder::screenshot(sim::Simulation& simulation, perception::OffscreenR
 
 bool RunRecorder::finish(sim::Simulation& simulation, std::string& error) {
   if (outputs_.screenshots) {
-    screenshot(simulation, renderer(), video_camera_, outputs_.dir + "/screenshot_external.png");
+    screenshot(simulation, renderer_, video_camera_, outputs_.dir + "/screenshot_external.png");
     const int head = mj_name2id(simulation.mujocoModel(), mjOBJ_CAMERA, sim::kHeadCameraName);
     if (head >= 0) {
-      renderer().resize(simulation, head_size_.x(), head_size_.y());
-      screenshot(simulation, renderer(), head, outputs_.dir + "/screenshot_head.png");
+      renderer_.resize(simulation, head_size_.x(), head_size_.y());
+      screenshot(simulation, renderer_, head, outputs_.dir + "/screenshot_head.png");
     }
   }
   if (!ffmpeg_) {

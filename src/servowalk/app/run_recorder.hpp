@@ -3,7 +3,6 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <cstdio>
-#include <future>
 #include <memory>
 #include <string>
 
@@ -29,8 +28,9 @@ void addVideoCamera(const Scenario& scenario, const model::RobotModule& module,
 // Pictures of a run a person can look at (docs/scenario.md, outputs): an MP4 video from the
 // external camera (frames rendered headless and piped into Debian's ffmpeg, H.264), and at the
 // end screenshots from the external and the head camera (PNG). Renders on the CPU (OSMesa).
-// Its renderer is built on a second thread (llvmpipe compiles its pipeline then, ≈ 0.15 s) while
-// the run goes on, and waited for at the first frame.
+// One renderer (one GL context: llvmpipe compiles its pipeline, ≈ 0.15 s, for each) renders the
+// video and both screenshots. Built before the run rather than on a second thread: compiling
+// beside the simulation slowed the 25 s mission from 20 to 13 times real time.
 class RunRecorder {
  public:
   // Starts ffmpeg when a video is asked for; throws std::runtime_error naming what failed.
@@ -51,13 +51,11 @@ class RunRecorder {
   };
   static void screenshot(sim::Simulation& simulation, perception::OffscreenRenderer& renderer,
                          int camera_id, const std::string& path);
-  perception::OffscreenRenderer& renderer();
 
   Outputs outputs_;
   int video_camera_ = -1;
   Eigen::Vector2i head_size_;  // px, the head camera's image
-  std::future<std::unique_ptr<perception::OffscreenRenderer>> building_;
-  std::unique_ptr<perception::OffscreenRenderer> renderer_;
+  perception::OffscreenRenderer renderer_;
   std::unique_ptr<std::FILE, PipeCloser> ffmpeg_;
   std::int64_t frames_ = 0;
 };

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <mutex>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -13,14 +12,6 @@
 namespace servowalk::perception {
 
 namespace {
-
-// Serialises every renderer's OSMesa and MuJoCo rendering calls: MuJoCo's renderer keeps its
-// OpenGL function table in globals, which mjr_makeContext fills, so a renderer may be built on
-// one thread while another renders.
-std::mutex& glMutex() {
-  static std::mutex mutex;
-  return mutex;
-}
 
 void checkSize(const mjModel* m, int width, int height) {
   if (width <= 0 || height <= 0 || width > m->vis.global.offwidth ||
@@ -56,7 +47,6 @@ struct OffscreenRenderer::Gl {
     if (context == nullptr) {
       return;
     }
-    const std::lock_guard<std::mutex> lock(glMutex());
     OSMesaMakeCurrent(context, window.data(), GL_UNSIGNED_BYTE, width, height);
     if (made_context) {
       mjr_freeContext(&render_context);
@@ -78,7 +68,6 @@ OffscreenRenderer::OffscreenRenderer(const sim::Simulation& simulation, int widt
     : gl_(std::make_unique<Gl>()), width_(width), height_(height) {
   const mjModel* m = simulation.mujocoModel();
   checkSize(m, width, height);
-  const std::lock_guard<std::mutex> lock(glMutex());
   // A compatibility profile: MuJoCo 2.2's renderer uses the fixed-function pipeline.
   const int attributes[] = {OSMESA_FORMAT,
                             OSMESA_RGBA,
@@ -115,8 +104,6 @@ OffscreenRenderer::OffscreenRenderer(const sim::Simulation& simulation, int widt
   gl_->scene.flags[mjRND_REFLECTION] = 0;
   gl_->scene.flags[mjRND_SKYBOX] = 0;
   gl_->camera.type = mjCAMERA_FIXED;
-  // Current in no thread, so that any thread may render with it.
-  OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
   allocateImages();
 }
 
@@ -139,7 +126,6 @@ void OffscreenRenderer::allocateImages() {
 OffscreenRenderer::~OffscreenRenderer() = default;
 
 void OffscreenRenderer::render(sim::Simulation& simulation, int camera_id) {
-  const std::lock_guard<std::mutex> lock(glMutex());
   gl_->makeCurrent();
   gl_->camera.fixedcamid = camera_id;
   const mjrRect viewport = {0, 0, width_, height_};

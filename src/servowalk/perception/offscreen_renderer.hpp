@@ -15,9 +15,7 @@ namespace servowalk::perception {
 // offscreen buffer (the scene's <visual><global offwidth/offheight>, at least width x height)
 // holds the frame, rendered into its bottom-left width x height viewport without shadows,
 // reflections or skybox. Each renderer owns its GL context and makes it current to render, so
-// several may coexist, in one thread or several: a renderer built on one thread may render on
-// another (its construction leaves its context current nowhere), and all renderers' GL calls
-// are serialised. One renderer must not be used from two threads at once.
+// several may coexist in one thread. Not thread-safe.
 class OffscreenRenderer {
  public:
   // Throws std::runtime_error when OSMesa cannot create the context or the scene's offscreen
