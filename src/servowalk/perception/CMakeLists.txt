@@ -1,7 +1,8 @@
 # Perception backends: ground truth from the simulator, and the head camera rendered headless
 # (OSMesa) with an AprilTag detector. OSMesa only: never link libGL (glvnd) into the same binary,
-# MuJoCo would then resolve its GL functions through GLX (design.md §7).
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# MuJoCo would then resolve its GL functions through GLX (design.md §7). OSMesa is opened at
+# run time by the first renderer (offscreen_renderer.cpp): only its header is needed here.
+pkg_check_modules(OSMESA REQUIRED osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 find_path(APRILTAG_INCLUDE_DIR apriltag/apriltag.h REQUIRED)
 find_library(APRILTAG_LIBRARY apriltag REQUIRED)
@@ -17,7 +18,8 @@ add_library(servowalk_perception STATIC
   image_perception.cpp
 )
 target_include_directories(servowalk_perception PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_include_directories(servowalk_perception SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR})
+target_include_directories(servowalk_perception SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR}
+                                                                ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(servowalk_perception
   PUBLIC servowalk_sim servowalk_vision mujoco::mujoco
-  PRIVATE PkgConfig::OSMESA PkgConfig::LIBPNG ${APRILTAG_LIBRARY})
+  PRIVATE PkgConfig::LIBPNG ${APRILTAG_LIBRARY} ${CMAKE_DL_LIBS})

@@ -1,6 +1,7 @@
 #include "servowalk/perception/offscreen_renderer.hpp"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <mujoco/mujoco.h>
 
 #include <cmath>
@@ -12,6 +13,42 @@
 namespace servowalk::perception {
 
 namespace {
+
+// Debian's libosmesa6, opened by the first renderer rather than linked: loading it and the
+// LLVM it pulls in takes 70 ms at every start, which runs that never render (ground-truth
+// perception without pictures) need not pay. RTLD_GLOBAL, so that MuJoCo's renderer finds
+// OSMesa's GL entry points as it does when OSMesa is linked.
+constexpr const char* kOsMesaLibrary = "libOSMesa.so.8";
+
+struct OsMesa {
+  decltype(&OSMesaCreateContextAttribs) create_context = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+};
+
+template <typename Function>
+Function symbol(void* library, const char* name) {
+  void* address = dlsym(library, name);
+  if (address == nullptr) {
+    throw std::runtime_error(std::string(kOsMesaLibrary) + " has no " + name);
+  }
+  return reinterpret_cast<Function>(address);
+}
+
+// Throws std::runtime_error naming the library when it cannot be loaded.
+const OsMesa& osMesa() {
+  static const OsMesa api = [] {
+    void* library = dlopen(kOsMesaLibrary, RTLD_NOW | RTLD_GLOBAL);
+    if (library == nullptr) {
+      throw std::runtime_error(std::string("cannot load ") + kOsMesaLibrary + ": " + dlerror());
+    }
+    return OsMesa{
+        symbol<decltype(&OSMesaCreateContextAttribs)>(library, "OSMesaCreateContextAttribs"),
+        symbol<decltype(&OSMesaMakeCurrent)>(library, "OSMesaMakeCurrent"),
+        symbol<decltype(&OSMesaDestroyContext)>(library, "OSMesaDestroyContext")};
+  }();
+  return api;
+}
 
 void checkSize(const mjModel* m, int width, int height) {
   if (width <= 0 || height <= 0 || width > m->vis.global.offwidth ||
@@ -47,18 +84,18 @@ struct OffscreenRenderer::Gl {
     if (context == nullptr) {
       return;
     }
-    OSMesaMakeCurrent(context, window.data(), GL_UNSIGNED_BYTE, width, height);
+    osMesa().make_current(context, window.data(), GL_UNSIGNED_BYTE, width, height);
     if (made_context) {
       mjr_freeContext(&render_context);
     }
     if (made_scene) {
       mjv_freeScene(&scene);
     }
-    OSMesaDestroyContext(context);
+    osMesa().destroy_context(context);
   }
 
   void makeCurrent() {
-    if (OSMesaMakeCurrent(context, window.data(), GL_UNSIGNED_BYTE, width, height) == 0) {
+    if (osMesa().make_current(context, window.data(), GL_UNSIGNED_BYTE, width, height) == 0) {
       throw std::runtime_error("OSMesaMakeCurrent failed");
     }
   }
@@ -78,7 +115,7 @@ OffscreenRenderer::OffscreenRenderer(const sim::Simulation& simulation, int widt
                             OSMESA_PROFILE,
                             OSMESA_COMPAT_PROFILE,
                             0};
-  gl_->context = OSMesaCreateContextAttribs(attributes, nullptr);
+  gl_->context = osMesa().create_context(attributes, nullptr);
   if (gl_->context == nullptr) {
     throw std::runtime_error("OSMesa could not create a compatibility-profile context");
   }
