@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 namespace servowalk::sim {
 
@@ -38,13 +39,15 @@ bool hasFloorClearance(const Simulation& simulation, int geom) {
 double floorClearance(const Simulation& simulation, int plane, int geom) {
   const mjModel* m = simulation.mujocoModel();
   const mjData* d = simulation.mujocoData();
-  const Eigen::Map<const RowMajor3d> R_world_plane(d->geom_xmat + 9 * plane);
-  const Eigen::Map<const RowMajor3d> R_world_geom(d->geom_xmat + 9 * geom);
+  const auto p = static_cast<std::ptrdiff_t>(plane);
+  const auto g = static_cast<std::ptrdiff_t>(geom);
+  const Eigen::Map<const RowMajor3d> R_world_plane(d->geom_xmat + 9 * p);
+  const Eigen::Map<const RowMajor3d> R_world_geom(d->geom_xmat + 9 * g);
   const Eigen::Vector3d n_world = R_world_plane.col(2);
-  const Eigen::Vector3d p_plane_geom = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * geom) -
-                                       Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * plane);
+  const Eigen::Vector3d p_plane_geom = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g) -
+                                       Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * p);
   const Eigen::Vector3d n_geom = R_world_geom.transpose() * n_world;
-  return n_world.dot(p_plane_geom) - support(m->geom_type[geom], m->geom_size + 3 * geom, n_geom);
+  return n_world.dot(p_plane_geom) - support(m->geom_type[geom], m->geom_size + 3 * g, n_geom);
 }
 
 }  // namespace servowalk::sim
