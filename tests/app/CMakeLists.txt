@@ -12,3 +12,6 @@ servowalk_add_test(app_campaign_test SOURCES campaign_test.cpp
   LIBS servowalk_app servowalk_test_files)
 target_compile_definitions(app_campaign_test PRIVATE SERVOWALK_BINARY="$<TARGET_FILE:servowalk>")
 add_dependencies(app_campaign_test servowalk)
+
+servowalk_add_test(app_loop_allocation_test SOURCES loop_allocation_test.cpp
+  LIBS servowalk_app servowalk_test_support servowalk_test_files)

@@ -1,0 +1,49 @@
+// The whole control loop of a run allocates nothing once warmed up: the mission with
+// ground-truth perception (perception, tracker, coupling, walking pattern generator and MPC,
+// controller, physics, contact sensing, metrics and the log's row), counted on the loop's
+// thread between two instants of the run through its progress callback. (With the image
+// backend the loop allocates: AprilTag's detector, about 17 000 allocations a frame.)
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "allocation_counter.hpp"
+#include "scratch_directory.hpp"
+#include "servowalk/app/run_log.hpp"
+#include "servowalk/app/scenario.hpp"
+#include "servowalk/app/scenario_runner.hpp"
+
+namespace servowalk::app {
+namespace {
+
+TEST(ControlLoop, AllocatesNothingWhileTheMissionWalksAndReaches) {
+  const servowalk::testing::ScratchDirectory scratch("servowalk_loop_allocation", "mission");
+  Scenario scenario = loadScenario(std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/mission.yaml",
+                                   {"perception.backend=ground_truth", "outputs.progress=false",
+                                    "outputs.video=false", "outputs.screenshots=false"});
+  scenario.outputs.dir = scratch.path().string();
+  ScenarioRunner runner(scenario);
+  RunLog log((scratch.path() / "log.csv").string(), runner.module().model, runner.logColumns());
+  // From 1 s (walking has not started, the first MPC solves and captures are done) to the
+  // last tick, which the callback sees before the run's summary is built.
+  constexpr double kFrom = 1.0;
+  const double until = scenario.duration - 2.0 * scenario.control_period;
+  std::optional<servowalk::testing::AllocationCounter> counter;
+  std::size_t allocations = 0;
+  const RunSummary summary = runner.run(&log, [&](double t) {
+    if (!counter && t >= kFrom) {
+      counter.emplace();
+    }
+    if (counter && t <= until) {
+      allocations = counter->count();
+    }
+  });
+  ASSERT_TRUE(summary.success);
+  ASSERT_GT(summary.walk->steps, 10);  // it walked in the counted window
+  EXPECT_EQ(allocations, 0U);
+}
+
+}  // namespace
+}  // namespace servowalk::app
