@@ -15,23 +15,37 @@
 namespace servowalk::sim {
 namespace {
 
+// A robot module's robot set in half-sitting on the floor of a scene built with `options`,
+// with its servos and its floor-contact sensor.
+struct StandingScene {
+  explicit StandingScene(const std::string& module_file, const SceneOptions& options = {})
+      : module(model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/" + module_file)),
+        simulation(writeSceneMjcf(module, options), "scene"),
+        control(module),
+        q0(halfSittingOnFloor(module)),
+        sensor(simulation, module.model.frames[module.left_foot.frame].body,
+               module.model.frames[module.right_foot.frame].body) {
+    simulation.setState(q0, Eigen::VectorXd::Zero(module.model.nv));
+  }
+
+  model::RobotModule module;
+  Simulation simulation;
+  PositionControl control;
+  Eigen::VectorXd q0;
+  FootContactSensor sensor;
+};
+
 class StandingContactTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(StandingContactTest, FloorCarriesTheWeightWithTheZmpUnderTheCom) {
-  const model::RobotModule module =
-      model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/" + GetParam());
-  const model::Model& model = module.model;
-  Simulation simulation(writeSceneMjcf(module, {}), "scene");
-  PositionControl control(module);
-  const Eigen::VectorXd q0 = halfSittingOnFloor(module);
-  simulation.setState(q0, Eigen::VectorXd::Zero(model.nv));
-  const FootContactSensor sensor(simulation, model.frames[module.left_foot.frame].body,
-                                 model.frames[module.right_foot.frame].body);
+  StandingScene scene(GetParam());
+  const model::Model& model = scene.module.model;
   const int n = model.njoints();
-  const HoldResult held = control.hold(simulation, q0.tail(n), Eigen::VectorXd::Zero(n), 1000);
+  const HoldResult held =
+      scene.control.hold(scene.simulation, scene.q0.tail(n), Eigen::VectorXd::Zero(n), 1000);
   ASSERT_EQ(held.status, StepStatus::kOk);  // 1 s
   EXPECT_LT(held.max_torque_ratio, 1.0);
-  const FloorContacts contacts = sensor.measure(simulation);
+  const FloorContacts contacts = scene.sensor.measure(scene.simulation);
   const double weight = model.totalMass() * -model.gravity.z();
   // Standing still: the vertical force balances the weight up to the robot's residual sway.
   EXPECT_NEAR(contacts.total_normal_force, weight, 0.02 * weight);
@@ -40,7 +54,7 @@ TEST_P(StandingContactTest, FloorCarriesTheWeightWithTheZmpUnderTheCom) {
   EXPECT_EQ(contacts.other_contacts, 0);
   ASSERT_TRUE(contacts.zmp_valid);
   Eigen::VectorXd q(model.nq), v(model.nv);
-  simulation.state(q, v);
+  scene.simulation.state(q, v);
   model::Data data(model);
   model::forwardKinematics(model, data, q, v);
   model::centerOfMass(model, data);
@@ -49,30 +63,28 @@ TEST_P(StandingContactTest, FloorCarriesTheWeightWithTheZmpUnderTheCom) {
 }
 
 // The simulator's side of a tick (state read, servo torques, physics step, contact sensing)
-// runs inside the control loop, so it must not allocate once built.
+// runs inside the control loop, so it must not allocate once built, whichever geoms meet the
+// floor in MuJoCo.
 TEST(SimulationLoopTest, HoldingTargetsAndSensingContactsDoNotAllocate) {
-  const model::RobotModule module =
-      model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  const model::Model& model = module.model;
-  Simulation simulation(writeSceneMjcf(module, {}), "scene");
-  PositionControl control(module);
-  const Eigen::VectorXd q0 = halfSittingOnFloor(module);
-  simulation.setState(q0, Eigen::VectorXd::Zero(model.nv));
-  const FootContactSensor sensor(simulation, model.frames[module.left_foot.frame].body,
-                                 model.frames[module.right_foot.frame].body);
-  const int n = model.njoints();
-  const Eigen::VectorXd v_ref = Eigen::VectorXd::Zero(n);
-  const Eigen::VectorXd q_ref = q0.tail(n);
-  Eigen::VectorXd q(model.nq), v(model.nv);
-  double total_normal_force = 0.0;
-  const testing::AllocationCounter allocations;
-  for (int tick = 0; tick < 20; ++tick) {
-    simulation.state(q, v);
-    (void)control.hold(simulation, q_ref, v_ref, 5);
-    total_normal_force += sensor.measure(simulation).total_normal_force;
+  for (const FloorCollision collision : {FloorCollision::kAllGeoms, FloorCollision::kFeetOnly}) {
+    SceneOptions options;
+    options.floor_collision = collision;
+    StandingScene scene("robots/hrp4like/module.yaml", options);
+    const model::Model& model = scene.module.model;
+    const int n = model.njoints();
+    const Eigen::VectorXd v_ref = Eigen::VectorXd::Zero(n);
+    const Eigen::VectorXd q_ref = scene.q0.tail(n);
+    Eigen::VectorXd q(model.nq), v(model.nv);
+    double total_normal_force = 0.0;
+    const testing::AllocationCounter allocations;
+    for (int tick = 0; tick < 20; ++tick) {
+      scene.simulation.state(q, v);
+      (void)scene.control.hold(scene.simulation, q_ref, v_ref, 5);
+      total_normal_force += scene.sensor.measure(scene.simulation).total_normal_force;
+    }
+    EXPECT_EQ(allocations.count(), 0U);
+    EXPECT_GT(total_normal_force, 0.0);
   }
-  EXPECT_EQ(allocations.count(), 0U);
-  EXPECT_GT(total_normal_force, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, StandingContactTest,
