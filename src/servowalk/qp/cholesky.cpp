@@ -6,11 +6,19 @@
 namespace servowalk::qp {
 
 Eigen::Index denseLeadingSize(const Eigen::Ref<const Eigen::MatrixXd>& H) {
-  Eigen::Index k = H.rows();
-  while (k > 0 && (H.row(k - 1).head(k - 1).array() == 0.0).all()) {
-    --k;
+  // 1 + the last row with an entry left of its diagonal, found column by column from the
+  // bottom (contiguous in memory), each column's scan stopping at that row.
+  const Eigen::Index n = H.rows();
+  Eigen::Index last = -1;
+  for (Eigen::Index j = 0; j + 1 < n; ++j) {
+    for (Eigen::Index i = n - 1; i > std::max(j, last); --i) {
+      if (H(i, j) != 0.0) {
+        last = i;
+        break;
+      }
+    }
   }
-  return k;
+  return last + 1;
 }
 
 Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H) {
