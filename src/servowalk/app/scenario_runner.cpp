@@ -189,6 +189,7 @@ class ControlLoop {
   ControlLoop(const Scenario& scenario, const model::RobotModule& module,
               sim::Simulation& simulation, int ticks)
       : scenario_(scenario),
+        torque_mode_(scenario.controller.mode == wbc::ControlMode::kTorque),
         module_(module),
         simulation_(simulation),
         controller_(module, freeHands(scenario.controller)),
@@ -241,14 +242,13 @@ class ControlLoop {
     updateMeasuredModel();
     // The state the controller's QP solves at: its integrated one in position mode, the
     // measured one in torque mode. The walk and the visual tasks work in its world.
-    const bool torque_mode = scenario_.mode == "torque";
-    if ((visual_ || walk_) && !torque_mode) {
+    if ((visual_ || walk_) && !torque_mode_) {
       model::forwardKinematics(module_.model, integrated_data_,
                                controller_.integratedConfiguration(),
                                controller_.integratedVelocity());
       model::centerOfMass(module_.model, integrated_data_);
     }
-    const model::Data& solved_data = torque_mode ? data_ : integrated_data_;
+    const model::Data& solved_data = torque_mode_ ? data_ : integrated_data_;
     plan_.apply(controller_, time);
     if (visual_) {
       visual_->update(time, simulation_, solved_data);
@@ -278,7 +278,7 @@ class ControlLoop {
     if (log != nullptr) {
       fillExtra(command, tick_us);
       const Eigen::VectorXd& tau =
-          scenario_.mode == "torque" ? torque_.appliedTorque() : position_.firstStepTorque();
+          torque_mode_ ? torque_.appliedTorque() : position_.firstStepTorque();
       log->write(
           {time, measured_.q, measured_.v, tau, data_.p_world_com, contacts, last_margin_, extra_});
     }
@@ -404,7 +404,7 @@ class ControlLoop {
 
   sim::HoldResult hold(const wbc::Command& command) {
     const int steps = scenario_.stepsPerTick();
-    if (scenario_.mode == "torque") {
+    if (torque_mode_) {
       return torque_.hold(simulation_, command.tau, steps);
     }
     if (scenario_.feedforward_torque) {
@@ -576,6 +576,7 @@ class ControlLoop {
   }
 
   const Scenario& scenario_;
+  const bool torque_mode_;  // else position mode
   const model::RobotModule& module_;
   sim::Simulation& simulation_;
   wbc::WholeBodyController controller_;
@@ -619,7 +620,7 @@ ScenarioRunner::ScenarioRunner(const Scenario& scenario)
       module_(loadModule(scenario)),
       scene_mjcf_(sim::writeSceneMjcf(module_, sceneOptions(scenario, module_))),
       simulation_(scene_mjcf_, "MuJoCo scene generated from " + module_.file) {
-  if (scenario.mode == "position") {
+  if (scenario.controller.mode == wbc::ControlMode::kPosition) {
     checkPdStability();
   }
 }

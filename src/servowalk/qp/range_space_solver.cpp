@@ -9,9 +9,10 @@
 namespace servowalk::qp {
 namespace {
 
-// X = Uᵀ B for an upper triangular U (strict lower triangle zero), by 32 × 32 blocks of X
-// (as above for the stack): each block is U(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain matrix
-// product, about twice as fast here as the triangular solve with L.
+// X = Uᵀ B for an upper triangular U (strict lower triangle zero), by 32 × 32 blocks of X (so
+// that Eigen's packing buffers stay on the stack, as in solveLowerInPlace): each block is
+// U(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain matrix product, about twice as fast here as the
+// triangular solve with L.
 void multiplyByUpperTranspose(const Eigen::MatrixXd& U, const Eigen::Ref<const Eigen::MatrixXd>& B,
                               Eigen::Ref<Eigen::MatrixXd> X) {
   constexpr Eigen::Index kBlock = 32;
