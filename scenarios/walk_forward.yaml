@@ -37,6 +37,11 @@ tasks:
     # support put the controller's own ZMP on the toe); 0.04 leaves 8 mm of margin.
     zmp_margin_x: 0.04
     zmp_margin_y: 0.02                  # m, across
+    # β, the MPC's ZMP centring on the footsteps (Herdt 2010; design.md's 1e-6 is the default).
+    # At 1e-6 the plan puts the ZMP on its margins' edge (40-44 mm across from the sole centre)
+    # and the servos' compliance takes the simulator's ZMP to 0-8 mm of the sole's edge; at 10
+    # it stays 17 mm from the centre and every walk keeps 13-39 mm (docs/scenario.md, Walking).
+    zmp_weight: 10.0
     com_feedback: model                 # model | measured | none
 criteria:
   min_zmp_margin: 0.0                   # m

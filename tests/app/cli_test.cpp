@@ -277,11 +277,13 @@ TEST_F(WalkCliTest, WalksThroughAReferenceThatChangesEveryTwoSeconds) {
 }
 
 // Issue 6, demo 5: scenarios/walk_push.yaml, a 30 N lateral push of 0.1 s while walking at
-// 0.2 m/s. Asserted: no fall, no QP or MPC failure, the walk goes on at the reference
-// velocity after the push (within 10 %), slip below 1 cm, the CoM centred at the end. The ZMP
-// reaches the sole's edge during the push (docs/scenario.md, Walking): not asserted.
+// 0.2 m/s. Asserted: no fall, no QP or MPC failure, the ZMP inside the soles throughout (the
+// push too: 13 mm with the scenario's ZMP centring, on the sole's edge without it), the walk
+// goes on at the reference velocity after the push (within 10 %), slip below 1 cm, the CoM
+// centred at the end.
 TEST_F(WalkCliTest, RecoversFromALateralPushAndKeepsWalking) {
   const std::string summary = runWalk("walk_push.yaml", 15.0);
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
   const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
   ASSERT_EQ(velocity.size(), 3U) << summary;
   EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
@@ -300,13 +302,14 @@ TEST_F(WalkCliTest, WalksAndTurnsInTorqueMode) {
   EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(2), 0.3, 0.03) << summary;
 }
 
-// A push to the right at 3.7 s, early in the single support on the left foot, tips the robot
-// over that sole's inner edge. Open loop the plan never sees it and the robot falls; with
-// re-anchoring (tasks.walk.reanchor_dcm_error, on by default) the model takes the measured
-// base once the DCMs part by 2.5 cm, the plan steps to catch the robot, and the walk goes on.
+// A 60 N push to the right at 3.7 s, early in the single support on the left foot, tips the
+// robot over that sole's inner edge (the servos ride out 50 N there). Open loop the plan never
+// sees it and the robot falls; with re-anchoring (tasks.walk.reanchor_dcm_error, on by
+// default) the model takes the measured base once the DCMs part by 2.5 cm, the plan steps to
+// catch the robot, and the walk goes on.
 TEST_F(WalkCliTest, ReanchorsTheModelAfterAPushItCouldNotRideOut) {
   const std::string push =
-      " --set tasks.walk.push.start=3.7 --set \"tasks.walk.push.force=[0,-30,0]\"";
+      " --set tasks.walk.push.start=3.7 --set \"tasks.walk.push.force=[0,-60,0]\"";
   ASSERT_EQ(run("'" + kSourceDir + "/scenarios/walk_push.yaml' --set outputs.progress=false" +
                 push + " --set tasks.walk.reanchor_dcm_error=0")
                 .exit_code,
