@@ -97,6 +97,12 @@ TEST(ScenarioTest, ShippedWalkLoadsItsSegmentsAndPatternSettings) {
   EXPECT_DOUBLE_EQ(walk.step_time, 0.8);
   EXPECT_FALSE(walk.com_height.has_value());  // the half-sitting CoM's height
   EXPECT_FALSE(walk.push.has_value());
+  EXPECT_FALSE(walk.reachable.has_value());  // WalkingMpcSettings's
+  const Scenario wide = loadScenario(
+      file, {"tasks.walk.reachable=[[-0.2, 0.16], [0.25, 0.16], [0.25, 0.3], [0.05, 0.36], "
+             "[-0.2, 0.32]]"});
+  ASSERT_TRUE(wide.tasks.walk->reachable.has_value());
+  EXPECT_DOUBLE_EQ((*wide.tasks.walk->reachable)[3].y(), 0.36);
 }
 
 // Each bad walk key names itself, and the step timing is checked against the control period
@@ -117,6 +123,18 @@ TEST(ScenarioTest, BadWalkValuesNameTheirKey) {
        "tasks.walk.segments"},
       {"tasks.walk.push={force: [0, 30, 0], start: 3}", "tasks.walk.push"},
       {"tasks.walk.stepheight=0.04", "tasks.walk.stepheight"},
+      {"tasks.walk.reachable=[[0, 0.16], [0.2, 0.16], [0.2, 0.3], [-0.2, 0.3]]",
+       "tasks.walk.reachable"},
+      {"tasks.walk.reachable=[[0, 0.16], [0.2, 0.16], [0.2], [0, 0.3], [-0.2, 0.3]]",
+       "tasks.walk.reachable"},
+      {"tasks.walk.reachable=[[-0.2, 0.28], [0.05, 0.32], [0.25, 0.26], [0.25, 0.16], [-0.2, "
+       "0.16]]",
+       "tasks.walk.reachable"},  // clockwise
+      {"tasks.walk.reachable=[[-0.2, 0.16], [0.25, 0.16], [0.25, 0.26], [0.05, 0.32], [-0.2, "
+       "-0.1]]",
+       "tasks.walk.reachable"},  // right of the support foot
+      {"tasks.walk.reachable=[[-0.2, 0.16], [0.25, 0.16], [0.0, 0.2], [0.05, 0.32], [-0.2, 0.28]]",
+       "tasks.walk.reachable"},  // not convex
       {"tasks.com_sway={amplitude: 0.01, frequency: 1, axis: y, duration: 2}", "tasks.walk"},
   };
   for (const auto& [assignment, where] : cases) {

@@ -155,6 +155,31 @@ bool isMultiple(double value, double period) {
   return ratio > 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-6;
 }
 
+// tasks.walk.reachable: five vertices [x, y] (m) of a convex, counter-clockwise pentagon on
+// the left of the support foot (y > 0).
+std::array<Eigen::Vector2d, 5> readReachable(const config::YamlReader& walk) {
+  const std::vector<config::YamlReader> vertices = walk.child("reachable").elements();
+  std::array<Eigen::Vector2d, 5> out;
+  if (vertices.size() != out.size()) {
+    walk.fail("reachable", "must list 5 vertices [x, y]");
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::vector<config::YamlReader> xy = vertices[i].elements();
+    if (xy.size() != 2) {
+      walk.fail("reachable", "vertex " + std::to_string(i + 1) + " must be [x, y]");
+    }
+    out[i] = {xy[0].asNumber(-1.0, 1.0), xy[1].asNumber(1e-3, 1.0)};
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Eigen::Vector2d edge = out[(i + 1) % out.size()] - out[i];
+    const Eigen::Vector2d next = out[(i + 2) % out.size()] - out[(i + 1) % out.size()];
+    if (edge.x() * next.y() - edge.y() * next.x() <= 0.0) {
+      walk.fail("reachable", "must be a convex pentagon, its vertices counter-clockwise");
+    }
+  }
+  return out;
+}
+
 Walk readWalk(const config::YamlReader& walk) {
   Walk out;
   out.start = walk.numberOr("start", out.start, 0.0, 3600.0);
@@ -196,6 +221,9 @@ Walk readWalk(const config::YamlReader& walk) {
                             : out.velocity_window;
   out.zmp_weight = walk.numberOr("zmp_weight", out.zmp_weight, 0.0, 1e6);
   out.jerk_weight = walk.numberOr("jerk_weight", out.jerk_weight, 1e-12, 1e6);
+  if (walk.has("reachable")) {
+    out.reachable = readReachable(walk);
+  }
   out.zmp_margin_x = walk.numberOr("zmp_margin_x", out.zmp_margin_x, 0.0, 0.1);
   out.zmp_margin_y = walk.numberOr("zmp_margin_y", out.zmp_margin_y, 0.0, 0.06);
   if (walk.has("com_height")) {

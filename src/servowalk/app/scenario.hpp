@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -134,6 +135,11 @@ struct Walk {
   std::optional<double> com_height;     // m above the floor; default: the half-sitting CoM's
   std::optional<double> feet_distance;  // m, nearest lateral sole-centre distance; default:
                                         // the initial stance's
+  // The MPC's reachable region of the next sole centre (WalkingMpcSettings::reachable): a
+  // convex pentagon, counter-clockwise, for a left foot placed from a right support, in m;
+  // shifted along y so that its first vertex (the inner rear corner) lies at feet_distance.
+  // Default: WalkingMpcSettings's.
+  std::optional<std::array<Eigen::Vector2d, 5>> reachable;
   ComFeedback com_feedback = ComFeedback::kModel;
   // Re-anchoring after a disturbance: while the simulator's DCM is more than
   // reanchor_dcm_error (m, x-y) from the integrated model's (and until it is back within half

@@ -48,6 +48,9 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
   mpc.jerk_weight = walk_.jerk_weight;
   mpc.zmp_margin_x = walk_.zmp_margin_x;
   mpc.zmp_margin_y = walk_.zmp_margin_y;
+  if (walk_.reachable) {
+    mpc.reachable = *walk_.reachable;
+  }
   const Eigen::Vector2d lateral =
       Eigen::Rotation2Dd(-heading0_) * (feet[0].position - feet[1].position);
   const double distance = walk_.feet_distance.value_or(std::abs(lateral.y()));
