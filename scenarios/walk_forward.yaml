@@ -42,6 +42,9 @@ tasks:
     # and the servos' compliance takes the simulator's ZMP to 0-8 mm of the sole's edge; at 10
     # it stays 17 mm from the centre and every walk keeps 13-39 mm (docs/scenario.md, Walking).
     zmp_weight: 10.0
+    # δ, the footsteps' lateral displacement toward the reference while it moves sideways (0,
+    # Herdt 2010's cost alone, walks sideways at a fifth of 0.1 m/s; docs/scenario.md, Walking).
+    lateral_step_weight: 300.0
     com_feedback: model                 # model | measured | none
 criteria:
   min_zmp_margin: 0.0                   # m

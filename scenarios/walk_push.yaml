@@ -34,6 +34,7 @@ tasks:
     zmp_margin_x: 0.04                  # m (walk_forward.yaml says why)
     zmp_margin_y: 0.02                  # m
     zmp_weight: 10.0                    # β, ZMP centring (see walk_forward.yaml)
+    lateral_step_weight: 300.0          # δ, sideways footsteps (see walk_forward.yaml)
     com_feedback: model                 # model | measured | none
 criteria:
   min_zmp_margin: 0.0                   # m

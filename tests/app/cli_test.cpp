@@ -258,6 +258,30 @@ TEST_F(WalkCliTest, TurnsInPlaceAtTheReferenceRate) {
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
 }
 
+// Issue 6, demo 3: walking while turning (0.15 m/s, 0.2 rad/s), backward at 0.1 m/s and
+// sideways at 0.1 m/s, 6 s each on walk_forward.yaml's settings, then stopping. Asserted: the
+// mean velocity over the last 3 s within 10 % of the reference on each of its non-zero axes
+// (sideways needs the lateral step term: 0.022 m/s without it), the ZMP inside the soles, and
+// what every walk must show.
+TEST_F(WalkCliTest, WalksWhileTurningBackwardAndSidewaysAtTheReference) {
+  for (const std::string velocity : {"0.15, 0, 0.2", "-0.1, 0, 0", "0, 0.1, 0"}) {
+    const std::string summary =
+        runWalk("walk_forward.yaml", 11.0,
+                " --set duration=11 --set \"tasks.walk.segments=[{velocity: [" + velocity +
+                    "], duration: 6, measure: 3}]\"");
+    const std::vector<double> reference = jsonNumbers(summary, "reference");
+    const std::vector<double> mean = jsonNumbers(summary, "mean_velocity");
+    ASSERT_EQ(reference.size(), 3U) << summary;
+    ASSERT_EQ(mean.size(), 3U) << summary;
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      if (reference[axis] != 0.0) {
+        EXPECT_NEAR(mean[axis] / reference[axis], 1.0, 0.1) << velocity << ", axis " << axis;
+      }
+    }
+    EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << velocity << "\n" << summary;
+  }
+}
+
 // Issue 6, demo 4: scenarios/walk_mixed.yaml, a reference that changes every 2 s through
 // forward, turning, forward while turning, backward and sideways walking. Asserted: no fall,
 // no QP or MPC failure, the ZMP inside the soles, slip below 1 cm, the CoM centred at the

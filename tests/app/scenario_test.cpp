@@ -123,6 +123,7 @@ TEST(ScenarioTest, BadWalkValuesNameTheirKey) {
        "tasks.walk.segments"},
       {"tasks.walk.push={force: [0, 30, 0], start: 3}", "tasks.walk.push"},
       {"tasks.walk.stepheight=0.04", "tasks.walk.stepheight"},
+      {"tasks.walk.lateral_step_weight=-1", "tasks.walk.lateral_step_weight"},
       {"tasks.walk.reachable=[[0, 0.16], [0.2, 0.16], [0.2, 0.3], [-0.2, 0.3]]",
        "tasks.walk.reachable"},
       {"tasks.walk.reachable=[[0, 0.16], [0.2, 0.16], [0.2], [0, 0.3], [-0.2, 0.3]]",

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -162,6 +163,56 @@ TEST(WalkingMpc, WalksSidewaysBackwardAndWhileTurning) {
     ModelWalk walk({});
     walk.run(8.0, velocity);
     EXPECT_LE(walk.worstZmpExcess(), 1e-6) << velocity.transpose();
+  }
+}
+
+// Sideways at 0.1 m/s: Herdt et al. 2010's cost, tracking the velocity at every sample, avoids
+// the CoM sway that wide sideways steps need and walks at a third of the reference; the
+// lateral step term (lateral_step_weight 300, the shipped walks') within 10 %, the ZMP inside.
+TEST(WalkingMpc, LateralStepTermWalksSidewaysAtTheReference) {
+  std::array<double, 2> mean_vy{};
+  for (const int term : {0, 1}) {
+    WalkingMpcSettings settings;
+    settings.lateral_step_weight = term == 1 ? 300.0 : 0.0;
+    ModelWalk walk(settings);
+    walk.run(3.2, {0.0, 0.1, 0.0});
+    const double y0 = walk.com().y();
+    walk.run(6.4, {0.0, 0.1, 0.0});  // eight steps
+    mean_vy[term] = (walk.com().y() - y0) / 6.4;
+    EXPECT_LE(walk.worstZmpExcess(), 1e-6) << "term " << term;
+  }
+  EXPECT_LT(mean_vy[0], 0.05);
+  EXPECT_NEAR(mean_vy[1], 0.1, 0.01);
+}
+
+// With the term dominant, the next two steps land at its targets: from the right support, the
+// left foot at feet_distance + 2 vy T_step to the left, the right one at feet_distance from it.
+TEST(WalkingMpc, DominantLateralStepTermPlacesTheStepsAtItsTargets) {
+  WalkingMpcSettings settings;
+  settings.lateral_step_weight = 1e4;
+  ModelWalk walk(settings);
+  WalkingMpcInput input = walk.input();
+  input.velocity = {0.0, 0.05, 0.0};
+  ASSERT_EQ(walk.mpc().solve(input), qp::Status::kOptimal);
+  const double vy_step = 0.05 * 0.8;
+  const double tolerance = 1e-4;  // m: the other terms (β = 1e-6 on the steps) against δ = 1e4
+  EXPECT_NEAR(walk.mpc().footstep(0).position.y() - input.support.position.y(),
+              settings.feet_distance + 2.0 * vy_step, tolerance);
+  EXPECT_NEAR(walk.mpc().footstep(1).position.y() - walk.mpc().footstep(0).position.y(),
+              -settings.feet_distance, tolerance);
+}
+
+// The term only acts while the reference moves sideways: a forward walk plans the same steps.
+TEST(WalkingMpc, LateralStepTermLeavesForwardWalkingAlone) {
+  WalkingMpcSettings with_term;
+  with_term.lateral_step_weight = 300.0;
+  ModelWalk plain({});
+  ModelWalk walk(with_term);
+  plain.run(4.0, {0.2, 0.0, 0.1});
+  walk.run(4.0, {0.2, 0.0, 0.1});
+  ASSERT_EQ(plain.steps().size(), walk.steps().size());
+  for (std::size_t k = 0; k < walk.steps().size(); ++k) {
+    EXPECT_EQ(plain.steps()[k].position, walk.steps()[k].position) << "step " << k;
   }
 }
 

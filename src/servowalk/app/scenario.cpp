@@ -221,6 +221,7 @@ Walk readWalk(const config::YamlReader& walk) {
                             : out.velocity_window;
   out.zmp_weight = walk.numberOr("zmp_weight", out.zmp_weight, 0.0, 1e6);
   out.jerk_weight = walk.numberOr("jerk_weight", out.jerk_weight, 1e-12, 1e6);
+  out.lateral_step_weight = walk.numberOr("lateral_step_weight", out.lateral_step_weight, 0.0, 1e6);
   if (walk.has("reachable")) {
     out.reachable = readReachable(walk);
   }

@@ -132,6 +132,7 @@ struct Walk {
   int velocity_window = 1;  // samples averaged in the velocity term (WalkingMpcSettings)
   double zmp_weight = 1e-6;
   double jerk_weight = 1e-5;
+  double lateral_step_weight = 0.0;     // δ, sideways footsteps (WalkingMpcSettings)
   std::optional<double> com_height;     // m above the floor; default: the half-sitting CoM's
   std::optional<double> feet_distance;  // m, nearest lateral sole-centre distance; default:
                                         // the initial stance's

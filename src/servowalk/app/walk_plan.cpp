@@ -46,6 +46,7 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
   mpc.velocity_window = walk_.velocity_window;
   mpc.zmp_weight = walk_.zmp_weight;
   mpc.jerk_weight = walk_.jerk_weight;
+  mpc.lateral_step_weight = walk_.lateral_step_weight;
   mpc.zmp_margin_x = walk_.zmp_margin_x;
   mpc.zmp_margin_y = walk_.zmp_margin_y;
   if (walk_.reachable) {
@@ -54,6 +55,7 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
   const Eigen::Vector2d lateral =
       Eigen::Rotation2Dd(-heading0_) * (feet[0].position - feet[1].position);
   const double distance = walk_.feet_distance.value_or(std::abs(lateral.y()));
+  mpc.feet_distance = distance;
   const double shift = distance - mpc.reachable[0].y();
   for (Eigen::Vector2d& vertex : mpc.reachable) {
     vertex.y() += shift;

@@ -104,6 +104,41 @@ void WalkingMpc::buildCost(const WalkingMpcInput& input) {
   };
   gradient(input.com_x, ref_x_, input.support.position.x(), problem_.g.head(n_ + 2));
   gradient(input.com_y, ref_y_, input.support.position.y(), problem_.g.tail(n_ + 2));
+  addLateralStepTerm(input);
+}
+
+void WalkingMpc::addLateralStepTerm(const WalkingMpcInput& input) {
+  // Only while the reference moves sideways: forward, turning and stopping, Herdt's cost alone
+  // places the feet (at a zero reference the stop's steps must catch the CoM's momentum).
+  const double delta = settings_.lateral_step_weight;
+  if (delta <= 0.0 || input.velocity.y() == 0.0) {
+    return;
+  }
+  // Each step's displacement from the foot before it, across that step's yaw: the feet
+  // distance plus |vy| T_step on the foot's side (so that the trailing foot lands at the feet
+  // distance), shifted by vy T_step. δ/2 (u_kᵀ F − t_k)² over F = [F₀x, F₁x, F₀y, F₁y], with
+  // u₀ = n₀ on F₀ (from the fixed support f) and u₁ = n₁ on F₁ − F₀, n_k step k's lateral axis.
+  const double vy_step = input.velocity.y() * settings_.step_samples * settings_.period;
+  const double across = settings_.feet_distance + std::abs(vy_step);
+  const std::array<Eigen::Index, 4> index{n_, n_ + 1, 2 * n_ + 2, 2 * n_ + 3};
+  for (int k = 0; k < 2; ++k) {
+    const double side = sides_[k] == Side::kLeft ? 1.0 : -1.0;
+    const Eigen::Vector2d n = rotation(yaws_[k]) * Eigen::Vector2d::UnitY();
+    Eigen::Vector4d u;
+    double t = vy_step + side * across;
+    if (k == 0) {
+      u << n.x(), 0.0, n.y(), 0.0;
+      t += n.dot(input.support.position);
+    } else {
+      u << -n.x(), n.x(), -n.y(), n.y();
+    }
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        problem_.H(index[r], index[c]) += delta * u[r] * u[c];
+      }
+      problem_.g[index[r]] -= delta * u[r] * t;
+    }
+  }
 }
 
 void WalkingMpc::buildZmpConstraints(const WalkingMpcInput& input) {

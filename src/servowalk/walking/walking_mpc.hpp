@@ -21,8 +21,15 @@ struct WalkingMpcSettings {
   // (Herdt et al. 2010's cost); step_samples tracks the mean velocity over the last step (our
   // variant: a moving average of the velocity rows), which lets the CoM sway within a step.
   int velocity_window = 1;
-  double zmp_weight = 1e-6;    // β (ZMP centring on the footsteps)
-  double jerk_weight = 1e-5;   // γ
+  double zmp_weight = 1e-6;   // β (ZMP centring on the footsteps)
+  double jerk_weight = 1e-5;  // γ
+  // δ, a term on the footsteps while the reference moves sideways (ours; 0 is Herdt et al.
+  // 2010's cost, whose per-sample velocity tracking avoids the CoM sway that wide sideways
+  // steps need and plans 0.03 m/s for 0.1): each step's lateral displacement from the foot
+  // before it toward vy times the step time, at feet_distance (m, the nearest lateral distance
+  // of the sole centres) from it.
+  double lateral_step_weight = 0.0;
+  double feet_distance = 0.16;
   double foot_length = 0.224;  // m, sole along the foot's x
   double foot_width = 0.13;    // m
   double zmp_margin_x = 0.02;  // m, security margin inside the sole
@@ -78,6 +85,7 @@ class WalkingMpc {
 
  private:
   void buildCost(const WalkingMpcInput& input);
+  void addLateralStepTerm(const WalkingMpcInput& input);
   void buildZmpConstraints(const WalkingMpcInput& input);
   void buildReachability(const WalkingMpcInput& input);
   void buildBounds(const WalkingMpcInput& input);
