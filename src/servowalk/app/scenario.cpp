@@ -205,6 +205,9 @@ Walk readWalk(const config::YamlReader& walk) {
     out.push = p;
   }
   out.step_height = walk.numberOr("step_height", out.step_height, 0.0, 0.3);
+  out.stop_steps = walk.has("stop_steps") ? walk.integer("stop_steps", 1, 20) : out.stop_steps;
+  out.max_relative_yaw = walk.numberOr("max_relative_yaw", out.max_relative_yaw, 0.0, 1.5);
+  out.ending_time = walk.numberOr("ending_time", out.ending_time, 0.05, 60.0);
   out.mpc_period = walk.numberOr("mpc_period", out.mpc_period, 0.01, 1.0);
   out.step_time = walk.numberOr("step_time", out.step_time, 0.02, 10.0);
   if (!isMultiple(out.step_time, out.mpc_period) ||
@@ -222,6 +225,7 @@ Walk readWalk(const config::YamlReader& walk) {
   out.zmp_weight = walk.numberOr("zmp_weight", out.zmp_weight, 0.0, 1e6);
   out.jerk_weight = walk.numberOr("jerk_weight", out.jerk_weight, 1e-12, 1e6);
   out.lateral_step_weight = walk.numberOr("lateral_step_weight", out.lateral_step_weight, 0.0, 1e6);
+  out.freeze_time = walk.numberOr("freeze_time", out.freeze_time, 0.0, out.step_time);
   if (walk.has("reachable")) {
     out.reachable = readReachable(walk);
   }

@@ -119,10 +119,14 @@ struct Walk {
   double start = 0.5;  // s, the first segment begins here; the reference is zero before
   std::vector<WalkSegment> segments;
   std::optional<WalkPush> push;
-  double step_height = 0.05;  // m, swing apex
-  double step_time = 0.8;     // s, a step: single support, then one mpc_period of double support
-  double mpc_period = 0.1;    // s, T
-  int horizon = 16;           // N samples
+  double step_height = 0.05;      // m, swing apex
+  int stop_steps = 2;             // steps taken after the reference falls to zero
+  double max_relative_yaw = 0.4;  // rad between consecutive feet
+  double ending_time = 1.0;       // s to centre the CoM between the feet when stopping
+  double freeze_time = 0.2;       // s: the next footstep no longer moves this close to touchdown
+  double step_time = 0.8;   // s, a step: single support, then one mpc_period of double support
+  double mpc_period = 0.1;  // s, T
+  int horizon = 16;         // N samples
   // m, the MPC's security margins inside the sole along its length and its width.
   double zmp_margin_x = 0.02;
   double zmp_margin_y = 0.02;

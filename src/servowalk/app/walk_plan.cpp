@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 
 namespace servowalk::app {
 
@@ -49,6 +50,18 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
   mpc.lateral_step_weight = walk_.lateral_step_weight;
   mpc.zmp_margin_x = walk_.zmp_margin_x;
   mpc.zmp_margin_y = walk_.zmp_margin_y;
+  mpc.freeze_time = walk_.freeze_time;
+  // The MPC's sole is the controller's contact surface (the robot module's feet), the smaller
+  // of the two where they differ.
+  mpc.foot_length = std::numeric_limits<double>::infinity();
+  mpc.foot_width = std::numeric_limits<double>::infinity();
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Matrix<double, 3, 4>& corners = controller.qp().contactSurface(side).corners();
+    mpc.foot_length =
+        std::min(mpc.foot_length, corners.row(0).maxCoeff() - corners.row(0).minCoeff());
+    mpc.foot_width =
+        std::min(mpc.foot_width, corners.row(1).maxCoeff() - corners.row(1).minCoeff());
+  }
   if (walk_.reachable) {
     mpc.reachable = *walk_.reachable;
   }
@@ -61,6 +74,9 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
     vertex.y() += shift;
   }
   settings_.step_height = walk_.step_height;
+  settings_.stop_steps = walk_.stop_steps;
+  settings_.max_relative_yaw = walk_.max_relative_yaw;
+  settings_.ending_time = walk_.ending_time;
   Eigen::Vector3d p_plan = p_world_com;
   p_plan.z() = floor_z + mpc.com_height;
   generator_.emplace(settings_, feet[0], feet[1], p_plan);
