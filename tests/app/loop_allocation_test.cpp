@@ -2,12 +2,14 @@
 // ground-truth perception (perception, tracker, coupling, walking pattern generator and MPC,
 // controller, physics, contact sensing, metrics and the log's row), counted on the loop's
 // thread between two instants of the run through its progress callback. (With the image
-// backend the loop allocates: AprilTag's detector, about 17 000 allocations a frame.)
+// backend the loop's thread allocates about 440 times a frame, all inside MuJoCo's renderer
+// and the OSMesa driver; AprilTag's 17 000 a frame are on the detection worker's thread.)
 #include <gtest/gtest.h>
 
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "allocation_counter.hpp"
 #include "scratch_directory.hpp"
@@ -18,11 +20,14 @@
 namespace servowalk::app {
 namespace {
 
-TEST(ControlLoop, AllocatesNothingWhileTheMissionWalksAndReaches) {
+// The mission's allocations on the loop's thread from 1 s to its last tick, with `sets`.
+std::size_t missionLoopAllocations(const std::vector<std::string>& sets) {
   const servowalk::testing::ScratchDirectory scratch("servowalk_loop_allocation", "mission");
-  Scenario scenario = loadScenario(std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/mission.yaml",
-                                   {"perception.backend=ground_truth", "outputs.progress=false",
-                                    "outputs.video=false", "outputs.screenshots=false"});
+  std::vector<std::string> all{"outputs.progress=false", "outputs.video=false",
+                               "outputs.screenshots=false"};
+  all.insert(all.end(), sets.begin(), sets.end());
+  Scenario scenario =
+      loadScenario(std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/mission.yaml", all);
   scenario.outputs.dir = scratch.path().string();
   ScenarioRunner runner(scenario);
   RunLog log((scratch.path() / "log.csv").string(), runner.module().model, runner.logColumns());
@@ -40,9 +45,13 @@ TEST(ControlLoop, AllocatesNothingWhileTheMissionWalksAndReaches) {
       allocations = counter->count();
     }
   });
-  ASSERT_TRUE(summary.success);
-  ASSERT_GT(summary.walk->steps, 10);  // it walked in the counted window
-  EXPECT_EQ(allocations, 0U);
+  EXPECT_TRUE(summary.success);
+  EXPECT_GT(summary.walk->steps, 10);  // it walked in the counted window
+  return allocations;
+}
+
+TEST(ControlLoop, AllocatesNothingWhileTheMissionWalksAndReaches) {
+  EXPECT_EQ(missionLoopAllocations({"perception.backend=ground_truth"}), 0U);
 }
 
 }  // namespace

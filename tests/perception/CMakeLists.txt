@@ -4,3 +4,6 @@ servowalk_add_test(perception_ground_truth_test
 servowalk_add_test(perception_image_test
   SOURCES image_perception_test.cpp offscreen_renderer_test.cpp
   LIBS servowalk_perception)
+servowalk_add_test(perception_worker_test
+  SOURCES detection_worker_test.cpp
+  LIBS servowalk_perception servowalk_test_support)

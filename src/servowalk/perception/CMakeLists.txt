@@ -15,6 +15,7 @@ add_library(servowalk_perception STATIC
   ground_truth_perception.cpp
   offscreen_renderer.cpp
   tag_detector.cpp
+  detection_worker.cpp
   image_perception.cpp
 )
 target_include_directories(servowalk_perception PUBLIC ${PROJECT_SOURCE_DIR}/src)
@@ -22,4 +23,4 @@ target_include_directories(servowalk_perception SYSTEM PRIVATE ${APRILTAG_INCLUD
                                                                 ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(servowalk_perception
   PUBLIC servowalk_sim servowalk_vision mujoco::mujoco
-  PRIVATE PkgConfig::LIBPNG ${APRILTAG_LIBRARY} ${CMAKE_DL_LIBS})
+  PRIVATE PkgConfig::LIBPNG ${APRILTAG_LIBRARY} ${CMAKE_DL_LIBS} Threads::Threads)

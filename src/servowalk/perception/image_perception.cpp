@@ -38,6 +38,7 @@ ImagePerception::ImagePerception(sim::Simulation& simulation, const TaggedTarget
                 orDefault(options.height, camera.height)),
       image_camera_(renderer_.intrinsics(simulation, camera_id_)),
       detector_(target.tag_id, target.tag_size_m, options.detector),
+      worker_(detector_, image_camera_),
       schedule_(options.rate_hz, options.latency_s) {
   if (options.save_every < 0) {
     throw std::invalid_argument("image perception: save_every must be >= 0");
@@ -63,20 +64,42 @@ ImagePerception::~ImagePerception() = default;
 
 const vision::TargetObservation& ImagePerception::update(sim::Simulation& simulation) {
   const double t = simulation.time();
+  if (worker_.inFlight() && schedule_.deliveredBy(pending_.stamp, t)) {
+    schedule_.push(finishCapture());
+  }
   if (schedule_.captureDue(t)) {
-    schedule_.push(capture(simulation));
+    if (worker_.inFlight()) {
+      schedule_.push(finishCapture());
+    }
+    beginCapture(simulation);
+    if (schedule_.deliveredBy(pending_.stamp, t)) {
+      schedule_.push(finishCapture());
+    }
   }
   return schedule_.delivered(t);
 }
 
 vision::TargetObservation ImagePerception::capture(sim::Simulation& simulation) {
+  if (worker_.inFlight()) {
+    schedule_.push(finishCapture());
+  }
+  beginCapture(simulation);
+  return finishCapture();
+}
+
+void ImagePerception::beginCapture(sim::Simulation& simulation) {
   const Clock::time_point start = Clock::now();
   renderer_.render(simulation, camera_id_);
-  const double render_s = std::chrono::duration<double>(Clock::now() - start).count();
-  const TagDetection& detection = detector_.detect(renderer_.gray(), image_camera_);
+  pending_.render_s = std::chrono::duration<double>(Clock::now() - start).count();
+  pending_.stamp = simulation.time();
+  pending_.truth = truth_.observeNow(simulation);
+  worker_.submit(renderer_.gray());
+}
 
+vision::TargetObservation ImagePerception::finishCapture() {
+  const TagDetection& detection = worker_.wait();
   vision::TargetObservation observation;
-  observation.stamp = simulation.time();
+  observation.stamp = pending_.stamp;
   if (detection.found) {
     observation.normalised = image_camera_.toNormalised(detection.centre_px);
     observation.pixel = camera_.toPixel(observation.normalised);
@@ -86,20 +109,25 @@ vision::TargetObservation ImagePerception::capture(sim::Simulation& simulation) 
   }
   if (!observation.visible) {
     observation = vision::TargetObservation{};
-    observation.stamp = simulation.time();
+    observation.stamp = pending_.stamp;
   }
+  record(observation, detection, pending_.truth);
+  return observation;
+}
 
+void ImagePerception::record(const vision::TargetObservation& observation,
+                             const TagDetection& detection,
+                             const vision::TargetObservation& truth) {
   record_ = ImageFrameRecord{};
   record_.index = frames_++;
   record_.stamp = observation.stamp;
   record_.detected = observation.visible;
-  record_.render_s = render_s;
+  record_.render_s = pending_.render_s;
   record_.detect_s = detection.detect_s;
   record_.pose_s = detection.pose_s;
-  record_.total_s = std::chrono::duration<double>(Clock::now() - start).count();
+  record_.total_s = record_.render_s + record_.detect_s + record_.pose_s;
   record_.decision_margin = detection.decision_margin;
   record_.reprojection_rms_px = detection.reprojection_rms_px;
-  const vision::TargetObservation truth = truth_.observeNow(simulation);
   record_.truth_visible = truth.visible;
   ++stats_.frames;
   stats_.detections += record_.detected ? 1 : 0;
@@ -126,7 +154,6 @@ vision::TargetObservation ImagePerception::capture(sim::Simulation& simulation) 
   if (log_.is_open()) {
     logFrame();
   }
-  return observation;
 }
 
 void ImagePerception::saveFrame() {

@@ -5,6 +5,7 @@
 #include <memory>
 #include <string>
 
+#include "servowalk/perception/detection_worker.hpp"
 #include "servowalk/perception/ground_truth_perception.hpp"
 #include "servowalk/perception/observation_schedule.hpp"
 #include "servowalk/perception/offscreen_renderer.hpp"
@@ -42,7 +43,7 @@ struct ImageFrameRecord {
   double render_s = 0.0;               // wall time: render and read back, s
   double detect_s = 0.0;               // AprilTag detection and corner refinement, s
   double pose_s = 0.0;                 // pose estimation, s
-  double total_s = 0.0;                // the whole capture (the backend's compute latency), s
+  double total_s = 0.0;                // render_s + detect_s + pose_s: its compute latency, s
   double position_error_m = 0.0;       // |p_est - p_true| of the tag centre in the camera
   double orientation_error_rad = 0.0;  // angle of R_trueᵀ R_est
   double pixel_error_px = 0.0;         // |pixel_est - pixel_true|, nominal camera pixels
@@ -83,11 +84,14 @@ class ImagePerception {
   ImagePerception& operator=(const ImagePerception&) = delete;
 
   // Call once a control tick, after the physics steps: captures if one is due at the
-  // simulation's time and returns the observation delivered by then.
+  // simulation's time and returns the observation delivered by then. A capture renders on
+  // the calling thread and detects on the DetectionWorker's; the caller waits for it only
+  // when its result is due (latency_s after the capture) or the next capture is.
   const vision::TargetObservation& update(sim::Simulation& simulation);
   [[nodiscard]] const vision::TargetObservation& latest() const { return schedule_.current(); }
 
-  // One capture now, outside the schedule (tests, benchmark); recorded and logged like any.
+  // One capture now, outside the schedule (tests, benchmark), waited for; recorded and logged
+  // like any.
   vision::TargetObservation capture(sim::Simulation& simulation);
 
   [[nodiscard]] const ImageFrameRecord& lastFrame() const { return record_; }
@@ -99,6 +103,17 @@ class ImagePerception {
   [[nodiscard]] const GroundTruthPerception& groundTruth() const { return truth_; }
 
  private:
+  // A capture between its render and its detection's result.
+  struct PendingCapture {
+    double stamp = 0.0;               // simulation time of the capture, s
+    double render_s = 0.0;            // wall time of its render, s
+    vision::TargetObservation truth;  // ground truth at the capture
+  };
+
+  void beginCapture(sim::Simulation& simulation);
+  vision::TargetObservation finishCapture();
+  void record(const vision::TargetObservation& observation, const TagDetection& detection,
+              const vision::TargetObservation& truth);
   void saveFrame();
   void logFrame();
 
@@ -109,6 +124,8 @@ class ImagePerception {
   OffscreenRenderer renderer_;
   vision::PinholeCamera image_camera_;
   TagDetector detector_;
+  DetectionWorker worker_;
+  PendingCapture pending_;
   ObservationSchedule schedule_;
   ImageFrameRecord record_;
   ImagePerceptionStats stats_;

@@ -48,8 +48,12 @@ void ObservationSchedule::push(const vision::TargetObservation& observation) {
   ++count_;
 }
 
+bool ObservationSchedule::deliveredBy(double stamp, double t) const {
+  return stamp + latency_s_ <= t + kTimeTolerance_s;
+}
+
 const vision::TargetObservation& ObservationSchedule::delivered(double t) {
-  while (count_ > 0 && ring_[head_].stamp + latency_s_ <= t + kTimeTolerance_s) {
+  while (count_ > 0 && deliveredBy(ring_[head_].stamp, t)) {
     current_ = ring_[head_];
     head_ = (head_ + 1) % ring_.size();
     --count_;

@@ -21,6 +21,8 @@ class ObservationSchedule {
   [[nodiscard]] bool captureDue(double t);
   // Queues a captured observation (delivered at observation.stamp + latency).
   void push(const vision::TargetObservation& observation);
+  // True when a result captured at `stamp` (s) is delivered by time t.
+  [[nodiscard]] bool deliveredBy(double stamp, double t) const;
   // The newest observation delivered by time t; one with visible = false before the first.
   [[nodiscard]] const vision::TargetObservation& delivered(double t);
   // The last result of delivered(), without advancing time.

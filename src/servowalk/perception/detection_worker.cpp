@@ -1,0 +1,57 @@
+#include "servowalk/perception/detection_worker.hpp"
+
+#include <stdexcept>
+
+namespace servowalk::perception {
+
+DetectionWorker::DetectionWorker(TagDetector& detector, const vision::PinholeCamera& intrinsics)
+    : detector_(detector), intrinsics_(intrinsics), thread_([this] { run(); }) {}
+
+DetectionWorker::~DetectionWorker() {
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [this] { return !pending_; });
+    stop_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void DetectionWorker::submit(const GrayImage& image) {
+  if (submitted_) {
+    throw std::logic_error("DetectionWorker::submit: a detection is in flight");
+  }
+  image_.width = image.width;
+  image_.height = image.height;
+  image_.pixels.assign(image.pixels.begin(), image.pixels.end());
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = true;
+  }
+  submitted_ = true;
+  wake_.notify_all();
+}
+
+const TagDetection& DetectionWorker::wait() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  wake_.wait(lock, [this] { return !pending_; });
+  submitted_ = false;
+  return detector_.last();
+}
+
+void DetectionWorker::run() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return pending_ || stop_; });
+    if (stop_) {
+      return;
+    }
+    lock.unlock();
+    detector_.detect(image_, intrinsics_);
+    lock.lock();
+    pending_ = false;
+    wake_.notify_all();
+  }
+}
+
+}  // namespace servowalk::perception
