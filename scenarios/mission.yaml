@@ -37,8 +37,10 @@ perception:
   # half-size image, our corner refit stays at full size; min_white_black_diff 40: its
   # threshold skips the floor checker's edges (38 grey levels) around the tag. Measured on this
   # mission: the same pose accuracy (mean 0.07 mm), every frame detected, 2.6x real time
-  # instead of 1.6x.
-  image: {rate_hz: 30, latency_s: 0.0, quad_decimate: 2, min_white_black_diff: 40}
+  # instead of 1.6x. latency_s 0.034, about a frame, as a camera and its detector have: the
+  # render's drawing and the detection (10.5 ms of compute) then overlap the physics on the
+  # perception worker's thread (3.7x real time instead of 2.9x at 0, the same accuracy).
+  image: {rate_hz: 30, latency_s: 0.034, quad_decimate: 2, min_white_black_diff: 40}
   ground_truth: {rate_hz: 30, latency_s: 0.0, pixel_noise_px: 0.0}
   lost_after: 0.5                       # s without a detection: the target is lost
 tasks:

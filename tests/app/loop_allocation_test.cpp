@@ -1,9 +1,9 @@
 // The whole control loop of a run allocates nothing once warmed up: the mission with
 // ground-truth perception (perception, tracker, coupling, walking pattern generator and MPC,
 // controller, physics, contact sensing, metrics and the log's row), counted on the loop's
-// thread between two instants of the run through its progress callback. (With the image
-// backend the loop's thread allocates about 440 times a frame, all inside MuJoCo's renderer
-// and the OSMesa driver; AprilTag's 17 000 a frame are on the detection worker's thread.)
+// thread between two instants of the run through its progress callback; with ground-truth
+// and with image perception (12.3 million allocations with the render and AprilTag on the
+// loop's thread, session 4).
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -52,6 +52,12 @@ std::size_t missionLoopAllocations(const std::vector<std::string>& sets) {
 
 TEST(ControlLoop, AllocatesNothingWhileTheMissionWalksAndReaches) {
   EXPECT_EQ(missionLoopAllocations({"perception.backend=ground_truth"}), 0U);
+}
+
+// With the mission's own image perception: the render's GL drawing and AprilTag run on the
+// perception worker's thread, the scene update, the ground truth and the CSV log on the loop's.
+TEST(ControlLoop, AllocatesNothingWithImagePerception) {
+  EXPECT_EQ(missionLoopAllocations({}), 0U);
 }
 
 }  // namespace

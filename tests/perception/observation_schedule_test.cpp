@@ -48,9 +48,11 @@ TEST(ObservationScheduleTest, DeliversEachResultLatencyAfterItsCapture) {
     const vision::TargetObservation& out = schedule.delivered(t);
     if (t < latency_s - 1e-9) {
       EXPECT_FALSE(out.visible) << "t = " << t;
+      EXPECT_FALSE(schedule.hasDelivered()) << "t = " << t;
       continue;
     }
     ASSERT_TRUE(out.visible) << "t = " << t;
+    EXPECT_TRUE(schedule.hasDelivered()) << "t = " << t;
     // The newest capture at least `latency` old: age in [latency, latency + one capture gap].
     const double age = t - out.stamp;
     EXPECT_GE(age, latency_s - 1e-9) << "t = " << t;

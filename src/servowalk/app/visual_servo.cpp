@@ -106,8 +106,10 @@ void VisualServo::update(double t, sim::Simulation& simulation, const model::Dat
     pbvs_.setTarget(X_world_target, v_world_target);
   }
   setWeights(t);
-  if (!visible_at_start_) {
-    visible_at_start_ = observation_->visible;
+  const perception::ObservationSchedule& schedule =
+      ground_truth_ ? ground_truth_->schedule() : image_->schedule();
+  if (!visible_at_start_ && schedule.hasDelivered()) {
+    visible_at_start_ = observation_->visible;  // the first capture's result
   }
   ++ticks_;
   visible_ticks_ += observation_->visible ? 1 : 0;

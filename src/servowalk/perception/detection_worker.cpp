@@ -1,5 +1,6 @@
 #include "servowalk/perception/detection_worker.hpp"
 
+#include <chrono>
 #include <stdexcept>
 
 namespace servowalk::perception {
@@ -24,6 +25,19 @@ void DetectionWorker::submit(const GrayImage& image) {
   image_.width = image.width;
   image_.height = image.height;
   image_.pixels.assign(image.pixels.begin(), image.pixels.end());
+  renderer_ = nullptr;
+  start();
+}
+
+void DetectionWorker::submit(OffscreenRenderer& renderer) {
+  if (submitted_) {
+    throw std::logic_error("DetectionWorker::submit: a detection is in flight");
+  }
+  renderer_ = &renderer;
+  start();
+}
+
+void DetectionWorker::start() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     pending_ = true;
@@ -47,7 +61,13 @@ void DetectionWorker::run() {
       return;
     }
     lock.unlock();
-    detector_.detect(image_, intrinsics_);
+    draw_s_ = 0.0;
+    if (renderer_ != nullptr) {
+      const auto start = std::chrono::steady_clock::now();
+      renderer_->draw();
+      draw_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    detector_.detect(renderer_ != nullptr ? renderer_->gray() : image_, intrinsics_);
     lock.lock();
     pending_ = false;
     wake_.notify_all();

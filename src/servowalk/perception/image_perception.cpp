@@ -89,15 +89,16 @@ vision::TargetObservation ImagePerception::capture(sim::Simulation& simulation) 
 
 void ImagePerception::beginCapture(sim::Simulation& simulation) {
   const Clock::time_point start = Clock::now();
-  renderer_.render(simulation, camera_id_);
+  renderer_.updateScene(simulation, camera_id_);
   pending_.render_s = std::chrono::duration<double>(Clock::now() - start).count();
   pending_.stamp = simulation.time();
   pending_.truth = truth_.observeNow(simulation);
-  worker_.submit(renderer_.gray());
+  worker_.submit(renderer_);
 }
 
 vision::TargetObservation ImagePerception::finishCapture() {
   const TagDetection& detection = worker_.wait();
+  pending_.render_s += worker_.drawSeconds();
   vision::TargetObservation observation;
   observation.stamp = pending_.stamp;
   if (detection.found) {

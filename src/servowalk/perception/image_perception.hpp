@@ -89,6 +89,7 @@ class ImagePerception {
   // when its result is due (latency_s after the capture) or the next capture is.
   const vision::TargetObservation& update(sim::Simulation& simulation);
   [[nodiscard]] const vision::TargetObservation& latest() const { return schedule_.current(); }
+  [[nodiscard]] const ObservationSchedule& schedule() const { return schedule_; }
 
   // One capture now, outside the schedule (tests, benchmark), waited for; recorded and logged
   // like any.

@@ -55,6 +55,7 @@ bool ObservationSchedule::deliveredBy(double stamp, double t) const {
 const vision::TargetObservation& ObservationSchedule::delivered(double t) {
   while (count_ > 0 && deliveredBy(ring_[head_].stamp, t)) {
     current_ = ring_[head_];
+    has_delivered_ = true;
     head_ = (head_ + 1) % ring_.size();
     --count_;
   }

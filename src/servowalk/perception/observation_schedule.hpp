@@ -27,6 +27,9 @@ class ObservationSchedule {
   [[nodiscard]] const vision::TargetObservation& delivered(double t);
   // The last result of delivered(), without advancing time.
   [[nodiscard]] const vision::TargetObservation& current() const { return current_; }
+  // True once delivered() has delivered a capture (current() is then a result, not the
+  // placeholder).
+  [[nodiscard]] bool hasDelivered() const { return has_delivered_; }
 
   [[nodiscard]] double rateHz() const { return rate_hz_; }
   [[nodiscard]] double latency() const { return latency_s_; }  // s
@@ -43,6 +46,7 @@ class ObservationSchedule {
   std::size_t head_ = 0;
   std::size_t count_ = 0;
   vision::TargetObservation current_;
+  bool has_delivered_ = false;
 };
 
 }  // namespace servowalk::perception

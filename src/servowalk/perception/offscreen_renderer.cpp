@@ -163,11 +163,19 @@ void OffscreenRenderer::allocateImages() {
 OffscreenRenderer::~OffscreenRenderer() = default;
 
 void OffscreenRenderer::render(sim::Simulation& simulation, int camera_id) {
-  gl_->makeCurrent();
+  updateScene(simulation, camera_id);
+  draw();
+}
+
+void OffscreenRenderer::updateScene(sim::Simulation& simulation, int camera_id) {
   gl_->camera.fixedcamid = camera_id;
-  const mjrRect viewport = {0, 0, width_, height_};
   mjv_updateScene(simulation.mujocoModel(), simulation.mujocoData(), &gl_->option, nullptr,
                   &gl_->camera, mjCAT_ALL, &gl_->scene);
+}
+
+void OffscreenRenderer::draw() {
+  gl_->makeCurrent();
+  const mjrRect viewport = {0, 0, width_, height_};
   mjr_render(viewport, &gl_->scene, &gl_->render_context);
   mjr_readPixels(bottom_up_.data(), nullptr, viewport, &gl_->render_context);
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 3;

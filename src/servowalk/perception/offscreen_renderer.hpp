@@ -14,8 +14,8 @@ namespace servowalk::perception {
 // design.md §7: a compatibility-profile OSMesa context, then mjr_makeContext; MuJoCo's
 // offscreen buffer (the scene's <visual><global offwidth/offheight>, at least width x height)
 // holds the frame, rendered into its bottom-left width x height viewport without shadows,
-// reflections or skybox. Each renderer owns its GL context and makes it current to render, so
-// several may coexist in one thread. Not thread-safe.
+// reflections or skybox. Each renderer owns its GL context and makes it current to draw, so
+// several may coexist in one thread, or be drawn on different threads. Not thread-safe.
 class OffscreenRenderer {
  public:
   // Throws std::runtime_error when OSMesa cannot create the context or the scene's offscreen
@@ -30,8 +30,15 @@ class OffscreenRenderer {
   void resize(const sim::Simulation& simulation, int width, int height);
 
   // Renders MuJoCo camera `camera_id` as the simulator's current data shows it (the poses of
-  // the last mj_step or mj_forward), into rgb() and gray(), rows top-down.
+  // the last mj_step or mj_forward), into rgb() and gray(), rows top-down: updateScene, then
+  // draw.
   void render(sim::Simulation& simulation, int camera_id);
+  // The two halves of render(): the scene's geometry from the simulator (CPU, no GL), and the
+  // GL drawing and read-back of that scene. draw() may run on another thread than
+  // updateScene() (the context is made current on the calling thread), never concurrently
+  // with this renderer's other calls.
+  void updateScene(sim::Simulation& simulation, int camera_id);
+  void draw();
 
   [[nodiscard]] int width() const { return width_; }    // px
   [[nodiscard]] int height() const { return height_; }  // px

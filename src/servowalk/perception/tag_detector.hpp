@@ -14,7 +14,7 @@ namespace servowalk::perception {
 struct TagDetectorOptions {
   float quad_decimate = 1.0f;  // AprilTag's quad search on a 1/decimate image (faster, coarser)
   int threads = 1;             // AprilTag's worker threads
-  double decode_sharpening = 0.25;    // AprilTag's default
+  double decode_sharpening = 0.25;  // AprilTag's default
   // Grey levels a region's extremes must differ by for AprilTag's threshold to look for edges
   // in it (its default 5); a higher value skips low-contrast texture (a floor's checker)
   // around a black-on-white tag, which is most of the quad search's time.
