@@ -12,3 +12,8 @@ target_include_directories(servowalk_qp_bench PRIVATE
 servowalk_add_bench(servowalk_qp_controller_bench
   SOURCES controller_qp_bench.cpp
   LIBS servowalk_qp servowalk_wbc)
+
+# The dense kernels against the Eigen routines they replace.
+servowalk_add_bench(servowalk_qp_kernel_bench
+  SOURCES kernel_bench.cpp
+  LIBS servowalk_qp)

@@ -41,6 +41,23 @@ TEST(CholeskyTest, FindsTheDiagonalTailAndFactorsLikeEigensLlt) {
   }
 }
 
+// Every size 1…150 with a random dense block: the left-looking kernel against Eigen's LLT. With
+// H = BBᵀ + 0.1·I (cond(H) ≤ about 10⁴ here) two backward-stable factorisations agree to far
+// better than 1e-10, relative.
+TEST(CholeskyTest, FactorsLikeEigensLltOnEverySizeUpTo150) {
+  std::mt19937 rng(6);
+  for (int n = 1; n <= 150; ++n) {
+    const int dense = std::uniform_int_distribution<int>(0, n)(rng);
+    const Eigen::MatrixXd H = structuredSpd(rng, n, dense);
+    Eigen::MatrixXd L = H;
+    ASSERT_GE(choleskyInPlace(L), 0) << n << " " << dense;
+    const Eigen::MatrixXd L_lower = L.triangularView<Eigen::Lower>();
+    const Eigen::MatrixXd L_eigen = Eigen::LLT<Eigen::MatrixXd>(H).matrixL();
+    EXPECT_LT((L_lower - L_eigen).norm(), 1e-10 * L_eigen.norm()) << n << " " << dense;
+    EXPECT_LT((L_lower * L_lower.transpose() - H).norm(), 1e-12 * H.norm()) << n << " " << dense;
+  }
+}
+
 TEST(CholeskyTest, ReportsANonPositiveDefiniteBlockOrTail) {
   std::mt19937 rng(4);
   Eigen::MatrixXd tail_zero = structuredSpd(rng, 10, 6);

@@ -10,7 +10,7 @@ namespace servowalk::qp {
 [[nodiscard]] Eigen::Index denseLeadingSize(const Eigen::Ref<const Eigen::MatrixXd>& H);
 
 // H = L Lᵀ in place: L overwrites H's lower triangle (the strict upper triangle is left as it
-// is). Only the leading denseLeadingSize block is factored densely (Eigen's LLT); the diagonal
+// is). Only the leading denseLeadingSize block is factored densely (left-looking); the diagonal
 // tail's factor is its square root. Returns that size, or −1 when H is not positive definite.
 // Allocation-free.
 [[nodiscard]] Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H);
