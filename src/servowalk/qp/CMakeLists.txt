@@ -2,6 +2,7 @@ add_library(servowalk_qp
   active_set_factor.cpp
   cholesky.cpp
   dual_active_set_solver.cpp
+  hessian_product.cpp
   problem.cpp
   range_space_solver.cpp
   status.cpp

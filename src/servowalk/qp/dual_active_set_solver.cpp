@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "servowalk/qp/cholesky.hpp"
+#include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
 namespace servowalk::qp {
@@ -106,6 +107,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   guess_.clear();
   guess_.reserve(n);
   H_factored_.setZero(n, n);
+  H_full_.setZero(n, n);
   L_.setZero(n, n);
   L_inverse_transpose_.setZero(n, n);
   inverse_workspace_.setZero((n + 1) / 2, (n + 1) / 2);
@@ -172,6 +174,7 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   has_factor_ = false;
   has_inverse_ = false;
   H_factored_ = H;
+  symmetrizeFromLower(H, H_full_);
   regularisation_factored_ = options_.regularisation;
   L_ = H;
   L_.diagonal().array() += options_.regularisation;
@@ -294,7 +297,7 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
                      has_inverse_ ? &L_inverse_transpose_ : nullptr)) {
     return false;
   }
-  range_.setCost(problem.H, problem.g, x_fixed_);
+  range_.setCost(H_full_, dense_size_, problem.g, x_fixed_);
   return true;
 }
 
@@ -315,7 +318,7 @@ void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {
   if (static_cast<std::size_t>(rows) == active_.size()) {
     return;
   }
-  r_.noalias() = problem.H.selfadjointView<Eigen::Lower>() * result_.x;
+  multiplyHessian(H_full_, dense_size_, result_.x, r_);
   r_ += problem.g + options_.regularisation * result_.x;
   for (int j = 0; j < rows; ++j) {
     const ActiveConstraint& c = active_[j];
@@ -744,7 +747,7 @@ const Result& DualActiveSetSolver::finish(const Problem& problem, Status status)
       result.active_set.push_back(c);
     }
     const Eigen::VectorXd& x = result.x;
-    z_.noalias() = problem.H.selfadjointView<Eigen::Lower>() * x;
+    multiplyHessian(H_full_, dense_size_, x, z_);
     result.objective = 0.5 * x.dot(z_) + problem.g.dot(x);
   } else {
     result.x.setZero();

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "servowalk/qp/cholesky.hpp"
+#include "servowalk/qp/hessian_product.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -208,12 +209,12 @@ void RangeSpaceSolver::applyQ(Eigen::VectorXd& v) const {
   }
 }
 
-void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H, const Eigen::VectorXd& g,
-                               const Eigen::VectorXd& x_fixed) {
+void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_dense,
+                               const Eigen::VectorXd& g, const Eigen::VectorXd& x_fixed) {
   if (nf_ == n_) {
     c_ = g;
   } else {
-    y_.noalias() = H.selfadjointView<Eigen::Lower>() * x_fixed;
+    multiplyHessian(H_full, H_dense, x_fixed, y_);
     for (int k = 0; k < nf_; ++k) {
       c_(k) = g(free_[k]) + y_(free_[k]);
     }

@@ -43,8 +43,10 @@ class RangeSpaceSolver {
   // Removes the k-th normal (0-based, in order of entry); false, and the factors unusable,
   // once max_changes changes have been made since factor().
   bool remove(int k);
-  // Stores c for solve(), from x_fixed: x̄_B on B and 0 on F; after every factor().
-  void setCost(const Eigen::MatrixXd& H, const Eigen::VectorXd& g, const Eigen::VectorXd& x_fixed);
+  // Stores c for solve(), from x_fixed: x̄_B on B and 0 on F; after every factor(). H_full is
+  // H in full storage, diagonal from row H_dense on (hessian_product.hpp).
+  void setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_dense, const Eigen::VectorXd& g,
+               const Eigen::VectorXd& x_fixed);
   // Writes x_F into x (x_B untouched) and u for the right-hand sides b̂ of the normals.
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
              Eigen::Ref<Eigen::VectorXd> u);

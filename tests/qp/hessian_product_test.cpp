@@ -1,0 +1,38 @@
+// The product with H stored in full and a diagonal tail, against Eigen's product with the
+// selfadjoint view of H's lower triangle.
+#include "servowalk/qp/hessian_product.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace servowalk::qp {
+namespace {
+
+// Both are sums of the same n products in a different order: 1e-13 relative to ‖H‖‖x‖ is
+// n·eps with room.
+TEST(HessianProductTest, MatchesTheSelfadjointProductOnEverySizeUpTo150) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal;
+  for (int n = 1; n <= 150; ++n) {
+    const int dense = std::uniform_int_distribution<int>(0, n)(rng);
+    Eigen::MatrixXd H = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+    H.bottomLeftCorner(n - dense, dense).setZero();
+    for (int i = dense; i < n; ++i) {
+      H.row(i).segment(dense, i - dense).setZero();
+    }
+    // The strict upper triangle is never read.
+    H.triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));
+    const Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    Eigen::MatrixXd H_full(n, n);
+    symmetrizeFromLower(H, H_full);
+    Eigen::VectorXd y(n);
+    multiplyHessian(H_full, dense, x, y);
+    const Eigen::VectorXd expected = H.selfadjointView<Eigen::Lower>() * x;
+    const Eigen::MatrixXd H_lower = H.triangularView<Eigen::Lower>();
+    EXPECT_LT((y - expected).norm(), 1e-13 * H_lower.norm() * x.norm()) << n << " " << dense;
+  }
+}
+
+}  // namespace
+}  // namespace servowalk::qp
