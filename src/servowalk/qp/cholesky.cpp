@@ -70,4 +70,21 @@ void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index 
   X.bottomRows(n - dense).array().colwise() /= L.diagonal().tail(n - dense).array();
 }
 
+void solveLowerVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
+                             Eigen::Ref<Eigen::VectorXd> x) {
+  const Eigen::Index tail = L.rows() - dense;
+  L.topLeftCorner(dense, dense).triangularView<Eigen::Lower>().solveInPlace(x.head(dense));
+  x.tail(tail).array() /= L.diagonal().tail(tail).array();
+}
+
+void solveLowerTransposedVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                                       Eigen::Index dense, Eigen::Ref<Eigen::VectorXd> x) {
+  const Eigen::Index tail = L.rows() - dense;
+  L.topLeftCorner(dense, dense)
+      .triangularView<Eigen::Lower>()
+      .transpose()
+      .solveInPlace(x.head(dense));
+  x.tail(tail).array() /= L.diagonal().tail(tail).array();
+}
+
 }  // namespace servowalk::qp

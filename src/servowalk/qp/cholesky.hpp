@@ -22,4 +22,11 @@ namespace servowalk::qp {
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
                        Eigen::Ref<Eigen::MatrixXd> X);
 
+// x ← L⁻¹x and x ← L⁻ᵀx for one vector and such a factor: L = [A 0; 0 D], so only A's
+// triangle is solved with and the tail is divided by D.
+void solveLowerVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
+                             Eigen::Ref<Eigen::VectorXd> x);
+void solveLowerTransposedVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                                       Eigen::Index dense, Eigen::Ref<Eigen::VectorXd> x);
+
 }  // namespace servowalk::qp

@@ -45,18 +45,6 @@ double boundOf(const Problem& p, const ActiveConstraint& c) {
   return kInfinity;
 }
 
-double rowNorm(const Problem& p, const ActiveConstraint& c) {
-  switch (c.kind) {
-    case ConstraintKind::kEquality:
-      return p.A.row(c.index).norm();
-    case ConstraintKind::kInequality:
-      return p.C.row(c.index).norm();
-    case ConstraintKind::kBound:
-      return 1.0;
-  }
-  return 1.0;
-}
-
 double rowTimes(const Problem& p, const ActiveConstraint& c, const Eigen::VectorXd& x) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
@@ -120,7 +108,9 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   bound_active_.assign(n, 0);
   fixed_.assign(n, 0);
   equality_active_.assign(dimensions.equalities, 0);
+  row_norm_.setZero(m);
   row_inverse_norm_.setZero(m);
+  equality_norm_.setZero(dimensions.equalities);
   row_gap_.setZero(m);
   Cx_.setZero(m);
   z_.setZero(n);
@@ -143,7 +133,9 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
     return finish(problem, Status::kNotConvex);
   }
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
-  row_inverse_norm_ = problem.C.rowwise().norm().cwiseMax(kTinyNorm).cwiseInverse();
+  row_norm_ = problem.C.rowwise().norm();
+  row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
+  equality_norm_ = problem.A.rowwise().norm();
   std::span<const ActiveConstraint> guess = warm_start;
   if (!warm_start.empty() && isInRange(warm_start)) {
     if (solveOnGuess(problem, warm_start)) {
@@ -398,7 +390,7 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
     for (int j = 0; j < rows; ++j) {
       const double s = residual(problem, active_[j], result_.x);
       b_active_(j) -= s;
-      holds = holds && std::abs(s) <= options_.primal_tolerance * rowNorm(problem, active_[j]);
+      holds = holds && std::abs(s) <= options_.primal_tolerance * rowNorm(active_[j]);
     }
     if ((holds && step > 0) || step == kMaxRefinements) {
       return holds;
@@ -691,6 +683,18 @@ double DualActiveSetSolver::violation(const Problem& problem, const ActiveConstr
   const double inverse_norm =
       c.kind == ConstraintKind::kInequality ? row_inverse_norm_(c.index) : 1.0;
   return -residual(problem, c, result_.x) * inverse_norm;
+}
+
+double DualActiveSetSolver::rowNorm(const ActiveConstraint& c) const {
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      return equality_norm_(c.index);
+    case ConstraintKind::kInequality:
+      return row_norm_(c.index);
+    case ConstraintKind::kBound:
+      return 1.0;
+  }
+  return 1.0;
 }
 
 bool DualActiveSetSolver::isDependent() const {

@@ -81,6 +81,8 @@ class DualActiveSetSolver {
   [[nodiscard]] bool isUsable(const Problem& problem, const ActiveConstraint& constraint) const;
   // Distance by which x violates the constraint's hyperplane, ≤ 0 when it holds.
   [[nodiscard]] double violation(const Problem& problem, const ActiveConstraint& constraint) const;
+  // ‖n‖ of the constraint's row (1 for a bound).
+  [[nodiscard]] double rowNorm(const ActiveConstraint& constraint) const;
   [[nodiscard]] bool isDependent() const;
   [[nodiscard]] bool isDroppable(const Problem& problem, const ActiveConstraint& constraint) const;
   [[nodiscard]] int& activeFlag(const ActiveConstraint& constraint);
@@ -120,7 +122,9 @@ class DualActiveSetSolver {
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;
 
+  Eigen::VectorXd row_norm_;          // n_ineq, ‖C_i‖
   Eigen::VectorXd row_inverse_norm_;  // n_ineq, 1/‖C_i‖ (1/DBL_MIN for a zero row)
+  Eigen::VectorXd equality_norm_;     // n_eq, ‖A_i‖
   Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
   Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
   Eigen::VectorXd z_;                 // n, scratch (unconstrained start, objective)

@@ -10,16 +10,19 @@
 namespace servowalk::qp {
 namespace {
 
-// X = Uᵀ B for an upper triangular U (strict lower triangle zero), by 32 × 32 blocks of X (so
-// that Eigen's packing buffers stay on the stack, as in solveLowerInPlace): each block is
-// U(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain matrix product, about twice as fast here as the
-// triangular solve with L.
-void multiplyByUpperTranspose(const Eigen::MatrixXd& U, const Eigen::Ref<const Eigen::MatrixXd>& B,
+// X = Uᵀ B for an upper triangular U (strict lower triangle zero) that is diagonal from row
+// `dense` on (U = [A 0; 0 D], the L⁻ᵀ of a factor from choleskyInPlace), by 32 × 32 blocks of
+// X (so that Eigen's packing buffers stay on the stack, as in solveLowerInPlace): each block of
+// the leading rows is A(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain matrix product, about twice
+// as fast here as the triangular solve with L; the tail's rows are scaled by D.
+void multiplyByUpperTranspose(const Eigen::MatrixXd& U, Eigen::Index dense,
+                              const Eigen::Ref<const Eigen::MatrixXd>& B,
                               Eigen::Ref<Eigen::MatrixXd> X) {
   constexpr Eigen::Index kBlock = 32;
-  const Eigen::Index n = U.rows();
-  for (Eigen::Index r = 0; r < n; r += kBlock) {
-    const Eigen::Index b = std::min(kBlock, n - r);
+  const Eigen::Index tail = U.rows() - dense;
+  X.bottomRows(tail) = U.diagonal().tail(tail).asDiagonal() * B.bottomRows(tail);
+  for (Eigen::Index r = 0; r < dense; r += kBlock) {
+    const Eigen::Index b = std::min(kBlock, dense - r);
     for (Eigen::Index c = 0; c < B.cols(); c += kBlock) {
       const Eigen::Index w = std::min(kBlock, B.cols() - c);
       X.block(r, c, b, w).noalias() = U.block(0, r, r + b, b).transpose() * B.block(0, c, r + b, w);
@@ -101,7 +104,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     return false;
   }
   if (L_inverse_transpose != nullptr && nf_ == n_) {
-    multiplyByUpperTranspose(*L_inverse_transpose, M_.leftCols(q), V_.leftCols(q));
+    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.leftCols(q));
     M_.leftCols(q) = V_.leftCols(q);
   } else {
     solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, M_.topLeftCorner(nf_, q));
@@ -137,7 +140,7 @@ bool RangeSpaceSolver::append(double dependency_tolerance) {
     return false;
   }
   auto m = M_.col(q_).head(nf_);
-  L_.topLeftCorner(nf_, nf_).triangularView<Eigen::Lower>().solveInPlace(m);
+  solveLowerVectorInPlace(L_.topLeftCorner(nf_, nf_), dense_, m);
   w_.head(nf_) = m;
   applyQTranspose(w_);
   const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
@@ -219,7 +222,7 @@ void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_den
       c_(k) = g(free_[k]) + y_(free_[k]);
     }
   }
-  L_.topLeftCorner(nf_, nf_).triangularView<Eigen::Lower>().solveInPlace(c_.head(nf_));
+  solveLowerVectorInPlace(L_.topLeftCorner(nf_, nf_), dense_, c_.head(nf_));
   qc_.head(nf_) = c_.head(nf_);
   applied_ = 0;
 }
@@ -237,7 +240,7 @@ void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eig
   y_.head(q_) = u;
   y_.segment(q_, nf_ - q_) = -w.segment(q_, nf_ - q_);
   applyQ(y_);
-  L_.topLeftCorner(nf_, nf_).triangularView<Eigen::Lower>().transpose().solveInPlace(y_.head(nf_));
+  solveLowerTransposedVectorInPlace(L_.topLeftCorner(nf_, nf_), dense_, y_.head(nf_));
   for (int k = 0; k < nf_; ++k) {
     x(free_[k]) = y_(k);
   }
