@@ -87,5 +87,29 @@ TEST(CholeskyTest, SolveMatchesEigensTriangularSolve) {
   }
 }
 
+// The one-vector solves with L and Lᵀ on every size 1…150 with a random dense block, against
+// Eigen's triangular solves with the whole L (same tolerance as above).
+TEST(CholeskyTest, VectorSolvesMatchEigensOnEverySizeUpTo150) {
+  std::mt19937 rng(8);
+  std::normal_distribution<double> normal;
+  for (int n = 1; n <= 150; ++n) {
+    const int dense = std::uniform_int_distribution<int>(0, n)(rng);
+    Eigen::MatrixXd L = structuredSpd(rng, n, dense);
+    const Eigen::Index k = choleskyInPlace(L);
+    ASSERT_GE(k, 0);
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    Eigen::VectorXd x = b;
+    solveLowerVectorInPlace(L, k, x);
+    const Eigen::VectorXd expected = L.triangularView<Eigen::Lower>().solve(b);
+    EXPECT_LT((x - expected).norm(), 1e-10 * expected.norm()) << n << " " << dense;
+    x = b;
+    solveLowerTransposedVectorInPlace(L, k, x);
+    const Eigen::VectorXd expected_transposed =
+        L.triangularView<Eigen::Lower>().transpose().solve(b);
+    EXPECT_LT((x - expected_transposed).norm(), 1e-10 * expected_transposed.norm())
+        << n << " " << dense;
+  }
+}
+
 }  // namespace
 }  // namespace servowalk::qp
