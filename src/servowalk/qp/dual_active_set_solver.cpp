@@ -294,10 +294,13 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
 }
 
 void DualActiveSetSolver::solveGuess(const Problem& problem) {
-  // b̂ = b − N_Bᵀ x̄_B is the residual's opposite at x = x̄_B on B and 0 on F.
+  // b̂ = b − N_Bᵀ x̄_B is the residual's opposite at x = x̄_B on B and 0 on F: b itself (the
+  // same number) when no bound is fixed.
   const int rows = range_.activeCount();
   for (int j = 0; j < rows; ++j) {
-    b_active_(j) = -residual(problem, active_[j], x_fixed_);
+    const ActiveConstraint& c = active_[j];
+    b_active_(j) =
+        eliminating_bounds_ ? -residual(problem, c, x_fixed_) : sign(c) * boundOf(problem, c);
   }
   result_.x = x_fixed_;
   range_.solve(b_active_.head(rows), result_.x, u_.head(rows));
