@@ -6,6 +6,7 @@ servowalk_add_test(servowalk_qp_tests
     structure_test.cpp
     cholesky_test.cpp
     hessian_product_test.cpp
+    triangular_inverse_test.cpp
     warm_start_test.cpp
     allocation_test.cpp
   LIBS servowalk_qp servowalk_test_support)

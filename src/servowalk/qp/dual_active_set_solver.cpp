@@ -98,7 +98,6 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   H_full_.setZero(n, n);
   L_.setZero(n, n);
   L_inverse_transpose_.setZero(n, n);
-  inverse_workspace_.setZero((n + 1) / 2, (n + 1) / 2);
   has_factor_ = false;
   factor_.resize(n);
   active_.clear();
@@ -185,8 +184,7 @@ void DualActiveSetSolver::invertFactor() {
     // L = [A 0; 0 D], D diagonal: L⁻ᵀ = [A⁻ᵀ 0; 0 D⁻¹].
     const Eigen::Index k = dense_size_;
     L_inverse_transpose_.setZero();
-    invertTransposedLower(L_.topLeftCorner(k, k), L_inverse_transpose_.topLeftCorner(k, k),
-                          inverse_workspace_);
+    invertTransposedLower(L_.topLeftCorner(k, k), L_inverse_transpose_.topLeftCorner(k, k));
     const Eigen::Index t = L_.rows() - k;
     L_inverse_transpose_.diagonal().tail(t) = L_.diagonal().tail(t).cwiseInverse();
     has_inverse_ = true;

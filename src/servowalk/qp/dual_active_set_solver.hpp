@@ -97,7 +97,6 @@ class DualActiveSetSolver {
   Eigen::MatrixXd L_;       // n×n lower Cholesky factor, H = L Lᵀ
   Eigen::Index dense_size_ = 0;          // L_ is diagonal from this row on (cholesky.hpp)
   Eigen::MatrixXd L_inverse_transpose_;  // n×n upper triangular L⁻ᵀ, J of the empty set
-  Eigen::MatrixXd inverse_workspace_;    // ⌈n/2⌉×⌈n/2⌉ scratch of invertTransposedLower
   double regularisation_factored_ = 0.0;
   bool has_factor_ = false;
   bool has_inverse_ = false;  // L_inverse_transpose_ is that of L_ (formed when first needed)
