@@ -41,6 +41,23 @@ TEST(CholeskyTest, FindsTheDiagonalTailAndFactorsLikeEigensLlt) {
   }
 }
 
+// Every size 1…150 with a random dense block: the left-looking kernel against Eigen's LLT. With
+// H = BBᵀ + 0.1·I (cond(H) ≤ about 10⁴ here) two backward-stable factorisations agree to far
+// better than 1e-10, relative.
+TEST(CholeskyTest, FactorsLikeEigensLltOnEverySizeUpTo150) {
+  std::mt19937 rng(6);
+  for (int n = 1; n <= 150; ++n) {
+    const int dense = std::uniform_int_distribution<int>(0, n)(rng);
+    const Eigen::MatrixXd H = structuredSpd(rng, n, dense);
+    Eigen::MatrixXd L = H;
+    ASSERT_GE(choleskyInPlace(L), 0) << n << " " << dense;
+    const Eigen::MatrixXd L_lower = L.triangularView<Eigen::Lower>();
+    const Eigen::MatrixXd L_eigen = Eigen::LLT<Eigen::MatrixXd>(H).matrixL();
+    EXPECT_LT((L_lower - L_eigen).norm(), 1e-10 * L_eigen.norm()) << n << " " << dense;
+    EXPECT_LT((L_lower * L_lower.transpose() - H).norm(), 1e-12 * H.norm()) << n << " " << dense;
+  }
+}
+
 TEST(CholeskyTest, ReportsANonPositiveDefiniteBlockOrTail) {
   std::mt19937 rng(4);
   Eigen::MatrixXd tail_zero = structuredSpd(rng, 10, 6);
@@ -67,6 +84,30 @@ TEST(CholeskyTest, SolveMatchesEigensTriangularSolve) {
     solveLowerInPlace(L, k, X);
     const Eigen::MatrixXd expected = L.triangularView<Eigen::Lower>().solve(B);
     EXPECT_LT((X - expected).norm(), 1e-10 * expected.norm()) << n << " " << dense;
+  }
+}
+
+// The one-vector solves with L and Lᵀ on every size 1…150 with a random dense block, against
+// Eigen's triangular solves with the whole L (same tolerance as above).
+TEST(CholeskyTest, VectorSolvesMatchEigensOnEverySizeUpTo150) {
+  std::mt19937 rng(8);
+  std::normal_distribution<double> normal;
+  for (int n = 1; n <= 150; ++n) {
+    const int dense = std::uniform_int_distribution<int>(0, n)(rng);
+    Eigen::MatrixXd L = structuredSpd(rng, n, dense);
+    const Eigen::Index k = choleskyInPlace(L);
+    ASSERT_GE(k, 0);
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    Eigen::VectorXd x = b;
+    solveLowerVectorInPlace(L, k, x);
+    const Eigen::VectorXd expected = L.triangularView<Eigen::Lower>().solve(b);
+    EXPECT_LT((x - expected).norm(), 1e-10 * expected.norm()) << n << " " << dense;
+    x = b;
+    solveLowerTransposedVectorInPlace(L, k, x);
+    const Eigen::VectorXd expected_transposed =
+        L.triangularView<Eigen::Lower>().transpose().solve(b);
+    EXPECT_LT((x - expected_transposed).norm(), 1e-10 * expected_transposed.norm())
+        << n << " " << dense;
   }
 }
 

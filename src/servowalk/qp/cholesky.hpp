@@ -10,7 +10,7 @@ namespace servowalk::qp {
 [[nodiscard]] Eigen::Index denseLeadingSize(const Eigen::Ref<const Eigen::MatrixXd>& H);
 
 // H = L Lᵀ in place: L overwrites H's lower triangle (the strict upper triangle is left as it
-// is). Only the leading denseLeadingSize block is factored densely (Eigen's LLT); the diagonal
+// is). Only the leading denseLeadingSize block is factored densely (left-looking); the diagonal
 // tail's factor is its square root. Returns that size, or −1 when H is not positive definite.
 // Allocation-free.
 [[nodiscard]] Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H);
@@ -21,5 +21,12 @@ namespace servowalk::qp {
 // heap).
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
                        Eigen::Ref<Eigen::MatrixXd> X);
+
+// x ← L⁻¹x and x ← L⁻ᵀx for one vector and such a factor: L = [A 0; 0 D], so only A's
+// triangle is solved with and the tail is divided by D.
+void solveLowerVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
+                             Eigen::Ref<Eigen::VectorXd> x);
+void solveLowerTransposedVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                                       Eigen::Index dense, Eigen::Ref<Eigen::VectorXd> x);
 
 }  // namespace servowalk::qp

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "servowalk/qp/cholesky.hpp"
+#include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
 namespace servowalk::qp {
@@ -42,18 +43,6 @@ double boundOf(const Problem& p, const ActiveConstraint& c) {
       return lower ? p.x_lower(c.index) : p.x_upper(c.index);
   }
   return kInfinity;
-}
-
-double rowNorm(const Problem& p, const ActiveConstraint& c) {
-  switch (c.kind) {
-    case ConstraintKind::kEquality:
-      return p.A.row(c.index).norm();
-    case ConstraintKind::kInequality:
-      return p.C.row(c.index).norm();
-    case ConstraintKind::kBound:
-      return 1.0;
-  }
-  return 1.0;
 }
 
 double rowTimes(const Problem& p, const ActiveConstraint& c, const Eigen::VectorXd& x) {
@@ -106,9 +95,9 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   guess_.clear();
   guess_.reserve(n);
   H_factored_.setZero(n, n);
+  H_full_.setZero(n, n);
   L_.setZero(n, n);
   L_inverse_transpose_.setZero(n, n);
-  inverse_workspace_.setZero((n + 1) / 2, (n + 1) / 2);
   has_factor_ = false;
   factor_.resize(n);
   active_.clear();
@@ -118,7 +107,9 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   bound_active_.assign(n, 0);
   fixed_.assign(n, 0);
   equality_active_.assign(dimensions.equalities, 0);
+  row_norm_.setZero(m);
   row_inverse_norm_.setZero(m);
+  equality_norm_.setZero(dimensions.equalities);
   row_gap_.setZero(m);
   Cx_.setZero(m);
   z_.setZero(n);
@@ -141,7 +132,9 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
     return finish(problem, Status::kNotConvex);
   }
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
-  row_inverse_norm_ = problem.C.rowwise().norm().cwiseMax(kTinyNorm).cwiseInverse();
+  row_norm_ = problem.C.rowwise().norm();
+  row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
+  equality_norm_ = problem.A.rowwise().norm();
   std::span<const ActiveConstraint> guess = warm_start;
   if (!warm_start.empty() && isInRange(warm_start)) {
     if (solveOnGuess(problem, warm_start)) {
@@ -172,6 +165,7 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   has_factor_ = false;
   has_inverse_ = false;
   H_factored_ = H;
+  symmetrizeFromLower(H, H_full_);
   regularisation_factored_ = options_.regularisation;
   L_ = H;
   L_.diagonal().array() += options_.regularisation;
@@ -190,8 +184,7 @@ void DualActiveSetSolver::invertFactor() {
     // L = [A 0; 0 D], D diagonal: L⁻ᵀ = [A⁻ᵀ 0; 0 D⁻¹].
     const Eigen::Index k = dense_size_;
     L_inverse_transpose_.setZero();
-    invertTransposedLower(L_.topLeftCorner(k, k), L_inverse_transpose_.topLeftCorner(k, k),
-                          inverse_workspace_);
+    invertTransposedLower(L_.topLeftCorner(k, k), L_inverse_transpose_.topLeftCorner(k, k));
     const Eigen::Index t = L_.rows() - k;
     L_inverse_transpose_.diagonal().tail(t) = L_.diagonal().tail(t).cwiseInverse();
     has_inverse_ = true;
@@ -294,15 +287,18 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
                      has_inverse_ ? &L_inverse_transpose_ : nullptr)) {
     return false;
   }
-  range_.setCost(problem.H, problem.g, x_fixed_);
+  range_.setCost(H_full_, dense_size_, problem.g, x_fixed_);
   return true;
 }
 
 void DualActiveSetSolver::solveGuess(const Problem& problem) {
-  // b̂ = b − N_Bᵀ x̄_B is the residual's opposite at x = x̄_B on B and 0 on F.
+  // b̂ = b − N_Bᵀ x̄_B is the residual's opposite at x = x̄_B on B and 0 on F: b itself (the
+  // same number) when no bound is fixed.
   const int rows = range_.activeCount();
   for (int j = 0; j < rows; ++j) {
-    b_active_(j) = -residual(problem, active_[j], x_fixed_);
+    const ActiveConstraint& c = active_[j];
+    b_active_(j) =
+        eliminating_bounds_ ? -residual(problem, c, x_fixed_) : sign(c) * boundOf(problem, c);
   }
   result_.x = x_fixed_;
   range_.solve(b_active_.head(rows), result_.x, u_.head(rows));
@@ -315,7 +311,7 @@ void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {
   if (static_cast<std::size_t>(rows) == active_.size()) {
     return;
   }
-  r_.noalias() = problem.H.selfadjointView<Eigen::Lower>() * result_.x;
+  multiplyHessian(H_full_, dense_size_, result_.x, r_);
   r_ += problem.g + options_.regularisation * result_.x;
   for (int j = 0; j < rows; ++j) {
     const ActiveConstraint& c = active_[j];
@@ -395,7 +391,7 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
     for (int j = 0; j < rows; ++j) {
       const double s = residual(problem, active_[j], result_.x);
       b_active_(j) -= s;
-      holds = holds && std::abs(s) <= options_.primal_tolerance * rowNorm(problem, active_[j]);
+      holds = holds && std::abs(s) <= options_.primal_tolerance * rowNorm(active_[j]);
     }
     if ((holds && step > 0) || step == kMaxRefinements) {
       return holds;
@@ -690,6 +686,18 @@ double DualActiveSetSolver::violation(const Problem& problem, const ActiveConstr
   return -residual(problem, c, result_.x) * inverse_norm;
 }
 
+double DualActiveSetSolver::rowNorm(const ActiveConstraint& c) const {
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      return equality_norm_(c.index);
+    case ConstraintKind::kInequality:
+      return row_norm_(c.index);
+    case ConstraintKind::kBound:
+      return 1.0;
+  }
+  return 1.0;
+}
+
 bool DualActiveSetSolver::isDependent() const {
   const double tolerance = options_.dependency_tolerance;
   return factor_.nullSpaceSquaredNorm() <= tolerance * tolerance * factor_.squaredNorm();
@@ -744,7 +752,7 @@ const Result& DualActiveSetSolver::finish(const Problem& problem, Status status)
       result.active_set.push_back(c);
     }
     const Eigen::VectorXd& x = result.x;
-    z_.noalias() = problem.H.selfadjointView<Eigen::Lower>() * x;
+    multiplyHessian(H_full_, dense_size_, x, z_);
     result.objective = 0.5 * x.dot(z_) + problem.g.dot(x);
   } else {
     result.x.setZero();

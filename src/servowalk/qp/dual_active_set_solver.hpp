@@ -81,6 +81,8 @@ class DualActiveSetSolver {
   [[nodiscard]] bool isUsable(const Problem& problem, const ActiveConstraint& constraint) const;
   // Distance by which x violates the constraint's hyperplane, ≤ 0 when it holds.
   [[nodiscard]] double violation(const Problem& problem, const ActiveConstraint& constraint) const;
+  // ‖n‖ of the constraint's row (1 for a bound).
+  [[nodiscard]] double rowNorm(const ActiveConstraint& constraint) const;
   [[nodiscard]] bool isDependent() const;
   [[nodiscard]] bool isDroppable(const Problem& problem, const ActiveConstraint& constraint) const;
   [[nodiscard]] int& activeFlag(const ActiveConstraint& constraint);
@@ -91,10 +93,10 @@ class DualActiveSetSolver {
 
   // Factorisation of H (+ regularisation·I), and the H it was computed from.
   Eigen::MatrixXd H_factored_;
-  Eigen::MatrixXd L_;                    // n×n lower Cholesky factor, H = L Lᵀ
+  Eigen::MatrixXd H_full_;  // H_factored_ with its lower triangle mirrored (hessian_product.hpp)
+  Eigen::MatrixXd L_;       // n×n lower Cholesky factor, H = L Lᵀ
   Eigen::Index dense_size_ = 0;          // L_ is diagonal from this row on (cholesky.hpp)
   Eigen::MatrixXd L_inverse_transpose_;  // n×n upper triangular L⁻ᵀ, J of the empty set
-  Eigen::MatrixXd inverse_workspace_;    // ⌈n/2⌉×⌈n/2⌉ scratch of invertTransposedLower
   double regularisation_factored_ = 0.0;
   bool has_factor_ = false;
   bool has_inverse_ = false;  // L_inverse_transpose_ is that of L_ (formed when first needed)
@@ -119,7 +121,9 @@ class DualActiveSetSolver {
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;
 
+  Eigen::VectorXd row_norm_;          // n_ineq, ‖C_i‖
   Eigen::VectorXd row_inverse_norm_;  // n_ineq, 1/‖C_i‖ (1/DBL_MIN for a zero row)
+  Eigen::VectorXd equality_norm_;     // n_eq, ‖A_i‖
   Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
   Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
   Eigen::VectorXd z_;                 // n, scratch (unconstrained start, objective)
