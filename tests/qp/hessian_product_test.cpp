@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include "random_problems.hpp"
+
 namespace servowalk::qp {
 namespace {
 
@@ -13,17 +15,16 @@ namespace {
 // n·eps with room.
 TEST(HessianProductTest, MatchesTheSelfadjointProductOnEverySizeUpTo150) {
   std::mt19937 rng(7);
-  std::normal_distribution<double> normal;
   for (int n = 1; n <= 150; ++n) {
     const int dense = std::uniform_int_distribution<int>(0, n)(rng);
-    Eigen::MatrixXd H = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+    Eigen::MatrixXd H = testing::gaussian(rng, n, n);
     H.bottomLeftCorner(n - dense, dense).setZero();
     for (int i = dense; i < n; ++i) {
       H.row(i).segment(dense, i - dense).setZero();
     }
     // The strict upper triangle is never read.
     H.triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));
-    const Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    const Eigen::VectorXd x = testing::gaussian(rng, n, 1);
     Eigen::MatrixXd H_full(n, n);
     symmetrizeFromLower(H, H_full);
     Eigen::VectorXd y(n);

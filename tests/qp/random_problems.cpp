@@ -9,11 +9,6 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-Eigen::MatrixXd gaussian(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols) {
-  std::normal_distribution<double> normal;
-  return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return normal(rng); });
-}
-
 double positiveMargin(std::mt19937& rng) {
   // A quarter of the margins are zero, so that x_feasible sits on several constraints.
   std::uniform_real_distribution<double> uniform(-0.5, 2.0);
@@ -46,6 +41,11 @@ void setBounds(std::mt19937& rng, const RandomProblemShape& shape, const Eigen::
 }
 
 }  // namespace
+
+Eigen::MatrixXd gaussian(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols) {
+  std::normal_distribution<double> normal;
+  return Eigen::MatrixXd::NullaryExpr(rows, cols, [&] { return normal(rng); });
+}
 
 Dimensions randomDimensions(std::mt19937& rng, int n) {
   std::uniform_int_distribution<int> equalities(0, n / 2);

@@ -17,6 +17,9 @@ struct RandomProblemShape {
   double pinned_row_share = 0.03;   // chance that a row has l = u
 };
 
+// A rows x cols matrix of independent standard normal entries.
+Eigen::MatrixXd gaussian(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols);
+
 // A random dimension set with n variables: up to n/2 equalities and up to 2n inequalities.
 Dimensions randomDimensions(std::mt19937& rng, int n);
 Problem randomFeasibleProblem(std::mt19937& rng, const RandomProblemShape& shape);

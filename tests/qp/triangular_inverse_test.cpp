@@ -6,6 +6,8 @@
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "random_problems.hpp"
+
 namespace servowalk::qp {
 namespace {
 
@@ -13,9 +15,8 @@ namespace {
 // far below 1e-12 relative; the strict upper triangle of L (NaN here) is never read.
 TEST(TriangularInverseTest, MatchesEigensSolveOnEverySizeUpTo150) {
   std::mt19937 rng(9);
-  std::normal_distribution<double> normal;
   for (int n = 1; n <= 150; ++n) {
-    const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, n, [&] { return normal(rng); });
+    const Eigen::MatrixXd B = testing::gaussian(rng, n, n);
     const Eigen::MatrixXd H = B * B.transpose() / n + 0.1 * Eigen::MatrixXd::Identity(n, n);
     Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(H).matrixL();
     const Eigen::MatrixXd expected =
