@@ -1,50 +1,53 @@
-// The detection worker: the detector's own results from another thread, nothing allocated on
-// the caller's thread, one image in flight at a time.
+// The detection worker: on a rendered scene, the draw and the detection it runs on its own
+// thread equal those run on the caller's, nothing is allocated on the caller's thread, one
+// capture is in flight at a time.
 #include "servowalk/perception/detection_worker.hpp"
 
 #include <gtest/gtest.h>
 
-#include <numbers>
+#include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "allocation_counter.hpp"
+#include "perception_scene.hpp"
 
 namespace servowalk::perception {
 namespace {
 
-constexpr int kTagId = 7;
-constexpr double kTagSize_m = 0.1;
-
-// A 320 x 240 white image with tag 7 drawn 8 px a cell near its centre, shifted by `shift` px.
-GrayImage tagScene(int shift) {
-  GrayImage image{320, 240, std::vector<std::uint8_t>(std::size_t{320} * 240, 255)};
-  const GrayImage tag = makeTag36h11Image(kTagId, 8, 16);
-  for (int v = 0; v < tag.height; ++v) {
-    for (int u = 0; u < tag.width; ++u) {
-      image.pixels[(60 + v) * image.width + 100 + shift + u] = tag.pixels[v * tag.width + u];
-    }
-  }
-  return image;
-}
-
 class DetectionWorkerTest : public ::testing::Test {
  protected:
-  vision::PinholeCamera camera_ =
-      vision::PinholeCamera::fromVerticalFieldOfView(320, 240, std::numbers::pi / 3.0);
-  TagDetector detector_{kTagId, kTagSize_m, {}};
+  DetectionWorkerTest()
+      : renderer_(scene_.simulation(), 320, 240),
+        camera_(renderer_.intrinsics(scene_.simulation(), scene_.cameraId())),
+        detector_(scene_.spec().tag_id, scene_.spec().tag_size_m, {}) {}
+
+  // The tag 1.5 m in front of the head camera, `shift` m to its right; the scene updated.
+  void place(double shift) {
+    scene_.placeInCamera(testing::PerceptionScene::facing({shift, 0.0, 1.5}));
+    renderer_.updateScene(scene_.simulation(), scene_.cameraId());
+  }
+
+  testing::PerceptionScene scene_;
+  OffscreenRenderer renderer_;
+  vision::PinholeCamera camera_;
+  TagDetector detector_;
 };
 
-TEST_F(DetectionWorkerTest, FindsWhatTheDetectorFindsOnItsOwnThread) {
-  TagDetector direct(kTagId, kTagSize_m, {});
+TEST_F(DetectionWorkerTest, DrawsAndDetectsOnItsThreadAsTheCallerWould) {
+  TagDetector direct(scene_.spec().tag_id, scene_.spec().tag_size_m, {});
   DetectionWorker worker(detector_, camera_);
-  for (const int shift : {0, 13, 40}) {
-    const GrayImage image = tagScene(shift);
-    const TagDetection expected = direct.detect(image, camera_);
+  for (const double shift : {0.0, 0.1, -0.2}) {
+    place(shift);
+    renderer_.draw();
+    const std::vector<std::uint8_t> rgb = renderer_.rgb();
+    const TagDetection expected = direct.detect(renderer_.gray(), camera_);
     ASSERT_TRUE(expected.found) << "shift " << shift;
-    worker.submit(image);
+    worker.submit(renderer_);  // draws the same updated scene again
     EXPECT_TRUE(worker.inFlight());
     const TagDetection& got = worker.wait();
     EXPECT_FALSE(worker.inFlight());
+    EXPECT_EQ(renderer_.rgb(), rgb) << "shift " << shift;  // the same image
     ASSERT_TRUE(got.found) << "shift " << shift;
     for (int k = 0; k < 4; ++k) {
       EXPECT_EQ(got.corners_px[k], expected.corners_px[k]) << "shift " << shift << ", corner " << k;
@@ -55,32 +58,31 @@ TEST_F(DetectionWorkerTest, FindsWhatTheDetectorFindsOnItsOwnThread) {
 
 TEST_F(DetectionWorkerTest, AllocatesNothingOnTheCallersThread) {
   DetectionWorker worker(detector_, camera_);
-  const GrayImage first = tagScene(0);
-  const GrayImage second = tagScene(21);
-  worker.submit(first);  // sizes the worker's buffer
+  place(0.0);
+  worker.submit(renderer_);  // the worker's first draw and detection
   (void)worker.wait();
   const servowalk::testing::AllocationCounter counter;
   for (int k = 0; k < 4; ++k) {
-    worker.submit(k % 2 == 0 ? second : first);
+    worker.submit(renderer_);
     EXPECT_TRUE(worker.wait().found);
   }
   EXPECT_EQ(counter.count(), 0U);
 }
 
-TEST_F(DetectionWorkerTest, RefusesASecondImageInFlight) {
+TEST_F(DetectionWorkerTest, RefusesASecondCaptureInFlight) {
   DetectionWorker worker(detector_, camera_);
-  const GrayImage image = tagScene(0);
-  worker.submit(image);
-  EXPECT_THROW(worker.submit(image), std::logic_error);
+  place(0.0);
+  worker.submit(renderer_);
+  EXPECT_THROW(worker.submit(renderer_), std::logic_error);
   EXPECT_TRUE(worker.wait().found);
 }
 
-TEST_F(DetectionWorkerTest, EndsWithAnImageInFlight) {
-  const GrayImage image = tagScene(0);
+TEST_F(DetectionWorkerTest, EndsWithACaptureInFlight) {
+  place(0.0);
   {
     DetectionWorker worker(detector_, camera_);
-    worker.submit(image);
-  }  // the destructor lets the detection finish, then joins
+    worker.submit(renderer_);
+  }  // the destructor lets the capture finish, then joins
   EXPECT_TRUE(detector_.last().found);
 }
 

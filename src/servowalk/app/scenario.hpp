@@ -8,6 +8,7 @@
 
 #include "servowalk/app/visual_scenario.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
+#include "servowalk/walking/pattern_generator.hpp"
 #include "servowalk/wbc/controller.hpp"
 
 namespace servowalk::app {
@@ -119,11 +120,14 @@ struct Walk {
   double start = 0.5;  // s, the first segment begins here; the reference is zero before
   std::vector<WalkSegment> segments;
   std::optional<WalkPush> push;
-  double step_height = 0.05;      // m, swing apex
-  int stop_steps = 2;             // steps taken after the reference falls to zero
-  double max_relative_yaw = 0.4;  // rad between consecutive feet
-  double ending_time = 1.0;       // s to centre the CoM between the feet when stopping
-  double freeze_time = 0.2;       // s: the next footstep no longer moves this close to touchdown
+  double step_height = 0.05;  // m, swing apex
+  // The pattern generator's (walking::PatternSettings, defaults from there): steps taken after
+  // the reference falls to zero, rad between consecutive feet, s to centre the CoM when
+  // stopping, s before touchdown from which the next footstep no longer moves.
+  int stop_steps = walking::PatternSettings{}.stop_steps;
+  double max_relative_yaw = walking::PatternSettings{}.max_relative_yaw;
+  double ending_time = walking::PatternSettings{}.ending_time;
+  double freeze_time = walking::WalkingMpcSettings{}.freeze_time;
   double step_time = 0.8;   // s, a step: single support, then one mpc_period of double support
   double mpc_period = 0.1;  // s, T
   int horizon = 16;         // N samples
@@ -136,7 +140,8 @@ struct Walk {
   int velocity_window = 1;  // samples averaged in the velocity term (WalkingMpcSettings)
   double zmp_weight = 1e-6;
   double jerk_weight = 1e-5;
-  double lateral_step_weight = 0.0;     // δ, sideways footsteps (WalkingMpcSettings)
+  // δ, sideways footsteps (WalkingMpcSettings)
+  double lateral_step_weight = walking::WalkingMpcSettings{}.lateral_step_weight;
   std::optional<double> com_height;     // m above the floor; default: the half-sitting CoM's
   std::optional<double> feet_distance;  // m, nearest lateral sole-centre distance; default:
                                         // the initial stance's

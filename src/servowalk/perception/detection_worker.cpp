@@ -18,26 +18,11 @@ DetectionWorker::~DetectionWorker() {
   thread_.join();
 }
 
-void DetectionWorker::submit(const GrayImage& image) {
-  if (submitted_) {
-    throw std::logic_error("DetectionWorker::submit: a detection is in flight");
-  }
-  image_.width = image.width;
-  image_.height = image.height;
-  image_.pixels.assign(image.pixels.begin(), image.pixels.end());
-  renderer_ = nullptr;
-  start();
-}
-
 void DetectionWorker::submit(OffscreenRenderer& renderer) {
   if (submitted_) {
-    throw std::logic_error("DetectionWorker::submit: a detection is in flight");
+    throw std::logic_error("DetectionWorker::submit: a capture is in flight");
   }
   renderer_ = &renderer;
-  start();
-}
-
-void DetectionWorker::start() {
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     pending_ = true;
@@ -61,13 +46,10 @@ void DetectionWorker::run() {
       return;
     }
     lock.unlock();
-    draw_s_ = 0.0;
-    if (renderer_ != nullptr) {
-      const auto start = std::chrono::steady_clock::now();
-      renderer_->draw();
-      draw_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-    detector_.detect(renderer_ != nullptr ? renderer_->gray() : image_, intrinsics_);
+    const auto start = std::chrono::steady_clock::now();
+    renderer_->draw();
+    draw_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    detector_.detect(renderer_->gray(), intrinsics_);
     lock.lock();
     pending_ = false;
     wake_.notify_all();

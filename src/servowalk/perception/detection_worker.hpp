@@ -6,50 +6,45 @@
 
 #include "servowalk/perception/offscreen_renderer.hpp"
 #include "servowalk/perception/tag_detector.hpp"
-#include "servowalk/perception/tag_image.hpp"
 #include "servowalk/vision/pinhole_camera.hpp"
 
 namespace servowalk::perception {
 
-// A TagDetector on a thread of its own, so that the control thread neither runs nor waits for
-// libapriltag and the GL driver (and their allocations) unless it needs the result: submit()
-// copies a grey image into the worker's buffer, or hands it a renderer to draw, and returns;
-// wait() blocks until that job's detection is done. One job in flight at a time. submit() and
-// wait() allocate nothing on the caller's thread once the first image has been copied.
+// The GL drawing of a capture and its TagDetector on a thread of their own, so that the control
+// thread neither runs nor waits for the GL driver and libapriltag (and their allocations)
+// unless it needs the result: submit() hands over a renderer whose scene the caller has just
+// updated (OffscreenRenderer::updateScene) and returns; wait() blocks until that capture's
+// draw and detection are done. One capture in flight at a time. submit() and wait() allocate
+// nothing on the caller's thread.
 class DetectionWorker {
  public:
-  // `detector` and `intrinsics` (the images' pinhole model) must outlive the worker.
+  // `detector` and `intrinsics` (the rendered images' pinhole model) must outlive the worker.
   DetectionWorker(TagDetector& detector, const vision::PinholeCamera& intrinsics);
-  ~DetectionWorker();  // finishes the detection in flight, then joins the thread
+  ~DetectionWorker();  // finishes the capture in flight, then joins the thread
   DetectionWorker(const DetectionWorker&) = delete;
   DetectionWorker& operator=(const DetectionWorker&) = delete;
 
-  // Starts detecting in a copy of `image`. Throws std::logic_error if one is in flight.
-  void submit(const GrayImage& image);
-  // Starts drawing `renderer`'s updated scene (OffscreenRenderer::draw) on the worker's thread,
-  // then detecting in its grey image. The renderer must not be used until wait() returns.
-  // Throws std::logic_error if one is in flight.
+  // Starts drawing `renderer`'s updated scene on the worker's thread, then detecting in its
+  // grey image. The renderer must not be used until wait() returns. Throws std::logic_error
+  // if a capture is in flight.
   void submit(OffscreenRenderer& renderer);
-  // Wall time of the last job's draw, s (0 for an image job).
-  [[nodiscard]] double drawSeconds() const { return draw_s_; }
-  // The detection of the last submitted image, once done (the detector's last()).
+  // The detection of the last submitted capture, once done (the detector's last()).
   const TagDetection& wait();
   [[nodiscard]] bool inFlight() const { return submitted_; }
+  // Wall time of the last capture's draw, s.
+  [[nodiscard]] double drawSeconds() const { return draw_s_; }
 
  private:
   void run();
 
   TagDetector& detector_;
   const vision::PinholeCamera& intrinsics_;
-  void start();
-
-  GrayImage image_;
-  OffscreenRenderer* renderer_ = nullptr;  // the job's renderer; nullptr: detect in image_
+  OffscreenRenderer* renderer_ = nullptr;  // the capture's renderer
   double draw_s_ = 0.0;
   bool submitted_ = false;  // caller's side: submitted and not yet waited for
   std::mutex mutex_;
   std::condition_variable wake_;
-  bool pending_ = false;  // guarded: an image waits for, or is in, detection
+  bool pending_ = false;  // guarded: a capture waits for, or is in, drawing and detection
   bool stop_ = false;     // guarded
   std::thread thread_;
 };

@@ -112,13 +112,13 @@ vision::TargetObservation ImagePerception::finishCapture() {
     observation = vision::TargetObservation{};
     observation.stamp = pending_.stamp;
   }
-  record(observation, detection, pending_.truth);
+  record(observation, detection);
   return observation;
 }
 
 void ImagePerception::record(const vision::TargetObservation& observation,
-                             const TagDetection& detection,
-                             const vision::TargetObservation& truth) {
+                             const TagDetection& detection) {
+  const vision::TargetObservation& truth = pending_.truth;
   record_ = ImageFrameRecord{};
   record_.index = frames_++;
   record_.stamp = observation.stamp;

@@ -40,7 +40,7 @@ struct ImageFrameRecord {
   double stamp = 0.0;                  // simulation time of the capture, s
   bool detected = false;               // the tag was found (the observation is visible)
   bool truth_visible = false;          // the ground-truth backend would see the target centre
-  double render_s = 0.0;               // wall time: render and read back, s
+  double render_s = 0.0;               // wall time: scene update, draw and read back, s
   double detect_s = 0.0;               // AprilTag detection and corner refinement, s
   double pose_s = 0.0;                 // pose estimation, s
   double total_s = 0.0;                // render_s + detect_s + pose_s: its compute latency, s
@@ -84,9 +84,10 @@ class ImagePerception {
   ImagePerception& operator=(const ImagePerception&) = delete;
 
   // Call once a control tick, after the physics steps: captures if one is due at the
-  // simulation's time and returns the observation delivered by then. A capture renders on
-  // the calling thread and detects on the DetectionWorker's; the caller waits for it only
-  // when its result is due (latency_s after the capture) or the next capture is.
+  // simulation's time and returns the observation delivered by then. A capture updates the
+  // scene on the calling thread and is drawn and detected on the DetectionWorker's; the caller
+  // waits for it only when its result is due (latency_s after the capture) or the next
+  // capture is.
   const vision::TargetObservation& update(sim::Simulation& simulation);
   [[nodiscard]] const vision::TargetObservation& latest() const { return schedule_.current(); }
   [[nodiscard]] const ObservationSchedule& schedule() const { return schedule_; }
@@ -113,8 +114,7 @@ class ImagePerception {
 
   void beginCapture(sim::Simulation& simulation);
   vision::TargetObservation finishCapture();
-  void record(const vision::TargetObservation& observation, const TagDetection& detection,
-              const vision::TargetObservation& truth);
+  void record(const vision::TargetObservation& observation, const TagDetection& detection);
   void saveFrame();
   void logFrame();
 
