@@ -2,28 +2,39 @@
 
 #include <Eigen/Householder>
 #include <Eigen/Jacobi>
+#include <utility>
 
 namespace servowalk::qp {
 
 void ActiveSetFactor::resize(int n) {
+  const int p = (n + kPaddedRows - 1) / kPaddedRows * kPaddedRows;
   n_ = n;
   q_ = 0;
-  J_.setIdentity(n, n);
-  R_.setZero(n, n);
+  J_.setZero(p, n);
+  J_.topRows(n).setIdentity();
+  R_.setZero(p, n);
+  R_inverse_diagonal_.setZero(n);
   d_.setZero(n);
-  z_.setZero(n);
-  w_.setZero(n);
+  z_.setZero(p);
+  w_.setZero(p);
+  x_.setZero(p);
+  padded_.setZero(p);
   has_z_ = false;
 }
 
 void ActiveSetFactor::reset(const Eigen::MatrixXd& L_inverse_transpose) {
-  J_ = L_inverse_transpose;
+  J_.topRows(n_) = L_inverse_transpose;
   q_ = 0;
   has_z_ = false;
 }
 
+const Eigen::VectorXd& ActiveSetFactor::padded(const Eigen::Ref<const Eigen::VectorXd>& v) {
+  padded_.head(n_) = v;
+  return padded_;
+}
+
 void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
-  d_.noalias() = sign * (J_.transpose() * row);
+  d_.noalias() = sign * (J_.transpose() * padded(row));
   has_z_ = false;
 }
 
@@ -36,20 +47,21 @@ double ActiveSetFactor::nullSpaceSquaredNorm() const {
   return d_.tail(n_ - q_).squaredNorm();
 }
 
-const Eigen::VectorXd& ActiveSetFactor::primalDirection() {
+Eigen::VectorBlock<const Eigen::VectorXd> ActiveSetFactor::primalDirection() {
   if (!has_z_) {
     z_.noalias() = J_.rightCols(n_ - q_) * d_.tail(n_ - q_);
     has_z_ = true;
   }
-  return z_;
+  return std::as_const(z_).head(n_);
 }
 
 void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) const {
   // Back substitution by columns (an axpy on a contiguous column each): at these sizes
-  // (q ≤ 70) it is about twice as fast as Eigen's blocked triangular solve.
+  // (q ≤ 70) it is about twice as fast as Eigen's blocked triangular solve. The stored
+  // inverse diagonal keeps divisions off its chain of dependent steps.
   r = d_.head(q_);
   for (int j = q_ - 1; j >= 0; --j) {
-    r(j) /= R_(j, j);
+    r(j) *= R_inverse_diagonal_(j);
     r.head(j) -= r(j) * R_.col(j).head(j);
   }
 }
@@ -60,7 +72,7 @@ void ActiveSetFactor::append() {
   // With v = (d₂ − β e₁)/(d₂(0) − β), J₂ v = (z − β J₂ e₁)/(d₂(0) − β) reuses z = J₂ d₂, so
   // J₂ P = J₂ − τ (J₂ v) vᵀ costs one rank-one update.
   const int m = n_ - q_;
-  const Eigen::VectorXd& z = primalDirection();
+  primalDirection();
   auto d2 = d_.tail(m);
   auto J2 = J_.rightCols(m);
   const double d2_head = d2(0);
@@ -68,13 +80,13 @@ void ActiveSetFactor::append() {
   double beta = 0.0;
   d2.makeHouseholderInPlace(tau, beta);
   if (tau != 0.0) {
-    auto w = w_.head(n_);
-    w = (tau / (d2_head - beta)) * (z - beta * J2.col(0));
+    w_ = (tau / (d2_head - beta)) * (z_ - beta * J2.col(0));
     d2(0) = 1.0;
-    J2.noalias() -= w * d2.transpose();
+    J2.noalias() -= w_ * d2.transpose();
   }
   R_.col(q_).head(q_) = d_.head(q_);
   R_(q_, q_) = beta;
+  R_inverse_diagonal_(q_) = 1.0 / beta;
   ++q_;
   has_z_ = false;
 }
@@ -89,6 +101,7 @@ void ActiveSetFactor::remove(int k) {
     Eigen::JacobiRotation<double> G;
     G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
     R_(j + 1, j) = 0.0;
+    R_inverse_diagonal_(j) = 1.0 / R_(j, j);
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
     J_.applyOnTheRight(j, j + 1, G);
   }
@@ -100,11 +113,12 @@ void ActiveSetFactor::solveOnActiveSet(const Eigen::VectorXd& g,
                                        const Eigen::Ref<const Eigen::VectorXd>& b,
                                        Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> u) {
   const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
-  w_.noalias() = J_.transpose() * g;
+  w_.head(n_).noalias() = J_.transpose() * padded(g);
   u = b;
   R.transpose().solveInPlace(u);
-  x.noalias() = J_.leftCols(q_) * u;
-  x.noalias() -= J_.rightCols(n_ - q_) * w_.tail(n_ - q_);
+  x_.noalias() = J_.leftCols(q_) * u;
+  x_.noalias() -= J_.rightCols(n_ - q_) * w_.segment(q_, n_ - q_);
+  x = x_.head(n_);
   u += w_.head(q_);
   R.solveInPlace(u);
 }

@@ -28,7 +28,7 @@ class ActiveSetFactor {
   // ‖d‖² = ‖L⁻¹ n‖², the scale against which ‖d₂‖² is judged.
   [[nodiscard]] double squaredNorm() const { return d_.squaredNorm(); }
   // z = J₂ d₂, the primal step direction (G&I 1983, §4, step 2(a)); kept for append().
-  const Eigen::VectorXd& primalDirection();
+  Eigen::VectorBlock<const Eigen::VectorXd> primalDirection();
   // r = R⁻¹ d₁, minus the dual step direction of the active multipliers (same step).
   void dualDirection(Eigen::Ref<Eigen::VectorXd> r) const;
   // Appends the candidate normal to the active set; requires nullSpaceSquaredNorm() > 0.
@@ -41,11 +41,22 @@ class ActiveSetFactor {
                         Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> u);
 
  private:
-  Eigen::MatrixXd J_;  // n×n, L⁻ᵀ Q
-  Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
-  Eigen::VectorXd d_;  // n, Jᵀ n of the candidate normal n
-  Eigen::VectorXd z_;  // n, J₂ d₂ of the candidate, valid when has_z_
-  Eigen::VectorXd w_;  // n, scratch: J₂ v in append(), Jᵀ g in solveOnActiveSet()
+  // J and R are stored with their columns padded with zero rows to a multiple of
+  // kPaddedRows, so that every column starts on an aligned boundary and the column
+  // operations (Jᵀn, J₂d₂, the rank-one and Givens updates) run on whole SIMD packets
+  // without a scalar head or tail.
+  static constexpr int kPaddedRows = 8;
+  // Copies v into the head of padded_ (its tail stays zero) and returns all of it.
+  const Eigen::VectorXd& padded(const Eigen::Ref<const Eigen::VectorXd>& v);
+
+  Eigen::MatrixXd J_;  // p×n (p = n padded), L⁻ᵀ Q in its top n rows
+  Eigen::MatrixXd R_;  // p×n storage of R, its top-left q×q upper triangle in use
+  Eigen::VectorXd R_inverse_diagonal_;  // n, 1/R(j, j) for j < q
+  Eigen::VectorXd d_;                   // n, Jᵀ n of the candidate normal n
+  Eigen::VectorXd z_;       // p, J₂ d₂ of the candidate, valid when has_z_ (0 past n)
+  Eigen::VectorXd w_;       // p, scratch: J₂ v in append(), Jᵀ g in solveOnActiveSet()
+  Eigen::VectorXd x_;       // p, scratch: x in solveOnActiveSet()
+  Eigen::VectorXd padded_;  // p, a vector of length n followed by zeros
   int n_ = 0;
   int q_ = 0;
   bool has_z_ = false;
