@@ -214,6 +214,37 @@ TEST(WarmStart, ControllerTicksMatchColdSolves) {
   }
 }
 
+TEST(WarmStart, WithEliminatedBoundsAndADiagonalHessianTailEqualsTheColdSolve) {
+  // H = [H_dd 0; 0 D] (as the controller's force weights), every bound finite and a strong
+  // cost, so that many bounds are active and the fast path eliminates them; sizes that are
+  // not multiples of the solvers' padding.
+  int verified = 0;
+  for (unsigned seed = 0; seed < 200; ++seed) {
+    std::mt19937 rng(seed);
+    testing::RandomProblemShape shape;
+    const int n = 9 + static_cast<int>(seed % 64);
+    shape.dimensions = {n, 0, n / 4};
+    shape.finite_bound_share = 1.0;
+    shape.cost_scale = 20.0;
+    Problem problem = testing::randomFeasibleProblem(rng, shape);
+    const int tail = n / 3;
+    problem.H.bottomLeftCorner(tail, n - tail).setZero();
+    problem.H.topRightCorner(n - tail, tail).setZero();
+    const Eigen::VectorXd diagonal = problem.H.diagonal().tail(tail);
+    problem.H.bottomRightCorner(tail, tail) = diagonal.asDiagonal();
+    const Result cold = coldSolve(problem);
+    if (cold.status != Status::kOptimal) {
+      continue;
+    }
+    DualActiveSetSolver solver(problem.dimensions());
+    const Result& warm = solver.solve(problem, cold.active_set);
+    expectSameSolution(warm, cold, seed);
+    expectSameMultipliers(warm, cold, seed);
+    verified += tookFastPath(warm) ? 1 : 0;
+  }
+  EXPECT_GE(verified, 150);
+}
+
 TEST(FactorReuse, HappensOnlyForABitwiseEqualHessianAndMatchesAFreshSolver) {
   for (unsigned seed = 0; seed < 200; ++seed) {
     std::mt19937 rng(seed);

@@ -3,7 +3,7 @@
 namespace servowalk::qp {
 
 void multiplyHessian(const Eigen::MatrixXd& H_full, Eigen::Index dense, const Eigen::VectorXd& x,
-                     Eigen::VectorXd& y) {
+                     Eigen::Ref<Eigen::VectorXd> y) {
   const Eigen::Index tail = H_full.rows() - dense;
   y.head(dense).noalias() = H_full.topLeftCorner(dense, dense) * x.head(dense);
   y.tail(tail) = H_full.diagonal().tail(tail).cwiseProduct(x.tail(tail));

@@ -4,12 +4,12 @@
 
 namespace servowalk::qp {
 
-// y = H x for a symmetric H stored in full (both triangles) whose rows from `dense` on are
-// diagonal (cholesky.hpp's denseLeadingSize): a plain matrix-vector product on the leading
+// y = H x (y of H's size) for a symmetric H stored in full (both triangles) whose rows from `dense`
+// on are diagonal (cholesky.hpp's denseLeadingSize): a plain matrix-vector product on the leading
 // block, which runs about three times as fast as Eigen's product with a selfadjoint view of
 // one triangle, and a scaling on the tail.
 void multiplyHessian(const Eigen::MatrixXd& H_full, Eigen::Index dense, const Eigen::VectorXd& x,
-                     Eigen::VectorXd& y);
+                     Eigen::Ref<Eigen::VectorXd> y);
 
 // H_full ← H with its strict upper triangle taken from the lower one (H's lower triangle read).
 void symmetrizeFromLower(const Eigen::MatrixXd& H, Eigen::MatrixXd& H_full);

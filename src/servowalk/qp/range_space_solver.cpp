@@ -38,21 +38,21 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   q_ = 0;
   free_.clear();
   free_.reserve(n);
+  const int p = (n + kPaddedRows - 1) / kPaddedRows * kPaddedRows;
   L_.setZero(n, n);
-  M_.setZero(n, n);
+  M_.setZero(p, n);
   R_.setZero(n, n);
-  V_.setZero(n, n);
+  V_.setZero(p, n);
   // n reflections when factored, then at most n rotations or one reflection per change.
   max_operations_ = n * (1 + max_changes);
   operations_.clear();
   operations_.reserve(max_operations_);
   reflections_ = 0;
   c_.setZero(n);
-  qc_.setZero(n);
+  qc_.setZero(p);
   applied_ = 0;
-  w_.setZero(n);
-  y_.setZero(n);
-  t_.setZero(n);
+  w_.setZero(p);
+  y_.setZero(p);
 }
 
 bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisation,
@@ -66,6 +66,11 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
     }
   }
   nf_ = static_cast<int>(free_.size());
+  padded_free_ = (nf_ + kPaddedRows - 1) / kPaddedRows * kPaddedRows;
+  // Past |F| the vectors that meet the reflections hold zeros.
+  for (Eigen::VectorXd* v : {&qc_, &w_, &y_}) {
+    v->tail(v->size() - nf_).setZero();
+  }
   auto L = L_.topLeftCorner(nf_, nf_);
   if (nf_ == 0 || free_.back() == nf_ - 1) {
     // F = {0, …, nf−1}: the Cholesky factor of H_FF is the leading block of H's.
@@ -104,12 +109,14 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     return false;
   }
   if (L_inverse_transpose != nullptr && nf_ == n_) {
-    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.leftCols(q));
-    M_.leftCols(q) = V_.leftCols(q);
+    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.topLeftCorner(n_, q),
+                             V_.topLeftCorner(n_, q));
+    M_.topLeftCorner(n_, q) = V_.topLeftCorner(n_, q);
   } else {
     solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, M_.topLeftCorner(nf_, q));
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
   }
+  V_.block(nf_, 0, padded_free_ - nf_, q).setZero();
   const double tolerance = dependency_tolerance * dependency_tolerance;
   for (int j = 0; j < q; ++j) {
     auto tail = V_.col(j).segment(j, nf_ - j);
@@ -122,8 +129,11 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     R_.col(j).head(j) = V_.col(j).head(j);
     R_(j, j) = beta;
     V_(j, j) = 1.0;
-    const auto v = V_.col(j).segment(j, nf_ - j);
-    auto T = V_.block(j, j + 1, nf_ - j, q - j - 1);
+    clearOutsideReflection(j, j);
+    // From the aligned start on: v is zero above j, so R's rows there are left as they are.
+    const int a = alignedStart(j);
+    const auto v = V_.col(j).segment(a, padded_free_ - a);
+    auto T = V_.block(a, j + 1, padded_free_ - a, q - j - 1);
     auto w = w_.head(q - j - 1);
     w.noalias() = T.transpose() * v;
     w *= o.tau;
@@ -160,9 +170,16 @@ double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
   double beta = 0.0;
   column.makeHouseholderInPlace(o.tau, beta);
   column(0) = 1.0;
+  clearOutsideReflection(reflections_, start);
   operations_.push_back(o);
   ++reflections_;
   return beta;
+}
+
+void RangeSpaceSolver::clearOutsideReflection(int j, int start) {
+  const int a = alignedStart(start);
+  V_.col(j).segment(a, start - a).setZero();
+  V_.col(j).segment(nf_, padded_free_ - nf_).setZero();
 }
 
 bool RangeSpaceSolver::remove(int k) {
@@ -189,9 +206,11 @@ bool RangeSpaceSolver::remove(int k) {
 
 void RangeSpaceSolver::apply(const Operation& o, Eigen::VectorXd& v, bool transpose) const {
   if (o.is_reflection) {
-    // P = I − τ [1; e] [1; e]ᵀ on entries start..nf−1, its own inverse.
-    const auto vector = V_.col(o.index).segment(o.start, nf_ - o.start);
-    auto part = v.segment(o.start, nf_ - o.start);
+    // P = I − τ [1; e] [1; e]ᵀ on entries start..nf−1, its own inverse; taken from the
+    // aligned start on, where the stored vector is zero.
+    const int a = alignedStart(o.start);
+    const auto vector = V_.col(o.index).segment(a, padded_free_ - a);
+    auto part = v.segment(a, padded_free_ - a);
     const double s = o.tau * vector.dot(part);
     part -= s * vector;
     return;
@@ -217,7 +236,7 @@ void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_den
   if (nf_ == n_) {
     c_ = g;
   } else {
-    multiplyHessian(H_full, H_dense, x_fixed, y_);
+    multiplyHessian(H_full, H_dense, x_fixed, y_.head(n_));
     for (int k = 0; k < nf_; ++k) {
       c_(k) = g(free_[k]) + y_(free_[k]);
     }
