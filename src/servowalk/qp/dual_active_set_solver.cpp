@@ -112,6 +112,9 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   equality_norm_.setZero(dimensions.equalities);
   row_gap_.setZero(m);
   Cx_.setZero(m);
+  const int padded = (n + 7) / 8 * 8;
+  C_padded_.setZero(m, padded);
+  x_padded_.setZero(padded);
   z_.setZero(n);
   x_fixed_.setZero(n);
   r_.setZero(n);
@@ -124,6 +127,7 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   result_.reused_factorization = false;
   result_.warm_start_verified = false;
   solved_on_active_set_at_ = -1;
+  has_padded_C_ = false;
   if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
       !std::isfinite(options_.regularisation)) {
     return finish(problem, Status::kInvalidInput);
@@ -142,6 +146,10 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
       return finish(problem, Status::kOptimal);
     }
     guess = guess_;
+  }
+  has_padded_C_ = C_padded_.cols() != problem.C.cols();
+  if (has_padded_C_) {
+    C_padded_.leftCols(dimensions_.variables) = problem.C;
   }
   startUnconstrained(problem);
   Status status = addEqualities(problem);
@@ -551,7 +559,12 @@ Status DualActiveSetSolver::refine(const Problem& problem) {
 bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstraint& violated) {
   // Violations are measured as distances to the constraint's hyperplane, so that the
   // choice and the tolerance do not depend on how a row is scaled.
-  Cx_.noalias() = problem.C * result_.x;
+  if (has_padded_C_) {
+    x_padded_.head(dimensions_.variables) = result_.x;
+    Cx_.noalias() = C_padded_ * x_padded_;
+  } else {
+    Cx_.noalias() = problem.C * result_.x;
+  }
   row_gap_ = (problem.l - Cx_).cwiseMax(Cx_ - problem.u).cwiseProduct(row_inverse_norm_);
   double worst = options_.primal_tolerance;
   bool found = false;

@@ -126,10 +126,16 @@ class DualActiveSetSolver {
   Eigen::VectorXd equality_norm_;     // n_eq, ‖A_i‖
   Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
   Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
-  Eigen::VectorXd z_;                 // n, scratch (unconstrained start, objective)
-  Eigen::VectorXd x_fixed_;           // n, a warm start's bounds x̄_B on B, 0 on F
-  Eigen::VectorXd r_;                 // n, dual step direction of the active multipliers
-  Eigen::VectorXd b_active_;          // n, right-hand sides of the active constraints
+  // C with its rows padded by zeros to a multiple of 8 columns, and x likewise, so that
+  // G&I's many products C x run on whole aligned packets; copied when G&I start (the warm
+  // fast path needs too few products to pay for the copy) and n is not a multiple of 8.
+  RowMajorMatrix C_padded_;
+  Eigen::VectorXd x_padded_;
+  bool has_padded_C_ = false;
+  Eigen::VectorXd z_;         // n, scratch (unconstrained start, objective)
+  Eigen::VectorXd x_fixed_;   // n, a warm start's bounds x̄_B on B, 0 on F
+  Eigen::VectorXd r_;         // n, dual step direction of the active multipliers
+  Eigen::VectorXd b_active_;  // n, right-hand sides of the active constraints
 };
 
 }  // namespace servowalk::qp
