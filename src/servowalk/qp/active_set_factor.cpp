@@ -4,6 +4,8 @@
 #include <Eigen/Jacobi>
 #include <utility>
 
+#include "servowalk/qp/aligned_outer_product.hpp"
+
 namespace servowalk::qp {
 
 void ActiveSetFactor::resize(int n) {
@@ -82,7 +84,7 @@ void ActiveSetFactor::append() {
   if (tau != 0.0) {
     w_ = (tau / (d2_head - beta)) * (z_ - beta * J2.col(0));
     d2(0) = 1.0;
-    J2.noalias() -= w_ * d2.transpose();
+    subtractAlignedOuterProduct(w_, d2, J_, 0, q_, J_.rows());
   }
   R_.col(q_).head(q_) = d_.head(q_);
   R_(q_, q_) = beta;

@@ -4,6 +4,7 @@
 #include <Eigen/Jacobi>
 #include <algorithm>
 
+#include "servowalk/qp/aligned_outer_product.hpp"
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
 
@@ -137,7 +138,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     auto w = w_.head(q - j - 1);
     w.noalias() = T.transpose() * v;
     w *= o.tau;
-    T.noalias() -= v * w.transpose();
+    subtractAlignedOuterProduct(v, w, V_, a, j + 1, padded_free_ - a);
     operations_.push_back(o);
   }
   reflections_ = q;
