@@ -105,6 +105,8 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   u_.setZero(n);
   row_active_.assign(m, 0);
   bound_active_.assign(n, 0);
+  bounded_.clear();
+  bounded_.reserve(n);
   fixed_.assign(n, 0);
   equality_active_.assign(dimensions.equalities, 0);
   row_norm_.setZero(m);
@@ -136,6 +138,12 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
     return finish(problem, Status::kNotConvex);
   }
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
+  bounded_.clear();
+  for (int i = 0; i < dimensions_.variables; ++i) {
+    if (std::isfinite(problem.x_lower(i)) || std::isfinite(problem.x_upper(i))) {
+      bounded_.push_back(i);
+    }
+  }
   row_norm_ = problem.C.rowwise().norm();
   row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
   equality_norm_ = problem.A.rowwise().norm();
@@ -577,7 +585,7 @@ bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstra
     }
   }
   const Eigen::VectorXd& x = result_.x;
-  for (int i = 0; i < dimensions_.variables; ++i) {
+  for (const int i : bounded_) {
     const double below = problem.x_lower(i) - x(i);
     const double above = x(i) - problem.x_upper(i);
     if (std::max(below, above) > worst && bound_active_[i] == 0) {

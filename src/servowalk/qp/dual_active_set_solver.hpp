@@ -117,6 +117,7 @@ class DualActiveSetSolver {
   Eigen::VectorXd u_;
   std::vector<int> row_active_;    // n_ineq, 1 when the row is in the active set
   std::vector<int> bound_active_;  // n, 1 when the bound on x_i is in the active set
+  std::vector<int> bounded_;       // the variables with a finite bound, in increasing order
   std::vector<int> equality_active_;
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;
