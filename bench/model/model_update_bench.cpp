@@ -34,8 +34,8 @@ struct Fixture {
     std::normal_distribution<double> normal(0.0, 1.0);
     q = model::randomConfiguration(module.model, rng);
     v = Eigen::VectorXd::NullaryExpr(module.model.nv, [&] { return normal(rng); });
-    frames = {module.left_foot.frame, module.right_foot.frame, module.left_hand,
-              module.right_hand,      module.torso,            module.camera.frame};
+    frames = {module.left_foot.frame, module.right_foot.frame, module.left_hand, module.right_hand,
+              module.torso,           module.camera.frame};
     simulation.setState(q, v);
   }
 
@@ -115,11 +115,10 @@ void BM_MujocoModelUpdateWithJacobians(benchmark::State& state) {
     for (const int frame : f.frames) {
       const model::Frame& spec = model.frames[frame];
       const int body = spec.body + 1;
-      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_world_body(
-          d->xmat + 9 * body);
-      const Eigen::Vector3d p_world_frame =
-          Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) +
-          R_world_body * spec.X_body_frame.p;
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R_world_body(d->xmat +
+                                                                                        9 * body);
+      const Eigen::Vector3d p_world_frame = Eigen::Map<const Eigen::Vector3d>(d->xpos + 3 * body) +
+                                            R_world_body * spec.X_body_frame.p;
       mj_jac(m, d, J.data(), J.data() + 3 * m->nv, p_world_frame.data(), body);
       benchmark::DoNotOptimize(J.data());
     }

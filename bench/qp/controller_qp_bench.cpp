@@ -49,7 +49,7 @@ const std::array<Problem, 2>& ticks() {
 void report(benchmark::State& state, const Result& result) {
   state.counters["active"] = static_cast<double>(result.active_set.size());
   state.counters["iterations"] = result.iterations;
-    state.counters["reused"] = result.reused_factorization ? 1.0 : 0.0;
+  state.counters["reused"] = result.reused_factorization ? 1.0 : 0.0;
   state.counters["verified"] = result.warm_start_verified ? 1.0 : 0.0;
   if (result.status != Status::kOptimal) {
     state.SkipWithError("not optimal");

@@ -31,7 +31,7 @@ std::array<Problem, 2> mpcCalls() {
 
 void report(benchmark::State& state, const Result& result) {
   state.counters["active"] = static_cast<double>(result.active_set.size());
-    state.counters["iterations"] = result.iterations;
+  state.counters["iterations"] = result.iterations;
   state.counters["verified"] = result.warm_start_verified ? 1.0 : 0.0;
   if (result.status != Status::kOptimal) {
     state.SkipWithError("not optimal");

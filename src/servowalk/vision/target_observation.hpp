@@ -12,11 +12,11 @@ namespace servowalk::vision {
 // frame. When `visible` is false the other fields are meaningless.
 struct TargetObservation {
   bool visible = false;
-  double stamp = 0.0;                                   // capture time, s
-  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();      // px
-  Eigen::Vector2d normalised = Eigen::Vector2d::Zero(); // (X/Z, Y/Z)
-  double depth = 0.0;                                   // Z of the centre, m
-  model::SE3 X_camera_target;                           // tag pose in the optical frame
+  double stamp = 0.0;                                    // capture time, s
+  Eigen::Vector2d pixel = Eigen::Vector2d::Zero();       // px
+  Eigen::Vector2d normalised = Eigen::Vector2d::Zero();  // (X/Z, Y/Z)
+  double depth = 0.0;                                    // Z of the centre, m
+  model::SE3 X_camera_target;                            // tag pose in the optical frame
 };
 
 }  // namespace servowalk::vision
