@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/model/robot_module.hpp"
 #include "servowalk/sim/standing_pose.hpp"

@@ -1,8 +1,8 @@
 #include "servowalk/app/walk_plan.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace servowalk::app {
 
@@ -53,15 +53,10 @@ void WalkPlan::start(wbc::WholeBodyController& controller) {
   mpc.freeze_time = walk_.freeze_time;
   // The MPC's sole is the controller's contact surface (the robot module's feet), the smaller
   // of the two where they differ.
-  mpc.foot_length = std::numeric_limits<double>::infinity();
-  mpc.foot_width = std::numeric_limits<double>::infinity();
-  for (int side = 0; side < 2; ++side) {
-    const Eigen::Matrix<double, 3, 4>& corners = controller.qp().contactSurface(side).corners();
-    mpc.foot_length =
-        std::min(mpc.foot_length, corners.row(0).maxCoeff() - corners.row(0).minCoeff());
-    mpc.foot_width =
-        std::min(mpc.foot_width, corners.row(1).maxCoeff() - corners.row(1).minCoeff());
-  }
+  const wbc::ContactSurface& left = controller.qp().contactSurface(0);
+  const wbc::ContactSurface& right = controller.qp().contactSurface(1);
+  mpc.foot_length = std::min(left.length(), right.length());
+  mpc.foot_width = std::min(left.width(), right.width());
   if (walk_.reachable) {
     mpc.reachable = *walk_.reachable;
   }

@@ -63,28 +63,28 @@ ImagePerception::ImagePerception(sim::Simulation& simulation, const TaggedTarget
 ImagePerception::~ImagePerception() = default;
 
 const vision::TargetObservation& ImagePerception::update(sim::Simulation& simulation) {
+  // A capture in flight is finished when its result is due, or sooner when the next is due.
   const double t = simulation.time();
+  if (schedule_.captureDue(t)) {
+    finishInFlight();
+    beginCapture(simulation);
+  }
   if (worker_.inFlight() && schedule_.deliveredBy(pending_.stamp, t)) {
     schedule_.push(finishCapture());
-  }
-  if (schedule_.captureDue(t)) {
-    if (worker_.inFlight()) {
-      schedule_.push(finishCapture());
-    }
-    beginCapture(simulation);
-    if (schedule_.deliveredBy(pending_.stamp, t)) {
-      schedule_.push(finishCapture());
-    }
   }
   return schedule_.delivered(t);
 }
 
 vision::TargetObservation ImagePerception::capture(sim::Simulation& simulation) {
+  finishInFlight();
+  beginCapture(simulation);
+  return finishCapture();
+}
+
+void ImagePerception::finishInFlight() {
   if (worker_.inFlight()) {
     schedule_.push(finishCapture());
   }
-  beginCapture(simulation);
-  return finishCapture();
 }
 
 void ImagePerception::beginCapture(sim::Simulation& simulation) {

@@ -114,6 +114,8 @@ class ImagePerception {
 
   void beginCapture(sim::Simulation& simulation);
   vision::TargetObservation finishCapture();
+  // Finishes the capture in flight, if any, into the schedule.
+  void finishInFlight();
   void record(const vision::TargetObservation& observation, const TagDetection& detection);
   void saveFrame();
   void logFrame();

@@ -5,11 +5,12 @@
 #include <utility>
 
 #include "servowalk/qp/aligned_outer_product.hpp"
+#include "servowalk/qp/padding.hpp"
 
 namespace servowalk::qp {
 
 void ActiveSetFactor::resize(int n) {
-  const int p = (n + kPaddedRows - 1) / kPaddedRows * kPaddedRows;
+  const int p = paddedSize(n);
   n_ = n;
   q_ = 0;
   J_.setZero(p, n);

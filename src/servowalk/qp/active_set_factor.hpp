@@ -41,11 +41,8 @@ class ActiveSetFactor {
                         Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> u);
 
  private:
-  // J and R are stored with their columns padded with zero rows to a multiple of
-  // kPaddedRows, so that every column starts on an aligned boundary and the column
-  // operations (Jᵀn, J₂d₂, the rank-one and Givens updates) run on whole SIMD packets
-  // without a scalar head or tail.
-  static constexpr int kPaddedRows = 8;
+  // J and R are stored with their columns padded (padding.hpp), for Jᵀn, J₂d₂ and the
+  // rank-one and Givens updates.
   // Copies v into the head of padded_ (its tail stays zero) and returns all of it.
   const Eigen::VectorXd& padded(const Eigen::Ref<const Eigen::VectorXd>& v);
 

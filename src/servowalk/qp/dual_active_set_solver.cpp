@@ -8,6 +8,7 @@
 
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
+#include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
 namespace servowalk::qp {
@@ -114,9 +115,8 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   equality_norm_.setZero(dimensions.equalities);
   row_gap_.setZero(m);
   Cx_.setZero(m);
-  const int padded = (n + 7) / 8 * 8;
-  C_padded_.setZero(m, padded);
-  x_padded_.setZero(padded);
+  C_padded_.setZero(m, paddedSize(n));
+  x_padded_.setZero(paddedSize(n));
   z_.setZero(n);
   x_fixed_.setZero(n);
   r_.setZero(n);

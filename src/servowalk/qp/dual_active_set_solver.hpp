@@ -127,9 +127,9 @@ class DualActiveSetSolver {
   Eigen::VectorXd equality_norm_;     // n_eq, ‖A_i‖
   Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
   Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
-  // C with its rows padded by zeros to a multiple of 8 columns, and x likewise, so that
-  // G&I's many products C x run on whole aligned packets; copied when G&I start (the warm
-  // fast path needs too few products to pay for the copy) and n is not a multiple of 8.
+  // C with its rows padded by zeros (padding.hpp), and x likewise, so that G&I's many
+  // products C x run on whole packets; copied when G&I start (the warm fast path needs too
+  // few products to pay for the copy) and n is not a multiple of kPaddedRows.
   RowMajorMatrix C_padded_;
   Eigen::VectorXd x_padded_;
   bool has_padded_C_ = false;

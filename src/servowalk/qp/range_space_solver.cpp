@@ -7,6 +7,7 @@
 #include "servowalk/qp/aligned_outer_product.hpp"
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
+#include "servowalk/qp/padding.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -39,9 +40,9 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   q_ = 0;
   free_.clear();
   free_.reserve(n);
-  const int p = (n + kPaddedRows - 1) / kPaddedRows * kPaddedRows;
+  const int p = paddedSize(n);
   L_.setZero(n, n);
-  M_.setZero(p, n);
+  M_.setZero(n, n);
   R_.setZero(n, n);
   V_.setZero(p, n);
   // n reflections when factored, then at most n rotations or one reflection per change.
@@ -67,7 +68,7 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
     }
   }
   nf_ = static_cast<int>(free_.size());
-  padded_free_ = (nf_ + kPaddedRows - 1) / kPaddedRows * kPaddedRows;
+  padded_free_ = paddedSize(nf_);
   // Past |F| the vectors that meet the reflections hold zeros.
   for (Eigen::VectorXd* v : {&qc_, &w_, &y_}) {
     v->tail(v->size() - nf_).setZero();
@@ -110,9 +111,8 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     return false;
   }
   if (L_inverse_transpose != nullptr && nf_ == n_) {
-    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.topLeftCorner(n_, q),
-                             V_.topLeftCorner(n_, q));
-    M_.topLeftCorner(n_, q) = V_.topLeftCorner(n_, q);
+    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.topLeftCorner(n_, q));
+    M_.leftCols(q) = V_.topLeftCorner(n_, q);
   } else {
     solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, M_.topLeftCorner(nf_, q));
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);

@@ -63,11 +63,9 @@ class RangeSpaceSolver {
     double s = 0.0;
   };
 
-  // M_ and V_ hold their columns padded with zero rows to a multiple of kPaddedRows, and a
-  // reflection's vector is zero from that multiple below its start, so that the QR's
-  // updates and the reflections' products run on whole aligned SIMD packets.
-  static constexpr int kPaddedRows = 8;
-  [[nodiscard]] static int alignedStart(int start) { return start / kPaddedRows * kPaddedRows; }
+  // V_ holds its columns padded (padding.hpp), and a reflection's vector is zero from
+  // alignedStart(start) on to its start, so that the QR's updates and the reflections'
+  // products run on whole packets.
   // Zeroes column j of V_ from alignedStart(start) to start, and from |F| to the padding.
   void clearOutsideReflection(int j, int start);
 
@@ -80,9 +78,9 @@ class RangeSpaceSolver {
 
   std::vector<int> free_;  // the free variables F in increasing order, |F| = nf_ of them
   Eigen::MatrixXd L_;      // n×n storage of the lower Cholesky factor of H_FF
-  Eigen::MatrixXd M_;      // p×n (p = n padded) storage of M = L⁻¹N_F, first q columns in use
+  Eigen::MatrixXd M_;      // n×n storage of M = L⁻¹N_F, its first q columns in use
   Eigen::MatrixXd R_;      // n×n storage of R, its top-left q×q upper triangle in use
-  Eigen::MatrixXd V_;      // p×n: reflection j's vector from (start, j) on, 1 at start
+  Eigen::MatrixXd V_;      // p×n (p = n padded): reflection j's vector from (start, j) on
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   int reflections_ = 0;                // columns of V_ in use
   Eigen::VectorXd c_;                  // n, c (first nf_ entries)
@@ -93,7 +91,7 @@ class RangeSpaceSolver {
   int max_operations_ = 0;
   int n_ = 0;
   int nf_ = 0;
-  int padded_free_ = 0;     // |F| rounded up to a multiple of kPaddedRows
+  int padded_free_ = 0;     // paddedSize(|F|)
   Eigen::Index dense_ = 0;  // L_ (over the free variables) is diagonal from this row on
   int q_ = 0;
 };

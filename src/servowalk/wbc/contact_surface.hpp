@@ -23,6 +23,9 @@ class ContactSurface {
   void generators(const model::SE3& X_world_frame, GeneratorMatrix& G) const;
   // Corners in the frame (m), columns.
   [[nodiscard]] const Eigen::Matrix<double, 3, 4>& corners() const { return corners_; }
+  // The sole's extent along the frame's x and y (m).
+  [[nodiscard]] double length() const { return 2.0 * corners_(0, 0); }
+  [[nodiscard]] double width() const { return 2.0 * corners_(1, 0); }
 
  private:
   int frame_;
