@@ -46,9 +46,12 @@ const std::array<Problem, 2>& ticks() {
   return problems;
 }
 
-void report(benchmark::State& state, const Result& result) {
+// `iterations` is the mean over every solve timed (the two problems alternate and need
+// different counts), the other counters are the last solve's.
+void report(benchmark::State& state, const Result& result, double total_iterations) {
   state.counters["active"] = static_cast<double>(result.active_set.size());
-  state.counters["iterations"] = result.iterations;
+  state.counters["iterations"] =
+      benchmark::Counter(total_iterations, benchmark::Counter::kAvgIterations);
   state.counters["reused"] = result.reused_factorization ? 1.0 : 0.0;
   state.counters["verified"] = result.warm_start_verified ? 1.0 : 0.0;
   if (result.status != Status::kOptimal) {
@@ -59,10 +62,13 @@ void report(benchmark::State& state, const Result& result) {
 void BM_WholeBodyQpCold(benchmark::State& state) {
   DualActiveSetSolver solver(ticks()[0].dimensions());
   std::size_t k = 0;
+  double iterations = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.solve(ticks()[k++ % 2]).x.data());
+    const Result& result = solver.solve(ticks()[k++ % 2]);
+    benchmark::DoNotOptimize(result.x.data());
+    iterations += result.iterations;
   }
-  report(state, solver.result());
+  report(state, solver.result(), iterations);
 }
 
 // Each tick starts from the other tick's active set, as WholeBodyQp::solve does.
@@ -73,11 +79,14 @@ void BM_WholeBodyQpWarm(benchmark::State& state) {
     warm[1 - i] = solver.solve(ticks()[i]).active_set;
   }
   std::size_t k = 0;
+  double iterations = 0.0;
   for (auto _ : state) {
     const std::size_t i = k++ % 2;
-    benchmark::DoNotOptimize(solver.solve(ticks()[i], warm[i]).x.data());
+    const Result& result = solver.solve(ticks()[i], warm[i]);
+    benchmark::DoNotOptimize(result.x.data());
+    iterations += result.iterations;
   }
-  report(state, solver.result());
+  report(state, solver.result(), iterations);
 }
 
 BENCHMARK(BM_WholeBodyQpCold)->Unit(benchmark::kMicrosecond);

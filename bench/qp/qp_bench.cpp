@@ -29,9 +29,12 @@ std::array<Problem, 2> mpcCalls() {
   return {testing::walkingMpcProblem(0.5, 0.15), testing::walkingMpcProblem(0.5, 0.17)};
 }
 
-void report(benchmark::State& state, const Result& result) {
+// `iterations` is the mean over every solve timed (the two problems alternate and need
+// different counts), the other counters are the last solve's.
+void report(benchmark::State& state, const Result& result, double total_iterations) {
   state.counters["active"] = static_cast<double>(result.active_set.size());
-  state.counters["iterations"] = result.iterations;
+  state.counters["iterations"] =
+      benchmark::Counter(total_iterations, benchmark::Counter::kAvgIterations);
   state.counters["verified"] = result.warm_start_verified ? 1.0 : 0.0;
   if (result.status != Status::kOptimal) {
     state.SkipWithError("not optimal");
@@ -42,10 +45,13 @@ template <typename Problems>
 void solveCold(benchmark::State& state, const Problems& problems) {
   DualActiveSetSolver solver(problems[0].dimensions());
   std::size_t k = 0;
+  double iterations = 0.0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(solver.solve(problems[k++ % 2]).x.data());
+    const Result& result = solver.solve(problems[k++ % 2]);
+    benchmark::DoNotOptimize(result.x.data());
+    iterations += result.iterations;
   }
-  report(state, solver.result());
+  report(state, solver.result(), iterations);
 }
 
 // Each solve starts from the active set of the other problem, as a tick starts from the
@@ -58,11 +64,14 @@ void solveWarm(benchmark::State& state, const Problems& problems) {
     warm[1 - i] = solver.solve(problems[i]).active_set;
   }
   std::size_t k = 0;
+  double iterations = 0.0;
   for (auto _ : state) {
     const std::size_t i = k++ % 2;
-    benchmark::DoNotOptimize(solver.solve(problems[i], warm[i]).x.data());
+    const Result& result = solver.solve(problems[i], warm[i]);
+    benchmark::DoNotOptimize(result.x.data());
+    iterations += result.iterations;
   }
-  report(state, solver.result());
+  report(state, solver.result(), iterations);
 }
 
 template <typename Problems>
