@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ namespace {
 
 using testing::allFinite;
 using testing::PerceptionScene;
+
+constexpr double kInfinityPx = std::numeric_limits<double>::infinity();
 
 double degrees(double rad) {
   return rad * 180.0 / M_PI;
@@ -193,6 +196,66 @@ TEST_F(ImagePerceptionTest, TracksATargetMovingAcrossTheImageUntilItLeaves) {
   EXPECT_LT(max_position, 0.01);
   EXPECT_LT(max_angle, 2.0 * M_PI / 180.0);
   EXPECT_EQ(perception.stats().frames, 45);
+}
+
+// With a delivery latency longer than the capture period, update() returns at every tick the
+// newest capture at least `latency` old (a capture in flight is finished when the next one
+// begins and waits in the schedule), and that observation shows the target where it was at
+// its capture instant, not where it is when delivered.
+TEST_F(ImagePerceptionTest, DelayedObservationsShowTheTargetAtTheirCaptureInstant) {
+  constexpr double kLatency_s = 0.05;  // 1.5 capture periods at 30 Hz
+  constexpr double kTick_s = 0.005;
+  constexpr double kSpeed_mps = 0.6;  // across the image, at 1.4 m
+  ImagePerceptionOptions options;
+  options.latency_s = kLatency_s;
+  ImagePerception perception(scene_->simulation(), scene_->spec(), scene_->nominalCamera(),
+                             options);
+  const vision::PinholeCamera camera = scene_->nominalCamera();
+  const auto X_at = [](double t) {
+    return PerceptionScene::facing({-0.2 + kSpeed_mps * t, 0.05, 1.4});
+  };
+  const auto centrePixel = [&](double t) {
+    const Eigen::Vector3d p = X_at(t).p;
+    return camera.toPixel(p.head<2>() / p.z());
+  };
+  mjData* d = scene_->simulation().mujocoData();
+  int delivered = 0;
+  double max_capture_error_px = 0.0;
+  double min_delay_shift_px = kInfinityPx;
+  double last_stamp = -1.0;
+  for (int tick = 0; tick < 120; ++tick) {  // 0.6 s
+    const double t = tick * kTick_s;
+    d->time = t;
+    scene_->placeInCamera(X_at(t));
+    const vision::TargetObservation& o = perception.update(scene_->simulation());
+    ASSERT_TRUE(allFinite(o));
+    if (t < kLatency_s - 1e-9) {
+      EXPECT_FALSE(o.visible) << "t = " << t;
+      continue;
+    }
+    ASSERT_TRUE(o.visible) << "t = " << t;
+    const double age = t - o.stamp;
+    EXPECT_GE(age, kLatency_s - 1e-9) << "t = " << t;
+    EXPECT_LE(age, kLatency_s + 0.035 + 1e-9) << "t = " << t;
+    EXPECT_GE(o.stamp, last_stamp);
+    if (o.stamp == last_stamp) {
+      continue;
+    }
+    last_stamp = o.stamp;
+    ++delivered;
+    max_capture_error_px = std::max(max_capture_error_px, (o.pixel - centrePixel(o.stamp)).norm());
+    min_delay_shift_px =
+        std::min(min_delay_shift_px, (centrePixel(t) - centrePixel(o.stamp)).norm());
+  }
+  std::printf(
+      "delayed: %d observations, max %.3f px from the capture instant's centre, the "
+      "target moved >= %.1f px by delivery\n",
+      delivered, max_capture_error_px, min_delay_shift_px);
+  EXPECT_GE(delivered, 15);
+  // 1 px: the bound of the corner test above; the motion over the latency is several times
+  // that, so an observation of the delivery instant would fail.
+  EXPECT_LT(max_capture_error_px, 1.0);
+  EXPECT_GT(min_delay_shift_px, 4.0);
 }
 
 // A 320 x 240 render of the 640 x 480 camera keeps its field of view: half the focal length,
