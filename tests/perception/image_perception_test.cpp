@@ -54,7 +54,7 @@ class ImagePerceptionTest : public ::testing::Test {
   // Places the target and captures one frame.
   static vision::TargetObservation captureAt(const model::SE3& X_camera_target) {
     scene_->placeInCamera(X_camera_target);
-    const vision::TargetObservation o = perception_->capture(scene_->simulation());
+    vision::TargetObservation o = perception_->capture(scene_->simulation());
     EXPECT_TRUE(allFinite(o));
     return o;
   }
