@@ -36,14 +36,14 @@ class DetectionWorkerTest : public ::testing::Test {
 
 TEST_F(DetectionWorkerTest, DrawsAndDetectsOnItsThreadAsTheCallerWould) {
   TagDetector direct(scene_.spec().tag_id, scene_.spec().tag_size_m, {});
-  DetectionWorker worker(detector_, camera_);
+  DetectionWorker worker(renderer_, detector_, camera_);
   for (const double shift : {0.0, 0.1, -0.2}) {
     place(shift);
     renderer_.draw();
     const std::vector<std::uint8_t> rgb = renderer_.rgb();
     const TagDetection expected = direct.detect(renderer_.gray(), camera_);
     ASSERT_TRUE(expected.found) << "shift " << shift;
-    worker.submit(renderer_);  // draws the same updated scene again
+    worker.submit();  // draws the same updated scene again
     EXPECT_TRUE(worker.inFlight());
     const TagDetection& got = worker.wait();
     EXPECT_FALSE(worker.inFlight());
@@ -57,31 +57,31 @@ TEST_F(DetectionWorkerTest, DrawsAndDetectsOnItsThreadAsTheCallerWould) {
 }
 
 TEST_F(DetectionWorkerTest, AllocatesNothingOnTheCallersThread) {
-  DetectionWorker worker(detector_, camera_);
+  DetectionWorker worker(renderer_, detector_, camera_);
   place(0.0);
-  worker.submit(renderer_);  // the worker's first draw and detection
+  worker.submit();  // the worker's first draw and detection
   (void)worker.wait();
   const servowalk::testing::AllocationCounter counter;
   for (int k = 0; k < 4; ++k) {
-    worker.submit(renderer_);
+    worker.submit();
     EXPECT_TRUE(worker.wait().found);
   }
   EXPECT_EQ(counter.count(), 0U);
 }
 
 TEST_F(DetectionWorkerTest, RefusesASecondCaptureInFlight) {
-  DetectionWorker worker(detector_, camera_);
+  DetectionWorker worker(renderer_, detector_, camera_);
   place(0.0);
-  worker.submit(renderer_);
-  EXPECT_THROW(worker.submit(renderer_), std::logic_error);
+  worker.submit();
+  EXPECT_THROW(worker.submit(), std::logic_error);
   EXPECT_TRUE(worker.wait().found);
 }
 
 TEST_F(DetectionWorkerTest, EndsWithACaptureInFlight) {
   place(0.0);
   {
-    DetectionWorker worker(detector_, camera_);
-    worker.submit(renderer_);
+    DetectionWorker worker(renderer_, detector_, camera_);
+    worker.submit();
   }  // the destructor lets the capture finish, then joins
   EXPECT_TRUE(detector_.last().found);
 }

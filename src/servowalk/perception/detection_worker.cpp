@@ -5,8 +5,12 @@
 
 namespace servowalk::perception {
 
-DetectionWorker::DetectionWorker(TagDetector& detector, const vision::PinholeCamera& intrinsics)
-    : detector_(detector), intrinsics_(intrinsics), thread_([this] { run(); }) {}
+DetectionWorker::DetectionWorker(OffscreenRenderer& renderer, TagDetector& detector,
+                                 const vision::PinholeCamera& intrinsics)
+    : detector_(detector),
+      intrinsics_(intrinsics),
+      renderer_(renderer),
+      thread_([this] { run(); }) {}
 
 DetectionWorker::~DetectionWorker() {
   {
@@ -18,11 +22,10 @@ DetectionWorker::~DetectionWorker() {
   thread_.join();
 }
 
-void DetectionWorker::submit(OffscreenRenderer& renderer) {
+void DetectionWorker::submit() {
   if (submitted_) {
     throw std::logic_error("DetectionWorker::submit: a capture is in flight");
   }
-  renderer_ = &renderer;
   {
     const std::lock_guard<std::mutex> lock(mutex_);
     pending_ = true;
@@ -47,9 +50,9 @@ void DetectionWorker::run() {
     }
     lock.unlock();
     const auto start = std::chrono::steady_clock::now();
-    renderer_->draw();
+    renderer_.draw();
     draw_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    detector_.detect(renderer_->gray(), intrinsics_);
+    detector_.detect(renderer_.gray(), intrinsics_);
     lock.lock();
     pending_ = false;
     wake_.notify_all();

@@ -12,22 +12,24 @@ namespace servowalk::perception {
 
 // The GL drawing of a capture and its TagDetector on a thread of their own, so that the control
 // thread neither runs nor waits for the GL driver and libapriltag (and their allocations)
-// unless it needs the result: submit() hands over a renderer whose scene the caller has just
-// updated (OffscreenRenderer::updateScene) and returns; wait() blocks until that capture's
-// draw and detection are done. One capture in flight at a time. submit() and wait() allocate
-// nothing on the caller's thread.
+// unless it needs the result: submit() hands over the renderer, whose scene the caller has
+// just updated (OffscreenRenderer::updateScene), and returns; wait() blocks until that
+// capture's draw and detection are done. One capture in flight at a time. submit() and wait()
+// allocate nothing on the caller's thread.
 class DetectionWorker {
  public:
-  // `detector` and `intrinsics` (the rendered images' pinhole model) must outlive the worker.
-  DetectionWorker(TagDetector& detector, const vision::PinholeCamera& intrinsics);
+  // `renderer`, `detector` and `intrinsics` (the rendered images' pinhole model) must outlive
+  // the worker.
+  DetectionWorker(OffscreenRenderer& renderer, TagDetector& detector,
+                  const vision::PinholeCamera& intrinsics);
   ~DetectionWorker();  // finishes the capture in flight, then joins the thread
   DetectionWorker(const DetectionWorker&) = delete;
   DetectionWorker& operator=(const DetectionWorker&) = delete;
 
-  // Starts drawing `renderer`'s updated scene on the worker's thread, then detecting in its
+  // Starts drawing the renderer's updated scene on the worker's thread, then detecting in its
   // grey image. The renderer must not be used until wait() returns. Throws std::logic_error
   // if a capture is in flight.
-  void submit(OffscreenRenderer& renderer);
+  void submit();
   // The detection of the last submitted capture, once done (the detector's last()).
   const TagDetection& wait();
   [[nodiscard]] bool inFlight() const { return submitted_; }
@@ -39,7 +41,7 @@ class DetectionWorker {
 
   TagDetector& detector_;
   const vision::PinholeCamera& intrinsics_;
-  OffscreenRenderer* renderer_ = nullptr;  // the capture's renderer
+  OffscreenRenderer& renderer_;
   double draw_s_ = 0.0;
   bool submitted_ = false;  // caller's side: submitted and not yet waited for
   std::mutex mutex_;

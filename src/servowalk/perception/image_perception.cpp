@@ -38,7 +38,7 @@ ImagePerception::ImagePerception(sim::Simulation& simulation, const TaggedTarget
                 orDefault(options.height, camera.height)),
       image_camera_(renderer_.intrinsics(simulation, camera_id_)),
       detector_(target.tag_id, target.tag_size_m, options.detector),
-      worker_(detector_, image_camera_),
+      worker_(renderer_, detector_, image_camera_),
       schedule_(options.rate_hz, options.latency_s) {
   if (options.save_every < 0) {
     throw std::invalid_argument("image perception: save_every must be >= 0");
@@ -93,7 +93,7 @@ void ImagePerception::beginCapture(sim::Simulation& simulation) {
   pending_.render_s = std::chrono::duration<double>(Clock::now() - start).count();
   pending_.stamp = simulation.time();
   pending_.truth = truth_.observeNow(simulation);
-  worker_.submit(renderer_);
+  worker_.submit();
 }
 
 vision::TargetObservation ImagePerception::finishCapture() {
