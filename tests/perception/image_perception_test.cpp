@@ -19,10 +19,13 @@ namespace {
 using testing::allFinite;
 using testing::PerceptionScene;
 
-constexpr double kInfinityPx = std::numeric_limits<double>::infinity();
-
 double degrees(double rad) {
   return rad * 180.0 / M_PI;
+}
+
+// A point in the camera's optical frame, projected to its pixel.
+Eigen::Vector2d pixelOf(const Eigen::Vector3d& p_camera, const vision::PinholeCamera& camera) {
+  return camera.toPixel(p_camera.head<2>() / p_camera.z());
 }
 
 // The corners of the black square projected through `camera`, in detection order.
@@ -32,8 +35,7 @@ std::array<Eigen::Vector2d, 4> projectedCorners(const model::SE3& X_camera_targe
   std::array<Eigen::Vector2d, 4> corners;
   const std::array<Eigen::Vector3d, 4> points = tagCornersInTarget(tag_size_m);
   for (int i = 0; i < 4; ++i) {
-    const Eigen::Vector3d x = X_camera_target.actPoint(points[i]);
-    corners[i] = camera.toPixel(x.head<2>() / x.z());
+    corners[i] = pixelOf(X_camera_target.actPoint(points[i]), camera);
   }
   return corners;
 }
@@ -214,14 +216,11 @@ TEST_F(ImagePerceptionTest, DelayedObservationsShowTheTargetAtTheirCaptureInstan
   const auto X_at = [](double t) {
     return PerceptionScene::facing({-0.2 + kSpeed_mps * t, 0.05, 1.4});
   };
-  const auto centrePixel = [&](double t) {
-    const Eigen::Vector3d p = X_at(t).p;
-    return camera.toPixel(p.head<2>() / p.z());
-  };
+  const auto centrePixel = [&](double t) { return pixelOf(X_at(t).p, camera); };
   mjData* d = scene_->simulation().mujocoData();
   int delivered = 0;
   double max_capture_error_px = 0.0;
-  double min_delay_shift_px = kInfinityPx;
+  double min_delay_shift_px = std::numeric_limits<double>::infinity();
   double last_stamp = -1.0;
   for (int tick = 0; tick < 120; ++tick) {  // 0.6 s
     const double t = tick * kTick_s;

@@ -10,8 +10,8 @@
 namespace servowalk::qp {
 namespace {
 
-// Each entry is one multiply-subtract either way (fused or not): 1e-15 relative to the
-// entries' scale is a few eps.
+// Each entry is one multiply-subtract either way (fused or not), a few eps apart; the bound,
+// 1e-15·(1 + ‖expected‖_F), is far below the O(1) error of a column skipped or misplaced.
 TEST(AlignedOuterProductTest, MatchesEigensOuterProductOnTheBlockAndLeavesTheRestAlone) {
   std::mt19937 rng(11);
   for (int rows = 8; rows <= 160; rows += 8) {
