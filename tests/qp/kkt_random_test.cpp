@@ -69,6 +69,16 @@ TEST(DualActiveSetSolver, SatisfiesKktOnBoundsOnlyProblems) {
   });
 }
 
+// The solver skips the zeros that sparse rows and a block-diagonal H leave in its factors
+// (active_set_factor.hpp, row_blocks.hpp): a zero assumed where there is none would show here.
+TEST(DualActiveSetSolver, SatisfiesKktOnProblemsWithSparseRowsAndABlockDiagonalHessian) {
+  expectKktOnRandomProblems(2000, [](std::mt19937& rng, int n) {
+    testing::RandomProblemShape shape;
+    shape.dimensions = testing::randomDimensions(rng, n);
+    return testing::randomStructuredProblem(rng, shape);
+  });
+}
+
 TEST(DualActiveSetSolver, SatisfiesKktOnControllerAndMpcShapedProblems) {
   for (unsigned seed = 0; seed < 20; ++seed) {
     for (const Problem& problem :

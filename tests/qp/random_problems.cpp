@@ -69,6 +69,44 @@ Problem randomFeasibleProblem(std::mt19937& rng, const RandomProblemShape& shape
   return p;
 }
 
+Eigen::MatrixXd gaussianInSpans(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols) {
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(rows, cols);
+  std::uniform_int_distribution<Eigen::Index> run_length(1, 8);
+  for (Eigen::Index i = 0; i < rows;) {
+    const Eigen::Index run = std::min(run_length(rng), rows - i);
+    const Eigen::Index begin = std::uniform_int_distribution<Eigen::Index>(0, cols - 1)(rng);
+    const Eigen::Index end = std::uniform_int_distribution<Eigen::Index>(begin + 1, cols)(rng);
+    M.block(i, begin, run, end - begin) = gaussian(rng, run, end - begin);
+    i += run;
+  }
+  return M;
+}
+
+Problem randomStructuredProblem(std::mt19937& rng, const RandomProblemShape& shape) {
+  const Dimensions& d = shape.dimensions;
+  const int n = d.variables;
+  const int dense = std::uniform_int_distribution<int>(0, n)(rng);
+  Problem p(d);
+  p.H.setZero();
+  if (dense > 0) {
+    const Eigen::MatrixXd M = gaussian(rng, dense, dense);
+    p.H.topLeftCorner(dense, dense) = M.transpose() * M / dense;
+  }
+  std::uniform_real_distribution<double> tail(0.1, 2.0);
+  for (int i = dense; i < n; ++i) {
+    p.H(i, i) = tail(rng);
+  }
+  p.H.diagonal().array() += shape.hessian_shift;
+  p.g = shape.cost_scale * gaussian(rng, n, 1);
+  const Eigen::VectorXd x_feasible = gaussian(rng, n, 1);
+  p.A = gaussianInSpans(rng, d.equalities, n);
+  p.b = p.A * x_feasible;
+  p.C = gaussianInSpans(rng, d.inequalities, n);
+  setRows(rng, shape, x_feasible, p);
+  setBounds(rng, shape, x_feasible, p);
+  return p;
+}
+
 double KktResiduals::worst() const {
   return std::max({stationarity, primal, dual, complementarity});
 }

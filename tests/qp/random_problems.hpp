@@ -24,6 +24,13 @@ Eigen::MatrixXd gaussian(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols
 Dimensions randomDimensions(std::mt19937& rng, int n);
 Problem randomFeasibleProblem(std::mt19937& rng, const RandomProblemShape& shape);
 
+// A rows x cols matrix whose rows are standard normal inside a random span of columns and
+// zero outside it, in runs of 1 to 8 rows that share a span.
+Eigen::MatrixXd gaussianInSpans(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols);
+// A random feasible problem with a controller's structure: H dense on a leading block of
+// random size and diagonal after it, every row of A and C zero outside a random span.
+Problem randomStructuredProblem(std::mt19937& rng, const RandomProblemShape& shape);
+
 // KKT residuals of a result, each scaled to be dimensionless (see kkt_residuals.cpp).
 struct KktResiduals {
   double stationarity = 0.0;     // ‖Hx + g − Aᵀy_eq − Cᵀy_in − y_b‖∞, relative

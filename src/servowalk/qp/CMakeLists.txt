@@ -4,6 +4,8 @@ add_library(servowalk_qp
   cholesky.cpp
   dual_active_set_solver.cpp
   hessian_product.cpp
+  nonzero_span.cpp
+  row_blocks.cpp
   problem.cpp
   range_space_solver.cpp
   status.cpp

@@ -2,6 +2,7 @@
 
 #include <Eigen/Householder>
 #include <Eigen/Jacobi>
+#include <algorithm>
 #include <utility>
 
 #include "servowalk/qp/aligned_outer_product.hpp"
@@ -22,11 +23,18 @@ void ActiveSetFactor::resize(int n) {
   w_.setZero(p);
   x_.setZero(p);
   padded_.setZero(p);
+  bottom_.resize(n);
+  for (int j = 0; j < n; ++j) {
+    bottom_[j] = j + 1;
+  }
   has_z_ = false;
 }
 
 void ActiveSetFactor::reset(const Eigen::MatrixXd& L_inverse_transpose) {
   J_.topRows(n_) = L_inverse_transpose;
+  for (int j = 0; j < n_; ++j) {
+    bottom_[j] = j + 1;  // L⁻ᵀ is upper triangular
+  }
   q_ = 0;
   has_z_ = false;
 }
@@ -36,8 +44,17 @@ const Eigen::VectorXd& ActiveSetFactor::padded(const Eigen::Ref<const Eigen::Vec
   return padded_;
 }
 
-void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
-  d_.noalias() = sign * (J_.transpose() * padded(row));
+void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
+                                NonzeroSpan span) {
+  const int rows = span.end - span.begin;
+  if (rows == J_.rows()) {
+    d_.noalias() = sign * (J_.transpose() * padded(row));  // without a block's set-up
+  } else {
+    const int copied = std::min(span.end, n_) - span.begin;
+    padded_.segment(span.begin, copied) = row.segment(span.begin, copied);
+    d_.noalias() =
+        sign * (J_.middleRows(span.begin, rows).transpose() * padded_.segment(span.begin, rows));
+  }
   has_z_ = false;
 }
 
@@ -52,7 +69,20 @@ double ActiveSetFactor::nullSpaceSquaredNorm() const {
 
 Eigen::VectorBlock<const Eigen::VectorXd> ActiveSetFactor::primalDirection() {
   if (!has_z_) {
-    z_.noalias() = J_.rightCols(n_ - q_) * d_.tail(n_ - q_);
+    // The columns past d₂'s last nonzero take no part, and the others reach row z_bottom_.
+    z_columns_ = n_;
+    while (z_columns_ > q_ && d_(z_columns_ - 1) == 0.0) {
+      --z_columns_;
+    }
+    z_bottom_ = z_columns_ > q_ ? bottom_[z_columns_ - 1] : 0;
+    const int rows = paddedSize(z_bottom_);
+    const int columns = z_columns_ - q_;
+    if (rows == J_.rows() && z_columns_ == n_) {
+      z_.noalias() = J_.rightCols(columns) * d_.tail(columns);  // without a block's set-up
+    } else {
+      z_.head(rows).noalias() = J_.block(0, q_, rows, columns) * d_.segment(q_, columns);
+      z_.tail(z_.size() - rows).setZero();
+    }
     has_z_ = true;
   }
   return std::as_const(z_).head(n_);
@@ -83,9 +113,14 @@ void ActiveSetFactor::append() {
   double beta = 0.0;
   d2.makeHouseholderInPlace(tau, beta);
   if (tau != 0.0) {
-    w_ = (tau / (d2_head - beta)) * (z_ - beta * J2.col(0));
+    // v is zero from column z_columns_ on, and J₂v (so the update) from row z_bottom_ on.
+    const int rows = paddedSize(z_bottom_);
+    w_.head(rows) = (tau / (d2_head - beta)) * (z_.head(rows) - beta * J2.col(0).head(rows));
     d2(0) = 1.0;
-    subtractAlignedOuterProduct(w_, d2, J_, 0, q_, J_.rows());
+    subtractAlignedOuterProduct(w_, d2.head(z_columns_ - q_), J_, 0, q_, rows);
+    if (bottom_[q_] != z_bottom_) {  // else all of them are z_bottom_ already
+      std::fill(bottom_.begin() + q_, bottom_.begin() + z_columns_, z_bottom_);
+    }
   }
   R_.col(q_).head(q_) = d_.head(q_);
   R_(q_, q_) = beta;
@@ -107,6 +142,7 @@ void ActiveSetFactor::remove(int k) {
     R_inverse_diagonal_(j) = 1.0 / R_(j, j);
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
     J_.applyOnTheRight(j, j + 1, G);
+    bottom_[j] = bottom_[j + 1];
   }
   --q_;
   has_z_ = false;

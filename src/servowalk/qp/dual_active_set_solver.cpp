@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <utility>
 
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
@@ -110,6 +111,11 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   bounded_.reserve(n);
   fixed_.assign(n, 0);
   equality_active_.assign(dimensions.equalities, 0);
+  equality_order_.assign(dimensions.equalities, 0);
+  equality_span_.assign(dimensions.equalities, {});
+  row_span_.assign(m, {});
+  row_blocks_.resize(m);
+  row_blocks_.partition(row_span_);
   row_norm_.setZero(m);
   row_inverse_norm_.setZero(m);
   equality_norm_.setZero(dimensions.equalities);
@@ -130,6 +136,7 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   result_.warm_start_verified = false;
   solved_on_active_set_at_ = -1;
   has_padded_C_ = false;
+  has_row_blocks_ = false;
   if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
       !std::isfinite(options_.regularisation)) {
     return finish(problem, Status::kInvalidInput);
@@ -159,6 +166,10 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   if (has_padded_C_) {
     C_padded_.leftCols(dimensions_.variables) = problem.C;
   }
+  if (refreshNonzeroSpans(has_padded_C_ ? C_padded_ : problem.C, row_span_)) {
+    row_blocks_.partition(row_span_);
+  }
+  has_row_blocks_ = true;
   startUnconstrained(problem);
   Status status = addEqualities(problem);
   if (status == Status::kOptimal && !guess.empty()) {
@@ -446,6 +457,13 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
   // those before it is redundant if it holds already and makes the problem infeasible if not.
   Eigen::VectorXd& x = result_.x;
   for (int i = 0; i < dimensions_.equalities; ++i) {
+    equality_span_[i] = alignedNonzeroSpan(problem.A.row(i));
+    equality_order_[i] = i;
+  }
+  std::sort(equality_order_.begin(), equality_order_.end(), [&](int a, int b) {
+    return std::pair(equality_span_[a].end, a) < std::pair(equality_span_[b].end, b);
+  });
+  for (const int i : equality_order_) {
     const ActiveConstraint c{ConstraintKind::kEquality, Side::kLower, i};
     setCandidate(problem, c);
     const double s = residual(problem, c, x);
@@ -569,7 +587,9 @@ bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstra
   // choice and the tolerance do not depend on how a row is scaled.
   if (has_padded_C_) {
     x_padded_.head(dimensions_.variables) = result_.x;
-    Cx_.noalias() = C_padded_ * x_padded_;
+    row_blocks_.multiply(C_padded_, x_padded_, Cx_);
+  } else if (has_row_blocks_) {
+    row_blocks_.multiply(problem.C, result_.x, Cx_);
   } else {
     Cx_.noalias() = problem.C * result_.x;
   }
@@ -658,10 +678,10 @@ DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& prob
 void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      factor_.setNormal(problem.A.row(c.index).transpose(), 1.0);
+      factor_.setNormal(problem.A.row(c.index).transpose(), 1.0, equality_span_[c.index]);
       return;
     case ConstraintKind::kInequality:
-      factor_.setNormal(problem.C.row(c.index).transpose(), sign(c));
+      factor_.setNormal(problem.C.row(c.index).transpose(), sign(c), row_span_[c.index]);
       return;
     case ConstraintKind::kBound:
       factor_.setUnitNormal(c.index, sign(c));

@@ -6,10 +6,12 @@
 
 #include "servowalk/qp/active_constraint.hpp"
 #include "servowalk/qp/active_set_factor.hpp"
+#include "servowalk/qp/nonzero_span.hpp"
 #include "servowalk/qp/options.hpp"
 #include "servowalk/qp/problem.hpp"
 #include "servowalk/qp/range_space_solver.hpp"
 #include "servowalk/qp/result.hpp"
+#include "servowalk/qp/row_blocks.hpp"
 #include "servowalk/qp/status.hpp"
 
 namespace servowalk::qp {
@@ -119,6 +121,13 @@ class DualActiveSetSolver {
   std::vector<int> bound_active_;  // n, 1 when the bound on x_i is in the active set
   std::vector<int> bounded_;       // the variables with a finite bound, in increasing order
   std::vector<int> equality_active_;
+  // The equalities in the order G&I add them: by the end of their span, so that those on a
+  // leading block of the variables enter while J keeps its zeros (active_set_factor.hpp).
+  std::vector<int> equality_order_;
+  std::vector<NonzeroSpan> equality_span_;
+  // n_ineq, the spans of C's rows, checked when G&I start and kept from solve to solve
+  // while they hold (nonzero_span.hpp).
+  std::vector<NonzeroSpan> row_span_;
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;
 
@@ -133,6 +142,10 @@ class DualActiveSetSolver {
   RowMajorMatrix C_padded_;
   Eigen::VectorXd x_padded_;
   bool has_padded_C_ = false;
+  // C's rows in blocks by their spans, for G&I's products C x (the warm fast path, with few
+  // products, takes C whole).
+  RowBlocks row_blocks_;
+  bool has_row_blocks_ = false;
   Eigen::VectorXd z_;         // n, scratch (unconstrained start, objective)
   Eigen::VectorXd x_fixed_;   // n, a warm start's bounds x̄_B on B, 0 on F
   Eigen::VectorXd r_;         // n, dual step direction of the active multipliers

@@ -1,0 +1,58 @@
+#include "servowalk/qp/nonzero_span.hpp"
+
+#include "servowalk/qp/padding.hpp"
+
+namespace servowalk::qp {
+namespace {
+
+// Packet by packet from each end of v[0, size): a dense row costs two packets.
+NonzeroSpan spanOf(const double* v, int size) {
+  using Packet = Eigen::Map<const Eigen::Matrix<double, kPaddedRows, 1>>;
+  const int whole = size / kPaddedRows * kPaddedRows;
+  const auto isNonzero = [&](int k) {
+    if (k < whole) {
+      return Packet(v + k).cwiseAbs().maxCoeff() != 0.0;
+    }
+    return Eigen::Map<const Eigen::VectorXd>(v + k, size - k).cwiseAbs().maxCoeff() != 0.0;
+  };
+  int end = paddedSize(size);
+  while (end > 0 && !isNonzero(end - kPaddedRows)) {
+    end -= kPaddedRows;
+  }
+  int begin = 0;
+  while (begin < end && !isNonzero(begin)) {
+    begin += kPaddedRows;
+  }
+  return {begin, end};
+}
+
+}  // namespace
+
+NonzeroSpan alignedNonzeroSpan(const Eigen::Ref<const Eigen::RowVectorXd>& v) {
+  return spanOf(v.data(), static_cast<int>(v.size()));
+}
+
+bool refreshNonzeroSpans(const RowMajorMatrix& M, std::vector<NonzeroSpan>& spans) {
+  using Packet = Eigen::Map<const Eigen::Matrix<double, kPaddedRows, 1>>;
+  const auto columns = static_cast<int>(M.cols());
+  const auto isZero = [](const double* v, int begin, int end) {
+    for (int k = begin; k < end; k += kPaddedRows) {
+      if (Packet(v + k).cwiseAbs().maxCoeff() != 0.0) {
+        return false;
+      }
+    }
+    return true;
+  };
+  bool changed = false;
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    const double* row = M.data() + i * columns;
+    const NonzeroSpan span = spans[i];
+    if (!isZero(row, 0, span.begin) || !isZero(row, span.end, columns)) {
+      spans[i] = spanOf(row, columns);
+      changed = true;
+    }
+  }
+  return changed;
+}
+
+}  // namespace servowalk::qp

@@ -1,0 +1,103 @@
+// The spans of a row's nonzeros and the row blocks built on them, against brute force.
+#include "servowalk/qp/nonzero_span.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "random_problems.hpp"
+#include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/row_blocks.hpp"
+
+namespace servowalk::qp {
+namespace {
+
+// The span from the first to the last nonzero entry, one by one, widened to packets.
+NonzeroSpan bruteForceSpan(const Eigen::RowVectorXd& v) {
+  int first = -1;
+  int last = -1;
+  for (int j = 0; j < v.size(); ++j) {
+    if (v(j) != 0.0) {
+      first = first < 0 ? j : first;
+      last = j;
+    }
+  }
+  return first < 0 ? NonzeroSpan{} : NonzeroSpan{alignedStart(first), paddedSize(last + 1)};
+}
+
+// Rows with their spans, of a width that is a multiple of kPaddedRows (as the solver's C).
+RowMajorMatrix spannedRows(std::mt19937& rng, int rows, int cols) {
+  RowMajorMatrix M = testing::gaussianInSpans(rng, rows, cols);
+  M.row(rows / 2).setZero();       // a zero row too
+  M(rows - 1, cols - 1) = 1e-300;  // tiny is not zero
+  return M;
+}
+
+TEST(NonzeroSpanTest, MatchesTheFirstAndLastNonzeroEntryWidenedToPackets) {
+  std::mt19937 rng(3);
+  for (int size = 1; size <= 150; ++size) {
+    const RowMajorMatrix M = testing::gaussianInSpans(rng, 8, size);
+    for (int i = 0; i < 8; ++i) {
+      const NonzeroSpan span = alignedNonzeroSpan(M.row(i));
+      const NonzeroSpan expected = bruteForceSpan(M.row(i));
+      EXPECT_EQ(span.begin, expected.begin) << size << " " << i;
+      EXPECT_EQ(span.end, expected.end) << size << " " << i;
+    }
+    const NonzeroSpan zero = alignedNonzeroSpan(Eigen::RowVectorXd::Zero(size));
+    EXPECT_EQ(zero.end, 0) << size;
+  }
+}
+
+TEST(NonzeroSpanTest, RefreshKeepsSpansThatStillHoldAndFindsTheOthersAgain) {
+  std::mt19937 rng(5);
+  for (int cols = 8; cols <= 152; cols += 8) {
+    RowMajorMatrix M = spannedRows(rng, 30, cols);
+    std::vector<NonzeroSpan> spans(30);
+    EXPECT_TRUE(refreshNonzeroSpans(M, spans));
+    for (int i = 0; i < 30; ++i) {
+      EXPECT_EQ(spans[i].begin, bruteForceSpan(M.row(i)).begin) << cols << " " << i;
+      EXPECT_EQ(spans[i].end, bruteForceSpan(M.row(i)).end) << cols << " " << i;
+    }
+    // The same pattern, new values: every span still holds and is kept.
+    M = (M.array() != 0.0).select(testing::gaussian(rng, 30, cols), 0.0);
+    EXPECT_FALSE(refreshNonzeroSpans(M, spans)) << cols;
+    // A span widened by hand is kept as it is (it still holds); a nonzero outside a span is
+    // found.
+    spans[0] = {0, cols};
+    EXPECT_FALSE(refreshNonzeroSpans(M, spans)) << cols;
+    EXPECT_EQ(spans[0].end, cols);
+    if (cols > kPaddedRows) {
+      M.row(3).setZero();
+      M(3, cols - 1) = -2.0;
+      spans[3] = {0, kPaddedRows};
+      EXPECT_TRUE(refreshNonzeroSpans(M, spans)) << cols;
+      EXPECT_EQ(spans[3].begin, alignedStart(cols - 1));
+      EXPECT_EQ(spans[3].end, cols);
+    }
+  }
+}
+
+// Each entry of y is one row's sum either way, in another order: a few eps of ‖row‖‖x‖.
+TEST(RowBlocksTest, ProductMatchesTheDenseProduct) {
+  std::mt19937 rng(7);
+  for (int cols = 8; cols <= 152; cols += 8) {
+    for (const int rows : {1, 7, 40, 150}) {
+      const RowMajorMatrix M = spannedRows(rng, rows, cols);
+      std::vector<NonzeroSpan> spans(rows);
+      refreshNonzeroSpans(M, spans);
+      RowBlocks blocks;
+      blocks.resize(rows);
+      blocks.partition(spans);
+      const Eigen::VectorXd x = testing::gaussian(rng, cols, 1);
+      Eigen::VectorXd y = Eigen::VectorXd::Constant(rows, 1e300);
+      blocks.multiply(M, x, y);
+      const Eigen::VectorXd expected = M * x;
+      const double scale = M.rowwise().norm().maxCoeff() * x.norm();
+      EXPECT_LE((y - expected).lpNorm<Eigen::Infinity>(), 1e-14 * scale) << cols << " " << rows;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace servowalk::qp
