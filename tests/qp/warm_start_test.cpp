@@ -93,6 +93,42 @@ TEST(WarmStart, FromItsOwnActiveSetIsVerifiedAndEqualsTheColdSolveTo1e9) {
   EXPECT_GE(fast, 280);
 }
 
+// The fast path orders the normals and skips the zeros below them in its QR
+// (range_space_solver.hpp): on problems with a controller's structure its own set must still
+// be verified and agree with the cold solve, and the next tick's warm solve too. Narrow spans
+// shared by runs of rows make some equalities redundant; G&I leave those out of their set,
+// while the fast path takes every equality and so falls back to G&I (as it must for a
+// dependent set): the count of verified sets is over the problems without them.
+TEST(WarmStart, WithSparseRowsAndABlockDiagonalHessianEqualsTheColdSolve) {
+  int fast = 0;
+  int independent = 0;
+  for (unsigned seed = 0; seed < 300; ++seed) {
+    std::mt19937 rng(seed);
+    testing::RandomProblemShape shape;
+    shape.dimensions = testing::randomDimensions(rng, 1 + static_cast<int>(seed % 80));
+    const Problem problem = testing::randomStructuredProblem(rng, shape);
+    DualActiveSetSolver solver(problem.dimensions());
+    const Result cold = solver.solve(problem);
+    ASSERT_EQ(cold.status, Status::kOptimal) << "seed " << seed;
+    const Result warm = solver.solve(problem, cold.active_set);
+    const double scale = 1.0 + cold.x.lpNorm<Eigen::Infinity>();
+    EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-9 * scale) << "seed " << seed;
+    expectSameMultipliers(warm, cold, seed);
+    const auto equalities = std::count_if(
+        cold.active_set.begin(), cold.active_set.end(),
+        [](const ActiveConstraint& c) { return c.kind == ConstraintKind::kEquality; });
+    if (equalities == problem.dimensions().equalities) {
+      ++independent;
+      fast += tookFastPath(warm) ? 1 : 0;
+    }
+    const Problem next = nextTick(rng, problem);
+    expectSameSolution(solver.solve(next, warm.active_set), coldSolve(next), seed);
+  }
+  EXPECT_GE(independent, 150);
+  EXPECT_GE(fast, independent - independent / 20)  // as for dense rows: 95 % at least
+      << fast << " of " << independent;
+}
+
 TEST(WarmStart, GuessMissingABindingConstraintIsCorrectedToTheColdSolution) {
   for (unsigned seed = 0; seed < 300; ++seed) {
     std::mt19937 rng(seed);

@@ -64,6 +64,15 @@ double residual(const Problem& p, const ActiveConstraint& c, const Eigen::Vector
   return sign(c) * (rowTimes(p, c, x) - boundOf(p, c));
 }
 
+// The first i with v(i) == value, for a value taken from v.
+int firstIndexOf(const Eigen::VectorXd& v, double value) {
+  int i = 0;
+  while (i + 1 < v.size() && v(i) != value) {
+    ++i;
+  }
+  return i;
+}
+
 int blockSize(const Dimensions& dimensions, ConstraintKind kind) {
   switch (kind) {
     case ConstraintKind::kEquality:
@@ -105,17 +114,17 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   active_.clear();
   active_.reserve(n);
   u_.setZero(n);
-  row_active_.assign(m, 0);
-  bound_active_.assign(n, 0);
-  bounded_.clear();
-  bounded_.reserve(n);
+  row_closed_.setZero(m);
+  bound_closed_.setZero(n);
+  bound_gap_.setZero(n);
   fixed_.assign(n, 0);
-  equality_active_.assign(dimensions.equalities, 0);
   equality_order_.assign(dimensions.equalities, 0);
   equality_span_.assign(dimensions.equalities, {});
   row_span_.assign(m, {});
   row_blocks_.resize(m);
   row_blocks_.partition(row_span_);
+  normal_order_.clear();
+  normal_order_.reserve(n);
   row_norm_.setZero(m);
   row_inverse_norm_.setZero(m);
   equality_norm_.setZero(dimensions.equalities);
@@ -145,12 +154,6 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
     return finish(problem, Status::kNotConvex);
   }
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
-  bounded_.clear();
-  for (int i = 0; i < dimensions_.variables; ++i) {
-    if (std::isfinite(problem.x_lower(i)) || std::isfinite(problem.x_upper(i))) {
-      bounded_.push_back(i);
-    }
-  }
   row_norm_ = problem.C.rowwise().norm();
   row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
   equality_norm_ = problem.A.rowwise().norm();
@@ -220,9 +223,8 @@ void DualActiveSetSolver::invertFactor() {
 
 void DualActiveSetSolver::clearActiveSet() {
   active_.clear();
-  std::fill(row_active_.begin(), row_active_.end(), 0);
-  std::fill(bound_active_.begin(), bound_active_.end(), 0);
-  std::fill(equality_active_.begin(), equality_active_.end(), 0);
+  row_closed_.setZero();
+  bound_closed_.setZero();
 }
 
 bool DualActiveSetSolver::isInRange(std::span<const ActiveConstraint> warm_start) const {
@@ -233,8 +235,8 @@ bool DualActiveSetSolver::isInRange(std::span<const ActiveConstraint> warm_start
 
 bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
                                        std::span<const ActiveConstraint> warm_start) {
-  // The equalities and the guessed rows (in the order G&I's warm start takes them), then the
-  // guessed bounds: active_ holds the range-space solver's normals first.
+  // The equalities and the guessed rows (by the last nonzero of their rows), then the guessed
+  // bounds: active_ holds the range-space solver's normals first.
   clearActiveSet();
   const auto n = static_cast<std::size_t>(dimensions_.variables);
   const auto take = [&](const ActiveConstraint& c) {
@@ -242,7 +244,7 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
       return false;
     }
     active_.push_back(c);
-    activeFlag(c) = 1;
+    setActive(c, true);
     return true;
   };
   for (int i = 0; i < dimensions_.equalities; ++i) {
@@ -251,6 +253,9 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
     }
   }
   for (const bool bounds : {false, true}) {
+    if (bounds) {
+      orderNormalsByEnd(problem);
+    }
     for (const ActiveConstraint& c : warm_start) {
       if ((c.kind == ConstraintKind::kBound) == bounds && isUsable(problem, c) && !take(c)) {
         return false;
@@ -273,6 +278,31 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
   }
   guess_.assign(active_.begin(), active_.end());
   return isVerifiedOptimal(problem);
+}
+
+void DualActiveSetSolver::orderNormalsByEnd(const Problem& problem) {
+  // So that the QR of L⁻¹N keeps the zeros below them (range_space_solver.hpp): L⁻¹ fills H's
+  // dense block, so a normal's end counts only past it. Normals with the same end keep their
+  // order.
+  normal_order_.clear();
+  for (std::size_t j = 0; j < active_.size(); ++j) {
+    const ActiveConstraint& c = active_[j];
+    const auto row =
+        c.kind == ConstraintKind::kEquality ? problem.A.row(c.index) : problem.C.row(c.index);
+    auto end = static_cast<int>(dimensions_.variables);
+    while (end > dense_size_ && row(end - 1) == 0.0) {
+      --end;
+    }
+    normal_order_.emplace_back(end, static_cast<int>(j));
+  }
+  if (std::is_sorted(normal_order_.begin(), normal_order_.end())) {
+    return;
+  }
+  std::sort(normal_order_.begin(), normal_order_.end());
+  guess_.assign(active_.begin(), active_.end());
+  for (std::size_t j = 0; j < active_.size(); ++j) {
+    active_[j] = guess_[normal_order_[j].second];
+  }
 }
 
 bool DualActiveSetSolver::factorGuess(const Problem& problem) {
@@ -369,7 +399,7 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   ++result_.iterations;
   if (worst >= 0) {
     const ActiveConstraint dropped = active_[worst];
-    activeFlag(dropped) = 0;
+    setActive(dropped, false);
     active_.erase(active_.begin() + worst);
     const bool fixed = eliminating_bounds_ && dropped.kind == ConstraintKind::kBound;
     const bool kept = !fixed && range_.remove(worst);
@@ -380,7 +410,7 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
       return GuessChange::kNone;
     }
     active_.push_back(violated);
-    activeFlag(violated) = 1;
+    setActive(violated, true);
     return GuessChange::kRefactor;
   }
   const int rows = range_.activeCount();
@@ -392,7 +422,7 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
     return GuessChange::kNone;
   }
   active_.insert(active_.begin() + rows, violated);
-  activeFlag(violated) = 1;
+  setActive(violated, true);
   return GuessChange::kFactorKept;
 }
 
@@ -593,28 +623,27 @@ bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstra
   } else {
     Cx_.noalias() = problem.C * result_.x;
   }
-  row_gap_ = (problem.l - Cx_).cwiseMax(Cx_ - problem.u).cwiseProduct(row_inverse_norm_);
-  double worst = options_.primal_tolerance;
-  bool found = false;
-  for (int i = 0; i < dimensions_.inequalities; ++i) {
-    if (row_gap_(i) > worst && row_active_[i] == 0) {
-      worst = row_gap_(i);
-      const bool below = problem.l(i) - Cx_(i) > Cx_(i) - problem.u(i);
-      violated = {ConstraintKind::kInequality, below ? Side::kLower : Side::kUpper, i};
-      found = true;
-    }
-  }
+  // The active constraints' gaps are −∞ (row_closed_, bound_closed_), so that both searches
+  // are one vectorised maximum; the first constraint to reach it is taken, rows before bounds.
+  row_gap_ =
+      (problem.l - Cx_).cwiseMax(Cx_ - problem.u).cwiseProduct(row_inverse_norm_) + row_closed_;
   const Eigen::VectorXd& x = result_.x;
-  for (const int i : bounded_) {
-    const double below = problem.x_lower(i) - x(i);
-    const double above = x(i) - problem.x_upper(i);
-    if (std::max(below, above) > worst && bound_active_[i] == 0) {
-      worst = std::max(below, above);
-      violated = {ConstraintKind::kBound, below > above ? Side::kLower : Side::kUpper, i};
-      found = true;
-    }
+  bound_gap_ = (problem.x_lower - x).cwiseMax(x - problem.x_upper) + bound_closed_;
+  const double row_worst = dimensions_.inequalities > 0 ? row_gap_.maxCoeff() : -kInfinity;
+  const double bound_worst = bound_gap_.maxCoeff();
+  if (!(std::max(row_worst, bound_worst) > options_.primal_tolerance)) {
+    return false;
   }
-  return found;
+  if (bound_worst > row_worst) {
+    const int i = firstIndexOf(bound_gap_, bound_worst);
+    const bool below = problem.x_lower(i) - x(i) > x(i) - problem.x_upper(i);
+    violated = {ConstraintKind::kBound, below ? Side::kLower : Side::kUpper, i};
+    return true;
+  }
+  const int i = firstIndexOf(row_gap_, row_worst);
+  const bool below = problem.l(i) - Cx_(i) > Cx_(i) - problem.u(i);
+  violated = {ConstraintKind::kInequality, below ? Side::kLower : Side::kUpper, i};
+  return true;
 }
 
 DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& problem,
@@ -693,12 +722,12 @@ void DualActiveSetSolver::activate(const ActiveConstraint& constraint, double mu
   u_(factor_.activeCount()) = multiplier;
   factor_.append();
   active_.push_back(constraint);
-  activeFlag(constraint) = 1;
+  setActive(constraint, true);
 }
 
 void DualActiveSetSolver::deactivate(int k) {
   const int q = factor_.activeCount();
-  activeFlag(active_[k]) = 0;
+  setActive(active_[k], false);
   factor_.remove(k);
   active_.erase(active_.begin() + k);
   for (int j = k; j < q - 1; ++j) {
@@ -707,18 +736,7 @@ void DualActiveSetSolver::deactivate(int k) {
 }
 
 bool DualActiveSetSolver::isUsable(const Problem& problem, const ActiveConstraint& c) const {
-  const int flag = [&] {
-    switch (c.kind) {
-      case ConstraintKind::kEquality:
-        return 1;  // every equality is already active
-      case ConstraintKind::kInequality:
-        return row_active_[c.index];
-      case ConstraintKind::kBound:
-        return bound_active_[c.index];
-    }
-    return 1;
-  }();
-  return flag == 0 && std::isfinite(boundOf(problem, c));
+  return !isActive(c) && std::isfinite(boundOf(problem, c));
 }
 
 double DualActiveSetSolver::violation(const Problem& problem, const ActiveConstraint& c) const {
@@ -756,16 +774,30 @@ bool DualActiveSetSolver::isDroppable(const Problem& problem, const ActiveConstr
   return false;
 }
 
-int& DualActiveSetSolver::activeFlag(const ActiveConstraint& c) {
+bool DualActiveSetSolver::isActive(const ActiveConstraint& c) const {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      return equality_active_[c.index];
+      return true;  // every equality is active once G&I start, and never offered again
     case ConstraintKind::kInequality:
-      return row_active_[c.index];
+      return row_closed_(c.index) != 0.0;
     case ConstraintKind::kBound:
-      return bound_active_[c.index];
+      return bound_closed_(c.index) != 0.0;
   }
-  return equality_active_[c.index];
+  return true;
+}
+
+void DualActiveSetSolver::setActive(const ActiveConstraint& c, bool active) {
+  const double closed = active ? -kInfinity : 0.0;
+  switch (c.kind) {
+    case ConstraintKind::kEquality:
+      return;  // equalities never leave, and are never searched for
+    case ConstraintKind::kInequality:
+      row_closed_(c.index) = closed;
+      return;
+    case ConstraintKind::kBound:
+      bound_closed_(c.index) = closed;
+      return;
+  }
 }
 
 const Result& DualActiveSetSolver::finish(const Problem& problem, Status status) {

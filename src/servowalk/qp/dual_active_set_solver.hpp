@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "servowalk/qp/active_constraint.hpp"
@@ -57,6 +58,7 @@ class DualActiveSetSolver {
   void clearActiveSet();
   [[nodiscard]] bool isInRange(std::span<const ActiveConstraint> warm_start) const;
   bool solveOnGuess(const Problem& problem, std::span<const ActiveConstraint> warm_start);
+  void orderNormalsByEnd(const Problem& problem);
   bool factorGuess(const Problem& problem);
   void solveGuess(const Problem& problem);
   void solveBoundMultipliers(const Problem& problem);
@@ -87,7 +89,8 @@ class DualActiveSetSolver {
   [[nodiscard]] double rowNorm(const ActiveConstraint& constraint) const;
   [[nodiscard]] bool isDependent() const;
   [[nodiscard]] bool isDroppable(const Problem& problem, const ActiveConstraint& constraint) const;
-  [[nodiscard]] int& activeFlag(const ActiveConstraint& constraint);
+  [[nodiscard]] bool isActive(const ActiveConstraint& constraint) const;
+  void setActive(const ActiveConstraint& constraint, bool active);
 
   Dimensions dimensions_;
   Options options_;
@@ -108,6 +111,7 @@ class DualActiveSetSolver {
   // as it was changed.
   RangeSpaceSolver range_;
   std::vector<ActiveConstraint> guess_;
+  std::vector<std::pair<int, int>> normal_order_;  // (last nonzero + 1, position) of a normal
   // Whether the guess's bounds are eliminated (fixed_[i] = 1 on them) or are normals.
   bool eliminating_bounds_ = false;
   std::vector<int> fixed_;
@@ -117,10 +121,10 @@ class DualActiveSetSolver {
   ActiveSetFactor factor_;
   std::vector<ActiveConstraint> active_;
   Eigen::VectorXd u_;
-  std::vector<int> row_active_;    // n_ineq, 1 when the row is in the active set
-  std::vector<int> bound_active_;  // n, 1 when the bound on x_i is in the active set
-  std::vector<int> bounded_;       // the variables with a finite bound, in increasing order
-  std::vector<int> equality_active_;
+  // 0 while a row (n_ineq) or a bound (n) can enter, −∞ while it is active: added to its
+  // distance outside its interval, so that the search for the most violated one skips it.
+  Eigen::VectorXd row_closed_;
+  Eigen::VectorXd bound_closed_;
   // The equalities in the order G&I add them: by the end of their span, so that those on a
   // leading block of the variables enter while J keeps its zeros (active_set_factor.hpp).
   std::vector<int> equality_order_;
@@ -135,6 +139,7 @@ class DualActiveSetSolver {
   Eigen::VectorXd row_inverse_norm_;  // n_ineq, 1/‖C_i‖ (1/DBL_MIN for a zero row)
   Eigen::VectorXd equality_norm_;     // n_eq, ‖A_i‖
   Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
+  Eigen::VectorXd bound_gap_;         // n, distance of x_i outside [x_lower_i, x_upper_i]
   Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
   // C with its rows padded by zeros (padding.hpp), and x likewise, so that G&I's many
   // products C x run on whole packets; copied when G&I start (the warm fast path needs too

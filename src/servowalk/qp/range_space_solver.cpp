@@ -40,6 +40,7 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   q_ = 0;
   free_.clear();
   free_.reserve(n);
+  normal_end_.assign(n, 0);
   const int p = paddedSize(n);
   L_.setZero(n, n);
   M_.setZero(n, n);
@@ -94,11 +95,17 @@ void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>&
   for (int k = 0; k < nf_; ++k) {
     M_(k, j) = sign * row(free_[k]);
   }
+  int end = nf_;
+  while (end > 0 && M_(end - 1, j) == 0.0) {
+    --end;
+  }
+  normal_end_[j] = end;
 }
 
 void RangeSpaceSolver::setUnitNormal(int j, int i, double sign) {
   M_.col(j).head(nf_).setZero();
   M_(i, j) = sign;
+  normal_end_[j] = i + 1;
 }
 
 bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
@@ -119,26 +126,36 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
   }
   V_.block(nf_, 0, padded_free_ - nf_, q).setZero();
   const double tolerance = dependency_tolerance * dependency_tolerance;
+  // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
+  // `end` on: L⁻¹ keeps a normal's zeros past H's dense block, and may fill the block.
+  int end = 0;
   for (int j = 0; j < q; ++j) {
-    auto tail = V_.col(j).segment(j, nf_ - j);
+    const int normal_end = normal_end_[j];
+    if (normal_end > 0) {
+      end = std::max({end, normal_end, static_cast<int>(dense_)});
+    }
+    const int length = std::max(end - j, 0);
+    auto tail = V_.col(j).segment(j, length);
     if (!(tail.squaredNorm() > tolerance * M_.col(j).head(nf_).squaredNorm())) {
       return false;
     }
-    Operation o{true, j, j};
+    Operation o{true, j, j, end};
     double beta = 0.0;
     tail.makeHouseholderInPlace(o.tau, beta);
     R_.col(j).head(j) = V_.col(j).head(j);
     R_(j, j) = beta;
     V_(j, j) = 1.0;
     clearOutsideReflection(j, j);
-    // From the aligned start on: v is zero above j, so R's rows there are left as they are.
+    // From the aligned start on: v is zero above j, so R's rows there are left as they are;
+    // and zero from `end` on, where the trailing block is zero too.
     const int a = alignedStart(j);
-    const auto v = V_.col(j).segment(a, padded_free_ - a);
-    auto T = V_.block(a, j + 1, padded_free_ - a, q - j - 1);
+    const int rows = paddedSize(end) - a;
+    const auto v = V_.col(j).segment(a, rows);
+    auto T = V_.block(a, j + 1, rows, q - j - 1);
     auto w = w_.head(q - j - 1);
     w.noalias() = T.transpose() * v;
     w *= o.tau;
-    subtractAlignedOuterProduct(v, w, V_, a, j + 1, padded_free_ - a);
+    subtractAlignedOuterProduct(v, w, V_, a, j + 1, rows);
     operations_.push_back(o);
   }
   reflections_ = q;
@@ -165,7 +182,7 @@ bool RangeSpaceSolver::append(double dependency_tolerance) {
 }
 
 double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
-  Operation o{true, reflections_, start};
+  Operation o{true, reflections_, start, nf_};
   auto column = V_.col(reflections_).segment(start, nf_ - start);
   column = v.segment(start, nf_ - start);
   double beta = 0.0;
@@ -199,7 +216,7 @@ bool RangeSpaceSolver::remove(int k) {
     G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
     R_(j + 1, j) = 0.0;
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
-    operations_.push_back({false, j, 0, 0.0, G.c(), G.s()});
+    operations_.push_back({false, j, 0, 0, 0.0, G.c(), G.s()});
   }
   --q_;
   return true;
@@ -210,8 +227,9 @@ void RangeSpaceSolver::apply(const Operation& o, Eigen::VectorXd& v, bool transp
     // P = I − τ [1; e] [1; e]ᵀ on entries start..nf−1, its own inverse; taken from the
     // aligned start on, where the stored vector is zero.
     const int a = alignedStart(o.start);
-    const auto vector = V_.col(o.index).segment(a, padded_free_ - a);
-    auto part = v.segment(a, padded_free_ - a);
+    const int rows = paddedSize(o.end) - a;
+    const auto vector = V_.col(o.index).segment(a, rows);
+    auto part = v.segment(a, rows);
     const double s = o.tau * vector.dot(part);
     part -= s * vector;
     return;

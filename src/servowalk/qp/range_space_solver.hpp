@@ -53,11 +53,12 @@ class RangeSpaceSolver {
 
  private:
   // One factor of Q = O₁ O₂ ⋯: reflection `index` (stored in column `index` of V_, acting on
-  // entries start..|F|−1), or a Givens rotation G of entries (index, index + 1).
+  // entries start..end−1), or a Givens rotation G of entries (index, index + 1).
   struct Operation {
     bool is_reflection = true;
     int index = 0;
     int start = 0;
+    int end = 0;
     double tau = 0.0;
     double c = 1.0;
     double s = 0.0;
@@ -77,10 +78,15 @@ class RangeSpaceSolver {
   void applyQ(Eigen::VectorXd& v) const;
 
   std::vector<int> free_;  // the free variables F in increasing order, |F| = nf_ of them
-  Eigen::MatrixXd L_;      // n×n storage of the lower Cholesky factor of H_FF
-  Eigen::MatrixXd M_;      // n×n storage of M = L⁻¹N_F, its first q columns in use
-  Eigen::MatrixXd R_;      // n×n storage of R, its top-left q×q upper triangle in use
-  Eigen::MatrixXd V_;      // p×n (p = n padded): reflection j's vector from (start, j) on
+  // normal_end_[j]: normal j is zero from entry normal_end_[j] on (over F), so that the QR
+  // of M keeps the zeros below the normals: with the normals in increasing order of it (as
+  // the caller gives them), reflection j acts on entries j to the largest end of
+  // M's columns up to j only.
+  std::vector<int> normal_end_;
+  Eigen::MatrixXd L_;  // n×n storage of the lower Cholesky factor of H_FF
+  Eigen::MatrixXd M_;  // n×n storage of M = L⁻¹N_F, its first q columns in use
+  Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
+  Eigen::MatrixXd V_;  // p×n (p = n padded): reflection j's vector from (start, j) on
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   int reflections_ = 0;                // columns of V_ in use
   Eigen::VectorXd c_;                  // n, c (first nf_ entries)
