@@ -154,6 +154,8 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
     return finish(problem, Status::kNotConvex);
   }
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
+  has_finite_bound_ =
+      (problem.x_lower.array() > -kInfinity).any() || (problem.x_upper.array() < kInfinity).any();
   row_norm_ = problem.C.rowwise().norm();
   row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
   equality_norm_ = problem.A.rowwise().norm();
@@ -628,9 +630,12 @@ bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstra
   row_gap_ =
       (problem.l - Cx_).cwiseMax(Cx_ - problem.u).cwiseProduct(row_inverse_norm_) + row_closed_;
   const Eigen::VectorXd& x = result_.x;
-  bound_gap_ = (problem.x_lower - x).cwiseMax(x - problem.x_upper) + bound_closed_;
+  double bound_worst = -kInfinity;
+  if (has_finite_bound_) {
+    bound_gap_ = (problem.x_lower - x).cwiseMax(x - problem.x_upper) + bound_closed_;
+    bound_worst = bound_gap_.maxCoeff();
+  }
   const double row_worst = dimensions_.inequalities > 0 ? row_gap_.maxCoeff() : -kInfinity;
-  const double bound_worst = bound_gap_.maxCoeff();
   if (!(std::max(row_worst, bound_worst) > options_.primal_tolerance)) {
     return false;
   }

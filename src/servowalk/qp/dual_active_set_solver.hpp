@@ -140,6 +140,7 @@ class DualActiveSetSolver {
   Eigen::VectorXd equality_norm_;     // n_eq, ‖A_i‖
   Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
   Eigen::VectorXd bound_gap_;         // n, distance of x_i outside [x_lower_i, x_upper_i]
+  bool has_finite_bound_ = false;     // some x_i has a finite bound (else no bound is searched)
   Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
   // C with its rows padded by zeros (padding.hpp), and x likewise, so that G&I's many
   // products C x run on whole packets; copied when G&I start (the warm fast path needs too
