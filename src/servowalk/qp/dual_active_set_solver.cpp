@@ -291,10 +291,7 @@ void DualActiveSetSolver::orderNormalsByEnd(const Problem& problem) {
     const ActiveConstraint& c = active_[j];
     const auto row =
         c.kind == ConstraintKind::kEquality ? problem.A.row(c.index) : problem.C.row(c.index);
-    auto end = static_cast<int>(dimensions_.variables);
-    while (end > dense_size_ && row(end - 1) == 0.0) {
-      --end;
-    }
+    const int end = nonzeroEnd(row.transpose(), static_cast<int>(dense_size_));
     normal_order_.emplace_back(end, static_cast<int>(j));
   }
   if (std::is_sorted(normal_order_.begin(), normal_order_.end())) {

@@ -32,6 +32,14 @@ NonzeroSpan alignedNonzeroSpan(const Eigen::Ref<const Eigen::RowVectorXd>& v) {
   return spanOf(v.data(), static_cast<int>(v.size()));
 }
 
+int nonzeroEnd(const Eigen::Ref<const Eigen::VectorXd>& v, int floor) {
+  auto end = static_cast<int>(v.size());
+  while (end > floor && v(end - 1) == 0.0) {
+    --end;
+  }
+  return end;
+}
+
 bool refreshNonzeroSpans(const RowMajorMatrix& M, std::vector<NonzeroSpan>& spans) {
   using Packet = Eigen::Map<const Eigen::Matrix<double, kPaddedRows, 1>>;
   const auto columns = static_cast<int>(M.cols());

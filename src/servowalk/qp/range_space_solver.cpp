@@ -7,6 +7,7 @@
 #include "servowalk/qp/aligned_outer_product.hpp"
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
+#include "servowalk/qp/nonzero_span.hpp"
 #include "servowalk/qp/padding.hpp"
 
 namespace servowalk::qp {
@@ -95,11 +96,7 @@ void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>&
   for (int k = 0; k < nf_; ++k) {
     M_(k, j) = sign * row(free_[k]);
   }
-  int end = nf_;
-  while (end > 0 && M_(end - 1, j) == 0.0) {
-    --end;
-  }
-  normal_end_[j] = end;
+  normal_end_[j] = nonzeroEnd(M_.col(j).head(nf_), 0);
 }
 
 void RangeSpaceSolver::setUnitNormal(int j, int i, double sign) {
