@@ -5,7 +5,7 @@ servowalk_add_test(servowalk_qp_tests
     kkt_random_test.cpp
     structure_test.cpp
     cholesky_test.cpp
-    aligned_outer_product_test.cpp
+    aligned_products_test.cpp
     nonzero_span_test.cpp
     hessian_product_test.cpp
     triangular_inverse_test.cpp

@@ -1,6 +1,6 @@
 add_library(servowalk_qp
   active_set_factor.cpp
-  aligned_outer_product.cpp
+  aligned_products.cpp
   cholesky.cpp
   dual_active_set_solver.cpp
   hessian_product.cpp

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "servowalk/qp/aligned_outer_product.hpp"
+#include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/padding.hpp"
 
 namespace servowalk::qp {
@@ -46,15 +46,10 @@ const Eigen::VectorXd& ActiveSetFactor::padded(const Eigen::Ref<const Eigen::Vec
 
 void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
                                 NonzeroSpan span) {
-  const int rows = span.end - span.begin;
-  if (rows == J_.rows()) {
-    d_.noalias() = sign * (J_.transpose() * padded(row));  // without a block's set-up
-  } else {
-    const int copied = std::min(span.end, n_) - span.begin;
-    padded_.segment(span.begin, copied) = row.segment(span.begin, copied);
-    d_.noalias() =
-        sign * (J_.middleRows(span.begin, rows).transpose() * padded_.segment(span.begin, rows));
-  }
+  const int copied = std::min(span.end, n_) - span.begin;
+  padded_.segment(span.begin, copied) = row.segment(span.begin, copied);
+  multiplyAlignedTranspose(J_, span.begin, 0, span.end - span.begin, &padded_(span.begin), sign,
+                           d_);
   has_z_ = false;
 }
 
@@ -76,13 +71,8 @@ Eigen::VectorBlock<const Eigen::VectorXd> ActiveSetFactor::primalDirection() {
     }
     z_bottom_ = z_columns_ > q_ ? bottom_[z_columns_ - 1] : 0;
     const int rows = paddedSize(z_bottom_);
-    const int columns = z_columns_ - q_;
-    if (rows == J_.rows() && z_columns_ == n_) {
-      z_.noalias() = J_.rightCols(columns) * d_.tail(columns);  // without a block's set-up
-    } else {
-      z_.head(rows).noalias() = J_.block(0, q_, rows, columns) * d_.segment(q_, columns);
-      z_.tail(z_.size() - rows).setZero();
-    }
+    multiplyAligned(J_, 0, q_, rows, d_.segment(q_, z_columns_ - q_), z_.data());
+    z_.tail(z_.size() - rows).setZero();
     has_z_ = true;
   }
   return std::as_const(z_).head(n_);

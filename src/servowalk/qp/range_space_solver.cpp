@@ -4,7 +4,7 @@
 #include <Eigen/Jacobi>
 #include <algorithm>
 
-#include "servowalk/qp/aligned_outer_product.hpp"
+#include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/nonzero_span.hpp"
@@ -147,12 +147,9 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     // and zero from `end` on, where the trailing block is zero too.
     const int a = alignedStart(j);
     const int rows = paddedSize(end) - a;
-    const auto v = V_.col(j).segment(a, rows);
-    auto T = V_.block(a, j + 1, rows, q - j - 1);
     auto w = w_.head(q - j - 1);
-    w.noalias() = T.transpose() * v;
-    w *= o.tau;
-    subtractAlignedOuterProduct(v, w, V_, a, j + 1, rows);
+    multiplyAlignedTranspose(V_, a, j + 1, rows, &V_(a, j), o.tau, w);
+    subtractAlignedOuterProduct(V_.col(j).segment(a, rows), w, V_, a, j + 1, rows);
     operations_.push_back(o);
   }
   reflections_ = q;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "servowalk/qp/aligned_products.hpp"
+
 namespace servowalk::qp {
 namespace {
 
@@ -53,14 +55,9 @@ void RowBlocks::partition(const std::vector<NonzeroSpan>& spans) {
 
 void RowBlocks::multiply(const RowMajorMatrix& M, const Eigen::VectorXd& x,
                          Eigen::VectorXd& y) const {
-  if (blocks_.size() == 1) {
-    y.noalias() = M * x;  // the whole matrix, without a block's set-up
-    return;
-  }
   for (const Block& b : blocks_) {
-    const int width = b.span.end - b.span.begin;
-    y.segment(b.first_row, b.rows).noalias() =
-        M.block(b.first_row, b.span.begin, b.rows, width) * x.segment(b.span.begin, width);
+    multiplyAlignedRows(M, b.first_row, b.span.begin, b.span.end - b.span.begin, &x(b.span.begin),
+                        y.segment(b.first_row, b.rows));
   }
 }
 

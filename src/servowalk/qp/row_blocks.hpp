@@ -20,7 +20,8 @@ class RowBlocks {
   // Blocks for rows whose spans are `spans` (one per row, in order).
   void partition(const std::vector<NonzeroSpan>& spans);
   // y = M x, for M zero outside the spans given to partition(); M's columns and x may extend
-  // past the last span's end (up to the padded size).
+  // past the last span's end (up to the padded size). M's column count is a multiple of
+  // kPaddedRows, so that its rows start on packet boundaries (aligned_products.hpp).
   void multiply(const RowMajorMatrix& M, const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
 
  private:

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "servowalk/qp/problem.hpp"
+
+namespace servowalk::qp {
+
+// Products on blocks of the factors' padded columns (padding.hpp) and of C's padded rows: h
+// (the length of each column or row taken) is a multiple of kPaddedRows, and every column or
+// row taken, as well as w and x, starts on Eigen's largest packet boundary (≤ 64 bytes), as
+// they do in storage allocated by Eigen with its rows padded and r a multiple of 8. Up to
+// 160 entries the length is a compile-time constant of the kernel, so that a vector used by
+// every column (w, x, the sum) stays in registers: Eigen's own products work out each
+// column's alignment and length at run time, which at these sizes costs about as much as the
+// column's few packets (docs/qp.md, session 9).
+
+// M(r:r+h, c+j) ← M(r:r+h, c+j) − v(j)·w(0:h) for every j < v.size(), with w of at least h
+// entries: the rank-one update of the factors' column blocks.
+void subtractAlignedOuterProduct(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                 const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::MatrixXd& M,
+                                 Eigen::Index r, Eigen::Index c, Eigen::Index h);
+
+// y(j) = s·M(r:r+h, c+j)ᵀ x(0:h) for j < y.size(), x pointing at h entries.
+void multiplyAlignedTranspose(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c,
+                              Eigen::Index h, const double* x, double s,
+                              Eigen::Ref<Eigen::VectorXd> y);
+
+// y(0:h) = M(r:r+h, c:c+k) x(0:k), k = x.size(), y pointing at h entries.
+void multiplyAligned(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c, Eigen::Index h,
+                     const Eigen::Ref<const Eigen::VectorXd>& x, double* y);
+
+// y(i) = M(first + i, c:c+h) x(0:h) for i < y.size(): rows of a row-major M.
+void multiplyAlignedRows(const RowMajorMatrix& M, Eigen::Index first, Eigen::Index c,
+                         Eigen::Index h, const double* x, Eigen::Ref<Eigen::VectorXd> y);
+
+}  // namespace servowalk::qp

@@ -1,0 +1,107 @@
+// The products on aligned column and row blocks against Eigen's own, at every packet count
+// up to 160 entries (past the 20 packets with a compile-time length too).
+#include "servowalk/qp/aligned_products.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "random_problems.hpp"
+
+namespace servowalk::qp {
+namespace {
+
+// A block of an aligned matrix: rows r..r+h (r and h multiples of 8), columns c..c+k. The
+// first trial takes every row, so that each length up to 176 is met (past 160 the kernels'
+// length is known at run time only).
+struct Block {
+  int r, c, h, k;
+};
+
+Block randomBlock(std::mt19937& rng, int rows, int cols, int trial) {
+  const int c = std::uniform_int_distribution<int>(0, cols - 1)(rng);
+  if (trial == 0) {
+    return {0, c, rows, cols - c};
+  }
+  const int r = 8 * std::uniform_int_distribution<int>(0, rows / 8 - 1)(rng);
+  const int h = 8 * std::uniform_int_distribution<int>(1, (rows - r) / 8)(rng);
+  return {r, c, h, cols - c};
+}
+
+// Each entry is one multiply-subtract either way (fused or not), a few eps apart; the bound,
+// 1e-15·(1 + ‖expected‖_F), is far below the O(1) error of a column skipped or misplaced.
+TEST(AlignedProductsTest, OuterProductMatchesEigensOnTheBlockAndLeavesTheRestAlone) {
+  std::mt19937 rng(11);
+  for (int rows = 8; rows <= 176; rows += 8) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const int cols = std::uniform_int_distribution<int>(1, 40)(rng);
+      const Block b = randomBlock(rng, rows, cols, trial);
+      Eigen::MatrixXd M = testing::gaussian(rng, rows, cols);
+      const Eigen::VectorXd w = testing::gaussian(rng, rows, 1);
+      const Eigen::VectorXd v = testing::gaussian(rng, b.k, 1);
+      Eigen::MatrixXd expected = M;
+      expected.block(b.r, b.c, b.h, b.k).noalias() -= w.head(b.h) * v.transpose();
+      subtractAlignedOuterProduct(w, v, M, b.r, b.c, b.h);
+      EXPECT_LT((M - expected).lpNorm<Eigen::Infinity>(), 1e-15 * (1.0 + expected.norm()))
+          << rows << " " << cols << " " << b.r << " " << b.c << " " << b.h;
+    }
+  }
+}
+
+// Sums of up to 176 products in another order than Eigen's: within 1e-14·(1 + ‖M‖_F‖x‖).
+TEST(AlignedProductsTest, ColumnProductsMatchEigens) {
+  std::mt19937 rng(12);
+  for (int rows = 8; rows <= 176; rows += 8) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const int cols = std::uniform_int_distribution<int>(1, 40)(rng);
+      const Block b = randomBlock(rng, rows, cols, trial);
+      const Eigen::MatrixXd M = testing::gaussian(rng, rows, cols);
+      const auto block = M.block(b.r, b.c, b.h, b.k);
+      const Eigen::VectorXd x_rows = testing::gaussian(rng, b.h, 1);
+      const Eigen::VectorXd x_cols = testing::gaussian(rng, b.k, 1);
+      const double s = std::normal_distribution<double>()(rng);
+      Eigen::VectorXd y_cols(b.k);
+      multiplyAlignedTranspose(M, b.r, b.c, b.h, x_rows.data(), s, y_cols);
+      Eigen::VectorXd y_rows(b.h);
+      multiplyAligned(M, b.r, b.c, b.h, x_cols, y_rows.data());
+      const Eigen::VectorXd expected_cols = s * (block.transpose() * x_rows);
+      const Eigen::VectorXd expected_rows = block * x_cols;
+      const double scale = 1.0 + M.norm() * (x_rows.norm() + x_cols.norm()) * (1.0 + std::abs(s));
+      EXPECT_LT((y_cols - expected_cols).lpNorm<Eigen::Infinity>(), 1e-14 * scale)
+          << rows << " " << cols << " " << b.r << " " << b.c << " " << b.h;
+      EXPECT_LT((y_rows - expected_rows).lpNorm<Eigen::Infinity>(), 1e-14 * scale)
+          << rows << " " << cols << " " << b.r << " " << b.c << " " << b.h;
+    }
+  }
+}
+
+TEST(AlignedProductsTest, RowProductsMatchEigens) {
+  std::mt19937 rng(13);
+  for (int cols = 8; cols <= 176; cols += 8) {
+    for (int trial = 0; trial < 4; ++trial) {
+      const int rows = std::uniform_int_distribution<int>(1, 40)(rng);
+      const Block b = randomBlock(rng, cols, rows, trial);  // transposed: c is the first column
+      const RowMajorMatrix M = testing::gaussian(rng, rows, cols);
+      const Eigen::VectorXd x = testing::gaussian(rng, cols, 1);
+      Eigen::VectorXd y(b.k);
+      multiplyAlignedRows(M, b.c, b.r, b.h, &x(b.r), y);
+      const Eigen::VectorXd expected = M.block(b.c, b.r, b.k, b.h) * x.segment(b.r, b.h);
+      EXPECT_LT((y - expected).lpNorm<Eigen::Infinity>(), 1e-14 * (1.0 + M.norm() * x.norm()))
+          << rows << " " << cols << " " << b.r << " " << b.c << " " << b.h;
+    }
+  }
+}
+
+TEST(AlignedProductsTest, EmptyProductsWriteZeros) {
+  const Eigen::MatrixXd M = Eigen::MatrixXd::Ones(16, 4);
+  Eigen::VectorXd y = Eigen::VectorXd::Constant(16, 7.0);
+  multiplyAligned(M, 0, 4, 16, Eigen::VectorXd(0), y.data());
+  EXPECT_EQ(y, Eigen::VectorXd::Zero(16));
+  Eigen::VectorXd d = Eigen::VectorXd::Constant(4, 7.0);
+  const Eigen::VectorXd x = Eigen::VectorXd::Ones(16);
+  multiplyAlignedTranspose(M, 0, 0, 0, x.data(), 1.0, d);
+  EXPECT_EQ(d, Eigen::VectorXd::Zero(4));
+}
+
+}  // namespace
+}  // namespace servowalk::qp
