@@ -141,12 +141,14 @@ void ActiveSetFactor::remove(int k) {
 void ActiveSetFactor::solveOnActiveSet(const Eigen::VectorXd& g,
                                        const Eigen::Ref<const Eigen::VectorXd>& b,
                                        Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> u) {
+  // x = J [R⁻ᵀb; −J₂ᵀg], one product with all of J.
   const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
-  w_.head(n_).noalias() = J_.transpose() * padded(g);
+  multiplyAlignedTranspose(J_, 0, 0, J_.rows(), padded(g).data(), 1.0, w_.head(n_));
   u = b;
   R.transpose().solveInPlace(u);
-  x_.noalias() = J_.leftCols(q_) * u;
-  x_.noalias() -= J_.rightCols(n_ - q_) * w_.segment(q_, n_ - q_);
+  padded_.head(q_) = u;
+  padded_.segment(q_, n_ - q_) = -w_.segment(q_, n_ - q_);
+  multiplyAligned(J_, 0, 0, J_.rows(), padded_.head(n_), x_.data());
   x = x_.head(n_);
   u += w_.head(q_);
   R.solveInPlace(u);
