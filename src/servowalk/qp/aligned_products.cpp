@@ -49,7 +49,7 @@ template <int P = 1, typename Kernel>
 void withPackets(Eigen::Index h, Kernel&& kernel) {
   if constexpr (P > kMaxPackets) {
     kernel(std::integral_constant<int, 0>{});
-  } else if (h == kPaddedRows * P) {
+  } else if (h == Eigen::Index{kPaddedRows} * P) {
     kernel(std::integral_constant<int, P>{});
   } else {
     withPackets<P + 1>(h, kernel);
