@@ -8,7 +8,7 @@ namespace servowalk::qp {
 
 // Products on blocks of the factors' padded columns (padding.hpp) and of C's padded rows: h
 // (the length of each column or row taken) is a multiple of kPaddedRows, and every column or
-// row taken, as well as w and x, starts on Eigen's largest packet boundary (≤ 64 bytes), as
+// row taken, as well as w, x and y, starts on Eigen's largest packet boundary (≤ 64 bytes), as
 // they do in storage allocated by Eigen with its rows padded and r a multiple of 8. Up to
 // 160 entries the length is a compile-time constant of the kernel, so that a vector used by
 // every column (w, x, the sum) stays in registers: Eigen's own products work out each
