@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "random_problems.hpp"
 
@@ -28,68 +29,69 @@ Block randomBlock(std::mt19937& rng, int rows, int cols, int trial) {
   return {r, c, h, cols - c};
 }
 
-// Each entry is one multiply-subtract either way (fused or not), a few eps apart; the bound,
-// 1e-15·(1 + ‖expected‖_F), is far below the O(1) error of a column skipped or misplaced.
-TEST(AlignedProductsTest, OuterProductMatchesEigensOnTheBlockAndLeavesTheRestAlone) {
-  std::mt19937 rng(11);
+// Calls check(rng, rows, cols, block, where) for 4 random blocks of matrices of every padded
+// height from 8 to 176 and 1–40 columns, `where` naming the case for a failure's message.
+template <typename Check>
+void forEachBlock(unsigned seed, Check check) {
+  std::mt19937 rng(seed);
   for (int rows = 8; rows <= 176; rows += 8) {
     for (int trial = 0; trial < 4; ++trial) {
       const int cols = std::uniform_int_distribution<int>(1, 40)(rng);
       const Block b = randomBlock(rng, rows, cols, trial);
-      Eigen::MatrixXd M = testing::gaussian(rng, rows, cols);
-      const Eigen::VectorXd w = testing::gaussian(rng, rows, 1);
-      const Eigen::VectorXd v = testing::gaussian(rng, b.k, 1);
-      Eigen::MatrixXd expected = M;
-      expected.block(b.r, b.c, b.h, b.k).noalias() -= w.head(b.h) * v.transpose();
-      subtractAlignedOuterProduct(w, v, M, b.r, b.c, b.h);
-      EXPECT_LT((M - expected).lpNorm<Eigen::Infinity>(), 1e-15 * (1.0 + expected.norm()))
-          << rows << " " << cols << " " << b.r << " " << b.c << " " << b.h;
+      const std::string where = std::to_string(rows) + "x" + std::to_string(cols) + " from (" +
+                                std::to_string(b.r) + ", " + std::to_string(b.c) + "), " +
+                                std::to_string(b.h) + " long";
+      check(rng, rows, cols, b, where);
     }
   }
+}
+
+// Each entry is one multiply-subtract either way (fused or not), a few eps apart; the bound,
+// 1e-15·(1 + ‖expected‖_F), is far below the O(1) error of a column skipped or misplaced.
+TEST(AlignedProductsTest, OuterProductMatchesEigensOnTheBlockAndLeavesTheRestAlone) {
+  forEachBlock(11, [](std::mt19937& rng, int rows, int cols, Block b, const std::string& where) {
+    Eigen::MatrixXd M = testing::gaussian(rng, rows, cols);
+    const Eigen::VectorXd w = testing::gaussian(rng, rows, 1);
+    const Eigen::VectorXd v = testing::gaussian(rng, b.k, 1);
+    Eigen::MatrixXd expected = M;
+    expected.block(b.r, b.c, b.h, b.k).noalias() -= w.head(b.h) * v.transpose();
+    subtractAlignedOuterProduct(w, v, M, b.r, b.c, b.h);
+    EXPECT_LT((M - expected).lpNorm<Eigen::Infinity>(), 1e-15 * (1.0 + expected.norm())) << where;
+  });
 }
 
 // Sums of up to 176 products in another order than Eigen's: within 1e-14·(1 + ‖M‖_F‖x‖).
 TEST(AlignedProductsTest, ColumnProductsMatchEigens) {
-  std::mt19937 rng(12);
-  for (int rows = 8; rows <= 176; rows += 8) {
-    for (int trial = 0; trial < 4; ++trial) {
-      const int cols = std::uniform_int_distribution<int>(1, 40)(rng);
-      const Block b = randomBlock(rng, rows, cols, trial);
-      const Eigen::MatrixXd M = testing::gaussian(rng, rows, cols);
-      const auto block = M.block(b.r, b.c, b.h, b.k);
-      const Eigen::VectorXd x_rows = testing::gaussian(rng, b.h, 1);
-      const Eigen::VectorXd x_cols = testing::gaussian(rng, b.k, 1);
-      const double s = std::normal_distribution<double>()(rng);
-      Eigen::VectorXd y_cols(b.k);
-      multiplyAlignedTranspose(M, b.r, b.c, b.h, x_rows.data(), s, y_cols);
-      Eigen::VectorXd y_rows(b.h);
-      multiplyAligned(M, b.r, b.c, b.h, x_cols, y_rows.data());
-      const Eigen::VectorXd expected_cols = s * (block.transpose() * x_rows);
-      const Eigen::VectorXd expected_rows = block * x_cols;
-      const double scale = 1.0 + M.norm() * (x_rows.norm() + x_cols.norm()) * (1.0 + std::abs(s));
-      EXPECT_LT((y_cols - expected_cols).lpNorm<Eigen::Infinity>(), 1e-14 * scale)
-          << rows << " " << cols << " " << b.r << " " << b.c << " " << b.h;
-      EXPECT_LT((y_rows - expected_rows).lpNorm<Eigen::Infinity>(), 1e-14 * scale)
-          << rows << " " << cols << " " << b.r << " " << b.c << " " << b.h;
-    }
-  }
+  forEachBlock(12, [](std::mt19937& rng, int rows, int cols, Block b, const std::string& where) {
+    const Eigen::MatrixXd M = testing::gaussian(rng, rows, cols);
+    const auto block = M.block(b.r, b.c, b.h, b.k);
+    const Eigen::VectorXd x_rows = testing::gaussian(rng, b.h, 1);
+    const Eigen::VectorXd x_cols = testing::gaussian(rng, b.k, 1);
+    const double s = std::normal_distribution<double>()(rng);
+    Eigen::VectorXd y_cols(b.k);
+    multiplyAlignedTranspose(M, b.r, b.c, b.h, x_rows.data(), s, y_cols);
+    Eigen::VectorXd y_rows(b.h);
+    multiplyAligned(M, b.r, b.c, b.h, x_cols, y_rows.data());
+    const Eigen::VectorXd expected_cols = s * (block.transpose() * x_rows);
+    const Eigen::VectorXd expected_rows = block * x_cols;
+    const double scale = 1.0 + M.norm() * (x_rows.norm() + x_cols.norm()) * (1.0 + std::abs(s));
+    EXPECT_LT((y_cols - expected_cols).lpNorm<Eigen::Infinity>(), 1e-14 * scale) << where;
+    EXPECT_LT((y_rows - expected_rows).lpNorm<Eigen::Infinity>(), 1e-14 * scale) << where;
+  });
 }
 
+// The same on the rows of a row-major matrix: the block is drawn transposed, its rows being
+// M's columns.
 TEST(AlignedProductsTest, RowProductsMatchEigens) {
-  std::mt19937 rng(13);
-  for (int cols = 8; cols <= 176; cols += 8) {
-    for (int trial = 0; trial < 4; ++trial) {
-      const int rows = std::uniform_int_distribution<int>(1, 40)(rng);
-      const Block b = randomBlock(rng, cols, rows, trial);  // transposed: c is the first column
-      const RowMajorMatrix M = testing::gaussian(rng, rows, cols);
-      const Eigen::VectorXd x = testing::gaussian(rng, cols, 1);
-      Eigen::VectorXd y(b.k);
-      multiplyAlignedRows(M, b.c, b.r, b.h, &x(b.r), y);
-      const Eigen::VectorXd expected = M.block(b.c, b.r, b.k, b.h) * x.segment(b.r, b.h);
-      EXPECT_LT((y - expected).lpNorm<Eigen::Infinity>(), 1e-14 * (1.0 + M.norm() * x.norm()))
-          << rows << " " << cols << " " << b.r << " " << b.c << " " << b.h;
-    }
-  }
+  forEachBlock(13, [](std::mt19937& rng, int cols, int rows, Block b, const std::string& where) {
+    const RowMajorMatrix M = testing::gaussian(rng, rows, cols);
+    const Eigen::VectorXd x = testing::gaussian(rng, cols, 1);
+    Eigen::VectorXd y(b.k);
+    multiplyAlignedRows(M, b.c, b.r, b.h, &x(b.r), y);
+    const Eigen::VectorXd expected = M.block(b.c, b.r, b.k, b.h) * x.segment(b.r, b.h);
+    EXPECT_LT((y - expected).lpNorm<Eigen::Infinity>(), 1e-14 * (1.0 + M.norm() * x.norm()))
+        << where;
+  });
 }
 
 TEST(AlignedProductsTest, EmptyProductsWriteZeros) {

@@ -83,11 +83,15 @@ Eigen::VectorBlock<const Eigen::VectorXd> ActiveSetFactor::primalDirection() {
   return std::as_const(z_).head(n_);
 }
 
-void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) {
+void ActiveSetFactor::formDualDirection() {
   if (!has_r_) {
     multiplyAligned(R_inverse_, 0, 0, paddedSize(q_), d_.head(q_), r_.data());
     has_r_ = true;
   }
+}
+
+void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) {
+  formDualDirection();
   r = r_.head(q_);
 }
 
@@ -117,7 +121,7 @@ void ActiveSetFactor::append() {
   R_.col(q_).head(q_) = d_.head(q_);
   R_(q_, q_) = beta;
   // [R d₁; 0 β]⁻¹ = [R⁻¹ −R⁻¹d₁/β; 0 1/β].
-  dualDirection(w_.head(q_));
+  formDualDirection();
   auto inverse_column = R_inverse_.col(q_);
   inverse_column.head(q_) = (-1.0 / beta) * r_.head(q_);
   inverse_column(q_) = 1.0 / beta;

@@ -56,6 +56,8 @@ class ActiveSetFactor {
   // rank-one and Givens updates.
   // Copies v into the head of padded_ (its tail stays zero) and returns all of it.
   const Eigen::VectorXd& padded(const Eigen::Ref<const Eigen::VectorXd>& v);
+  // r_ = R⁻¹d₁ of the candidate, unless it is formed already.
+  void formDualDirection();
 
   Eigen::MatrixXd J_;  // p×n (p = n padded), L⁻ᵀ Q in its top n rows
   Eigen::MatrixXd R_;  // p×n storage of R, its top-left q×q upper triangle in use
