@@ -144,6 +144,7 @@ void ActiveSetFactor::remove(int k) {
     R_inverse_.topLeftCorner(q_, q_).applyOnTheRight(j, j + 1, G);
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
     J_.applyOnTheRight(j, j + 1, G);
+    d_.applyOnTheLeft(j, j + 1, G.adjoint());
     bottom_[j] = bottom_[j + 1];
   }
   // With R' = R without column k, R' = G [R_new; 0] gives R_new⁻¹ = R⁻¹G without row k (and

@@ -44,7 +44,8 @@ class ActiveSetFactor {
   void dualDirection(Eigen::Ref<Eigen::VectorXd> r);
   // Appends the candidate normal to the active set; requires nullSpaceSquaredNorm() > 0.
   void append();
-  // Removes the k-th active constraint (0-based, in order of entry).
+  // Removes the k-th active constraint (0-based, in order of entry). The candidate stays:
+  // J ← J G turns d into Gᵀd, so n is not multiplied again.
   void remove(int k);
   // The minimiser x of ½ xᵀHx + gᵀx on {x : Nᵀx = b} and its multipliers u (Hx + g = N u):
   // x = J₁ R⁻ᵀ b − J₂ J₂ᵀ g and u = R⁻¹ (R⁻ᵀ b + J₁ᵀ g), from L⁻¹N = Q₁R.

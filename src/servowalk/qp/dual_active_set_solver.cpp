@@ -655,12 +655,13 @@ DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& prob
   // active multiplier reaches zero (partial step t₁, that constraint leaves), then repeat.
   double multiplier = 0.0;
   bool polished = false;
+  // A drop rotates J, and d = Jᵀn with it (active_set_factor.hpp): n is multiplied once.
+  setCandidate(problem, constraint);
   for (;;) {
     if (result_.iterations >= options_.max_iterations) {
       status = Status::kIterationLimit;
       return Step::kStopped;
     }
-    setCandidate(problem, constraint);
     const int q = factor_.activeCount();
     factor_.dualDirection(r_.head(q));
     int blocking = -1;
