@@ -1,12 +1,14 @@
 // The qp layer's dense kernels against the Eigen routines they replace, at the sizes of the
 // benchmarks' QPs (38: the controller's accelerations, 45: the real controller's free
-// variables, 70: a dense controller-sized H).
+// variables, 70: a dense controller-sized H; 44 and 40: the normals of their warm starts).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <random>
 
 #include "servowalk/qp/cholesky.hpp"
+#include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
 namespace servowalk::qp {
@@ -94,6 +96,58 @@ void BM_InverseByColumns(benchmark::State& state) {
   }
 }
 
+// L⁻¹N for q normals over n = 70 variables with H dense on its first `dense` (the range-space
+// factor of a warm start, range_space_solver.hpp): Eigen's triangular solve, by blocks of 32
+// rows as the solver called it before, against the padded column-oriented solve.
+struct TriangularSolveCase {
+  Eigen::MatrixXd L;
+  Eigen::Index dense;
+  Eigen::MatrixXd N;
+};
+
+TriangularSolveCase triangularSolveCase(const benchmark::State& state) {
+  constexpr int n = 70;
+  const auto dense = static_cast<int>(state.range(0));
+  Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n);
+  H.topLeftCorner(dense, dense) = randomPositiveDefinite(dense);
+  const Eigen::Index k = choleskyInPlace(H);
+  return {H, k, Eigen::MatrixXd::Random(n, state.range(1))};
+}
+
+void BM_TriangularSolveEigen(benchmark::State& state) {
+  const TriangularSolveCase c = triangularSolveCase(state);
+  constexpr Eigen::Index kBlock = 32;
+  Eigen::MatrixXd X = c.N;
+  for (auto _ : state) {
+    X = c.N;
+    for (Eigen::Index k = 0; k < c.dense; k += kBlock) {
+      const Eigen::Index b = std::min(kBlock, c.dense - k);
+      c.L.block(k, k, b, b).triangularView<Eigen::Lower>().solveInPlace(X.middleRows(k, b));
+      const Eigen::Index rest = c.dense - k - b;
+      X.middleRows(k + b, rest).noalias() -= c.L.block(k + b, k, rest, b) * X.middleRows(k, b);
+    }
+    const Eigen::Index tail = c.L.rows() - c.dense;
+    X.bottomRows(tail).array().colwise() /= c.L.diagonal().tail(tail).array();
+    benchmark::DoNotOptimize(X.data());
+  }
+}
+
+void BM_TriangularSolvePadded(benchmark::State& state) {
+  const TriangularSolveCase c = triangularSolveCase(state);
+  const Eigen::Index n = c.L.rows();
+  const Eigen::Index q = c.N.cols();
+  Eigen::MatrixXd X = Eigen::MatrixXd::Zero(paddedSize(static_cast<int>(n)), q);
+  Eigen::VectorXd w(X.rows());
+  Eigen::VectorXd v(q);
+  for (auto _ : state) {
+    X.topRows(n) = c.N;
+    solveLowerInPlace(c.L, c.dense, X, q, w, v);
+    benchmark::DoNotOptimize(X.data());
+  }
+}
+
+BENCHMARK(BM_TriangularSolveEigen)->Args({38, 44})->Args({45, 40})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TriangularSolvePadded)->Args({38, 44})->Args({45, 40})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CholeskyEigenLlt)->Arg(38)->Arg(45)->Arg(70)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CholeskyInPlace)->Arg(38)->Arg(45)->Arg(70)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_InverseRecursive)->Arg(36)->Arg(40)->Arg(70)->Unit(benchmark::kMicrosecond);

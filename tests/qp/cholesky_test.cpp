@@ -7,6 +7,8 @@
 #include <Eigen/Cholesky>
 #include <random>
 
+#include "servowalk/qp/padding.hpp"
+
 namespace servowalk::qp {
 namespace {
 
@@ -80,10 +82,18 @@ TEST(CholeskyTest, SolveMatchesEigensTriangularSolve) {
     const Eigen::Index k = choleskyInPlace(L);
     ASSERT_GE(k, 0);
     const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 44, [&] { return normal(rng); });
-    Eigen::MatrixXd X = B;
-    solveLowerInPlace(L, k, X);
+    // Padded columns, and more of them than the q solved, which must be left as they are.
+    Eigen::MatrixXd X = Eigen::MatrixXd::Zero(paddedSize(n), 50);
+    X.topLeftCorner(n, 44) = B;
+    X.rightCols(6).setConstant(7.0);
+    Eigen::VectorXd w(paddedSize(n));
+    Eigen::VectorXd v(44);
+    solveLowerInPlace(L, k, X, 44, w, v);
     const Eigen::MatrixXd expected = L.triangularView<Eigen::Lower>().solve(B);
-    EXPECT_LT((X - expected).norm(), 1e-10 * expected.norm()) << n << " " << dense;
+    EXPECT_LT((X.topLeftCorner(n, 44) - expected).norm(), 1e-10 * expected.norm())
+        << n << " " << dense;
+    EXPECT_TRUE(X.bottomLeftCorner(paddedSize(n) - n, 44).isZero(0.0)) << n << " " << dense;
+    EXPECT_TRUE((X.rightCols(6).array() == 7.0).all()) << n << " " << dense;
   }
 }
 

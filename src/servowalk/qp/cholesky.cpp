@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "servowalk/qp/aligned_products.hpp"
+#include "servowalk/qp/padding.hpp"
+
 namespace servowalk::qp {
 namespace {
 
@@ -56,18 +59,28 @@ Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H) {
 }
 
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
-                       Eigen::Ref<Eigen::MatrixXd> X) {
-  constexpr Eigen::Index kBlock = 32;
-  for (Eigen::Index k = 0; k < dense; k += kBlock) {
-    const Eigen::Index b = std::min(kBlock, dense - k);
-    L.block(k, k, b, b).triangularView<Eigen::Lower>().solveInPlace(X.middleRows(k, b));
-    const Eigen::Index rest = dense - k - b;
-    if (rest > 0) {
-      X.middleRows(k + b, rest).noalias() -= L.block(k + b, k, rest, b) * X.middleRows(k, b);
+                       Eigen::MatrixXd& X, Eigen::Index q, Eigen::VectorXd& w, Eigen::VectorXd& v) {
+  // Column-oriented forward substitution (Golub & Van Loan 2013, §3.1): row k of X is final
+  // once divided by L(k, k), and then leaves L(k+1:, k) times itself in the rows below, one
+  // rank-one update on whole packets from the aligned start of row k + 1.
+  const Eigen::Index end = paddedSize(static_cast<int>(dense));
+  for (Eigen::Index k = 0; k < dense; ++k) {
+    const double inverse_pivot = 1.0 / L(k, k);
+    for (Eigen::Index j = 0; j < q; ++j) {
+      v(j) = X(k, j) * inverse_pivot;
+      X(k, j) = v(j);
     }
+    const Eigen::Index below = dense - k - 1;
+    if (below == 0) {
+      continue;
+    }
+    const Eigen::Index r = alignedStart(static_cast<int>(k + 1));
+    w.head(end - r).setZero();
+    w.segment(k + 1 - r, below) = L.col(k).segment(k + 1, below);
+    subtractAlignedOuterProduct(w, v.head(q), X, r, 0, end - r);
   }
   const Eigen::Index n = L.rows();
-  X.bottomRows(n - dense).array().colwise() /= L.diagonal().tail(n - dense).array();
+  X.block(dense, 0, n - dense, q).array().colwise() /= L.diagonal().tail(n - dense).array();
 }
 
 void solveLowerVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,

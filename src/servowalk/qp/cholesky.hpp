@@ -15,12 +15,14 @@ namespace servowalk::qp {
 // Allocation-free.
 [[nodiscard]] Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H);
 
-// X ← L⁻¹X for a Cholesky factor from choleskyInPlace whose rows from `dense` on are diagonal,
-// by blocks of 32 rows so that Eigen's triangular solves and products keep their packing
-// buffers small enough for the stack (one solve with a 150-variable L takes them from the
-// heap).
+// X(0:n, 0:q) ← L⁻¹X(0:n, 0:q) for an n×n Cholesky factor from choleskyInPlace whose rows
+// from `dense` on are diagonal, with X's columns padded (padding.hpp: X has at least
+// paddedSize(n) rows, zero past row n, and its column stride a multiple of kPaddedRows), so
+// that the updates run on whole packets; about 1.5 times as fast as Eigen's triangular solve for
+// 44 normals and a dense block of 38 (bench/qp/kernel_bench.cpp). w (paddedSize(dense)
+// entries) and v (q entries) are scratch. Allocation-free.
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
-                       Eigen::Ref<Eigen::MatrixXd> X);
+                       Eigen::MatrixXd& X, Eigen::Index q, Eigen::VectorXd& w, Eigen::VectorXd& v);
 
 // x ← L⁻¹x and x ← L⁻ᵀx for one vector and such a factor: L = [A 0; 0 D], so only A's
 // triangle is solved with and the tail is divided by D.

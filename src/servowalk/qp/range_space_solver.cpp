@@ -15,9 +15,9 @@ namespace {
 
 // X = Uᵀ B for an upper triangular U (strict lower triangle zero) that is diagonal from row
 // `dense` on (U = [A 0; 0 D], the L⁻ᵀ of a factor from choleskyInPlace), by 32 × 32 blocks of
-// X (so that Eigen's packing buffers stay on the stack, as in solveLowerInPlace): each block of
-// the leading rows is A(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain matrix product, about twice
-// as fast here as the triangular solve with L; the tail's rows are scaled by D.
+// X (so that Eigen's packing buffers stay on the stack; a product of 150 rows takes them from
+// the heap): each block of the leading rows is A(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain
+// matrix product; the tail's rows are scaled by D.
 void multiplyByUpperTranspose(const Eigen::MatrixXd& U, Eigen::Index dense,
                               const Eigen::Ref<const Eigen::MatrixXd>& B,
                               Eigen::Ref<Eigen::MatrixXd> X) {
@@ -47,6 +47,7 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   M_.setZero(n, n);
   R_.setZero(n, n);
   V_.setZero(p, n);
+  squared_norm_.setZero(n);
   // n reflections when factored, then at most n rotations or one reflection per change.
   max_operations_ = n * (1 + max_changes);
   operations_.clear();
@@ -114,14 +115,14 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
   if (q > nf_) {
     return false;
   }
+  V_.block(nf_, 0, padded_free_ - nf_, q).setZero();
   if (L_inverse_transpose != nullptr && nf_ == n_) {
     multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.topLeftCorner(n_, q));
-    M_.leftCols(q) = V_.topLeftCorner(n_, q);
   } else {
-    solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, M_.topLeftCorner(nf_, q));
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
+    solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, V_, q, w_, y_);
   }
-  V_.block(nf_, 0, padded_free_ - nf_, q).setZero();
+  squared_norm_.head(q) = V_.leftCols(q).colwise().squaredNorm().transpose();
   const double tolerance = dependency_tolerance * dependency_tolerance;
   // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
   // `end` on: L⁻¹ keeps a normal's zeros past H's dense block, and may fill the block.
@@ -133,7 +134,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     }
     const int length = std::max(end - j, 0);
     auto tail = V_.col(j).segment(j, length);
-    if (!(tail.squaredNorm() > tolerance * M_.col(j).head(nf_).squaredNorm())) {
+    if (!(tail.squaredNorm() > tolerance * squared_norm_(j))) {
       return false;
     }
     Operation o{true, j, j, end};
@@ -203,7 +204,6 @@ bool RangeSpaceSolver::remove(int k) {
   }
   for (int j = k; j < q_ - 1; ++j) {
     R_.col(j).head(j + 2) = R_.col(j + 1).head(j + 2);
-    M_.col(j).head(nf_) = M_.col(j + 1).head(nf_);
   }
   for (int j = k; j < q_ - 1; ++j) {
     Eigen::JacobiRotation<double> G;

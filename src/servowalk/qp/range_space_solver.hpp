@@ -84,9 +84,12 @@ class RangeSpaceSolver {
   // M's columns up to j only.
   std::vector<int> normal_end_;
   Eigen::MatrixXd L_;  // n×n storage of the lower Cholesky factor of H_FF
-  Eigen::MatrixXd M_;  // n×n storage of M = L⁻¹N_F, its first q columns in use
-  Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
-  Eigen::MatrixXd V_;  // p×n (p = n padded): reflection j's vector from (start, j) on
+  // n×n storage of the normals N_F set for factor() and append(); append() turns its column
+  // into L⁻¹n (factor() solves in V_).
+  Eigen::MatrixXd M_;
+  Eigen::VectorXd squared_norm_;  // n, ‖L⁻¹nⱼ‖² of the normals factored
+  Eigen::MatrixXd R_;             // n×n storage of R, its top-left q×q upper triangle in use
+  Eigen::MatrixXd V_;             // p×n (p = n padded): reflection j's vector from (start, j) on
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   int reflections_ = 0;                // columns of V_ in use
   Eigen::VectorXd c_;                  // n, c (first nf_ entries)
