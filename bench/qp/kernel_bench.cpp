@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 
+#include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
@@ -146,6 +147,46 @@ void BM_TriangularSolvePadded(benchmark::State& state) {
   }
 }
 
+// What bounds a G&I step: its products stream J (72 × 70 doubles, 40 KB) and C's rows, against
+// the machine's read bandwidth. Each reports bytes read per second.
+void BM_ReadBandwidth(benchmark::State& state) {
+  const Eigen::VectorXd v = Eigen::VectorXd::Random(state.range(0));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(v.sum());
+  }
+  state.SetBytesProcessed(state.iterations() * state.range(0) * 8);
+}
+
+// d = Jᵀn over all of J: 70 columns of 72 rows.
+void BM_ColumnDots(benchmark::State& state) {
+  const Eigen::MatrixXd J = Eigen::MatrixXd::Random(72, 70);
+  const Eigen::VectorXd n = Eigen::VectorXd::Random(72);
+  Eigen::VectorXd d(70);
+  for (auto _ : state) {
+    multiplyAlignedTranspose(J, 0, 0, 72, n.data(), 1.0, d);
+    benchmark::DoNotOptimize(d.data());
+  }
+  state.SetBytesProcessed(state.iterations() * J.size() * 8);
+}
+
+// C x for `rows` padded rows of `h` entries (the controller-shaped C: 32 rows over all 72
+// variables, 118 over the first 40; 150 × 72 does not fit the L1 cache).
+void BM_RowDots(benchmark::State& state) {
+  const auto rows = state.range(0);
+  const auto h = state.range(1);
+  const RowMajorMatrix C = RowMajorMatrix::Random(rows, 72);
+  const Eigen::VectorXd x = Eigen::VectorXd::Random(72);
+  Eigen::VectorXd y(rows);
+  for (auto _ : state) {
+    multiplyAlignedRows(C, 0, 0, h, x.data(), y);
+    benchmark::DoNotOptimize(y.data());
+  }
+  state.SetBytesProcessed(state.iterations() * rows * h * 8);
+}
+
+BENCHMARK(BM_ReadBandwidth)->Arg(5040)->Arg(10800)->Arg(1048576);  // J, C, 8 MB
+BENCHMARK(BM_ColumnDots);
+BENCHMARK(BM_RowDots)->Args({32, 72})->Args({118, 40})->Args({150, 72});
 BENCHMARK(BM_TriangularSolveEigen)->Args({38, 44})->Args({45, 40})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TriangularSolvePadded)->Args({38, 44})->Args({45, 40})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CholeskyEigenLlt)->Arg(38)->Arg(45)->Arg(70)->Unit(benchmark::kMicrosecond);

@@ -385,8 +385,10 @@ void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {
 
 DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem& problem,
                                                                   int changes) {
-  // Drops the most negative multiplier or else adds the most violated constraint, as a
-  // primal-dual active-set method would.
+  // Drops the most negative multiplier, or else adds every violated constraint (the most
+  // violated first), as a primal-dual active-set method would (Hintermüller, Ito & Kunisch
+  // 2002, §2: the next active set takes every violated constraint), so that one solve follows
+  // all of them.
   const int worst = mostNegativeMultiplier(problem);
   ActiveConstraint violated;
   if (worst < 0 && !findMostViolated(problem, violated)) {
@@ -404,24 +406,55 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
     const bool kept = !fixed && range_.remove(worst);
     return kept ? GuessChange::kFactorKept : GuessChange::kRefactor;
   }
-  if (eliminating_bounds_ && violated.kind == ConstraintKind::kBound) {
+  GuessChange change = addToGuess(problem, violated);
+  if (change == GuessChange::kNone) {
+    return change;
+  }
+  // findMostViolated left every constraint's violation in row_gap_ and bound_gap_.
+  const auto add = [&](const ActiveConstraint& c) {
+    if (result_.iterations < options_.max_iterations) {
+      const GuessChange added = addToGuess(problem, c);
+      result_.iterations += added == GuessChange::kNone ? 0 : 1;
+      change = added == GuessChange::kRefactor ? added : change;
+    }
+  };
+  const double tolerance = options_.primal_tolerance;
+  for (int i = 0; i < dimensions_.inequalities; ++i) {
+    if (row_gap_(i) > tolerance && !isActive({ConstraintKind::kInequality, Side::kLower, i})) {
+      const bool below = problem.l(i) - Cx_(i) > Cx_(i) - problem.u(i);
+      add({ConstraintKind::kInequality, below ? Side::kLower : Side::kUpper, i});
+    }
+  }
+  const Eigen::VectorXd& x = result_.x;
+  for (int i = 0; has_finite_bound_ && i < dimensions_.variables; ++i) {
+    if (bound_gap_(i) > tolerance && !isActive({ConstraintKind::kBound, Side::kLower, i})) {
+      const bool below = problem.x_lower(i) - x(i) > x(i) - problem.x_upper(i);
+      add({ConstraintKind::kBound, below ? Side::kLower : Side::kUpper, i});
+    }
+  }
+  return change;
+}
+
+DualActiveSetSolver::GuessChange DualActiveSetSolver::addToGuess(const Problem& problem,
+                                                                 const ActiveConstraint& c) {
+  if (eliminating_bounds_ && c.kind == ConstraintKind::kBound) {
     if (active_.size() == static_cast<std::size_t>(dimensions_.variables)) {
       return GuessChange::kNone;
     }
-    active_.push_back(violated);
-    setActive(violated, true);
+    active_.push_back(c);
+    setActive(c, true);
     return GuessChange::kRefactor;
   }
   const int rows = range_.activeCount();
   if (rows == range_.freeCount()) {
     return GuessChange::kNone;
   }
-  setGuessNormal(problem, violated, rows);
+  setGuessNormal(problem, c, rows);
   if (!range_.append(options_.dependency_tolerance)) {
     return GuessChange::kNone;
   }
-  active_.insert(active_.begin() + rows, violated);
-  setActive(violated, true);
+  active_.insert(active_.begin() + rows, c);
+  setActive(c, true);
   return GuessChange::kFactorKept;
 }
 

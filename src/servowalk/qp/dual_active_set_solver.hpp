@@ -63,6 +63,8 @@ class DualActiveSetSolver {
   void solveGuess(const Problem& problem);
   void solveBoundMultipliers(const Problem& problem);
   GuessChange changeGuess(const Problem& problem, int changes);
+  // Adds c to the guess: kNone if it is dependent on the guess or the guess is full.
+  GuessChange addToGuess(const Problem& problem, const ActiveConstraint& c);
   [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
   bool refineOnGuess(const Problem& problem);
   void setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j);
