@@ -56,13 +56,66 @@ void withPackets(Eigen::Index h, Kernel&& kernel) {
   }
 }
 
+// Eigen's widest packet of doubles, through its internal packet interface (the one its own
+// kernels use), and blocks of such packets.
+using Packet = Eigen::internal::packet_traits<double>::type;
+constexpr int kPacketSize = Eigen::internal::packet_traits<double>::size;
+// GCC warns that the SIMD type's may_alias attribute does not carry into a template argument;
+// the blocks only hold values loaded and stored through Eigen's intrinsics, and Eigen's own
+// headers silence the same warning.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wignored-attributes"
+template <int K>
+using Packets = Eigen::internal::PacketBlock<Packet, K>;
+#pragma GCC diagnostic pop
+
+// Vectors up to this many packets (64 entries) have their dots taken kPacketSize at a time:
+// each dot accumulated in one packet, and the group's sums reduced together (a transpose and
+// kPacketSize − 1 additions) instead of one horizontal reduction per vector, whose chain of
+// shuffles costs as much as a few packets' multiply-adds. Faster by 13–55 % from 1 to 8
+// packets, the same at 9 and 10 (Google Benchmark, 64 vectors, taskset -c 1; docs/qp.md).
+constexpr int kMaxGroupedPackets = 8;
+
+// y[j] = s·a_jᵀx for the kPacketSize vectors a_j = A + j·stride, x being K packets.
+template <int K>
+void dotsOfGroup(const double* A, Eigen::Index stride, const Packets<K>& x, double s, double* y) {
+  namespace internal = Eigen::internal;
+  Packets<kPacketSize> sums;
+  for (int r = 0; r < kPacketSize; ++r) {
+    sums.packet[r] = internal::pmul(internal::pload<Packet>(A + r * stride), x.packet[0]);
+  }
+  for (Eigen::Index k = 1; k < K; ++k) {
+    for (int r = 0; r < kPacketSize; ++r) {
+      sums.packet[r] = internal::pmadd(internal::pload<Packet>(A + r * stride + k * kPacketSize),
+                                       x.packet[k], sums.packet[r]);
+    }
+  }
+  internal::ptranspose(sums);
+  Packet total = sums.packet[0];
+  for (int r = 1; r < kPacketSize; ++r) {
+    total = internal::padd(total, sums.packet[r]);
+  }
+  internal::pstoreu(y, internal::pmul(internal::pset1<Packet>(s), total));
+}
+
 // y[j] = s·a_jᵀx for the vectors a_j = A + j·stride, j < count.
 void dots(const double* A, Eigen::Index stride, Eigen::Index count, Eigen::Index h, const double* x,
           double s, double* y) {
   withPackets(h, [&](auto packets) {
     constexpr int P = decltype(packets)::value;
+    Eigen::Index j = 0;
+    if constexpr (P > 0 && P <= kMaxGroupedPackets && kPacketSize > 1) {
+      constexpr int K = P * kPaddedRows / kPacketSize;
+      Packets<K> x_packets;
+      for (Eigen::Index k = 0; k < K; ++k) {
+        x_packets.packet[k] = Eigen::internal::pload<Packet>(x + k * kPacketSize);
+      }
+      for (; j + kPacketSize <= count; j += kPacketSize) {
+        dotsOfGroup<K>(A + j * stride, stride, x_packets, s, y + j);
+      }
+    }
     const auto x_shared = shared<P>(x, h);
-    for (Eigen::Index j = 0; j < count; ++j) {
+    for (; j < count; ++j) {
       y[j] = s * view<P>(A + j * stride, h).dot(x_shared);
     }
   });
