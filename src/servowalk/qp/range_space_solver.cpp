@@ -122,7 +122,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
     solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, V_, q, w_, y_);
   }
-  squared_norm_.head(q) = V_.leftCols(q).colwise().squaredNorm().transpose();
+  squared_norm_.head(q) = V_.topLeftCorner(nf_, q).colwise().squaredNorm().transpose();
   const double tolerance = dependency_tolerance * dependency_tolerance;
   // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
   // `end` on: L⁻¹ keeps a normal's zeros past H's dense block, and may fill the block.
