@@ -5,6 +5,7 @@
 #include <Eigen/QR>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "random_problems.hpp"
 #include "servowalk/qp/dual_active_set_solver.hpp"
@@ -198,6 +199,28 @@ TEST(DualActiveSetSolver, SatisfiesKktWithHessianOfCondition1e8) {
     ASSERT_EQ(result.status, Status::kOptimal) << "seed " << seed;
     ASSERT_LE(testing::kktResiduals(p, result).worst(), kKktTolerance) << "seed " << seed;
   }
+}
+
+// The same problems warm-started from their own optimal sets: the range-space path refines
+// Nᵀx = b only while an active constraint misses the tolerance, so its answer must meet the
+// same KKT bound when H is this ill-conditioned.
+TEST(DualActiveSetSolver, WarmStartSatisfiesKktWithHessianOfCondition1e8) {
+  int verified = 0;
+  for (unsigned seed = 0; seed < 100; ++seed) {
+    std::mt19937 rng(seed);
+    const int n = 5 + seed % 60;
+    testing::RandomProblemShape shape = shapeOf(testing::randomDimensions(rng, n));
+    Problem p = testing::randomFeasibleProblem(rng, shape);
+    p.H = withCondition(rng, n, 8.0);
+    DualActiveSetSolver cold(shape.dimensions);
+    const std::vector<ActiveConstraint> active_set = cold.solve(p).active_set;
+    DualActiveSetSolver warm(shape.dimensions);
+    const Result& result = warm.solve(p, active_set);
+    ASSERT_EQ(result.status, Status::kOptimal) << "seed " << seed;
+    ASSERT_LE(testing::kktResiduals(p, result).worst(), kKktTolerance) << "seed " << seed;
+    verified += result.warm_start_verified ? 1 : 0;
+  }
+  EXPECT_EQ(verified, 100);  // each on the range-space path, none left to G&I
 }
 
 TEST(DualActiveSetSolver, ReportsSemidefiniteAndIndefiniteHessiansAsNotConvex) {

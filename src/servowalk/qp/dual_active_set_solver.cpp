@@ -472,8 +472,9 @@ bool DualActiveSetSolver::isVerifiedOptimal(const Problem& problem) {
 
 bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
   // Solving again for b̂ − (Nᵀx − b) removes most of the error that the conditioning of
-  // L⁻¹N_F (cond(H)^½) puts into Nᵀx = b; refined once at least, as G&I's polish is. The
-  // bounds in the set hold exactly.
+  // L⁻¹N_F (cond(H)^½) puts into Nᵀx = b, while some active constraint misses the tolerance.
+  // Unlike G&I's iterates, x here comes from the factors in one solve, with no drift of
+  // accumulated steps to remove. The bounds in the set hold exactly.
   const int rows = range_.activeCount();
   for (int step = 0;; ++step) {
     bool holds = result_.x.allFinite();
@@ -482,7 +483,7 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
       b_active_(j) -= s;
       holds = holds && std::abs(s) <= options_.primal_tolerance * rowNorm(active_[j]);
     }
-    if ((holds && step > 0) || step == kMaxRefinements) {
+    if (holds || step == kMaxRefinements) {
       return holds;
     }
     range_.solve(b_active_.head(rows), result_.x, u_.head(rows));
