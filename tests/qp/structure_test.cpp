@@ -187,14 +187,19 @@ TEST(DualActiveSetSolver, DetectsEqualitiesOutsideTheBounds) {
   EXPECT_EQ(solver.solve(p).status, Status::kInfeasible);
 }
 
+// The seed-th of 100 random feasible problems of 5–64 variables with cond(H) = 1e8.
+Problem problemWithCondition1e8(unsigned seed) {
+  std::mt19937 rng(seed);
+  const int n = 5 + static_cast<int>(seed % 60);
+  Problem p = testing::randomFeasibleProblem(rng, shapeOf(testing::randomDimensions(rng, n)));
+  p.H = withCondition(rng, n, 8.0);
+  return p;
+}
+
 TEST(DualActiveSetSolver, SatisfiesKktWithHessianOfCondition1e8) {
   for (unsigned seed = 0; seed < 100; ++seed) {
-    std::mt19937 rng(seed);
-    const int n = 5 + seed % 60;
-    testing::RandomProblemShape shape = shapeOf(testing::randomDimensions(rng, n));
-    Problem p = testing::randomFeasibleProblem(rng, shape);
-    p.H = withCondition(rng, n, 8.0);
-    DualActiveSetSolver solver(shape.dimensions);
+    const Problem p = problemWithCondition1e8(seed);
+    DualActiveSetSolver solver(p.dimensions());
     const Result& result = solver.solve(p);
     ASSERT_EQ(result.status, Status::kOptimal) << "seed " << seed;
     ASSERT_LE(testing::kktResiduals(p, result).worst(), kKktTolerance) << "seed " << seed;
@@ -207,14 +212,10 @@ TEST(DualActiveSetSolver, SatisfiesKktWithHessianOfCondition1e8) {
 TEST(DualActiveSetSolver, WarmStartSatisfiesKktWithHessianOfCondition1e8) {
   int verified = 0;
   for (unsigned seed = 0; seed < 100; ++seed) {
-    std::mt19937 rng(seed);
-    const int n = 5 + seed % 60;
-    testing::RandomProblemShape shape = shapeOf(testing::randomDimensions(rng, n));
-    Problem p = testing::randomFeasibleProblem(rng, shape);
-    p.H = withCondition(rng, n, 8.0);
-    DualActiveSetSolver cold(shape.dimensions);
+    const Problem p = problemWithCondition1e8(seed);
+    DualActiveSetSolver cold(p.dimensions());
     const std::vector<ActiveConstraint> active_set = cold.solve(p).active_set;
-    DualActiveSetSolver warm(shape.dimensions);
+    DualActiveSetSolver warm(p.dimensions());
     const Result& result = warm.solve(p, active_set);
     ASSERT_EQ(result.status, Status::kOptimal) << "seed " << seed;
     ASSERT_LE(testing::kktResiduals(p, result).worst(), kKktTolerance) << "seed " << seed;

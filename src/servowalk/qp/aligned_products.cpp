@@ -73,7 +73,8 @@ using Packets = Eigen::internal::PacketBlock<Packet, K>;
 // each dot accumulated in one packet, and the group's sums reduced together (a transpose and
 // kPacketSize − 1 additions) instead of one horizontal reduction per vector, whose chain of
 // shuffles costs as much as a few packets' multiply-adds. Faster by 13–55 % from 1 to 8
-// packets, the same at 9 and 10 (Google Benchmark, 64 vectors, taskset -c 1; docs/qp.md).
+// packets and the same at 9 and 10, on 64 vectors in a one-off sweep (docs/qp.md, session
+// 10); BM_RowDots/118/40 in bench/qp/kernel_bench.cpp is the 5-packet case.
 constexpr int kMaxGroupedPackets = 8;
 
 // y[j] = s·a_jᵀx for the kPacketSize vectors a_j = A + j·stride, x being K packets.

@@ -47,7 +47,6 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   M_.setZero(n, n);
   R_.setZero(n, n);
   V_.setZero(p, n);
-  squared_norm_.setZero(n);
   // n reflections when factored, then at most n rotations or one reflection per change.
   max_operations_ = n * (1 + max_changes);
   operations_.clear();
@@ -122,7 +121,6 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
     solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, V_, q, w_, y_);
   }
-  squared_norm_.head(q) = V_.topLeftCorner(nf_, q).colwise().squaredNorm().transpose();
   const double tolerance = dependency_tolerance * dependency_tolerance;
   // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
   // `end` on: L⁻¹ keeps a normal's zeros past H's dense block, and may fill the block.
@@ -134,7 +132,8 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     }
     const int length = std::max(end - j, 0);
     auto tail = V_.col(j).segment(j, length);
-    if (!(tail.squaredNorm() > tolerance * squared_norm_(j))) {
+    // The reflections so far are orthogonal: column j keeps the norm of L⁻¹nⱼ.
+    if (!(tail.squaredNorm() > tolerance * V_.col(j).head(nf_).squaredNorm())) {
       return false;
     }
     Operation o{true, j, j, end};

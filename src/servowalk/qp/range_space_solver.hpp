@@ -87,9 +87,8 @@ class RangeSpaceSolver {
   // n×n storage of the normals N_F set for factor() and append(); append() turns its column
   // into L⁻¹n (factor() solves in V_).
   Eigen::MatrixXd M_;
-  Eigen::VectorXd squared_norm_;  // n, ‖L⁻¹nⱼ‖² of the normals factored
-  Eigen::MatrixXd R_;             // n×n storage of R, its top-left q×q upper triangle in use
-  Eigen::MatrixXd V_;             // p×n (p = n padded): reflection j's vector from (start, j) on
+  Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
+  Eigen::MatrixXd V_;  // p×n (p = n padded): reflection j's vector from (start, j) on
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   int reflections_ = 0;                // columns of V_ in use
   Eigen::VectorXd c_;                  // n, c (first nf_ entries)
