@@ -165,6 +165,27 @@ TEST(WarmStart, GuessWithAnInactiveConstraintIsCorrectedToTheColdSolution) {
   }
 }
 
+// min ½‖x − (2, 0.5)‖² with x₀ ≤ 1 and x₁ ≥ 0: the optimum (1, 0.5) has x₀ ≤ 1 active. The
+// guess {x₁ ≥ 0} is wrong twice: on it x = (2, 0) violates x₀ ≤ 1, and x₁'s multiplier is
+// −0.5. One round drops the one and adds the other on the same factors.
+TEST(WarmStart, GuessToDropFromAndAddToIsVerified) {
+  Problem problem({2, 0, 0});
+  problem.H.setIdentity();
+  problem.g << -2.0, -0.5;
+  problem.x_upper(0) = 1.0;
+  problem.x_lower(1) = 0.0;
+  DualActiveSetSolver solver(problem.dimensions());
+  const Result& warm = solver.solve(
+      problem, std::vector<ActiveConstraint>{{ConstraintKind::kBound, Side::kLower, 1}});
+  ASSERT_EQ(warm.status, Status::kOptimal);
+  EXPECT_TRUE(tookFastPath(warm));
+  EXPECT_EQ(warm.iterations, 2);
+  EXPECT_NEAR(warm.x(0), 1.0, 1e-15);
+  EXPECT_NEAR(warm.x(1), 0.5, 1e-15);
+  EXPECT_NEAR(warm.y_bound(0), -1.0, 1e-15);
+  EXPECT_EQ(warm.y_bound(1), 0.0);
+}
+
 TEST(WarmStart, DependentGuessFallsBackToTheColdSolution) {
   for (unsigned seed = 0; seed < 100; ++seed) {
     std::mt19937 rng(seed);

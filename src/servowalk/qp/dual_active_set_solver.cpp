@@ -16,8 +16,8 @@ namespace servowalk::qp {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-// Changes (one constraint added or dropped) tried on a warm start before G&I take over.
-constexpr int kMaxGuessChanges = 8;
+// Rounds of changes tried on a warm start before G&I take over.
+constexpr int kMaxGuessRounds = 8;
 // Multiply-adds of a warm start's range-space factors with the bounds eliminated (Cholesky of
 // H_FF, L⁻¹N_F, its QR) against with the bounds as normals (H's Cholesky at hand).
 bool isEliminationCheaper(double n, double bounds, double rows) {
@@ -102,7 +102,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   result_.y_bound.setZero(n);
   result_.active_set.clear();
   result_.active_set.reserve(n);
-  range_.resize(n, kMaxGuessChanges);
+  range_.resize(n, n);  // at most n changes of a guess
   guess_.clear();
   guess_.reserve(n);
   H_factored_.setZero(n, n);
@@ -249,9 +249,14 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
     setActive(c, true);
     return true;
   };
+  // G&I then start from the guess as it is (as far as it was taken).
+  const auto fail = [&] {
+    guess_.assign(active_.begin(), active_.end());
+    return false;
+  };
   for (int i = 0; i < dimensions_.equalities; ++i) {
     if (!take({ConstraintKind::kEquality, Side::kLower, i})) {
-      return false;
+      return fail();
     }
   }
   for (const bool bounds : {false, true}) {
@@ -260,19 +265,18 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
     }
     for (const ActiveConstraint& c : warm_start) {
       if ((c.kind == ConstraintKind::kBound) == bounds && isUsable(problem, c) && !take(c)) {
-        return false;
+        return fail();
       }
     }
   }
   bool factored = false;
-  for (int changes = 0;; ++changes) {
+  for (int round = 0;; ++round) {
     if (!factored && !factorGuess(problem)) {
-      guess_.assign(active_.begin(), active_.end());
-      return false;
+      return fail();
     }
     factored = true;
     solveGuess(problem);
-    const GuessChange change = changeGuess(problem, changes);
+    const GuessChange change = changeGuess(problem, round);
     if (change == GuessChange::kNone) {
       break;
     }
@@ -384,50 +388,52 @@ void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {
 }
 
 DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem& problem,
-                                                                  int changes) {
-  // Drops the most negative multiplier, or else adds every violated constraint (the most
-  // violated first), as a primal-dual active-set method would (Hintermüller, Ito & Kunisch
-  // 2002, §2: the next active set takes every violated constraint), so that one solve follows
-  // all of them.
-  const int worst = mostNegativeMultiplier(problem);
+                                                                  int round) {
+  // The next active set of a primal-dual active-set method (Hintermüller, Ito & Kunisch 2002,
+  // §2): every constraint whose multiplier is negative leaves and every violated one enters
+  // (the most violated first), so that one solve follows all of them.
+  // A round that would take the changes past n (the size of a whole new guess) is not made:
+  // a guess that far from the optimum goes to G&I as it is.
   ActiveConstraint violated;
-  if (worst < 0 && !findMostViolated(problem, violated)) {
+  const bool has_violated = findMostViolated(problem, violated);
+  const int changes = negativeMultiplierCount(problem) + (has_violated ? violatedCount() : 0);
+  const int limit = std::min(dimensions_.variables, options_.max_iterations);
+  if (changes == 0 || round == kMaxGuessRounds || result_.iterations + changes > limit) {
     return GuessChange::kNone;
   }
-  if (changes == kMaxGuessChanges || result_.iterations >= options_.max_iterations) {
-    return GuessChange::kNone;
+  GuessChange change = GuessChange::kNone;
+  const auto count = [&](GuessChange made) {
+    result_.iterations += made == GuessChange::kNone ? 0 : 1;
+    if (change != GuessChange::kRefactor && made != GuessChange::kNone) {
+      change = made;
+    }
+  };
+  // From the last, so that the positions (and u_) of those still to be looked at stay.
+  for (auto j = static_cast<int>(active_.size()) - 1; j >= 0; --j) {
+    if (u_(j) < 0.0 && isDroppable(problem, active_[j])) {
+      count(dropFromGuess(j, change != GuessChange::kRefactor));
+    }
   }
-  ++result_.iterations;
-  if (worst >= 0) {
-    const ActiveConstraint dropped = active_[worst];
-    setActive(dropped, false);
-    active_.erase(active_.begin() + worst);
-    const bool fixed = eliminating_bounds_ && dropped.kind == ConstraintKind::kBound;
-    const bool kept = !fixed && range_.remove(worst);
-    return kept ? GuessChange::kFactorKept : GuessChange::kRefactor;
-  }
-  GuessChange change = addToGuess(problem, violated);
-  if (change == GuessChange::kNone) {
+  if (!has_violated) {
     return change;
   }
   // findMostViolated left every constraint's violation in row_gap_ and bound_gap_.
   const auto add = [&](const ActiveConstraint& c) {
-    if (result_.iterations < options_.max_iterations) {
-      const GuessChange added = addToGuess(problem, c);
-      result_.iterations += added == GuessChange::kNone ? 0 : 1;
-      change = added == GuessChange::kRefactor ? added : change;
+    if (!isActive(c)) {
+      count(addToGuess(problem, c, change != GuessChange::kRefactor));
     }
   };
+  add(violated);
   const double tolerance = options_.primal_tolerance;
   for (int i = 0; i < dimensions_.inequalities; ++i) {
-    if (row_gap_(i) > tolerance && !isActive({ConstraintKind::kInequality, Side::kLower, i})) {
+    if (row_gap_(i) > tolerance) {
       const bool below = problem.l(i) - Cx_(i) > Cx_(i) - problem.u(i);
       add({ConstraintKind::kInequality, below ? Side::kLower : Side::kUpper, i});
     }
   }
   const Eigen::VectorXd& x = result_.x;
   for (int i = 0; has_finite_bound_ && i < dimensions_.variables; ++i) {
-    if (bound_gap_(i) > tolerance && !isActive({ConstraintKind::kBound, Side::kLower, i})) {
+    if (bound_gap_(i) > tolerance) {
       const bool below = problem.x_lower(i) - x(i) > x(i) - problem.x_upper(i);
       add({ConstraintKind::kBound, below ? Side::kLower : Side::kUpper, i});
     }
@@ -435,13 +441,42 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   return change;
 }
 
+int DualActiveSetSolver::negativeMultiplierCount(const Problem& problem) const {
+  int count = 0;
+  for (std::size_t j = 0; j < active_.size(); ++j) {
+    count += u_(static_cast<Eigen::Index>(j)) < 0.0 && isDroppable(problem, active_[j]) ? 1 : 0;
+  }
+  return count;
+}
+
+int DualActiveSetSolver::violatedCount() const {
+  const double tolerance = options_.primal_tolerance;
+  const auto rows = (row_gap_.array() > tolerance).count();
+  const auto bounds = has_finite_bound_ ? (bound_gap_.array() > tolerance).count() : 0;
+  return static_cast<int>(rows + bounds);
+}
+
+DualActiveSetSolver::GuessChange DualActiveSetSolver::dropFromGuess(int j, bool factored) {
+  const ActiveConstraint dropped = active_[j];
+  setActive(dropped, false);
+  active_.erase(active_.begin() + j);
+  const bool fixed = eliminating_bounds_ && dropped.kind == ConstraintKind::kBound;
+  const bool kept = factored && !fixed && range_.remove(j);
+  return kept ? GuessChange::kFactorKept : GuessChange::kRefactor;
+}
+
 DualActiveSetSolver::GuessChange DualActiveSetSolver::addToGuess(const Problem& problem,
-                                                                 const ActiveConstraint& c) {
-  if (eliminating_bounds_ && c.kind == ConstraintKind::kBound) {
-    if (active_.size() == static_cast<std::size_t>(dimensions_.variables)) {
-      return GuessChange::kNone;
-    }
-    active_.push_back(c);
+                                                                 const ActiveConstraint& c,
+                                                                 bool factored) {
+  if (active_.size() == static_cast<std::size_t>(dimensions_.variables)) {
+    return GuessChange::kNone;
+  }
+  if (!factored || (eliminating_bounds_ && c.kind == ConstraintKind::kBound)) {
+    // The factors are made again from active_, in which the normals come first.
+    const auto normals =
+        std::find_if(active_.begin(), active_.end(),
+                     [](const ActiveConstraint& a) { return a.kind == ConstraintKind::kBound; });
+    active_.insert(c.kind == ConstraintKind::kBound ? active_.end() : normals, c);
     setActive(c, true);
     return GuessChange::kRefactor;
   }

@@ -62,9 +62,17 @@ class DualActiveSetSolver {
   bool factorGuess(const Problem& problem);
   void solveGuess(const Problem& problem);
   void solveBoundMultipliers(const Problem& problem);
-  GuessChange changeGuess(const Problem& problem, int changes);
-  // Adds c to the guess: kNone if it is dependent on the guess or the guess is full.
-  GuessChange addToGuess(const Problem& problem, const ActiveConstraint& c);
+  GuessChange changeGuess(const Problem& problem, int round);
+  // The droppable active constraints with a negative multiplier.
+  [[nodiscard]] int negativeMultiplierCount(const Problem& problem) const;
+  // The constraints that the last findMostViolated() found violated.
+  [[nodiscard]] int violatedCount() const;
+  // Drops the j-th constraint of the guess, from the range-space factors too if `factored`
+  // (they are still usable): kRefactor if they must be made again.
+  GuessChange dropFromGuess(int j, bool factored);
+  // Adds c to the guess, to the range-space factors too if `factored`: kNone if it is
+  // dependent on the guess or the guess is full.
+  GuessChange addToGuess(const Problem& problem, const ActiveConstraint& c, bool factored);
   [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
   bool refineOnGuess(const Problem& problem);
   void setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j);
