@@ -33,7 +33,13 @@ NonzeroSpan alignedNonzeroSpan(const Eigen::Ref<const Eigen::RowVectorXd>& v) {
 }
 
 int nonzeroEnd(const Eigen::Ref<const Eigen::VectorXd>& v, int floor) {
+  // Whole packets of zeros first (a row over a leading block has a long zero tail).
+  using Packet = Eigen::Map<const Eigen::Matrix<double, kPaddedRows, 1>>;
   auto end = static_cast<int>(v.size());
+  while (end - kPaddedRows >= floor &&
+         Packet(v.data() + end - kPaddedRows).cwiseAbs().maxCoeff() == 0.0) {
+    end -= kPaddedRows;
+  }
   while (end > floor && v(end - 1) == 0.0) {
     --end;
   }

@@ -93,8 +93,12 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
 }
 
 void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
-  for (int k = 0; k < nf_; ++k) {
-    M_(k, j) = sign * row(free_[k]);
+  if (nf_ == n_) {
+    M_.col(j) = sign * row;
+  } else {
+    for (int k = 0; k < nf_; ++k) {
+      M_(k, j) = sign * row(free_[k]);
+    }
   }
   normal_end_[j] = nonzeroEnd(M_.col(j).head(nf_), 0);
 }
