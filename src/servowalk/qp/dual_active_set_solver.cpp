@@ -144,8 +144,6 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   result_.reused_factorization = false;
   result_.warm_start_verified = false;
   solved_on_active_set_at_ = -1;
-  has_padded_C_ = false;
-  has_row_blocks_ = false;
   if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
       !std::isfinite(options_.regularisation)) {
     return finish(problem, Status::kInvalidInput);
@@ -159,6 +157,13 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   row_norm_ = problem.C.rowwise().norm();
   row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
   equality_norm_ = problem.A.rowwise().norm();
+  has_padded_C_ = C_padded_.cols() != problem.C.cols();
+  if (has_padded_C_) {
+    C_padded_.leftCols(dimensions_.variables) = problem.C;
+  }
+  if (refreshNonzeroSpans(has_padded_C_ ? C_padded_ : problem.C, row_span_)) {
+    row_blocks_.partition(row_span_);
+  }
   std::span<const ActiveConstraint> guess = warm_start;
   if (!warm_start.empty() && isInRange(warm_start)) {
     if (solveOnGuess(problem, warm_start)) {
@@ -167,14 +172,6 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
     }
     guess = guess_;
   }
-  has_padded_C_ = C_padded_.cols() != problem.C.cols();
-  if (has_padded_C_) {
-    C_padded_.leftCols(dimensions_.variables) = problem.C;
-  }
-  if (refreshNonzeroSpans(has_padded_C_ ? C_padded_ : problem.C, row_span_)) {
-    row_blocks_.partition(row_span_);
-  }
-  has_row_blocks_ = true;
   startUnconstrained(problem);
   Status status = addEqualities(problem);
   if (status == Status::kOptimal && !guess.empty()) {
@@ -686,10 +683,8 @@ bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstra
   if (has_padded_C_) {
     x_padded_.head(dimensions_.variables) = result_.x;
     row_blocks_.multiply(C_padded_, x_padded_, Cx_);
-  } else if (has_row_blocks_) {
-    row_blocks_.multiply(problem.C, result_.x, Cx_);
   } else {
-    Cx_.noalias() = problem.C * result_.x;
+    row_blocks_.multiply(problem.C, result_.x, Cx_);
   }
   // The active constraints' gaps are −∞ (row_closed_, bound_closed_), so that both searches
   // are one vectorised maximum; the first constraint to reach it is taken, rows before bounds.

@@ -139,7 +139,7 @@ class DualActiveSetSolver {
   // leading block of the variables enter while J keeps its zeros (active_set_factor.hpp).
   std::vector<int> equality_order_;
   std::vector<NonzeroSpan> equality_span_;
-  // n_ineq, the spans of C's rows, checked when G&I start and kept from solve to solve
+  // n_ineq, the spans of C's rows, checked in every solve and kept from solve to solve
   // while they hold (nonzero_span.hpp).
   std::vector<NonzeroSpan> row_span_;
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
@@ -152,16 +152,14 @@ class DualActiveSetSolver {
   Eigen::VectorXd bound_gap_;         // n, distance of x_i outside [x_lower_i, x_upper_i]
   bool has_finite_bound_ = false;     // some x_i has a finite bound (else no bound is searched)
   Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
-  // C with its rows padded by zeros (padding.hpp), and x likewise, so that G&I's many
-  // products C x run on whole packets; copied when G&I start (the warm fast path needs too
-  // few products to pay for the copy) and n is not a multiple of kPaddedRows.
+  // C with its rows padded by zeros (padding.hpp), and x likewise, so that the products C x
+  // (G&I's, and the warm fast path's, one per round) run on whole packets; copied in every
+  // solve when n is not a multiple of kPaddedRows.
   RowMajorMatrix C_padded_;
   Eigen::VectorXd x_padded_;
   bool has_padded_C_ = false;
-  // C's rows in blocks by their spans, for G&I's products C x (the warm fast path, with few
-  // products, takes C whole).
+  // C's rows in blocks by their spans, for the products C x.
   RowBlocks row_blocks_;
-  bool has_row_blocks_ = false;
   Eigen::VectorXd z_;         // n, scratch (unconstrained start, objective)
   Eigen::VectorXd x_fixed_;   // n, a warm start's bounds x̄_B on B, 0 on F
   Eigen::VectorXd r_;         // n, dual step direction of the active multipliers
