@@ -25,8 +25,9 @@ TEST(HessianProductTest, MatchesTheSelfadjointProductOnEverySizeUpTo150) {
     // The strict upper triangle is never read.
     H.triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));
     const Eigen::VectorXd x = testing::gaussian(rng, n, 1);
-    Eigen::MatrixXd H_full(n, n);
-    symmetrizeFromLower(H, H_full);
+    // Nor is what symmetrizeFromLower leaves of H_full.
+    Eigen::MatrixXd H_full = Eigen::MatrixXd::Constant(n, n, std::nan(""));
+    symmetrizeFromLower(H, dense, H_full);
     Eigen::VectorXd y(n);
     multiplyHessian(H_full, dense, x, y);
     const Eigen::VectorXd expected = H.selfadjointView<Eigen::Lower>() * x;

@@ -194,7 +194,6 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   has_factor_ = false;
   has_inverse_ = false;
   H_factored_ = H;
-  symmetrizeFromLower(H, H_full_);
   regularisation_factored_ = options_.regularisation;
   L_ = H;
   L_.diagonal().array() += options_.regularisation;
@@ -204,6 +203,7 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
       L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
     return false;
   }
+  symmetrizeFromLower(H, dense_size_, H_full_);
   has_factor_ = true;
   return true;
 }

@@ -108,8 +108,10 @@ class DualActiveSetSolver {
 
   // Factorisation of H (+ regularisation·I), and the H it was computed from.
   Eigen::MatrixXd H_factored_;
-  Eigen::MatrixXd H_full_;  // H_factored_ with its lower triangle mirrored (hessian_product.hpp)
-  Eigen::MatrixXd L_;       // n×n lower Cholesky factor, H = L Lᵀ
+  // H_factored_ with its lower triangle mirrored, where multiplyHessian reads it
+  // (hessian_product.hpp)
+  Eigen::MatrixXd H_full_;
+  Eigen::MatrixXd L_;                    // n×n lower Cholesky factor, H = L Lᵀ
   Eigen::Index dense_size_ = 0;          // L_ is diagonal from this row on (cholesky.hpp)
   Eigen::MatrixXd L_inverse_transpose_;  // n×n upper triangular L⁻ᵀ, J of the empty set
   double regularisation_factored_ = 0.0;

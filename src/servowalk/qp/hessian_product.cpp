@@ -9,9 +9,12 @@ void multiplyHessian(const Eigen::MatrixXd& H_full, Eigen::Index dense, const Ei
   y.tail(tail) = H_full.diagonal().tail(tail).cwiseProduct(x.tail(tail));
 }
 
-void symmetrizeFromLower(const Eigen::MatrixXd& H, Eigen::MatrixXd& H_full) {
-  H_full.triangularView<Eigen::Lower>() = H;
-  H_full.triangularView<Eigen::StrictlyUpper>() = H.transpose();
+void symmetrizeFromLower(const Eigen::MatrixXd& H, Eigen::Index dense, Eigen::MatrixXd& H_full) {
+  const auto block = H.topLeftCorner(dense, dense);
+  H_full.topLeftCorner(dense, dense).triangularView<Eigen::Lower>() = block;
+  H_full.topLeftCorner(dense, dense).triangularView<Eigen::StrictlyUpper>() = block.transpose();
+  const Eigen::Index tail = H.rows() - dense;
+  H_full.diagonal().tail(tail) = H.diagonal().tail(tail);
 }
 
 }  // namespace servowalk::qp

@@ -11,7 +11,8 @@ namespace servowalk::qp {
 void multiplyHessian(const Eigen::MatrixXd& H_full, Eigen::Index dense, const Eigen::VectorXd& x,
                      Eigen::Ref<Eigen::VectorXd> y);
 
-// H_full ← H with its strict upper triangle taken from the lower one (H's lower triangle read).
-void symmetrizeFromLower(const Eigen::MatrixXd& H, Eigen::MatrixXd& H_full);
+// The part of H_full that multiplyHessian reads: H's leading dense×dense block with its strict
+// upper triangle taken from the lower one, and the diagonal after it (H's lower triangle read).
+void symmetrizeFromLower(const Eigen::MatrixXd& H, Eigen::Index dense, Eigen::MatrixXd& H_full);
 
 }  // namespace servowalk::qp
