@@ -55,6 +55,13 @@ Problem nextTick(std::mt19937& rng, const Problem& problem) {
   return next;
 }
 
+// A fresh solver's solve warm-started from the guess {x_i ≥ its lower bound}.
+Result warmFromLowerBound(const Problem& problem, int i) {
+  DualActiveSetSolver solver(problem.dimensions());
+  return solver.solve(problem,
+                      std::vector<ActiveConstraint>{{ConstraintKind::kBound, Side::kLower, i}});
+}
+
 bool tookFastPath(const Result& result) {
   return result.warm_start_verified;
 }
@@ -174,9 +181,7 @@ TEST(WarmStart, GuessToDropFromAndAddToIsVerified) {
   problem.g << -2.0, -0.5;
   problem.x_upper(0) = 1.0;
   problem.x_lower(1) = 0.0;
-  DualActiveSetSolver solver(problem.dimensions());
-  const Result& warm = solver.solve(
-      problem, std::vector<ActiveConstraint>{{ConstraintKind::kBound, Side::kLower, 1}});
+  const Result warm = warmFromLowerBound(problem, 1);
   ASSERT_EQ(warm.status, Status::kOptimal);
   EXPECT_TRUE(tookFastPath(warm));
   EXPECT_EQ(warm.iterations, 2);
@@ -218,9 +223,7 @@ TEST(WarmStart, GuessInfeasibleForAnotherRowIsNotAccepted) {
   problem.C(0, 0) = 1.0;
   problem.l(0) = 2.0;
   problem.x_lower(0) = 1.0;
-  DualActiveSetSolver solver(problem.dimensions());
-  const Result& warm = solver.solve(
-      problem, std::vector<ActiveConstraint>{{ConstraintKind::kBound, Side::kLower, 0}});
+  const Result warm = warmFromLowerBound(problem, 0);
   ASSERT_EQ(warm.status, Status::kOptimal);
   EXPECT_GE(warm.iterations, 1);  // the bound dropped or the row added
   EXPECT_DOUBLE_EQ(warm.x(0), 2.0);
