@@ -469,11 +469,11 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::addToGuess(const Problem& 
     return GuessChange::kNone;
   }
   if (!factored || (eliminating_bounds_ && c.kind == ConstraintKind::kBound)) {
-    // The factors are made again from active_, in which the normals come first.
-    const auto normals =
+    // The factors are made again from active_, rows before bounds as solveOnGuess takes them.
+    const auto first_bound =
         std::find_if(active_.begin(), active_.end(),
                      [](const ActiveConstraint& a) { return a.kind == ConstraintKind::kBound; });
-    active_.insert(c.kind == ConstraintKind::kBound ? active_.end() : normals, c);
+    active_.insert(c.kind == ConstraintKind::kBound ? active_.end() : first_bound, c);
     setActive(c, true);
     return GuessChange::kRefactor;
   }
