@@ -147,8 +147,9 @@ void BM_TriangularSolvePadded(benchmark::State& state) {
   }
 }
 
-// What bounds a G&I step: its products stream J (72 × 70 doubles, 40 KB) and C's rows, against
-// the machine's read bandwidth. Each reports bytes read per second.
+// A G&I step's products stream J (72 × 70 doubles, 40 KB) and C's rows: bytes read per second
+// beside a plain sum's. They read about as fast as the sum, yet reading J₂ once less per step
+// did not make a step faster (docs/qp.md, sessions 10 and 11).
 void BM_ReadBandwidth(benchmark::State& state) {
   const Eigen::VectorXd v = Eigen::VectorXd::Random(state.range(0));
   for (auto _ : state) {

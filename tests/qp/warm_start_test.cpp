@@ -174,7 +174,8 @@ TEST(WarmStart, GuessWithAnInactiveConstraintIsCorrectedToTheColdSolution) {
 
 // min ½‖x − (2, 0.5)‖² with x₀ ≤ 1 and x₁ ≥ 0: the optimum (1, 0.5) has x₀ ≤ 1 active. The
 // guess {x₁ ≥ 0} is wrong twice: on it x = (2, 0) violates x₀ ≤ 1, and x₁'s multiplier is
-// −0.5. One round drops the one and adds the other on the same factors.
+// −0.5, so a round drops the one and adds the other (both bounds eliminated, so the round's
+// factors are made again). The fast path must end at the optimum with those two changes.
 TEST(WarmStart, GuessToDropFromAndAddToIsVerified) {
   Problem problem({2, 0, 0});
   problem.H.setIdentity();

@@ -132,6 +132,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   Cx_.setZero(m);
   C_padded_.setZero(m, paddedSize(n));
   x_padded_.setZero(paddedSize(n));
+  has_padded_C_ = paddedSize(n) != n;
   z_.setZero(n);
   x_fixed_.setZero(n);
   r_.setZero(n);
@@ -157,7 +158,6 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   row_norm_ = problem.C.rowwise().norm();
   row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
   equality_norm_ = problem.A.rowwise().norm();
-  has_padded_C_ = C_padded_.cols() != problem.C.cols();
   if (has_padded_C_) {
     C_padded_.leftCols(dimensions_.variables) = problem.C;
   }
@@ -407,7 +407,7 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   };
   // From the last, so that the positions (and u_) of those still to be looked at stay.
   for (auto j = static_cast<int>(active_.size()) - 1; j >= 0; --j) {
-    if (u_(j) < 0.0 && isDroppable(problem, active_[j])) {
+    if (hasNegativeMultiplier(problem, j)) {
       count(dropFromGuess(j, change != GuessChange::kRefactor));
     }
   }
@@ -424,24 +424,25 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   const double tolerance = options_.primal_tolerance;
   for (int i = 0; i < dimensions_.inequalities; ++i) {
     if (row_gap_(i) > tolerance) {
-      const bool below = problem.l(i) - Cx_(i) > Cx_(i) - problem.u(i);
-      add({ConstraintKind::kInequality, below ? Side::kLower : Side::kUpper, i});
+      add(violatedRow(problem, i));
     }
   }
-  const Eigen::VectorXd& x = result_.x;
   for (int i = 0; has_finite_bound_ && i < dimensions_.variables; ++i) {
     if (bound_gap_(i) > tolerance) {
-      const bool below = problem.x_lower(i) - x(i) > x(i) - problem.x_upper(i);
-      add({ConstraintKind::kBound, below ? Side::kLower : Side::kUpper, i});
+      add(violatedBound(problem, i));
     }
   }
   return change;
 }
 
+bool DualActiveSetSolver::hasNegativeMultiplier(const Problem& problem, int j) const {
+  return u_(j) < 0.0 && isDroppable(problem, active_[j]);
+}
+
 int DualActiveSetSolver::negativeMultiplierCount(const Problem& problem) const {
   int count = 0;
-  for (std::size_t j = 0; j < active_.size(); ++j) {
-    count += u_(static_cast<Eigen::Index>(j)) < 0.0 && isDroppable(problem, active_[j]) ? 1 : 0;
+  for (int j = 0; j < static_cast<int>(active_.size()); ++j) {
+    count += hasNegativeMultiplier(problem, j) ? 1 : 0;
   }
   return count;
 }
@@ -700,16 +701,20 @@ bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstra
   if (!(std::max(row_worst, bound_worst) > options_.primal_tolerance)) {
     return false;
   }
-  if (bound_worst > row_worst) {
-    const int i = firstIndexOf(bound_gap_, bound_worst);
-    const bool below = problem.x_lower(i) - x(i) > x(i) - problem.x_upper(i);
-    violated = {ConstraintKind::kBound, below ? Side::kLower : Side::kUpper, i};
-    return true;
-  }
-  const int i = firstIndexOf(row_gap_, row_worst);
-  const bool below = problem.l(i) - Cx_(i) > Cx_(i) - problem.u(i);
-  violated = {ConstraintKind::kInequality, below ? Side::kLower : Side::kUpper, i};
+  violated = bound_worst > row_worst ? violatedBound(problem, firstIndexOf(bound_gap_, bound_worst))
+                                     : violatedRow(problem, firstIndexOf(row_gap_, row_worst));
   return true;
+}
+
+ActiveConstraint DualActiveSetSolver::violatedRow(const Problem& problem, int i) const {
+  const bool below = problem.l(i) - Cx_(i) > Cx_(i) - problem.u(i);
+  return {ConstraintKind::kInequality, below ? Side::kLower : Side::kUpper, i};
+}
+
+ActiveConstraint DualActiveSetSolver::violatedBound(const Problem& problem, int i) const {
+  const Eigen::VectorXd& x = result_.x;
+  const bool below = problem.x_lower(i) - x(i) > x(i) - problem.x_upper(i);
+  return {ConstraintKind::kBound, below ? Side::kLower : Side::kUpper, i};
 }
 
 DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& problem,

@@ -63,7 +63,9 @@ class DualActiveSetSolver {
   void solveGuess(const Problem& problem);
   void solveBoundMultipliers(const Problem& problem);
   GuessChange changeGuess(const Problem& problem, int round);
-  // The droppable active constraints with a negative multiplier.
+  // Whether the j-th active constraint is droppable and has a negative multiplier, and how
+  // many do.
+  [[nodiscard]] bool hasNegativeMultiplier(const Problem& problem, int j) const;
   [[nodiscard]] int negativeMultiplierCount(const Problem& problem) const;
   // The constraints that the last findMostViolated() found violated.
   [[nodiscard]] int violatedCount() const;
@@ -82,6 +84,9 @@ class DualActiveSetSolver {
   Status iterate(const Problem& problem);
   Status refine(const Problem& problem);
   bool findMostViolated(const Problem& problem, ActiveConstraint& violated);
+  // Row i or bound i on the side that the last findMostViolated() found it outside of.
+  [[nodiscard]] ActiveConstraint violatedRow(const Problem& problem, int i) const;
+  [[nodiscard]] ActiveConstraint violatedBound(const Problem& problem, int i) const;
   Step addConstraint(const Problem& problem, const ActiveConstraint& constraint, Status& status);
   void solveOnActiveSet(const Problem& problem);
   void fillActiveRightHandSide(const Problem& problem);

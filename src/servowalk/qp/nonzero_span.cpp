@@ -5,13 +5,17 @@
 namespace servowalk::qp {
 namespace {
 
+// Whether the kPaddedRows entries from v on are all zero.
+bool isZeroPacket(const double* v) {
+  return Eigen::Map<const Eigen::Matrix<double, kPaddedRows, 1>>(v).cwiseAbs().maxCoeff() == 0.0;
+}
+
 // Packet by packet from each end of v[0, size): a dense row costs two packets.
 NonzeroSpan spanOf(const double* v, int size) {
-  using Packet = Eigen::Map<const Eigen::Matrix<double, kPaddedRows, 1>>;
   const int whole = size / kPaddedRows * kPaddedRows;
   const auto isNonzero = [&](int k) {
     if (k < whole) {
-      return Packet(v + k).cwiseAbs().maxCoeff() != 0.0;
+      return !isZeroPacket(v + k);
     }
     return Eigen::Map<const Eigen::VectorXd>(v + k, size - k).cwiseAbs().maxCoeff() != 0.0;
   };
@@ -34,10 +38,8 @@ NonzeroSpan alignedNonzeroSpan(const Eigen::Ref<const Eigen::RowVectorXd>& v) {
 
 int nonzeroEnd(const Eigen::Ref<const Eigen::VectorXd>& v, int floor) {
   // Whole packets of zeros first (a row over a leading block has a long zero tail).
-  using Packet = Eigen::Map<const Eigen::Matrix<double, kPaddedRows, 1>>;
   auto end = static_cast<int>(v.size());
-  while (end - kPaddedRows >= floor &&
-         Packet(v.data() + end - kPaddedRows).cwiseAbs().maxCoeff() == 0.0) {
+  while (end - kPaddedRows >= floor && isZeroPacket(v.data() + end - kPaddedRows)) {
     end -= kPaddedRows;
   }
   while (end > floor && v(end - 1) == 0.0) {
@@ -47,11 +49,10 @@ int nonzeroEnd(const Eigen::Ref<const Eigen::VectorXd>& v, int floor) {
 }
 
 bool refreshNonzeroSpans(const RowMajorMatrix& M, std::vector<NonzeroSpan>& spans) {
-  using Packet = Eigen::Map<const Eigen::Matrix<double, kPaddedRows, 1>>;
   const auto columns = static_cast<int>(M.cols());
   const auto isZero = [](const double* v, int begin, int end) {
     for (int k = begin; k < end; k += kPaddedRows) {
-      if (Packet(v + k).cwiseAbs().maxCoeff() != 0.0) {
+      if (!isZeroPacket(v + k)) {
         return false;
       }
     }

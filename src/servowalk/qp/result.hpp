@@ -23,8 +23,9 @@ struct Result {
   double objective = 0.0;  // ½ xᵀ H x + gᵀ x
   int iterations = 0;      // active-set changes: constraints added plus constraints dropped
   bool reused_factorization = false;  // H was bitwise equal to the previous solve's
-  // The warm start (changed by at most a few constraints, counted in iterations) was solved
-  // on directly and passed the optimality checks, so G&I's iterations were not needed.
+  // The warm start (changed in at most 8 rounds and by at most n constraints, counted in
+  // iterations) was solved on directly and passed the optimality checks, so G&I's iterations
+  // were not needed.
   bool warm_start_verified = false;
 };
 
