@@ -99,7 +99,7 @@ void BM_InverseByColumns(benchmark::State& state) {
 
 // L⁻¹N for q normals over n = 70 variables with H dense on its first `dense` (the range-space
 // factor of a warm start, range_space_solver.hpp): Eigen's triangular solve, by blocks of 32
-// rows as the solver called it before, against the padded column-oriented solve.
+// rows as the solver called it before, against the blocked solve on padded columns.
 struct TriangularSolveCase {
   Eigen::MatrixXd L;
   Eigen::Index dense;
@@ -138,11 +138,10 @@ void BM_TriangularSolvePadded(benchmark::State& state) {
   const Eigen::Index n = c.L.rows();
   const Eigen::Index q = c.N.cols();
   Eigen::MatrixXd X = Eigen::MatrixXd::Zero(paddedSize(static_cast<int>(n)), q);
-  Eigen::VectorXd w(X.rows());
-  Eigen::VectorXd v(q);
+  Eigen::MatrixXd panel(X.rows(), kPaddedRows);
   for (auto _ : state) {
     X.topRows(n) = c.N;
-    solveLowerInPlace(c.L, c.dense, X, q, w, v);
+    solveLowerInPlace(c.L, c.dense, X, q, panel);
     benchmark::DoNotOptimize(X.data());
   }
 }

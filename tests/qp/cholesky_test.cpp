@@ -73,11 +73,13 @@ TEST(CholeskyTest, ReportsANonPositiveDefiniteBlockOrTail) {
   EXPECT_EQ(choleskyInPlace(block_indefinite), -1);
 }
 
-TEST(CholeskyTest, SolveMatchesEigensTriangularSolve) {
+// L⁻¹X by blocks of 8 rows on every size 1…150 with a random dense block (whole and partial
+// last blocks, none at all), against Eigen's triangular solve with the whole L.
+TEST(CholeskyTest, SolveMatchesEigensTriangularSolveOnEverySizeUpTo150) {
   std::mt19937 rng(5);
   std::normal_distribution<double> normal;
-  for (const auto& [n, dense] :
-       std::vector<std::pair<int, int>>{{70, 38}, {150, 100}, {40, 40}, {33, 0}, {64, 32}}) {
+  for (int n = 1; n <= 150; ++n) {
+    const int dense = std::uniform_int_distribution<int>(0, n)(rng);
     Eigen::MatrixXd L = structuredSpd(rng, n, dense);
     const Eigen::Index k = choleskyInPlace(L);
     ASSERT_GE(k, 0);
@@ -86,9 +88,8 @@ TEST(CholeskyTest, SolveMatchesEigensTriangularSolve) {
     Eigen::MatrixXd X = Eigen::MatrixXd::Zero(paddedSize(n), 50);
     X.topLeftCorner(n, 44) = B;
     X.rightCols(6).setConstant(7.0);
-    Eigen::VectorXd w(paddedSize(n));
-    Eigen::VectorXd v(44);
-    solveLowerInPlace(L, k, X, 44, w, v);
+    Eigen::MatrixXd panel(paddedSize(n), kPaddedRows);
+    solveLowerInPlace(L, k, X, 44, panel);
     const Eigen::MatrixXd expected = L.triangularView<Eigen::Lower>().solve(B);
     EXPECT_LT((X.topLeftCorner(n, 44) - expected).norm(), 1e-10 * expected.norm())
         << n << " " << dense;

@@ -1,6 +1,7 @@
 #include "servowalk/qp/cholesky.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "servowalk/qp/aligned_products.hpp"
@@ -27,6 +28,61 @@ bool factorDenseInPlace(Eigen::Ref<Eigen::MatrixXd> A) {
     column /= std::sqrt(pivot);
   }
   return true;
+}
+
+using Square = Eigen::Matrix<double, kPaddedRows, kPaddedRows>;
+using Column = Eigen::Matrix<double, kPaddedRows, 1>;
+using AlignedColumn = Eigen::Map<Column, Eigen::AlignedMax>;
+
+// The inverse of L's diagonal block of b ≤ kPaddedRows rows from row k, as a lower triangular
+// kPaddedRows-square matrix padded with the identity: forward substitution on the identity's
+// columns, which at this size costs less than Eigen's general triangular solve sets up.
+Square inverseOfLowerBlock(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index k,
+                           Eigen::Index b) {
+  Square inverse;
+  inverse.setIdentity();
+  for (Eigen::Index c = 0; c < b; ++c) {
+    for (Eigen::Index i = c; i < b; ++i) {
+      double sum = i == c ? 1.0 : 0.0;
+      for (Eigen::Index m = c; m < i; ++m) {
+        sum -= L(k + i, k + m) * inverse(m, c);
+      }
+      inverse(i, c) = sum / L(k + i, k + i);
+    }
+  }
+  return inverse;
+}
+
+// Columns solved together by solveLowerInPlace: their chains of multiply-adds are independent,
+// so that the core overlaps them (one column's chain of 8 waits on each step's latency).
+constexpr int kColumnsInFlight = 8;
+
+// Columns j…j+kCount−1 of X: rows k…k+7 ← inverse · themselves, then the `rows` rows after
+// them less panel · (those rows), all kCount columns at once.
+template <int kCount>
+void solveBlockRows(const Square& inverse, const Eigen::MatrixXd& panel, Eigen::Index rows,
+                    Eigen::MatrixXd& X, Eigen::Index k, Eigen::Index j) {
+  std::array<Column, kCount> y;
+  for (int c = 0; c < kCount; ++c) {
+    AlignedColumn x(&X(k, j + c));
+    y[c] = inverse.lazyProduct(x);
+    x = y[c];
+  }
+  for (Eigen::Index r = 0; r < rows; r += kPaddedRows) {
+    std::array<Column, kCount> sum;
+    for (int c = 0; c < kCount; ++c) {
+      sum[c] = AlignedColumn(&X(k + kPaddedRows + r, j + c));
+    }
+    for (int m = 0; m < kPaddedRows; ++m) {
+      const Column p = Eigen::Map<const Column, Eigen::AlignedMax>(&panel(r, m));
+      for (int c = 0; c < kCount; ++c) {
+        sum[c] -= y[c](m) * p;
+      }
+    }
+    for (int c = 0; c < kCount; ++c) {
+      AlignedColumn(&X(k + kPaddedRows + r, j + c)) = sum[c];
+    }
+  }
 }
 
 }  // namespace
@@ -59,25 +115,30 @@ Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H) {
 }
 
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
-                       Eigen::MatrixXd& X, Eigen::Index q, Eigen::VectorXd& w, Eigen::VectorXd& v) {
-  // Column-oriented forward substitution (Golub & Van Loan 2013, §3.1): row k of X is final
-  // once divided by L(k, k), and then leaves L(k+1:, k) times itself in the rows below, one
-  // rank-one update on whole packets from the aligned start of row k + 1.
+                       Eigen::MatrixXd& X, Eigen::Index q, Eigen::MatrixXd& panel) {
+  // Block forward substitution (Golub & Van Loan 2013, §3.1): the rows of X of each block of
+  // kPaddedRows rows of L are multiplied by the inverse of the block's diagonal triangle, then
+  // leave the block's columns of L below it times themselves in the rows below. The inverses'
+  // error grows with the condition of an 8 × 8 diagonal block of L, at most cond(H)^½.
   const Eigen::Index end = paddedSize(static_cast<int>(dense));
-  for (Eigen::Index k = 0; k < dense; ++k) {
-    const double inverse_pivot = 1.0 / L(k, k);
-    for (Eigen::Index j = 0; j < q; ++j) {
-      v(j) = X(k, j) * inverse_pivot;
-      X(k, j) = v(j);
+  for (Eigen::Index k = 0; k < dense; k += kPaddedRows) {
+    // A last block short of kPaddedRows rows is padded with the identity, so that X's rows
+    // after `dense` (the diagonal tail's) are left as they are; it has no rows below.
+    const Eigen::Index b = std::min<Eigen::Index>(kPaddedRows, dense - k);
+    const Square inverse = inverseOfLowerBlock(L, k, b);
+    const Eigen::Index below = dense - k - b;
+    const Eigen::Index rows = below > 0 ? end - k - b : 0;
+    if (below > 0) {
+      panel.topRows(rows).setZero();
+      panel.topLeftCorner(below, b) = L.block(k + b, k, below, b);
     }
-    const Eigen::Index below = dense - k - 1;
-    if (below == 0) {
-      continue;
+    Eigen::Index j = 0;
+    for (; j + kColumnsInFlight <= q; j += kColumnsInFlight) {
+      solveBlockRows<kColumnsInFlight>(inverse, panel, rows, X, k, j);
     }
-    const Eigen::Index r = alignedStart(static_cast<int>(k + 1));
-    w.head(end - r).setZero();
-    w.segment(k + 1 - r, below) = L.col(k).segment(k + 1, below);
-    subtractAlignedOuterProduct(w, v.head(q), X, r, 0, end - r);
+    for (; j < q; ++j) {
+      solveBlockRows<1>(inverse, panel, rows, X, k, j);
+    }
   }
   const Eigen::Index n = L.rows();
   X.block(dense, 0, n - dense, q).array().colwise() /= L.diagonal().tail(n - dense).array();

@@ -18,11 +18,12 @@ namespace servowalk::qp {
 // X(0:n, 0:q) ← L⁻¹X(0:n, 0:q) for an n×n Cholesky factor from choleskyInPlace whose rows
 // from `dense` on are diagonal, with X's columns padded (padding.hpp: X has at least
 // paddedSize(n) rows, which are left as they are past row n, and its column stride is a
-// multiple of kPaddedRows), so that the updates run on whole packets; about 1.5 times as fast as
-// Eigen's triangular solve for 44 normals and a dense block of 38 (bench/qp/kernel_bench.cpp). w
-// (paddedSize(dense) entries) and v (q entries) are scratch. Allocation-free.
+// multiple of kPaddedRows), so that the updates run on whole packets, by blocks of
+// kPaddedRows rows of L and kPaddedRows columns of X at once; about twice as fast as Eigen's
+// triangular solve for 44 normals and a dense block of 38 (bench/qp/kernel_bench.cpp). panel
+// (at least paddedSize(dense) × kPaddedRows) is scratch. Allocation-free.
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
-                       Eigen::MatrixXd& X, Eigen::Index q, Eigen::VectorXd& w, Eigen::VectorXd& v);
+                       Eigen::MatrixXd& X, Eigen::Index q, Eigen::MatrixXd& panel);
 
 // x ← L⁻¹x and x ← L⁻ᵀx for one vector and such a factor: L = [A 0; 0 D], so only A's
 // triangle is solved with and the tail is divided by D.

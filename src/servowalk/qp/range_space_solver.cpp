@@ -57,6 +57,7 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   applied_ = 0;
   w_.setZero(p);
   y_.setZero(p);
+  panel_.setZero(p, kPaddedRows);
 }
 
 bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisation,
@@ -123,7 +124,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.topLeftCorner(n_, q));
   } else {
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
-    solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, V_, q, w_, y_);
+    solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, V_, q, panel_);
   }
   const double tolerance = dependency_tolerance * dependency_tolerance;
   // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry

@@ -94,8 +94,9 @@ class RangeSpaceSolver {
   Eigen::VectorXd c_;                  // n, c (first nf_ entries)
   Eigen::VectorXd qc_;                 // p, Qᵀc for the first applied_ operations
   std::size_t applied_ = 0;
-  Eigen::VectorXd w_;  // p, scratch
-  Eigen::VectorXd y_;  // p, scratch
+  Eigen::VectorXd w_;      // p, scratch
+  Eigen::VectorXd y_;      // p, scratch
+  Eigen::MatrixXd panel_;  // p×kPaddedRows, scratch for L⁻¹N (cholesky.hpp)
   int max_operations_ = 0;
   int n_ = 0;
   int nf_ = 0;
