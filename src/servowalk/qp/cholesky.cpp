@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 
-#include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/padding.hpp"
 
 namespace servowalk::qp {
@@ -33,6 +32,7 @@ bool factorDenseInPlace(Eigen::Ref<Eigen::MatrixXd> A) {
 using Square = Eigen::Matrix<double, kPaddedRows, kPaddedRows>;
 using Column = Eigen::Matrix<double, kPaddedRows, 1>;
 using AlignedColumn = Eigen::Map<Column, Eigen::AlignedMax>;
+using ConstAlignedColumn = Eigen::Map<const Column, Eigen::AlignedMax>;
 
 // The inverse of L's diagonal block of b ≤ kPaddedRows rows from row k, as a lower triangular
 // kPaddedRows-square matrix padded with the identity: forward substitution on the identity's
@@ -74,7 +74,7 @@ void solveBlockRows(const Square& inverse, const Eigen::MatrixXd& panel, Eigen::
       sum[c] = AlignedColumn(&X(k + kPaddedRows + r, j + c));
     }
     for (int m = 0; m < kPaddedRows; ++m) {
-      const Column p = Eigen::Map<const Column, Eigen::AlignedMax>(&panel(r, m));
+      const Column p = ConstAlignedColumn(&panel(r, m));
       for (int c = 0; c < kCount; ++c) {
         sum[c] -= y[c](m) * p;
       }
@@ -129,8 +129,8 @@ void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index 
     const Eigen::Index below = dense - k - b;
     const Eigen::Index rows = below > 0 ? end - k - b : 0;
     if (below > 0) {
-      panel.topRows(rows).setZero();
       panel.topLeftCorner(below, b) = L.block(k + b, k, below, b);
+      panel.middleRows(below, rows - below).setZero();  // to the packet boundary
     }
     Eigen::Index j = 0;
     for (; j + kColumnsInFlight <= q; j += kColumnsInFlight) {
