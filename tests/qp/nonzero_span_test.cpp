@@ -1,4 +1,5 @@
-// The spans of a row's nonzeros and the row blocks built on them, against brute force.
+// The spans of a row's nonzeros, the scan of C's rows and the row blocks built on the spans,
+// against brute force.
 #include "servowalk/qp/nonzero_span.hpp"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include "random_problems.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/row_blocks.hpp"
+#include "servowalk/qp/row_scan.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -69,29 +71,46 @@ TEST(NonzeroSpanTest, EndMatchesTheLastNonzeroEntryAboveTheFloor) {
   }
 }
 
-TEST(NonzeroSpanTest, RefreshKeepsSpansThatStillHoldAndFindsTheOthersAgain) {
-  std::mt19937 rng(5);
+// The squared norms and the spans found on a first scan, against brute force, on rows padded
+// as the solver's C (every width a multiple of kPaddedRows up to 152).
+TEST(RowScanTest, FindsTheSpansAndTheSquaredNorms) {
+  std::mt19937 rng(6);
   for (int cols = 8; cols <= 152; cols += 8) {
-    RowMajorMatrix M = spannedRows(rng, 30, cols);
+    const RowMajorMatrix M = spannedRows(rng, 30, cols);
+    Eigen::VectorXd squared_norm = Eigen::VectorXd::Constant(30, -1.0);
     std::vector<NonzeroSpan> spans(30);
-    EXPECT_TRUE(refreshNonzeroSpans(M, spans));
+    EXPECT_TRUE(scanRows(M, squared_norm, spans)) << cols;
+    const Eigen::VectorXd expected = M.rowwise().squaredNorm();
+    EXPECT_LE((squared_norm - expected).lpNorm<Eigen::Infinity>(),
+              1e-15 * expected.lpNorm<Eigen::Infinity>())
+        << cols;
     for (int i = 0; i < 30; ++i) {
       EXPECT_EQ(spans[i].begin, bruteForceSpan(M.row(i)).begin) << cols << " " << i;
       EXPECT_EQ(spans[i].end, bruteForceSpan(M.row(i)).end) << cols << " " << i;
     }
+  }
+}
+
+TEST(RowScanTest, KeepsSpansThatStillHoldAndFindsTheOthersAgain) {
+  std::mt19937 rng(5);
+  for (int cols = 8; cols <= 152; cols += 8) {
+    RowMajorMatrix M = spannedRows(rng, 30, cols);
+    std::vector<NonzeroSpan> spans(30);
+    Eigen::VectorXd squared_norm(30);
+    EXPECT_TRUE(scanRows(M, squared_norm, spans));
     // The same pattern, new values: every span still holds and is kept.
     M = (M.array() != 0.0).select(testing::gaussian(rng, 30, cols), 0.0);
-    EXPECT_FALSE(refreshNonzeroSpans(M, spans)) << cols;
+    EXPECT_FALSE(scanRows(M, squared_norm, spans)) << cols;
     // A span widened by hand is kept as it is (it still holds); a nonzero outside a span is
     // found.
     spans[0] = {0, cols};
-    EXPECT_FALSE(refreshNonzeroSpans(M, spans)) << cols;
+    EXPECT_FALSE(scanRows(M, squared_norm, spans)) << cols;
     EXPECT_EQ(spans[0].end, cols);
     if (cols > kPaddedRows) {
       M.row(3).setZero();
       M(3, cols - 1) = -2.0;
       spans[3] = {0, kPaddedRows};
-      EXPECT_TRUE(refreshNonzeroSpans(M, spans)) << cols;
+      EXPECT_TRUE(scanRows(M, squared_norm, spans)) << cols;
       EXPECT_EQ(spans[3].begin, alignedStart(cols - 1));
       EXPECT_EQ(spans[3].end, cols);
     }
@@ -105,7 +124,8 @@ TEST(RowBlocksTest, ProductMatchesTheDenseProduct) {
     for (const int rows : {1, 7, 40, 150}) {
       const RowMajorMatrix M = spannedRows(rng, rows, cols);
       std::vector<NonzeroSpan> spans(rows);
-      refreshNonzeroSpans(M, spans);
+      Eigen::VectorXd squared_norm(rows);
+      scanRows(M, squared_norm, spans);
       RowBlocks blocks;
       blocks.resize(rows);
       blocks.partition(spans);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -66,7 +67,50 @@ bool tookFastPath(const Result& result) {
   return result.warm_start_verified;
 }
 
-void expectSameMultipliers(const Result& actual, const Result& expected, unsigned seed) {
+// Whether the constraints of either active set have linearly independent normals (an
+// equality's or an inequality's row, a bound's unit vector; scaled to unit length, their
+// smallest singular value above 1e-6 of the largest, so that ε·cond leaves the multipliers good
+// to 1e-9). If not, the optimum is a degenerate vertex: its multipliers are not unique, and
+// two solves that break a tie between constraints holding at once can each end on valid ones.
+bool haveUniqueMultipliers(const Problem& problem, const Result& a, const Result& b) {
+  std::vector<ActiveConstraint> both = a.active_set;
+  for (const ActiveConstraint& c : b.active_set) {
+    const auto same = [&](const ActiveConstraint& d) {
+      return d.kind == c.kind && d.index == c.index;
+    };
+    if (std::none_of(both.begin(), both.end(), same)) {
+      both.push_back(c);
+    }
+  }
+  const Eigen::Index n = problem.g.size();
+  if (static_cast<Eigen::Index>(both.size()) > n) {
+    return false;
+  }
+  Eigen::MatrixXd N = Eigen::MatrixXd::Zero(n, static_cast<Eigen::Index>(both.size()));
+  for (Eigen::Index j = 0; j < N.cols(); ++j) {
+    const ActiveConstraint& c = both[static_cast<std::size_t>(j)];
+    if (c.kind == ConstraintKind::kBound) {
+      N(c.index, j) = 1.0;
+    } else {
+      N.col(j) = (c.kind == ConstraintKind::kEquality ? problem.A : problem.C).row(c.index);
+    }
+    N.col(j).normalize();
+  }
+  if (N.cols() == 0) {
+    return true;
+  }
+  const Eigen::VectorXd sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(N).singularValues();
+  return sigma.minCoeff() > 1e-6 * sigma.maxCoeff();
+}
+
+// The multipliers agree to 1e-9 where they are unique; at a degenerate vertex, those of
+// `actual` must satisfy the KKT conditions to 1e-9 (its x is checked against expected's apart).
+void expectSameMultipliers(const Problem& problem, const Result& actual, const Result& expected,
+                           unsigned seed) {
+  if (!haveUniqueMultipliers(problem, actual, expected)) {
+    EXPECT_LE(testing::kktResiduals(problem, actual).worst(), 1e-9) << "seed " << seed;
+    return;
+  }
   const auto agree = [&](const Eigen::VectorXd& a, const Eigen::VectorXd& e) {
     return (a - e).lpNorm<Eigen::Infinity>() <= 1e-9 * (1.0 + e.lpNorm<Eigen::Infinity>());
   };
@@ -90,7 +134,7 @@ TEST(WarmStart, FromItsOwnActiveSetIsVerifiedAndEqualsTheColdSolveTo1e9) {
     // 1e-9: both solve the same equality-constrained QP, by different factorisations.
     const double scale = 1.0 + cold.x.lpNorm<Eigen::Infinity>();
     EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-9 * scale) << "seed " << seed;
-    expectSameMultipliers(warm, cold, seed);
+    expectSameMultipliers(problem, warm, cold, seed);
     EXPECT_EQ(warm.active_set.size(), cold.active_set.size()) << "seed " << seed;
     fast += tookFastPath(warm) ? 1 : 0;
     EXPECT_EQ(warm.iterations, 0) << "seed " << seed;
@@ -120,7 +164,7 @@ TEST(WarmStart, WithSparseRowsAndABlockDiagonalHessianEqualsTheColdSolve) {
     const Result warm = solver.solve(problem, cold.active_set);
     const double scale = 1.0 + cold.x.lpNorm<Eigen::Infinity>();
     EXPECT_LE((warm.x - cold.x).lpNorm<Eigen::Infinity>(), 1e-9 * scale) << "seed " << seed;
-    expectSameMultipliers(warm, cold, seed);
+    expectSameMultipliers(problem, warm, cold, seed);
     const auto equalities = std::count_if(
         cold.active_set.begin(), cold.active_set.end(),
         [](const ActiveConstraint& c) { return c.kind == ConstraintKind::kEquality; });
@@ -300,7 +344,7 @@ TEST(WarmStart, WithEliminatedBoundsAndADiagonalHessianTailEqualsTheColdSolve) {
     DualActiveSetSolver solver(problem.dimensions());
     const Result& warm = solver.solve(problem, cold.active_set);
     expectSameSolution(warm, cold, seed);
-    expectSameMultipliers(warm, cold, seed);
+    expectSameMultipliers(problem, warm, cold, seed);
     verified += tookFastPath(warm) ? 1 : 0;
   }
   EXPECT_GE(verified, 150);

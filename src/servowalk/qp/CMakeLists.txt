@@ -6,6 +6,7 @@ add_library(servowalk_qp
   hessian_product.cpp
   nonzero_span.cpp
   row_blocks.cpp
+  row_scan.cpp
   problem.cpp
   range_space_solver.cpp
   status.cpp

@@ -10,6 +10,7 @@
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/row_scan.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
 namespace servowalk::qp {
@@ -155,15 +156,15 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
   has_finite_bound_ =
       (problem.x_lower.array() > -kInfinity).any() || (problem.x_upper.array() < kInfinity).any();
-  row_norm_ = problem.C.rowwise().norm();
-  row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
-  equality_norm_ = problem.A.rowwise().norm();
   if (has_padded_C_) {
     C_padded_.leftCols(dimensions_.variables) = problem.C;
   }
-  if (refreshNonzeroSpans(has_padded_C_ ? C_padded_ : problem.C, row_span_)) {
+  if (scanRows(has_padded_C_ ? C_padded_ : problem.C, row_norm_, row_span_)) {
     row_blocks_.partition(row_span_);
   }
+  row_norm_ = row_norm_.cwiseSqrt();
+  row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
+  equality_norm_ = problem.A.rowwise().norm();
   std::span<const ActiveConstraint> guess = warm_start;
   if (!warm_start.empty() && isInRange(warm_start)) {
     if (solveOnGuess(problem, warm_start)) {

@@ -147,7 +147,7 @@ class DualActiveSetSolver {
   std::vector<int> equality_order_;
   std::vector<NonzeroSpan> equality_span_;
   // n_ineq, the spans of C's rows, checked in every solve and kept from solve to solve
-  // while they hold (nonzero_span.hpp).
+  // while they hold (row_scan.hpp).
   std::vector<NonzeroSpan> row_span_;
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;

@@ -48,26 +48,4 @@ int nonzeroEnd(const Eigen::Ref<const Eigen::VectorXd>& v, int floor) {
   return end;
 }
 
-bool refreshNonzeroSpans(const RowMajorMatrix& M, std::vector<NonzeroSpan>& spans) {
-  const auto columns = static_cast<int>(M.cols());
-  const auto isZero = [](const double* v, int begin, int end) {
-    for (int k = begin; k < end; k += kPaddedRows) {
-      if (!isZeroPacket(v + k)) {
-        return false;
-      }
-    }
-    return true;
-  };
-  bool changed = false;
-  for (Eigen::Index i = 0; i < M.rows(); ++i) {
-    const double* row = M.data() + i * columns;
-    const NonzeroSpan span = spans[i];
-    if (!isZero(row, 0, span.begin) || !isZero(row, span.end, columns)) {
-      spans[i] = spanOf(row, columns);
-      changed = true;
-    }
-  }
-  return changed;
-}
-
 }  // namespace servowalk::qp

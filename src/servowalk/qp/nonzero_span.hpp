@@ -1,9 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <vector>
-
-#include "servowalk/qp/problem.hpp"
 
 namespace servowalk::qp {
 
@@ -19,10 +16,5 @@ struct NonzeroSpan {
 // The index after v's last nonzero entry, looked for down to `floor` only (floor if none lies
 // past it).
 [[nodiscard]] int nonzeroEnd(const Eigen::Ref<const Eigen::VectorXd>& v, int floor);
-// Makes spans[i] (one per row of M, whose column count is a multiple of kPaddedRows) hold
-// row i: kept while the row is zero outside it, found again otherwise, so that a matrix
-// refilled with the same pattern (a controller's tick after tick) costs one look at the
-// packets outside each span. True if any span was found again.
-bool refreshNonzeroSpans(const RowMajorMatrix& M, std::vector<NonzeroSpan>& spans);
 
 }  // namespace servowalk::qp

@@ -76,13 +76,14 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
   for (Eigen::VectorXd* v : {&qc_, &w_, &y_}) {
     v->tail(v->size() - nf_).setZero();
   }
-  auto L = L_.topLeftCorner(nf_, nf_);
   if (nf_ == 0 || free_.back() == nf_ - 1) {
     // F = {0, …, nf−1}: the Cholesky factor of H_FF is the leading block of H's.
-    L = L_H.topLeftCorner(nf_, nf_);
+    factor_ = &L_H;
     dense_ = std::min<Eigen::Index>(L_H_dense, nf_);
     return true;
   }
+  factor_ = &L_;
+  auto L = L_.topLeftCorner(nf_, nf_);
   for (int k = 0; k < nf_; ++k) {
     for (int i = k; i < nf_; ++i) {
       L(i, k) = H(free_[i], free_[k]);
@@ -91,6 +92,10 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
   L.diagonal().array() += regularisation;
   dense_ = choleskyInPlace(L);
   return dense_ >= 0;
+}
+
+Eigen::Block<const Eigen::MatrixXd> RangeSpaceSolver::choleskyFactor() const {
+  return factor_->topLeftCorner(nf_, nf_);
 }
 
 void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
@@ -124,7 +129,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.topLeftCorner(n_, q));
   } else {
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
-    solveLowerInPlace(L_.topLeftCorner(nf_, nf_), dense_, V_, q, panel_);
+    solveLowerInPlace(choleskyFactor(), dense_, V_, q, panel_);
   }
   const double tolerance = dependency_tolerance * dependency_tolerance;
   // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
@@ -167,7 +172,7 @@ bool RangeSpaceSolver::append(double dependency_tolerance) {
     return false;
   }
   auto m = M_.col(q_).head(nf_);
-  solveLowerVectorInPlace(L_.topLeftCorner(nf_, nf_), dense_, m);
+  solveLowerVectorInPlace(choleskyFactor(), dense_, m);
   w_.head(nf_) = m;
   applyQTranspose(w_);
   const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
@@ -258,7 +263,7 @@ void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_den
       c_(k) = g(free_[k]) + y_(free_[k]);
     }
   }
-  solveLowerVectorInPlace(L_.topLeftCorner(nf_, nf_), dense_, c_.head(nf_));
+  solveLowerVectorInPlace(choleskyFactor(), dense_, c_.head(nf_));
   qc_.head(nf_) = c_.head(nf_);
   applied_ = 0;
 }
@@ -276,7 +281,7 @@ void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eig
   y_.head(q_) = u;
   y_.segment(q_, nf_ - q_) = -w.segment(q_, nf_ - q_);
   applyQ(y_);
-  solveLowerTransposedVectorInPlace(L_.topLeftCorner(nf_, nf_), dense_, y_.head(nf_));
+  solveLowerTransposedVectorInPlace(choleskyFactor(), dense_, y_.head(nf_));
   for (int k = 0; k < nf_; ++k) {
     x(free_[k]) = y_(k);
   }

@@ -21,9 +21,10 @@ class RangeSpaceSolver {
   [[nodiscard]] int activeCount() const { return q_; }
 
   // Factors H_FF + regularisation·I over the variables with fixed[i] == 0 (H's lower
-  // triangle read), or takes the leading block of L_H (the factor of H + regularisation·I,
-  // diagonal from row L_H_dense on) when F is {0, …, |F|−1}; false if it is not positive
-  // definite. Empties the set of normals.
+  // triangle read), or uses the leading block of L_H (the factor of H + regularisation·I,
+  // diagonal from row L_H_dense on) when F is {0, …, |F|−1}, which must then stay as it is
+  // while this solver is used; false if it is not positive definite. Empties the set of
+  // normals.
   bool factorHessian(const Eigen::MatrixXd& H, double regularisation, const std::vector<int>& fixed,
                      const Eigen::MatrixXd& L_H, Eigen::Index L_H_dense);
   [[nodiscard]] int freeCount() const { return nf_; }
@@ -67,6 +68,8 @@ class RangeSpaceSolver {
   // V_ holds its columns padded (padding.hpp), and a reflection's vector is zero from
   // alignedStart(start) on to its start, so that the QR's updates and the reflections'
   // products run on whole packets.
+  // The lower Cholesky factor of H_FF: the leading block of *factor_.
+  [[nodiscard]] Eigen::Block<const Eigen::MatrixXd> choleskyFactor() const;
   // Zeroes column j of V_ from alignedStart(start) to start, and from |F| to the padding.
   void clearOutsideReflection(int j, int start);
 
@@ -83,7 +86,9 @@ class RangeSpaceSolver {
   // the caller gives them), reflection j acts on entries j to the largest end of
   // M's columns up to j only.
   std::vector<int> normal_end_;
-  Eigen::MatrixXd L_;  // n×n storage of the lower Cholesky factor of H_FF
+  Eigen::MatrixXd L_;  // n×n storage of the lower Cholesky factor of H_FF when F is not a prefix
+  // L_, or the caller's L_H: set by every factorHessian(), before the factor is used.
+  const Eigen::MatrixXd* factor_ = nullptr;
   // n×n storage of the normals N_F set for factor() and append(); append() turns its column
   // into L⁻¹n (factor() solves in V_).
   Eigen::MatrixXd M_;
