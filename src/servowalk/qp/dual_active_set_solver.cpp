@@ -291,9 +291,11 @@ void DualActiveSetSolver::orderNormalsByEnd(const Problem& problem) {
   normal_order_.clear();
   for (std::size_t j = 0; j < active_.size(); ++j) {
     const ActiveConstraint& c = active_[j];
-    const auto row =
-        c.kind == ConstraintKind::kEquality ? problem.A.row(c.index) : problem.C.row(c.index);
-    const int end = nonzeroEnd(row.transpose(), static_cast<int>(dense_size_));
+    const bool equality = c.kind == ConstraintKind::kEquality;
+    const auto row = equality ? problem.A.row(c.index) : problem.C.row(c.index);
+    const auto dense = static_cast<int>(dense_size_);
+    const int known_end = equality ? dimensions_.variables : std::max(rowEnd(c.index), dense);
+    const int end = nonzeroEnd(row.head(known_end).transpose(), dense);
     normal_order_.emplace_back(end, static_cast<int>(j));
   }
   if (std::is_sorted(normal_order_.begin(), normal_order_.end())) {
@@ -525,13 +527,17 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
   }
 }
 
+int DualActiveSetSolver::rowEnd(int i) const {
+  return std::min(row_span_[i].end, dimensions_.variables);
+}
+
 void DualActiveSetSolver::setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0);
+      range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0, dimensions_.variables);
       return;
     case ConstraintKind::kInequality:
-      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c));
+      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c), rowEnd(c.index));
       return;
     case ConstraintKind::kBound:
       range_.setUnitNormal(j, c.index, sign(c));

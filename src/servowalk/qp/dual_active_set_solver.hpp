@@ -77,6 +77,8 @@ class DualActiveSetSolver {
   GuessChange addToGuess(const Problem& problem, const ActiveConstraint& c, bool factored);
   [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
   bool refineOnGuess(const Problem& problem);
+  // The end of the span of C's row i, within the n variables: the row is zero from there on.
+  [[nodiscard]] int rowEnd(int i) const;
   void setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j);
   void startUnconstrained(const Problem& problem);
   Status addEqualities(const Problem& problem);

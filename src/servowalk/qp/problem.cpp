@@ -14,11 +14,17 @@ bool isFinite(const Eigen::DenseBase<Derived>& m) {
   return (m.derived().array() * 0.0).sum() == 0.0;
 }
 
-// Interval bounds lower ≤ upper, none NaN, and each side able to hold some value.
+// Interval bounds lower ≤ upper, none NaN (a comparison with NaN is false), and each side able
+// to hold some value: one pass without early exit, which the compiler vectorises.
 bool areValidBounds(const Eigen::VectorXd& lower, const Eigen::VectorXd& upper) {
-  return lower.size() == upper.size() && !lower.hasNaN() && !upper.hasNaN() &&
-         (lower.array() <= upper.array()).all() && (lower.array() < kInfinity).all() &&
-         (upper.array() > -kInfinity).all();
+  if (lower.size() != upper.size()) {
+    return false;
+  }
+  bool valid = true;
+  for (Eigen::Index i = 0; i < lower.size(); ++i) {
+    valid &= (lower(i) <= upper(i)) & (lower(i) < kInfinity) & (upper(i) > -kInfinity);
+  }
+  return valid;
 }
 
 }  // namespace

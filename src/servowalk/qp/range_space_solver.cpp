@@ -98,13 +98,16 @@ Eigen::Block<const Eigen::MatrixXd> RangeSpaceSolver::choleskyFactor() const {
   return factor_->topLeftCorner(nf_, nf_);
 }
 
-void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
+void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
+                                 int end) {
   if (nf_ == n_) {
-    M_.col(j) = sign * row;
-  } else {
-    for (int k = 0; k < nf_; ++k) {
-      M_(k, j) = sign * row(free_[k]);
-    }
+    M_.col(j).head(end) = sign * row.head(end);
+    M_.col(j).tail(n_ - end).setZero();
+    normal_end_[j] = nonzeroEnd(M_.col(j).head(end), 0);
+    return;
+  }
+  for (int k = 0; k < nf_; ++k) {
+    M_(k, j) = sign * row(free_[k]);
   }
   normal_end_[j] = nonzeroEnd(M_.col(j).head(nf_), 0);
 }

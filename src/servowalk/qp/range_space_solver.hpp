@@ -29,8 +29,9 @@ class RangeSpaceSolver {
                      const Eigen::MatrixXd& L_H, Eigen::Index L_H_dense);
   [[nodiscard]] int freeCount() const { return nf_; }
   // Writes sign·row restricted to the free variables as the j-th normal, before factor()
-  // (j < q) or append() (j = activeCount()).
-  void setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign);
+  // (j < q) or append() (j = activeCount()); row is zero from entry `end` on (its size if
+  // nothing is known).
+  void setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign, int end);
   // Writes sign·e_i as the j-th normal; only when no variable is fixed.
   void setUnitNormal(int j, int i, double sign);
   // Factors the q normals set; false if one of them has a part outside the span of those
