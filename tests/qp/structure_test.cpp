@@ -3,12 +3,14 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
+#include <array>
 #include <limits>
 #include <random>
 #include <vector>
 
 #include "random_problems.hpp"
 #include "servowalk/qp/dual_active_set_solver.hpp"
+#include "shaped_problems.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -304,6 +306,38 @@ TEST(DualActiveSetSolver, RejectsInvalidInput) {
   EXPECT_EQ(solver.solve(valid, out_of_range).status, Status::kInvalidInput);
   solver.options().regularisation = std::nan("");
   EXPECT_EQ(solver.solve(valid).status, Status::kInvalidInput);
+}
+
+// A NaN or an infinity at any entry of the data, in the validation's vectorised body as well as
+// its tail, on a controller-sized problem: H, g, A, b and C (whose sums run by 64 entries), and
+// NaN in each bound.
+TEST(DualActiveSetSolver, RejectsANonFiniteEntryAnywhere) {
+  const Problem valid = testing::controllerProblem(7);
+  DualActiveSetSolver solver(valid.dimensions());
+  ASSERT_EQ(solver.solve(valid).status, Status::kOptimal);
+  Problem p = valid;
+  const auto expectEachEntryInvalid = [&](auto& data, const char* what, auto&& values) {
+    for (Eigen::Index i = 0; i < data.size(); ++i) {
+      const double kept = data.data()[i];
+      for (const double bad : values) {
+        data.data()[i] = bad;
+        ASSERT_EQ(solver.solve(p).status, Status::kInvalidInput) << what << " " << i << " " << bad;
+      }
+      data.data()[i] = kept;
+    }
+  };
+  const std::array<double, 3> non_finite{std::nan(""), kInfinity, -kInfinity};
+  const std::array<double, 1> nan{std::nan("")};
+  expectEachEntryInvalid(p.H, "H", non_finite);
+  expectEachEntryInvalid(p.g, "g", non_finite);
+  expectEachEntryInvalid(p.A, "A", non_finite);
+  expectEachEntryInvalid(p.b, "b", non_finite);
+  expectEachEntryInvalid(p.C, "C", non_finite);
+  expectEachEntryInvalid(p.l, "l", nan);
+  expectEachEntryInvalid(p.u, "u", nan);
+  expectEachEntryInvalid(p.x_lower, "x_lower", nan);
+  expectEachEntryInvalid(p.x_upper, "x_upper", nan);
+  EXPECT_EQ(solver.solve(p).status, Status::kOptimal);
 }
 
 }  // namespace
