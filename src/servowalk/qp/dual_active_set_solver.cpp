@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <iterator>
 #include <limits>
 #include <utility>
@@ -26,6 +27,12 @@ bool isEliminationCheaper(double n, double bounds, double rows) {
   const double q = rows + bounds;
   return free * free * free / 6.0 + free * free * rows / 2.0 + free * rows * rows <
          n * n * q / 2.0 + n * q * q;
+}
+// Whether a and b (of one size, a valid problem's H) hold the same bits: one memcmp, where
+// Eigen's == compares entry by entry.
+bool isBitwiseEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  const auto bytes = static_cast<std::size_t>(a.size()) * sizeof(double);
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), bytes) == 0;
 }
 // Steps of iterative refinement allowed to bring a warm start's Nᵀx = b to the tolerance.
 constexpr int kMaxRefinements = 3;
@@ -188,7 +195,8 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
 }
 
 bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
-  if (has_factor_ && regularisation_factored_ == options_.regularisation && H == H_factored_) {
+  if (has_factor_ && regularisation_factored_ == options_.regularisation &&
+      isBitwiseEqual(H, H_factored_)) {
     result_.reused_factorization = true;
     return true;
   }
