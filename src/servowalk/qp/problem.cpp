@@ -13,8 +13,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // kSums packets at once: one chain of additions would wait on each addition's latency.
 template <typename Derived>
 bool isFinite(const Eigen::PlainObjectBase<Derived>& m) {
-  constexpr int kWidth = 8;
-  constexpr int kSums = 8;
+  constexpr Eigen::Index kWidth = 8;
+  constexpr Eigen::Index kSums = 8;
   using Packet = Eigen::Array<double, kWidth, 1>;
   std::array<Packet, kSums> sums;
   sums.fill(Packet::Zero());
@@ -22,17 +22,17 @@ bool isFinite(const Eigen::PlainObjectBase<Derived>& m) {
   const Eigen::Index size = m.size();
   Eigen::Index i = 0;
   for (; i + kWidth * kSums <= size; i += kWidth * kSums) {
-    for (int k = 0; k < kSums; ++k) {
+    for (Eigen::Index k = 0; k < kSums; ++k) {
       sums[k] += Eigen::Map<const Packet>(v + i + k * kWidth) * 0.0;
     }
   }
-  for (int k = 1; k < kSums; ++k) {
+  for (Eigen::Index k = 1; k < kSums; ++k) {
     sums[0] += sums[k];
   }
   // The lanes added one by one (Eigen's horizontal sum of a 512-bit packet trips GCC 12's
   // uninitialised-value warning in its intrinsics).
   double total = (Eigen::Map<const Eigen::ArrayXd>(v + i, size - i) * 0.0).sum();
-  for (int k = 0; k < kWidth; ++k) {
+  for (Eigen::Index k = 0; k < kWidth; ++k) {
     total += sums[0](k);
   }
   return total == 0.0;
