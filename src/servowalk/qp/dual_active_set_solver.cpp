@@ -166,6 +166,7 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   if (has_padded_C_) {
     C_padded_.leftCols(dimensions_.variables) = problem.C;
   }
+  // scanRows leaves the squared norms, whose roots are taken together.
   if (scanRows(has_padded_C_ ? C_padded_ : problem.C, row_norm_, row_span_)) {
     row_blocks_.partition(row_span_);
   }

@@ -66,11 +66,12 @@ class RangeSpaceSolver {
     double s = 0.0;
   };
 
+  // The lower Cholesky factor of H_FF: the leading block of *factor_.
+  [[nodiscard]] Eigen::Block<const Eigen::MatrixXd> choleskyFactor() const;
+
   // V_ holds its columns padded (padding.hpp), and a reflection's vector is zero from
   // alignedStart(start) on to its start, so that the QR's updates and the reflections'
   // products run on whole packets.
-  // The lower Cholesky factor of H_FF: the leading block of *factor_.
-  [[nodiscard]] Eigen::Block<const Eigen::MatrixXd> choleskyFactor() const;
   // Zeroes column j of V_ from alignedStart(start) to start, and from |F| to the padding.
   void clearOutsideReflection(int j, int start);
 
