@@ -10,6 +10,7 @@ servowalk_add_test(servowalk_qp_tests
     hessian_product_test.cpp
     triangular_inverse_test.cpp
     warm_start_test.cpp
+    range_space_solver_test.cpp
     allocation_test.cpp
   LIBS servowalk_qp servowalk_test_support)
 

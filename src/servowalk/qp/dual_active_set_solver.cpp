@@ -352,12 +352,9 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
       setGuessNormal(problem, c, columns++);
     }
   }
-  if (!range_.factor(columns, options_.dependency_tolerance,
-                     has_inverse_ ? &L_inverse_transpose_ : nullptr)) {
-    return false;
-  }
   range_.setCost(H_full_, dense_size_, problem.g, x_fixed_);
-  return true;
+  return range_.factor(columns, options_.dependency_tolerance,
+                       has_inverse_ ? &L_inverse_transpose_ : nullptr);
 }
 
 void DualActiveSetSolver::solveGuess(const Problem& problem) {
@@ -516,22 +513,24 @@ bool DualActiveSetSolver::isVerifiedOptimal(const Problem& problem) {
 }
 
 bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
-  // Solving again for b̂ − (Nᵀx − b) removes most of the error that the conditioning of
-  // L⁻¹N_F (cond(H)^½) puts into Nᵀx = b, while some active constraint misses the tolerance.
-  // Unlike G&I's iterates, x here comes from the factors in one solve, with no drift of
-  // accumulated steps to remove. The bounds in the set hold exactly.
+  // Iterative refinement of Nᵀx = b while some active constraint misses the tolerance: each
+  // step adds the solution for the residual's opposite with no cost, whose error is relative
+  // to that correction's size (Higham 2002, §12.1). Solving again for b̂ − (Nᵀx − b) would
+  // repeat the whole solve's error each time (with cond(H) = 1e8 it could cycle above the
+  // tolerance). Unlike G&I's iterates, x here comes from the factors in one solve, with no
+  // drift of accumulated steps to remove. The bounds in the set hold exactly.
   const int rows = range_.activeCount();
   for (int step = 0;; ++step) {
     bool holds = result_.x.allFinite();
     for (int j = 0; j < rows; ++j) {
       const double s = residual(problem, active_[j], result_.x);
-      b_active_(j) -= s;
+      b_active_(j) = -s;
       holds = holds && std::abs(s) <= options_.primal_tolerance * rowNorm(active_[j]);
     }
     if (holds || step == kMaxRefinements) {
       return holds;
     }
-    range_.solve(b_active_.head(rows), result_.x, u_.head(rows));
+    range_.correct(b_active_.head(rows), result_.x, u_.head(rows));
     solveBoundMultipliers(problem);
   }
 }

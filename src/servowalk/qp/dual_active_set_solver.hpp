@@ -169,10 +169,11 @@ class DualActiveSetSolver {
   bool has_padded_C_ = false;
   // C's rows in blocks by their spans, for the products C x.
   RowBlocks row_blocks_;
-  Eigen::VectorXd z_;         // n, scratch (unconstrained start, objective)
-  Eigen::VectorXd x_fixed_;   // n, a warm start's bounds x̄_B on B, 0 on F
-  Eigen::VectorXd r_;         // n, dual step direction of the active multipliers
-  Eigen::VectorXd b_active_;  // n, right-hand sides of the active constraints
+  Eigen::VectorXd z_;        // n, scratch (unconstrained start, objective)
+  Eigen::VectorXd x_fixed_;  // n, a warm start's bounds x̄_B on B, 0 on F
+  Eigen::VectorXd r_;        // n, dual step direction of the active multipliers
+  // n, right-hand sides of the active constraints (of a refinement's correction in refineOnGuess)
+  Eigen::VectorXd b_active_;
 };
 
 }  // namespace servowalk::qp

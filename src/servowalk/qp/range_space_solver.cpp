@@ -46,7 +46,7 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   L_.setZero(n, n);
   M_.setZero(n, n);
   R_.setZero(n, n);
-  V_.setZero(p, n);
+  V_.setZero(p, n + 1);  // one column more than the normals', for c (factor())
   // n reflections when factored, then at most n rotations or one reflection per change.
   max_operations_ = n * (1 + max_changes);
   operations_.clear();
@@ -121,19 +121,25 @@ void RangeSpaceSolver::setUnitNormal(int j, int i, double sign) {
 bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
                               const Eigen::MatrixXd* L_inverse_transpose) {
   // Right-looking Householder QR of M in V_: w = τ Tᵀv, T ← T − v wᵀ on the trailing block.
+  // c rides along as column q, so that Qᵀc comes out of the trailing updates (8 columns per
+  // product) instead of a pass of Q on one vector. L⁻¹c itself is a substitution: through the
+  // blocked solve's 8 × 8 inverses it was no faster.
   q_ = 0;
   operations_.clear();
   reflections_ = 0;
   if (q > nf_) {
     return false;
   }
-  V_.block(nf_, 0, padded_free_ - nf_, q).setZero();
+  V_.block(nf_, 0, padded_free_ - nf_, q + 1).setZero();
   if (L_inverse_transpose != nullptr && nf_ == n_) {
     multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.topLeftCorner(n_, q));
   } else {
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
     solveLowerInPlace(choleskyFactor(), dense_, V_, q, panel_);
   }
+  auto c = V_.col(q).head(nf_);
+  c = c_.head(nf_);
+  solveLowerVectorInPlace(choleskyFactor(), dense_, c);
   const double tolerance = dependency_tolerance * dependency_tolerance;
   // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
   // `end` on: L⁻¹ keeps a normal's zeros past H's dense block, and may fill the block.
@@ -160,13 +166,15 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     // and zero from `end` on, where the trailing block is zero too.
     const int a = alignedStart(j);
     const int rows = paddedSize(end) - a;
-    auto w = w_.head(q - j - 1);
+    auto w = w_.head(q - j);
     multiplyAlignedTranspose(V_, a, j + 1, rows, &V_(a, j), o.tau, w);
     subtractAlignedOuterProduct(V_.col(j).segment(a, rows), w, V_, a, j + 1, rows);
     operations_.push_back(o);
   }
   reflections_ = q;
   q_ = q;
+  qc_.head(nf_) = V_.col(q).head(nf_);
+  applied_ = operations_.size();
   return true;
 }
 
@@ -266,9 +274,6 @@ void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_den
       c_(k) = g(free_[k]) + y_(free_[k]);
     }
   }
-  solveLowerVectorInPlace(choleskyFactor(), dense_, c_.head(nf_));
-  qc_.head(nf_) = c_.head(nf_);
-  applied_ = 0;
 }
 
 void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
@@ -290,6 +295,23 @@ void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eig
   }
   u += w.head(q_);
   R.solveInPlace(u);
+}
+
+void RangeSpaceSolver::correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::VectorXd& x,
+                               Eigen::Ref<Eigen::VectorXd> u) {
+  const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
+  auto z = w_.head(q_);
+  z = r;
+  R.transpose().solveInPlace(z);
+  y_.head(q_) = z;
+  y_.segment(q_, nf_ - q_).setZero();
+  applyQ(y_);
+  solveLowerTransposedVectorInPlace(choleskyFactor(), dense_, y_.head(nf_));
+  for (int k = 0; k < nf_; ++k) {
+    x(free_[k]) += y_(k);
+  }
+  R.solveInPlace(z);
+  u += z;
 }
 
 }  // namespace servowalk::qp

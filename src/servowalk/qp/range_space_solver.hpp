@@ -45,13 +45,18 @@ class RangeSpaceSolver {
   // Removes the k-th normal (0-based, in order of entry); false, and the factors unusable,
   // once max_changes changes have been made since factor().
   bool remove(int k);
-  // Stores c for solve(), from x_fixed: x̄_B on B and 0 on F; after every factor(). H_full is
-  // H in full storage, diagonal from row H_dense on (hessian_product.hpp).
+  // Stores g_F + H_FB x̄_B for solve(), from x_fixed: x̄_B on B and 0 on F; before every
+  // factor(), which takes it to c. H_full is H in full storage, diagonal from row H_dense on
+  // (hessian_product.hpp).
   void setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_dense, const Eigen::VectorXd& g,
                const Eigen::VectorXd& x_fixed);
   // Writes x_F into x (x_B untouched) and u for the right-hand sides b̂ of the normals.
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
              Eigen::Ref<Eigen::VectorXd> u);
+  // Adds to x_F and u the solution of the same problem with no cost (c = 0) and right-hand
+  // sides r: x_F += L⁻ᵀQ [R⁻ᵀr; 0], u += R⁻¹R⁻ᵀr, a step of iterative refinement.
+  void correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::VectorXd& x,
+               Eigen::Ref<Eigen::VectorXd> u);
 
  private:
   // One factor of Q = O₁ O₂ ⋯: reflection `index` (stored in column `index` of V_, acting on
@@ -95,10 +100,12 @@ class RangeSpaceSolver {
   // into L⁻¹n (factor() solves in V_).
   Eigen::MatrixXd M_;
   Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
-  Eigen::MatrixXd V_;  // p×n (p = n padded): reflection j's vector from (start, j) on
+  // p×(n+1) (p = n padded): reflection j's vector from (start, j) on; factor() takes c through
+  // the QR in the column after the normals'.
+  Eigen::MatrixXd V_;
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   int reflections_ = 0;                // columns of V_ in use
-  Eigen::VectorXd c_;                  // n, c (first nf_ entries)
+  Eigen::VectorXd c_;                  // n, g_F + H_FB x̄_B (first nf_ entries)
   Eigen::VectorXd qc_;                 // p, Qᵀc for the first applied_ operations
   std::size_t applied_ = 0;
   Eigen::VectorXd w_;      // p, scratch
