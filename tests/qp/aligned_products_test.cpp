@@ -94,6 +94,34 @@ TEST(AlignedProductsTest, RowProductsMatchEigens) {
   });
 }
 
+// Orthogonal reflections I − τ m mᵀ (τ = 2/‖m‖²) whose vectors are zero outside a random range,
+// applied in turn by Eigen in both orders: the register kernel's tree of sums and the
+// reference's dots round differently, by a few eps per reflection on a vector of norm ‖x‖.
+TEST(AlignedProductsTest, ReflectionsMatchEigensInTurnInBothOrders) {
+  forEachBlock(15, [](std::mt19937& rng, int rows, int cols, Block b, const std::string& where) {
+    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(rows, cols);
+    Eigen::VectorXd tau(cols);
+    for (int j = 0; j < cols; ++j) {
+      const int start = std::uniform_int_distribution<int>(0, rows - 1)(rng);
+      const int end = std::uniform_int_distribution<int>(start + 1, rows)(rng);
+      M.col(j).segment(start, end - start) = testing::gaussian(rng, end - start, 1);
+      tau(j) = 2.0 / M.col(j).squaredNorm();
+    }
+    const Eigen::VectorXd x = testing::gaussian(rng, rows, 1);
+    for (const bool reverse : {false, true}) {
+      Eigen::VectorXd expected = x;
+      for (int i = 0; i < b.k; ++i) {
+        const int j = b.c + (reverse ? b.k - 1 - i : i);
+        expected -= (tau(j) * M.col(j).dot(expected)) * M.col(j);
+      }
+      Eigen::VectorXd actual = x;
+      applyAlignedReflections(M, b.c, b.k, rows, &tau(b.c), reverse, actual.data());
+      EXPECT_LT((actual - expected).lpNorm<Eigen::Infinity>(), 1e-14 * b.k * (1.0 + x.norm()))
+          << where << (reverse ? ", reversed" : "");
+    }
+  });
+}
+
 TEST(AlignedProductsTest, EmptyProductsWriteZeros) {
   const Eigen::MatrixXd M = Eigen::MatrixXd::Ones(16, 4);
   Eigen::VectorXd y = Eigen::VectorXd::Constant(16, 7.0);

@@ -122,6 +122,46 @@ void dots(const double* A, Eigen::Index stride, Eigen::Index count, Eigen::Index
   });
 }
 
+// The sum of packets first…first+count−1 of `terms` as a balanced tree (depth log₂ count),
+// written out at compile time so that the packets stay in registers.
+template <int First, int Count, int K>
+Packet treeSum(const Packets<K>& terms) {
+  if constexpr (Count == 1) {
+    return terms.packet[First];
+  } else {
+    constexpr int kHalf = Count / 2;
+    return Eigen::internal::padd(treeSum<First, kHalf>(terms),
+                                 treeSum<First + kHalf, Count - kHalf>(terms));
+  }
+}
+
+// applyAlignedReflections on K packets held in registers.
+template <int K>
+void applyReflectionsInRegisters(const double* M, Eigen::Index stride, Eigen::Index count,
+                                 const double* tau, bool reverse, double* v) {
+  namespace internal = Eigen::internal;
+  Packets<K> x;
+  for (Eigen::Index k = 0; k < K; ++k) {
+    x.packet[k] = internal::pload<Packet>(v + k * kPacketSize);
+  }
+  for (Eigen::Index i = 0; i < count; ++i) {
+    const Eigen::Index j = reverse ? count - 1 - i : i;
+    const double* m = M + j * stride;
+    Packets<K> terms;
+    for (Eigen::Index k = 0; k < K; ++k) {
+      terms.packet[k] = internal::pmul(internal::pload<Packet>(m + k * kPacketSize), x.packet[k]);
+    }
+    const Packet s = internal::pset1<Packet>(tau[j] * internal::predux(treeSum<0, K>(terms)));
+    for (Eigen::Index k = 0; k < K; ++k) {
+      x.packet[k] = internal::psub(x.packet[k],
+                                   internal::pmul(s, internal::pload<Packet>(m + k * kPacketSize)));
+    }
+  }
+  for (Eigen::Index k = 0; k < K; ++k) {
+    internal::pstore(v + k * kPacketSize, x.packet[k]);
+  }
+}
+
 }  // namespace
 
 void subtractAlignedOuterProduct(const Eigen::Ref<const Eigen::VectorXd>& w,
@@ -184,6 +224,29 @@ void multiplyAlignedRows(const RowMajorMatrix& M, Eigen::Index first, Eigen::Ind
     return;
   }
   dots(&M(first, c), M.outerStride(), y.size(), h, x, 1.0, y.data());
+}
+
+void applyAlignedReflections(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index count,
+                             Eigen::Index h, const double* tau, bool reverse, double* v) {
+  if (h == 0 || count == 0) {
+    return;
+  }
+  const Eigen::Index stride = M.outerStride();
+  const double* first = &M(0, c);
+  withPackets(h, [&](auto packets) {
+    constexpr int P = decltype(packets)::value;
+    if constexpr (P > 0) {
+      constexpr int K = P * kPaddedRows / kPacketSize;
+      applyReflectionsInRegisters<K>(first, stride, count, tau, reverse, v);
+    } else {
+      auto x = view<P>(v, h);
+      for (Eigen::Index i = 0; i < count; ++i) {
+        const Eigen::Index j = reverse ? count - 1 - i : i;
+        const auto m = view<P>(first + j * stride, h);
+        x -= (tau[j] * m.dot(x)) * m;
+      }
+    }
+  });
 }
 
 }  // namespace servowalk::qp

@@ -34,4 +34,12 @@ void multiplyAligned(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c, E
 void multiplyAlignedRows(const RowMajorMatrix& M, Eigen::Index first, Eigen::Index c,
                          Eigen::Index h, const double* x, Eigen::Ref<Eigen::VectorXd> y);
 
+// v(0:h) ← P_{c+k−1} ⋯ P_{c+1} P_c v(0:h) (the reverse order when `reverse`), k = count, for the
+// Householder reflections P_j = I − τ_j m_j m_jᵀ whose vectors m_j = M(0:h, j) are zero
+// wherever P_j does not act, τ_j = tau[j − c]. Up to 160 entries v stays in registers from
+// the first reflection to the last, and each dot's products are summed as a tree: a pass of
+// Q on one vector waits on each reflection's dot, update and next dot in turn.
+void applyAlignedReflections(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index count,
+                             Eigen::Index h, const double* tau, bool reverse, double* v);
+
 }  // namespace servowalk::qp

@@ -47,6 +47,7 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   M_.setZero(n, n);
   R_.setZero(n, n);
   V_.setZero(p, n + 1);  // one column more than the normals', for c (factor())
+  tau_.setZero(n);
   // n reflections when factored, then at most n rotations or one reflection per change.
   max_operations_ = n * (1 + max_changes);
   operations_.clear();
@@ -155,9 +156,8 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     if (!(tail.squaredNorm() > tolerance * V_.col(j).head(nf_).squaredNorm())) {
       return false;
     }
-    Operation o{true, j, j, end};
     double beta = 0.0;
-    tail.makeHouseholderInPlace(o.tau, beta);
+    tail.makeHouseholderInPlace(tau_(j), beta);
     R_.col(j).head(j) = V_.col(j).head(j);
     R_(j, j) = beta;
     V_(j, j) = 1.0;
@@ -167,9 +167,9 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     const int a = alignedStart(j);
     const int rows = paddedSize(end) - a;
     auto w = w_.head(q - j);
-    multiplyAlignedTranspose(V_, a, j + 1, rows, &V_(a, j), o.tau, w);
+    multiplyAlignedTranspose(V_, a, j + 1, rows, &V_(a, j), tau_(j), w);
     subtractAlignedOuterProduct(V_.col(j).segment(a, rows), w, V_, a, j + 1, rows);
-    operations_.push_back(o);
+    operations_.push_back({true, j});
   }
   reflections_ = q;
   q_ = q;
@@ -197,21 +197,19 @@ bool RangeSpaceSolver::append(double dependency_tolerance) {
 }
 
 double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
-  Operation o{true, reflections_, start, nf_};
   auto column = V_.col(reflections_).segment(start, nf_ - start);
   column = v.segment(start, nf_ - start);
   double beta = 0.0;
-  column.makeHouseholderInPlace(o.tau, beta);
+  column.makeHouseholderInPlace(tau_(reflections_), beta);
   column(0) = 1.0;
   clearOutsideReflection(reflections_, start);
-  operations_.push_back(o);
+  operations_.push_back({true, reflections_});
   ++reflections_;
   return beta;
 }
 
 void RangeSpaceSolver::clearOutsideReflection(int j, int start) {
-  const int a = alignedStart(start);
-  V_.col(j).segment(a, start - a).setZero();
+  V_.col(j).head(start).setZero();
   V_.col(j).segment(nf_, padded_free_ - nf_).setZero();
 }
 
@@ -230,38 +228,49 @@ bool RangeSpaceSolver::remove(int k) {
     G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
     R_(j + 1, j) = 0.0;
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
-    operations_.push_back({false, j, 0, 0, 0.0, G.c(), G.s()});
+    operations_.push_back({false, j, G.c(), G.s()});
   }
   --q_;
   return true;
 }
 
-void RangeSpaceSolver::apply(const Operation& o, Eigen::VectorXd& v, bool transpose) const {
-  if (o.is_reflection) {
-    // P = I − τ [1; e] [1; e]ᵀ on entries start..nf−1, its own inverse; taken from the
-    // aligned start on, where the stored vector is zero.
-    const int a = alignedStart(o.start);
-    const int rows = paddedSize(o.end) - a;
-    const auto vector = V_.col(o.index).segment(a, rows);
-    auto part = v.segment(a, rows);
-    const double s = o.tau * vector.dot(part);
-    part -= s * vector;
-    return;
+void RangeSpaceSolver::applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
+                                       bool transpose) const {
+  // Qᵀ = ⋯ O₂ᵀ O₁ᵀ applies O₁ first; Q applies the last first. Each run of reflections is one
+  // call (reflections made one after another have consecutive columns).
+  const auto isReflection = [&](std::size_t i) { return operations_[i].is_reflection; };
+  std::size_t i = transpose ? first : last;
+  while (transpose ? i < last : i > first) {
+    std::size_t begin = transpose ? i : i - 1;
+    std::size_t end = begin + 1;
+    if (isReflection(begin)) {
+      if (transpose) {
+        while (end < last && isReflection(end)) {
+          ++end;
+        }
+      } else {
+        while (begin > first && isReflection(begin - 1)) {
+          --begin;
+        }
+      }
+      const int column = operations_[begin].index;
+      applyAlignedReflections(V_, column, static_cast<Eigen::Index>(end - begin), padded_free_,
+                              &tau_(column), !transpose, v.data());
+    } else {
+      const Operation& o = operations_[begin];
+      const Eigen::JacobiRotation<double> G(o.c, o.s);
+      v.applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
+    }
+    i = transpose ? end : begin;
   }
-  const Eigen::JacobiRotation<double> G(o.c, o.s);
-  v.applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
 }
 
 void RangeSpaceSolver::applyQTranspose(Eigen::VectorXd& v) const {
-  for (const Operation& o : operations_) {
-    apply(o, v, true);
-  }
+  applyOperations(v, 0, operations_.size(), true);
 }
 
 void RangeSpaceSolver::applyQ(Eigen::VectorXd& v) const {
-  for (auto o = operations_.rbegin(); o != operations_.rend(); ++o) {
-    apply(*o, v, false);
-  }
+  applyOperations(v, 0, operations_.size(), false);
 }
 
 void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_dense,
@@ -273,6 +282,7 @@ void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_den
     for (int k = 0; k < nf_; ++k) {
       c_(k) = g(free_[k]) + y_(free_[k]);
     }
+    y_.tail(y_.size() - nf_).setZero();  // as the reflections need it
   }
 }
 
@@ -280,9 +290,8 @@ void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eig
                              Eigen::Ref<Eigen::VectorXd> u) {
   const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
   // Qᵀc is kept: operations appended since the last solve are applied to it only.
-  for (; applied_ < operations_.size(); ++applied_) {
-    apply(operations_[applied_], qc_, true);
-  }
+  applyOperations(qc_, applied_, operations_.size(), true);
+  applied_ = operations_.size();
   const auto& w = qc_;
   u = b_hat;
   R.transpose().solveInPlace(u);

@@ -59,14 +59,11 @@ class RangeSpaceSolver {
                Eigen::Ref<Eigen::VectorXd> u);
 
  private:
-  // One factor of Q = O₁ O₂ ⋯: reflection `index` (stored in column `index` of V_, acting on
-  // entries start..end−1), or a Givens rotation G of entries (index, index + 1).
+  // One factor of Q = O₁ O₂ ⋯: reflection `index` (I − τ v vᵀ, v in column `index` of V_, τ
+  // in tau_(index)), or a Givens rotation G of entries (index, index + 1).
   struct Operation {
     bool is_reflection = true;
     int index = 0;
-    int start = 0;
-    int end = 0;
-    double tau = 0.0;
     double c = 1.0;
     double s = 0.0;
   };
@@ -74,16 +71,18 @@ class RangeSpaceSolver {
   // The lower Cholesky factor of H_FF: the leading block of *factor_.
   [[nodiscard]] Eigen::Block<const Eigen::MatrixXd> choleskyFactor() const;
 
-  // V_ holds its columns padded (padding.hpp), and a reflection's vector is zero from
-  // alignedStart(start) on to its start, so that the QR's updates and the reflections'
-  // products run on whole packets.
-  // Zeroes column j of V_ from alignedStart(start) to start, and from |F| to the padding.
+  // V_ holds its columns padded (padding.hpp), and a reflection's vector is zero outside the
+  // entries it acts on, so that the QR's updates and the reflections' products run on whole
+  // packets, the latter on the whole column.
+  // Zeroes column j of V_ above start, and from |F| to the padding.
   void clearOutsideReflection(int j, int start);
 
   // Makes the reflection that zeroes v below entry start (v(start) becomes β) and records it.
   double reflectTail(Eigen::VectorXd& v, int start);
-  // v ← O v (or Oᵀv), on the first |F| entries of v.
-  void apply(const Operation& o, Eigen::VectorXd& v, bool transpose) const;
+  // v ← O_first+1 ⋯ O_last v (or its transpose), on the first |F| entries of v (padded, zero
+  // past |F|).
+  void applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
+                       bool transpose) const;
   void applyQTranspose(Eigen::VectorXd& v) const;
   void applyQ(Eigen::VectorXd& v) const;
 
@@ -104,6 +103,7 @@ class RangeSpaceSolver {
   // the QR in the column after the normals'.
   Eigen::MatrixXd V_;
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
+  Eigen::VectorXd tau_;                // n, τ of the reflection in each column of V_
   int reflections_ = 0;                // columns of V_ in use
   Eigen::VectorXd c_;                  // n, g_F + H_FB x̄_B (first nf_ entries)
   Eigen::VectorXd qc_;                 // p, Qᵀc for the first applied_ operations
