@@ -128,6 +128,17 @@ void expectNear(const Eigen::VectorXd& actual, const Eigen::VectorXd& expected,
   EXPECT_LE((actual - expected).norm(), kTolerance * (1.0 + expected.norm())) << what;
 }
 
+// Expects x and u to solve qp's KKT system with right-hand sides b_hat.
+void expectKktSolution(const EqualityQp& qp, const Eigen::VectorXd& b_hat, const Eigen::VectorXd& x,
+                       const Eigen::VectorXd& u) {
+  Eigen::VectorXd x_kkt;
+  Eigen::VectorXd u_kkt;
+  solveKkt(qp, b_hat, x_kkt, u_kkt);
+  const std::string what = "n " + std::to_string(qp.H.rows()) + " q " + std::to_string(qp.N.cols());
+  expectNear(x, x_kkt, "x, " + what);
+  expectNear(u, u_kkt, "u, " + what);
+}
+
 struct Shape {
   int n;
   int dense;
@@ -148,12 +159,7 @@ TEST(RangeSpaceSolver, SolvesTheKktSystemOnEveryShape) {
     Eigen::VectorXd u(s.q);
     const Eigen::VectorXd b_hat = reducedRightHandSide(qp);
     factored.solver().solve(b_hat, x, u);
-    Eigen::VectorXd x_kkt;
-    Eigen::VectorXd u_kkt;
-    solveKkt(qp, b_hat, x_kkt, u_kkt);
-    const std::string what = "n " + std::to_string(s.n) + " q " + std::to_string(s.q);
-    expectNear(x, x_kkt, "x, " + what);
-    expectNear(u, u_kkt, "u, " + what);
+    expectKktSolution(qp, b_hat, x, u);
   }
 }
 
@@ -181,12 +187,7 @@ TEST(RangeSpaceSolver, SolvesTheKktSystemAfterAppendsAndRemovals) {
     Eigen::VectorXd u(s.q - 1);
     const Eigen::VectorXd b_hat = reducedRightHandSide(changed);
     factored.solver().solve(b_hat, x, u);
-    Eigen::VectorXd x_kkt;
-    Eigen::VectorXd u_kkt;
-    solveKkt(changed, b_hat, x_kkt, u_kkt);
-    const std::string what = "n " + std::to_string(s.n) + " q " + std::to_string(s.q);
-    expectNear(x, x_kkt, "x, " + what);
-    expectNear(u, u_kkt, "u, " + what);
+    expectKktSolution(changed, b_hat, x, u);
   }
 }
 
@@ -203,12 +204,8 @@ TEST(RangeSpaceSolver, CorrectionAddsTheSolutionForTheChangeOfTheRightHandSides)
     Eigen::VectorXd u(s.q);
     factored.solver().solve(b_hat, x, u);
     factored.solver().correct(r, x, u);
-    Eigen::VectorXd x_kkt;
-    Eigen::VectorXd u_kkt;
-    solveKkt(qp, b_hat + r, x_kkt, u_kkt);
+    expectKktSolution(qp, b_hat + r, x, u);
     const std::string what = "n " + std::to_string(s.n) + " q " + std::to_string(s.q);
-    expectNear(x, x_kkt, "x, " + what);
-    expectNear(u, u_kkt, "u, " + what);
     for (int i = 0; i < s.n; ++i) {
       if (qp.fixed[i] != 0) {
         EXPECT_EQ(x(i), qp.x_fixed(i)) << what;
