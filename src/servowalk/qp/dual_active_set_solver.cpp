@@ -402,6 +402,7 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   // a guess that far from the optimum goes to G&I as it is.
   ActiveConstraint violated;
   const bool has_violated = findMostViolated(problem, violated);
+  guess_violated_ = has_violated;
   const int changes = negativeMultiplierCount(problem) + (has_violated ? violatedCount() : 0);
   const int limit = std::min(dimensions_.variables, options_.max_iterations);
   if (changes == 0 || round == kMaxGuessRounds || result_.iterations + changes > limit) {
@@ -505,14 +506,19 @@ bool DualActiveSetSolver::isVerifiedOptimal(const Problem& problem) {
   // active constraint must hold to the primal tolerance, no other be violated, and no
   // droppable multiplier be negative: the checks G&I end on.
   const auto q = static_cast<Eigen::Index>(active_.size());
-  if (!refineOnGuess(problem) || !u_.head(q).allFinite() || mostNegativeMultiplier(problem) >= 0) {
+  int steps = 0;
+  if (!refineOnGuess(problem, steps) || !u_.head(q).allFinite() ||
+      mostNegativeMultiplier(problem) >= 0) {
     return false;
+  }
+  if (steps == 0) {
+    return !guess_violated_;  // the x and set that changeGuess last scanned
   }
   ActiveConstraint violated;
   return !findMostViolated(problem, violated);
 }
 
-bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
+bool DualActiveSetSolver::refineOnGuess(const Problem& problem, int& steps) {
   // Iterative refinement of Nᵀx = b while some active constraint misses the tolerance: each
   // step adds the solution for the residual's opposite with no cost, whose error is relative
   // to that correction's size (Higham 2002, §12.1). Solving again for b̂ − (Nᵀx − b) would
@@ -520,14 +526,14 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem) {
   // tolerance). Unlike G&I's iterates, x here comes from the factors in one solve, with no
   // drift of accumulated steps to remove. The bounds in the set hold exactly.
   const int rows = range_.activeCount();
-  for (int step = 0;; ++step) {
+  for (steps = 0;; ++steps) {
     bool holds = result_.x.allFinite();
     for (int j = 0; j < rows; ++j) {
       const double s = residual(problem, active_[j], result_.x);
       b_active_(j) = -s;
       holds = holds && std::abs(s) <= options_.primal_tolerance * rowNorm(active_[j]);
     }
-    if (holds || step == kMaxRefinements) {
+    if (holds || steps == kMaxRefinements) {
       return holds;
     }
     range_.correct(b_active_.head(rows), result_.x, u_.head(rows));

@@ -76,7 +76,8 @@ class DualActiveSetSolver {
   // dependent on the guess or the guess is full.
   GuessChange addToGuess(const Problem& problem, const ActiveConstraint& c, bool factored);
   [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
-  bool refineOnGuess(const Problem& problem);
+  // steps: the corrections made (x is as solveGuess left it when 0).
+  bool refineOnGuess(const Problem& problem, int& steps);
   // The end of the span of C's row i, within the n variables: the row is zero from there on.
   [[nodiscard]] int rowEnd(int i) const;
   void setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j);
@@ -160,7 +161,10 @@ class DualActiveSetSolver {
   Eigen::VectorXd row_gap_;           // n_ineq, distance of C_i x outside [l_i, u_i]
   Eigen::VectorXd bound_gap_;         // n, distance of x_i outside [x_lower_i, x_upper_i]
   bool has_finite_bound_ = false;     // some x_i has a finite bound (else no bound is searched)
-  Eigen::VectorXd Cx_;                // n_ineq, C x at the current iterate
+  // Whether changeGuess's last scan found a constraint violated: when the rounds end, x and
+  // the guess are still those it scanned.
+  bool guess_violated_ = false;
+  Eigen::VectorXd Cx_;  // n_ineq, C x at the current iterate
   // C with its rows padded by zeros (padding.hpp), and x likewise, so that the products C x
   // (G&I's, and the warm fast path's, one per round) run on whole packets; copied in every
   // solve when n is not a multiple of kPaddedRows.
