@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
@@ -259,6 +260,33 @@ TEST(DualActiveSetSolver, RegularisationSolvesSemidefiniteProblems) {
   EXPECT_LE(testing::kktResiduals(regularised, result).worst(), kKktTolerance);
   // Against the semidefinite problem itself, stationarity is off by regularisation·‖x‖ only.
   EXPECT_LE(testing::kktResiduals(p, result).stationarity, 10 * options.regularisation);
+}
+
+// The objective is ½xᵀHx + gᵀx of the problem as given (H's lower triangle, without the
+// regularisation), however the solver computes it: against Eigen's product with the
+// symmetric H, with and without regularisation, on dense and controller-structured H.
+TEST(DualActiveSetSolver, ReportsTheObjectiveOfTheProblemAsGiven) {
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 1 + trial * 3;
+    Problem p = trial % 2 == 0 ? testing::randomFeasibleProblem(
+                                     rng, shapeOf(testing::randomDimensions(rng, n)))
+                               : testing::controllerProblem(trial, 0.01, 1);
+    p.H.triangularView<Eigen::StrictlyUpper>().setConstant(1e3);  // never read
+    for (const double regularisation : {0.0, 1e-3}) {
+      Options options;
+      options.regularisation = regularisation;
+      DualActiveSetSolver solver(p.dimensions(), options);
+      const Result& result = solver.solve(p);
+      ASSERT_EQ(result.status, Status::kOptimal) << "trial " << trial;
+      const Eigen::MatrixXd H = p.H.selfadjointView<Eigen::Lower>();
+      const double expected = 0.5 * result.x.dot(H * result.x) + p.g.dot(result.x);
+      const double scale =
+          1.0 + 0.5 * std::abs(result.x.dot(H * result.x)) + std::abs(p.g.dot(result.x));
+      EXPECT_NEAR(result.objective, expected, 1e-12 * scale)
+          << "trial " << trial << ", ρ " << regularisation;
+    }
+  }
 }
 
 TEST(DualActiveSetSolver, StopsAtTheIterationLimit) {
