@@ -236,33 +236,40 @@ bool RangeSpaceSolver::remove(int k) {
 
 void RangeSpaceSolver::applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
                                        bool transpose) const {
-  // Qᵀ = ⋯ O₂ᵀ O₁ᵀ applies O₁ first; Q applies the last first. Each run of reflections is one
-  // call (reflections made one after another have consecutive columns).
+  // Qᵀ = ⋯ O₂ᵀ O₁ᵀ applies O₁ first; Q applies the last first.
   const auto isReflection = [&](std::size_t i) { return operations_[i].is_reflection; };
-  std::size_t i = transpose ? first : last;
-  while (transpose ? i < last : i > first) {
-    std::size_t begin = transpose ? i : i - 1;
-    std::size_t end = begin + 1;
-    if (isReflection(begin)) {
-      if (transpose) {
-        while (end < last && isReflection(end)) {
-          ++end;
-        }
-      } else {
-        while (begin > first && isReflection(begin - 1)) {
-          --begin;
-        }
+  if (transpose) {
+    for (std::size_t begin = first; begin < last;) {
+      std::size_t end = begin + 1;
+      while (isReflection(begin) && end < last && isReflection(end)) {
+        ++end;
       }
-      const int column = operations_[begin].index;
-      applyAlignedReflections(V_, column, static_cast<Eigen::Index>(end - begin), padded_free_,
-                              &tau_(column), !transpose, v.data());
-    } else {
-      const Operation& o = operations_[begin];
-      const Eigen::JacobiRotation<double> G(o.c, o.s);
-      v.applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
+      applyRun(v, begin, end, transpose);
+      begin = end;
     }
-    i = transpose ? end : begin;
+    return;
   }
+  for (std::size_t end = last; end > first;) {
+    std::size_t begin = end - 1;
+    while (isReflection(end - 1) && begin > first && isReflection(begin - 1)) {
+      --begin;
+    }
+    applyRun(v, begin, end, transpose);
+    end = begin;
+  }
+}
+
+void RangeSpaceSolver::applyRun(Eigen::VectorXd& v, std::size_t begin, std::size_t end,
+                                bool transpose) const {
+  const Operation& o = operations_[begin];
+  if (o.is_reflection) {
+    // Reflections made one after another have consecutive columns: one call for the run.
+    applyAlignedReflections(V_, o.index, static_cast<Eigen::Index>(end - begin), padded_free_,
+                            &tau_(o.index), !transpose, v.data());
+    return;
+  }
+  const Eigen::JacobiRotation<double> G(o.c, o.s);
+  v.applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
 }
 
 void RangeSpaceSolver::applyQTranspose(Eigen::VectorXd& v) const {
@@ -288,39 +295,41 @@ void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_den
 
 void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
                              Eigen::Ref<Eigen::VectorXd> u) {
-  const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
   // Qᵀc is kept: operations appended since the last solve are applied to it only.
   applyOperations(qc_, applied_, operations_.size(), true);
   applied_ = operations_.size();
-  const auto& w = qc_;
-  u = b_hat;
-  R.transpose().solveInPlace(u);
-  y_.head(q_) = u;
-  y_.segment(q_, nf_ - q_) = -w.segment(q_, nf_ - q_);
-  applyQ(y_);
-  solveLowerTransposedVectorInPlace(choleskyFactor(), dense_, y_.head(nf_));
+  w_.head(q_) = b_hat;
+  solvePrimal(true);
   for (int k = 0; k < nf_; ++k) {
     x(free_[k]) = y_(k);
   }
-  u += w.head(q_);
-  R.solveInPlace(u);
+  u = w_.head(q_) + qc_.head(q_);
+  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(u);
 }
 
 void RangeSpaceSolver::correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::VectorXd& x,
                                Eigen::Ref<Eigen::VectorXd> u) {
-  const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
-  auto z = w_.head(q_);
-  z = r;
-  R.transpose().solveInPlace(z);
-  y_.head(q_) = z;
-  y_.segment(q_, nf_ - q_).setZero();
-  applyQ(y_);
-  solveLowerTransposedVectorInPlace(choleskyFactor(), dense_, y_.head(nf_));
+  w_.head(q_) = r;
+  solvePrimal(false);
   for (int k = 0; k < nf_; ++k) {
     x(free_[k]) += y_(k);
   }
-  R.solveInPlace(z);
+  auto z = w_.head(q_);
+  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(z);
   u += z;
+}
+
+void RangeSpaceSolver::solvePrimal(bool with_cost) {
+  auto z = w_.head(q_);
+  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().transpose().solveInPlace(z);
+  y_.head(q_) = z;
+  if (with_cost) {
+    y_.segment(q_, nf_ - q_) = -qc_.segment(q_, nf_ - q_);
+  } else {
+    y_.segment(q_, nf_ - q_).setZero();
+  }
+  applyQ(y_);
+  solveLowerTransposedVectorInPlace(choleskyFactor(), dense_, y_.head(nf_));
 }
 
 }  // namespace servowalk::qp

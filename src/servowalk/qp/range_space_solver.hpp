@@ -83,8 +83,13 @@ class RangeSpaceSolver {
   // past |F|).
   void applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
                        bool transpose) const;
+  // Operations begin…end−1 on v: a run of reflections, or one rotation (end = begin + 1).
+  void applyRun(Eigen::VectorXd& v, std::size_t begin, std::size_t end, bool transpose) const;
   void applyQTranspose(Eigen::VectorXd& v) const;
   void applyQ(Eigen::VectorXd& v) const;
+  // With z the first q entries of w_ (the right-hand sides): z ← R⁻ᵀz and y_ ← L⁻ᵀQ [z; t]
+  // over F, t = −Q₂ᵀc with the cost and 0 without; the x part of solve() and correct().
+  void solvePrimal(bool with_cost);
 
   std::vector<int> free_;  // the free variables F in increasing order, |F| = nf_ of them
   // normal_end_[j]: normal j is zero from entry normal_end_[j] on (over F), so that the QR
