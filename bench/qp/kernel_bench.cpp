@@ -11,6 +11,7 @@
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
+#include "servowalk/qp/triangular_solve.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -146,6 +147,49 @@ void BM_TriangularSolvePadded(benchmark::State& state) {
   }
 }
 
+// One vector through R (q × q upper, in 70 × 70 storage as the range-space solver keeps it),
+// R z = b for range(1) = 0 and Rᵀ z = b for 1: Eigen's triangular solve against the blocked
+// substitution (triangular_solve.hpp).
+struct VectorSolveCase {
+  Eigen::MatrixXd R;
+  Eigen::VectorXd inverse_diagonal;
+  Eigen::VectorXd b;
+};
+
+VectorSolveCase vectorSolveCase(const benchmark::State& state) {
+  const auto q = static_cast<int>(state.range(0));
+  Eigen::MatrixXd H = randomPositiveDefinite(70);
+  Eigen::MatrixXd R = Eigen::MatrixXd::Zero(70, 70);
+  R.topLeftCorner(q, q) = Eigen::LLT<Eigen::MatrixXd>(H.topLeftCorner(q, q)).matrixL().transpose();
+  return {R, R.diagonal().head(q).cwiseInverse(), Eigen::VectorXd::Random(q)};
+}
+
+void BM_TriangularSolveVectorEigen(benchmark::State& state) {
+  const VectorSolveCase c = vectorSolveCase(state);
+  const auto R = c.R.topLeftCorner(c.b.size(), c.b.size()).triangularView<Eigen::Upper>();
+  Eigen::VectorXd z = c.b;
+  for (auto _ : state) {
+    z = c.b;
+    if (state.range(1) == 0) {
+      R.solveInPlace(z);
+    } else {
+      R.transpose().solveInPlace(z);
+    }
+    benchmark::DoNotOptimize(z.data());
+  }
+}
+
+void BM_TriangularSolveVector(benchmark::State& state) {
+  const VectorSolveCase c = vectorSolveCase(state);
+  const auto R = c.R.topLeftCorner(c.b.size(), c.b.size());
+  Eigen::VectorXd z = c.b;
+  for (auto _ : state) {
+    z = c.b;
+    solveTriangularVector(R, Triangle::kUpper, state.range(1) != 0, c.inverse_diagonal, z);
+    benchmark::DoNotOptimize(z.data());
+  }
+}
+
 // A G&I step's products stream J (72 × 70 doubles, 40 KB) and C's rows: bytes read per second
 // beside a plain sum's. They read about as fast as the sum, yet reading J₂ once less per step
 // did not make a step faster (docs/qp.md, sessions 10 and 11).
@@ -189,6 +233,8 @@ BENCHMARK(BM_ColumnDots);
 BENCHMARK(BM_RowDots)->Args({32, 72})->Args({118, 40})->Args({150, 72});
 BENCHMARK(BM_TriangularSolveEigen)->Args({38, 44})->Args({45, 40})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TriangularSolvePadded)->Args({38, 44})->Args({45, 40})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_TriangularSolveVectorEigen)->ArgsProduct({{38, 44}, {0, 1}});
+BENCHMARK(BM_TriangularSolveVector)->ArgsProduct({{38, 44}, {0, 1}});
 BENCHMARK(BM_CholeskyEigenLlt)->Arg(38)->Arg(45)->Arg(70)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CholeskyInPlace)->Arg(38)->Arg(45)->Arg(70)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_InverseRecursive)->Arg(36)->Arg(40)->Arg(70)->Unit(benchmark::kMicrosecond);

@@ -9,6 +9,7 @@ servowalk_add_test(servowalk_qp_tests
     nonzero_span_test.cpp
     hessian_product_test.cpp
     triangular_inverse_test.cpp
+    triangular_solve_test.cpp
     warm_start_test.cpp
     range_space_solver_test.cpp
     allocation_test.cpp

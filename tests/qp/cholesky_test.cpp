@@ -109,12 +109,13 @@ TEST(CholeskyTest, VectorSolvesMatchEigensOnEverySizeUpTo150) {
     const Eigen::Index k = choleskyInPlace(L);
     ASSERT_GE(k, 0);
     const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
+    const Eigen::VectorXd inverse_diagonal = L.diagonal().cwiseInverse();
     Eigen::VectorXd x = b;
-    solveLowerVectorInPlace(L, k, x);
+    solveLowerVectorInPlace(L, k, inverse_diagonal, false, x);
     const Eigen::VectorXd expected = L.triangularView<Eigen::Lower>().solve(b);
     EXPECT_LT((x - expected).norm(), 1e-10 * expected.norm()) << n << " " << dense;
     x = b;
-    solveLowerTransposedVectorInPlace(L, k, x);
+    solveLowerVectorInPlace(L, k, inverse_diagonal, true, x);
     const Eigen::VectorXd expected_transposed =
         L.triangularView<Eigen::Lower>().transpose().solve(b);
     EXPECT_LT((x - expected_transposed).norm(), 1e-10 * expected_transposed.norm())

@@ -10,6 +10,7 @@ add_library(servowalk_qp
   problem.cpp
   range_space_solver.cpp
   status.cpp
-  triangular_inverse.cpp)
+  triangular_inverse.cpp
+  triangular_solve.cpp)
 target_include_directories(servowalk_qp PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_qp PUBLIC Eigen3::Eigen)

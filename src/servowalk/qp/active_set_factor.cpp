@@ -7,6 +7,7 @@
 
 #include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/triangular_solve.hpp"
 
 namespace servowalk::qp {
 
@@ -18,6 +19,7 @@ void ActiveSetFactor::resize(int n) {
   J_.topRows(n).setIdentity();
   R_.setZero(p, n);
   R_inverse_.setZero(p, n);
+  R_inverse_diagonal_.setZero(n);
   r_.setZero(p);
   has_r_ = false;
   d_.setZero(n);
@@ -120,6 +122,7 @@ void ActiveSetFactor::append() {
   }
   R_.col(q_).head(q_) = d_.head(q_);
   R_(q_, q_) = beta;
+  R_inverse_diagonal_(q_) = 1.0 / beta;
   // [R d₁; 0 β]⁻¹ = [R⁻¹ −R⁻¹d₁/β; 0 1/β].
   formDualDirection();
   auto inverse_column = R_inverse_.col(q_);
@@ -141,6 +144,7 @@ void ActiveSetFactor::remove(int k) {
     Eigen::JacobiRotation<double> G;
     G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
     R_(j + 1, j) = 0.0;
+    R_inverse_diagonal_(j) = 1.0 / R_(j, j);
     R_inverse_.topLeftCorner(q_, q_).applyOnTheRight(j, j + 1, G);
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
     J_.applyOnTheRight(j, j + 1, G);
@@ -163,16 +167,17 @@ void ActiveSetFactor::solveOnActiveSet(const Eigen::VectorXd& g,
                                        const Eigen::Ref<const Eigen::VectorXd>& b,
                                        Eigen::VectorXd& x, Eigen::Ref<Eigen::VectorXd> u) {
   // x = J [R⁻ᵀb; −J₂ᵀg], one product with all of J.
-  const auto R = R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>();
+  const auto R = R_.topLeftCorner(q_, q_);
+  const auto R_inverse_diagonal = R_inverse_diagonal_.head(q_);
   multiplyAlignedTranspose(J_, 0, 0, J_.rows(), padded(g).data(), 1.0, w_.head(n_));
   u = b;
-  R.transpose().solveInPlace(u);
+  solveTriangularVector(R, Triangle::kUpper, true, R_inverse_diagonal, u);
   padded_.head(q_) = u;
   padded_.segment(q_, n_ - q_) = -w_.segment(q_, n_ - q_);
   multiplyAligned(J_, 0, 0, J_.rows(), padded_.head(n_), x_.data());
   x = x_.head(n_);
   u += w_.head(q_);
-  R.solveInPlace(u);
+  solveTriangularVector(R, Triangle::kUpper, false, R_inverse_diagonal, u);
 }
 
 }  // namespace servowalk::qp

@@ -66,7 +66,8 @@ class ActiveSetFactor {
   // columns: the dual direction is then one product (aligned_products.hpp) rather than a back
   // substitution, whose chain of q dependent steps is slower at these sizes.
   Eigen::MatrixXd R_inverse_;
-  Eigen::VectorXd r_;  // p, R⁻¹d₁ of the candidate, valid when has_r_
+  Eigen::VectorXd R_inverse_diagonal_;  // n, 1/R(j, j) for j < q, for the solves with R
+  Eigen::VectorXd r_;                   // p, R⁻¹d₁ of the candidate, valid when has_r_
   bool has_r_ = false;
   Eigen::VectorXd d_;       // n, Jᵀ n of the candidate normal n
   Eigen::VectorXd z_;       // p, J₂ d₂ of the candidate, valid when has_z_ (0 past n)

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/triangular_solve.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -145,20 +146,12 @@ void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index 
 }
 
 void solveLowerVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
-                             Eigen::Ref<Eigen::VectorXd> x) {
+                             const Eigen::Ref<const Eigen::VectorXd>& inverse_diagonal,
+                             bool transpose, Eigen::Ref<Eigen::VectorXd> x) {
   const Eigen::Index tail = L.rows() - dense;
-  L.topLeftCorner(dense, dense).triangularView<Eigen::Lower>().solveInPlace(x.head(dense));
-  x.tail(tail).array() /= L.diagonal().tail(tail).array();
-}
-
-void solveLowerTransposedVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L,
-                                       Eigen::Index dense, Eigen::Ref<Eigen::VectorXd> x) {
-  const Eigen::Index tail = L.rows() - dense;
-  L.topLeftCorner(dense, dense)
-      .triangularView<Eigen::Lower>()
-      .transpose()
-      .solveInPlace(x.head(dense));
-  x.tail(tail).array() /= L.diagonal().tail(tail).array();
+  solveTriangularVector(L.topLeftCorner(dense, dense), Triangle::kLower, transpose,
+                        inverse_diagonal.head(dense), x.head(dense));
+  x.tail(tail).array() *= inverse_diagonal.tail(tail).array();
 }
 
 }  // namespace servowalk::qp

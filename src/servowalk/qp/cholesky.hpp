@@ -25,11 +25,11 @@ namespace servowalk::qp {
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
                        Eigen::MatrixXd& X, Eigen::Index q, Eigen::MatrixXd& panel);
 
-// x ← L⁻¹x and x ← L⁻ᵀx for one vector and such a factor: L = [A 0; 0 D], so only A's
-// triangle is solved with and the tail is divided by D.
+// x ← L⁻¹x (or L⁻ᵀx with `transpose`) for one vector and such a factor, inverse_diagonal(i) =
+// 1/L(i, i): L = [A 0; 0 D], so only A's triangle is solved with (triangular_solve.hpp) and the
+// tail is multiplied by D⁻¹.
 void solveLowerVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
-                             Eigen::Ref<Eigen::VectorXd> x);
-void solveLowerTransposedVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L,
-                                       Eigen::Index dense, Eigen::Ref<Eigen::VectorXd> x);
+                             const Eigen::Ref<const Eigen::VectorXd>& inverse_diagonal,
+                             bool transpose, Eigen::Ref<Eigen::VectorXd> x);
 
 }  // namespace servowalk::qp

@@ -9,6 +9,7 @@
 #include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/nonzero_span.hpp"
 #include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/triangular_solve.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -46,6 +47,8 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   L_.setZero(n, n);
   M_.setZero(n, n);
   R_.setZero(n, n);
+  R_inverse_diagonal_.setZero(n);
+  L_inverse_diagonal_.setZero(n);
   V_.setZero(p, n + 1);  // one column more than the normals', for c (factor())
   tau_.setZero(n);
   // n reflections when factored, then at most n rotations or one reflection per change.
@@ -81,6 +84,7 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
     // F = {0, …, nf−1}: the Cholesky factor of H_FF is the leading block of H's.
     factor_ = &L_H;
     dense_ = std::min<Eigen::Index>(L_H_dense, nf_);
+    L_inverse_diagonal_.head(nf_) = choleskyFactor().diagonal().cwiseInverse();
     return true;
   }
   factor_ = &L_;
@@ -92,6 +96,7 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
   }
   L.diagonal().array() += regularisation;
   dense_ = choleskyInPlace(L);
+  L_inverse_diagonal_.head(nf_) = L.diagonal().cwiseInverse();
   return dense_ >= 0;
 }
 
@@ -140,7 +145,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
   }
   auto c = V_.col(q).head(nf_);
   c = c_.head(nf_);
-  solveLowerVectorInPlace(choleskyFactor(), dense_, c);
+  solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, c);
   const double tolerance = dependency_tolerance * dependency_tolerance;
   // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
   // `end` on: L⁻¹ keeps a normal's zeros past H's dense block, and may fill the block.
@@ -159,7 +164,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     double beta = 0.0;
     tail.makeHouseholderInPlace(tau_(j), beta);
     R_.col(j).head(j) = V_.col(j).head(j);
-    R_(j, j) = beta;
+    setDiagonalOfR(j, beta);
     V_(j, j) = 1.0;
     clearOutsideReflection(j, j);
     // From the aligned start on: v is zero above j, so R's rows there are left as they are;
@@ -183,7 +188,7 @@ bool RangeSpaceSolver::append(double dependency_tolerance) {
     return false;
   }
   auto m = M_.col(q_).head(nf_);
-  solveLowerVectorInPlace(choleskyFactor(), dense_, m);
+  solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, m);
   w_.head(nf_) = m;
   applyQTranspose(w_);
   const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
@@ -191,9 +196,14 @@ bool RangeSpaceSolver::append(double dependency_tolerance) {
     return false;
   }
   R_.col(q_).head(q_) = w_.head(q_);
-  R_(q_, q_) = reflectTail(w_, q_);
+  setDiagonalOfR(q_, reflectTail(w_, q_));
   ++q_;
   return true;
+}
+
+void RangeSpaceSolver::setDiagonalOfR(int j, double value) {
+  R_(j, j) = value;
+  R_inverse_diagonal_(j) = 1.0 / value;
 }
 
 double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
@@ -226,6 +236,7 @@ bool RangeSpaceSolver::remove(int k) {
   for (int j = k; j < q_ - 1; ++j) {
     Eigen::JacobiRotation<double> G;
     G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
+    R_inverse_diagonal_(j) = 1.0 / R_(j, j);
     R_(j + 1, j) = 0.0;
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
     operations_.push_back({false, j, G.c(), G.s()});
@@ -304,7 +315,8 @@ void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eig
     x(free_[k]) = y_(k);
   }
   u = w_.head(q_) + qc_.head(q_);
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(u);
+  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, false,
+                        R_inverse_diagonal_.head(q_), u);
 }
 
 void RangeSpaceSolver::correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::VectorXd& x,
@@ -315,13 +327,15 @@ void RangeSpaceSolver::correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen
     x(free_[k]) += y_(k);
   }
   auto z = w_.head(q_);
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().solveInPlace(z);
+  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, false,
+                        R_inverse_diagonal_.head(q_), z);
   u += z;
 }
 
 void RangeSpaceSolver::solvePrimal(bool with_cost) {
   auto z = w_.head(q_);
-  R_.topLeftCorner(q_, q_).triangularView<Eigen::Upper>().transpose().solveInPlace(z);
+  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, true,
+                        R_inverse_diagonal_.head(q_), z);
   y_.head(q_) = z;
   if (with_cost) {
     y_.segment(q_, nf_ - q_) = -qc_.segment(q_, nf_ - q_);
@@ -329,7 +343,8 @@ void RangeSpaceSolver::solvePrimal(bool with_cost) {
     y_.segment(q_, nf_ - q_).setZero();
   }
   applyQ(y_);
-  solveLowerTransposedVectorInPlace(choleskyFactor(), dense_, y_.head(nf_));
+  solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), true,
+                          y_.head(nf_));
 }
 
 }  // namespace servowalk::qp

@@ -90,6 +90,8 @@ class RangeSpaceSolver {
   // With z the first q entries of w_ (the right-hand sides): z ← R⁻ᵀz and y_ ← L⁻ᵀQ [z; t]
   // over F, t = −Q₂ᵀc with the cost and 0 without; the x part of solve() and correct().
   void solvePrimal(bool with_cost);
+  // R(j, j) = value, and its reciprocal for the solves with R.
+  void setDiagonalOfR(int j, double value);
 
   std::vector<int> free_;  // the free variables F in increasing order, |F| = nf_ of them
   // normal_end_[j]: normal j is zero from entry normal_end_[j] on (over F), so that the QR
@@ -104,6 +106,8 @@ class RangeSpaceSolver {
   // into L⁻¹n (factor() solves in V_).
   Eigen::MatrixXd M_;
   Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
+  Eigen::VectorXd R_inverse_diagonal_;  // n, 1/R(j, j) for j < q
+  Eigen::VectorXd L_inverse_diagonal_;  // n, 1/L(i, i) of H_FF's factor, for i < |F|
   // p×(n+1) (p = n padded): reflection j's vector from (start, j) on; factor() takes c through
   // the QR in the column after the normals'.
   Eigen::MatrixXd V_;
