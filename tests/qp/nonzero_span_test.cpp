@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -79,7 +81,7 @@ TEST(RowScanTest, FindsTheSpansAndTheSquaredNorms) {
     const RowMajorMatrix M = spannedRows(rng, 30, cols);
     Eigen::VectorXd squared_norm = Eigen::VectorXd::Constant(30, -1.0);
     std::vector<NonzeroSpan> spans(30);
-    EXPECT_TRUE(scanRows(M, squared_norm, spans)) << cols;
+    EXPECT_TRUE(scanRows(M, nullptr, squared_norm, spans).spans_changed) << cols;
     const Eigen::VectorXd expected = M.rowwise().squaredNorm();
     EXPECT_LE((squared_norm - expected).lpNorm<Eigen::Infinity>(),
               1e-15 * expected.lpNorm<Eigen::Infinity>())
@@ -97,22 +99,71 @@ TEST(RowScanTest, KeepsSpansThatStillHoldAndFindsTheOthersAgain) {
     RowMajorMatrix M = spannedRows(rng, 30, cols);
     std::vector<NonzeroSpan> spans(30);
     Eigen::VectorXd squared_norm(30);
-    EXPECT_TRUE(scanRows(M, squared_norm, spans));
+    EXPECT_TRUE(scanRows(M, nullptr, squared_norm, spans).spans_changed);
     // The same pattern, new values: every span still holds and is kept.
     M = (M.array() != 0.0).select(testing::gaussian(rng, 30, cols), 0.0);
-    EXPECT_FALSE(scanRows(M, squared_norm, spans)) << cols;
+    EXPECT_FALSE(scanRows(M, nullptr, squared_norm, spans).spans_changed) << cols;
     // A span widened by hand is kept as it is (it still holds); a nonzero outside a span is
     // found.
     spans[0] = {0, cols};
-    EXPECT_FALSE(scanRows(M, squared_norm, spans)) << cols;
+    EXPECT_FALSE(scanRows(M, nullptr, squared_norm, spans).spans_changed) << cols;
     EXPECT_EQ(spans[0].end, cols);
     if (cols > kPaddedRows) {
       M.row(3).setZero();
       M(3, cols - 1) = -2.0;
       spans[3] = {0, kPaddedRows};
-      EXPECT_TRUE(scanRows(M, squared_norm, spans)) << cols;
+      EXPECT_TRUE(scanRows(M, nullptr, squared_norm, spans).spans_changed) << cols;
       EXPECT_EQ(spans[3].begin, alignedStart(cols - 1));
       EXPECT_EQ(spans[3].end, cols);
+    }
+  }
+}
+
+// With a padded copy (every width 1…75, so whole packets, a partial one, or both): the copy
+// holds the rows followed by the zeros it had, and the spans and norms are those of the rows.
+TEST(RowScanTest, CopiesTheRowsIntoThePaddedMatrixAndScansTheCopy) {
+  std::mt19937 rng(12);
+  for (int cols = 1; cols <= 75; ++cols) {
+    const RowMajorMatrix M = spannedRows(rng, 20, cols);
+    RowMajorMatrix padded = RowMajorMatrix::Zero(20, paddedSize(cols));
+    Eigen::VectorXd squared_norm(20);
+    std::vector<NonzeroSpan> spans(20);
+    const RowScan scan = scanRows(M, &padded, squared_norm, spans);
+    EXPECT_TRUE(scan.finite) << cols;
+    EXPECT_EQ(padded.leftCols(cols), M) << cols;
+    EXPECT_TRUE(padded.rightCols(paddedSize(cols) - cols).isZero(0.0)) << cols;
+    const Eigen::VectorXd expected = M.rowwise().squaredNorm();
+    EXPECT_LE((squared_norm - expected).lpNorm<Eigen::Infinity>(),
+              1e-15 * expected.lpNorm<Eigen::Infinity>())
+        << cols;
+    for (int i = 0; i < 20; ++i) {
+      EXPECT_EQ(spans[i].end, bruteForceSpan(M.row(i)).end) << cols << " " << i;
+    }
+  }
+}
+
+// A NaN, +∞ or −∞ at any entry (in a whole packet or in the partial one) makes the rows not
+// finite; −0 and the largest finite values do not.
+TEST(RowScanTest, FindsANonFiniteEntryAnywhere) {
+  std::mt19937 rng(13);
+  const int cols = 70;
+  RowMajorMatrix M = spannedRows(rng, 5, cols);
+  M(1, 3) = -0.0;
+  M(2, 69) = std::numeric_limits<double>::max();
+  M(3, 0) = -std::numeric_limits<double>::max();
+  RowMajorMatrix padded = RowMajorMatrix::Zero(5, paddedSize(cols));
+  Eigen::VectorXd squared_norm(5);
+  std::vector<NonzeroSpan> spans(5);
+  EXPECT_TRUE(scanRows(M, &padded, squared_norm, spans).finite);
+  for (const double bad : {std::nan(""), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()}) {
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j < cols; ++j) {
+        RowMajorMatrix N = M;
+        N(i, j) = bad;
+        EXPECT_FALSE(scanRows(N, &padded, squared_norm, spans).finite)
+            << bad << " " << i << " " << j;
+      }
     }
   }
 }
@@ -125,7 +176,7 @@ TEST(RowBlocksTest, ProductMatchesTheDenseProduct) {
       const RowMajorMatrix M = spannedRows(rng, rows, cols);
       std::vector<NonzeroSpan> spans(rows);
       Eigen::VectorXd squared_norm(rows);
-      scanRows(M, squared_norm, spans);
+      scanRows(M, nullptr, squared_norm, spans);
       RowBlocks blocks;
       blocks.resize(rows);
       blocks.partition(spans);

@@ -153,8 +153,17 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   result_.reused_factorization = false;
   result_.warm_start_verified = false;
   solved_on_active_set_at_ = -1;
-  if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
-      !std::isfinite(options_.regularisation)) {
+  if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ ||
+      !problem.isValidExceptC() || !std::isfinite(options_.regularisation)) {
+    return finish(problem, Status::kInvalidInput);
+  }
+  // scanRows checks C's entries and leaves the squared norms, whose roots are taken together.
+  const RowScan scan =
+      scanRows(problem.C, has_padded_C_ ? &C_padded_ : nullptr, row_norm_, row_span_);
+  if (scan.spans_changed) {
+    row_blocks_.partition(row_span_);
+  }
+  if (!scan.finite) {
     return finish(problem, Status::kInvalidInput);
   }
   if (!factorHessian(problem.H)) {
@@ -163,13 +172,6 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
   has_finite_bound_ =
       (problem.x_lower.array() > -kInfinity).any() || (problem.x_upper.array() < kInfinity).any();
-  if (has_padded_C_) {
-    C_padded_.leftCols(dimensions_.variables) = problem.C;
-  }
-  // scanRows leaves the squared norms, whose roots are taken together.
-  if (scanRows(has_padded_C_ ? C_padded_ : problem.C, row_norm_, row_span_)) {
-    row_blocks_.partition(row_span_);
-  }
   row_norm_ = row_norm_.cwiseSqrt();
   row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
   equality_norm_ = problem.A.rowwise().norm();
