@@ -314,9 +314,9 @@ void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eig
   for (int k = 0; k < nf_; ++k) {
     x(free_[k]) = y_(k);
   }
-  u = w_.head(q_) + qc_.head(q_);
-  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, false,
-                        R_inverse_diagonal_.head(q_), u);
+  w_.head(q_) += qc_.head(q_);
+  solveWithR(false);
+  u = w_.head(q_);
 }
 
 void RangeSpaceSolver::correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::VectorXd& x,
@@ -326,17 +326,18 @@ void RangeSpaceSolver::correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen
   for (int k = 0; k < nf_; ++k) {
     x(free_[k]) += y_(k);
   }
-  auto z = w_.head(q_);
-  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, false,
-                        R_inverse_diagonal_.head(q_), z);
-  u += z;
+  solveWithR(false);
+  u += w_.head(q_);
+}
+
+void RangeSpaceSolver::solveWithR(bool transpose) {
+  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, transpose,
+                        R_inverse_diagonal_.head(q_), w_.head(q_));
 }
 
 void RangeSpaceSolver::solvePrimal(bool with_cost) {
-  auto z = w_.head(q_);
-  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, true,
-                        R_inverse_diagonal_.head(q_), z);
-  y_.head(q_) = z;
+  solveWithR(true);
+  y_.head(q_) = w_.head(q_);
   if (with_cost) {
     y_.segment(q_, nf_ - q_) = -qc_.segment(q_, nf_ - q_);
   } else {
