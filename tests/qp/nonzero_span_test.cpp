@@ -93,6 +93,8 @@ TEST(RowScanTest, FindsTheSpansAndTheSquaredNorms) {
   }
 }
 
+// Spans are kept while every row stays inside its own; one row outside makes every span be
+// found again.
 TEST(RowScanTest, KeepsSpansThatStillHoldAndFindsTheOthersAgain) {
   std::mt19937 rng(5);
   for (int cols = 8; cols <= 152; cols += 8) {
@@ -115,6 +117,11 @@ TEST(RowScanTest, KeepsSpansThatStillHoldAndFindsTheOthersAgain) {
       EXPECT_TRUE(scanRows(M, nullptr, squared_norm, spans).spans_changed) << cols;
       EXPECT_EQ(spans[3].begin, alignedStart(cols - 1));
       EXPECT_EQ(spans[3].end, cols);
+      // The second pass, which finds every span again, sums every norm again.
+      const Eigen::VectorXd expected = M.rowwise().squaredNorm();
+      EXPECT_LE((squared_norm - expected).lpNorm<Eigen::Infinity>(),
+                1e-15 * expected.lpNorm<Eigen::Infinity>())
+          << cols;
     }
   }
 }
