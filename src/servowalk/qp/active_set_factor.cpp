@@ -1,11 +1,11 @@
 #include "servowalk/qp/active_set_factor.hpp"
 
-#include <Eigen/Householder>
 #include <Eigen/Jacobi>
 #include <algorithm>
 #include <utility>
 
 #include "servowalk/qp/aligned_products.hpp"
+#include "servowalk/qp/householder.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_solve.hpp"
 
@@ -107,14 +107,15 @@ void ActiveSetFactor::append() {
   auto d2 = d_.tail(m);
   auto J2 = J_.rightCols(m);
   const double d2_head = d2(0);
+  // d₂ is zero from column z_columns_ on, so is v.
+  const int nonzero = std::max(z_columns_ - q_, 1);
+  auto d2_nonzero = d2.head(nonzero);
   double tau = 0.0;
-  double beta = 0.0;
-  d2.makeHouseholderInPlace(tau, beta);
+  const double beta = makeReflection(d2_nonzero, d2_nonzero.tail(nonzero - 1).squaredNorm(), tau);
   if (tau != 0.0) {
     // v is zero from column z_columns_ on, and J₂v (so the update) from row z_bottom_ on.
     const int rows = paddedSize(z_bottom_);
     w_.head(rows) = (tau / (d2_head - beta)) * (z_.head(rows) - beta * J2.col(0).head(rows));
-    d2(0) = 1.0;
     subtractAlignedOuterProduct(w_, d2.head(z_columns_ - q_), J_, 0, q_, rows);
     if (bottom_[q_] != z_bottom_) {  // else all of them are z_bottom_ already
       std::fill(bottom_.begin() + q_, bottom_.begin() + z_columns_, z_bottom_);

@@ -1,12 +1,12 @@
 #include "servowalk/qp/range_space_solver.hpp"
 
-#include <Eigen/Householder>
 #include <Eigen/Jacobi>
 #include <algorithm>
 
 #include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
+#include "servowalk/qp/householder.hpp"
 #include "servowalk/qp/nonzero_span.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_solve.hpp"
@@ -155,17 +155,18 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     if (normal_end > 0) {
       end = std::max({end, normal_end, static_cast<int>(dense_)});
     }
-    const int length = std::max(end - j, 0);
-    auto tail = V_.col(j).segment(j, length);
+    if (end <= j) {
+      return false;  // no entry left to reflect: nⱼ is in the span of those before it
+    }
+    auto column = V_.col(j);
+    const double below = column.segment(j + 1, end - j - 1).squaredNorm();
+    const double along = column(j) * column(j) + below;
     // The reflections so far are orthogonal: column j keeps the norm of L⁻¹nⱼ.
-    if (!(tail.squaredNorm() > tolerance * V_.col(j).head(nf_).squaredNorm())) {
+    if (!(along > tolerance * (column.head(j).squaredNorm() + along))) {
       return false;
     }
-    double beta = 0.0;
-    tail.makeHouseholderInPlace(tau_(j), beta);
-    R_.col(j).head(j) = V_.col(j).head(j);
-    setDiagonalOfR(j, beta);
-    V_(j, j) = 1.0;
+    R_.col(j).head(j) = column.head(j);
+    setDiagonalOfR(j, makeReflection(column.segment(j, end - j), below, tau_(j)));
     clearOutsideReflection(j, j);
     // From the aligned start on: v is zero above j, so R's rows there are left as they are;
     // and zero from `end` on, where the trailing block is zero too.
@@ -209,9 +210,8 @@ void RangeSpaceSolver::setDiagonalOfR(int j, double value) {
 double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
   auto column = V_.col(reflections_).segment(start, nf_ - start);
   column = v.segment(start, nf_ - start);
-  double beta = 0.0;
-  column.makeHouseholderInPlace(tau_(reflections_), beta);
-  column(0) = 1.0;
+  const double beta =
+      makeReflection(column, column.tail(column.size() - 1).squaredNorm(), tau_(reflections_));
   clearOutsideReflection(reflections_, start);
   operations_.push_back({true, reflections_});
   ++reflections_;
