@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <random>
 
 #include "servowalk/qp/padding.hpp"
@@ -40,6 +41,34 @@ TEST(CholeskyTest, FindsTheDiagonalTailAndFactorsLikeEigensLlt) {
     EXPECT_LT((L_lower * L_lower.transpose() - H).norm(), 1e-10 * H.norm()) << n << " " << dense;
     const Eigen::MatrixXd L_eigen = Eigen::LLT<Eigen::MatrixXd>(H).matrixL();
     EXPECT_LT((L_lower - L_eigen).norm(), 1e-10 * L_eigen.norm()) << n << " " << dense;
+  }
+}
+
+// On every size 1…150, a diagonal matrix with up to 3 entries left of the diagonal at random
+// places, one of them possibly −0 (which counts as zero), and NaN above the diagonal (which
+// is not read): the size is 1 + the last row holding a nonzero, as brute force finds it.
+TEST(CholeskyTest, DenseLeadingSizeIsOnePastTheLastRowWithAnOffDiagonalEntry) {
+  std::mt19937 rng(8);
+  for (int n = 1; n <= 150; ++n) {
+    for (int trial = 0; trial < 8; ++trial) {
+      Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n);
+      H.triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));
+      const int entries = std::uniform_int_distribution<int>(0, n > 1 ? 3 : 0)(rng);
+      for (int e = 0; e < entries; ++e) {
+        const int i = std::uniform_int_distribution<int>(1, n - 1)(rng);
+        const int j = std::uniform_int_distribution<int>(0, i - 1)(rng);
+        H(i, j) = e == 2 ? -0.0 : 1e-300 * (1 + e);
+      }
+      Eigen::Index expected = 0;
+      for (Eigen::Index i = 0; i < n; ++i) {
+        for (Eigen::Index j = 0; j < i; ++j) {
+          if (H(i, j) != 0.0) {
+            expected = i + 1;
+          }
+        }
+      }
+      EXPECT_EQ(denseLeadingSize(H), expected) << n << " " << trial;
+    }
   }
 }
 

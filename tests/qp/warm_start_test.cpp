@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "random_problems.hpp"
+#include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/dual_active_set_solver.hpp"
 #include "shaped_problems.hpp"
 
@@ -366,6 +367,37 @@ TEST(FactorReuse, HappensOnlyForABitwiseEqualHessianAndMatchesAFreshSolver) {
     second.H(0, 0) *= 1.0 + 1e-15;
     EXPECT_FALSE(solver.solve(second).reused_factorization) << "seed " << seed;
     expectSameSolution(solver.result(), coldSolve(second), seed);
+  }
+}
+
+// A controller-shaped H (a dense block, then a diagonal): the factor is kept while H's lower
+// triangle is bitwise the same, whatever its strict upper triangle holds (it is not read), and
+// dropped for a change in the dense block's last entry, in the diagonal after it, or left of
+// that diagonal (where the factored H was zero); each solve against a fresh solver's.
+TEST(FactorReuse, FollowsTheLowerTriangleOfAHessianWithADiagonalTail) {
+  const Problem problem = testing::controllerProblem(3);
+  const auto n = static_cast<int>(problem.H.rows());
+  DualActiveSetSolver solver(problem.dimensions());
+  ASSERT_EQ(solver.solve(problem).status, Status::kOptimal);
+  Problem upper_changed = problem;
+  upper_changed.H(0, n - 1) = 7.0;
+  EXPECT_TRUE(solver.solve(upper_changed).reused_factorization);
+  expectSameSolution(solver.result(), coldSolve(problem), 0);
+  const auto dense = static_cast<int>(denseLeadingSize(problem.H));
+  ASSERT_LT(dense, n - 1);
+  const auto changed = [&](int i, int j, double value) {
+    Problem other = problem;
+    other.H(i, j) = value;
+    other.H(j, i) = value;
+    return other;
+  };
+  const int last = n - 1;
+  const double corner = problem.H(dense - 1, dense - 1) * (1.0 + 1e-15);
+  for (const Problem& other : {changed(last, 0, 1e-3), changed(last, last - 1, 1e-3),
+                               changed(last, last, 2.0), changed(dense - 1, dense - 1, corner)}) {
+    solver.solve(problem);
+    EXPECT_FALSE(solver.solve(other).reused_factorization);
+    expectSameSolution(solver.result(), coldSolve(other), 0);
   }
 }
 

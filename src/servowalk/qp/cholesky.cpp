@@ -12,8 +12,8 @@ namespace {
 
 // A = L Lᵀ in place on the lower triangle, left-looking (Golub & Van Loan 2013, §4.2, the
 // gaxpy Cholesky): column j is A(j:n, j) − L(j:n, 0:j) L(j, 0:j)ᵀ, one matrix-vector product,
-// scaled by its first entry's square root. At n ≤ 70 it is about twice as fast as Eigen's
-// blocked LLT. False if a pivot is not positive (or NaN).
+// scaled by the reciprocal of its first entry's square root. At n ≤ 70 it is about twice as fast as
+// Eigen's blocked LLT. False if a pivot is not positive (or NaN).
 bool factorDenseInPlace(Eigen::Ref<Eigen::MatrixXd> A) {
   const Eigen::Index n = A.rows();
   for (Eigen::Index j = 0; j < n; ++j) {
@@ -25,7 +25,7 @@ bool factorDenseInPlace(Eigen::Ref<Eigen::MatrixXd> A) {
     if (!(pivot > 0.0)) {
       return false;
     }
-    column /= std::sqrt(pivot);
+    column *= 1.0 / std::sqrt(pivot);
   }
   return true;
 }
@@ -86,33 +86,64 @@ void solveBlockRows(const Square& inverse, const Eigen::MatrixXd& panel, Eigen::
   }
 }
 
+// choleskyInPlace on a leading block of the given size.
+bool factorWithDiagonalTail(Eigen::Ref<Eigen::MatrixXd>& H, Eigen::Index dense) {
+  const Eigen::Index n = H.rows();
+  auto tail = H.diagonal().tail(n - dense);
+  if (!(tail.array() > 0.0).all()) {
+    return false;
+  }
+  tail = tail.cwiseSqrt();
+  return factorDenseInPlace(H.topLeftCorner(dense, dense));
+}
+
+// Whether some row i of H in [begin, end) has a nonzero (or NaN) H(i, j), j < i.
+bool hasEntryLeftOfDiagonal(const Eigen::Ref<const Eigen::MatrixXd>& H, Eigen::Index begin,
+                            Eigen::Index end) {
+  double sum = 0.0;
+  if (end - begin == kPaddedRows) {
+    Column packets = Column::Zero();
+    for (Eigen::Index j = 0; j < begin; ++j) {
+      packets += H.col(j).segment<kPaddedRows>(begin).cwiseAbs();
+    }
+    sum = packets.sum();
+  } else {
+    sum = H.block(begin, 0, end - begin, begin).cwiseAbs().sum();
+  }
+  for (Eigen::Index i = begin + 1; i < end; ++i) {
+    sum += H.row(i).segment(begin, i - begin).cwiseAbs().sum();
+  }
+  return sum != 0.0;
+}
+
 }  // namespace
 
 Eigen::Index denseLeadingSize(const Eigen::Ref<const Eigen::MatrixXd>& H) {
-  // 1 + the last row with an entry left of its diagonal, found column by column from the
-  // bottom (contiguous in memory), each column's scan stopping at that row.
+  // 1 + the last row with an entry left of its diagonal, looked for kPaddedRows rows at a
+  // time from the bottom: in each block, the |entries| of the columns before it are summed
+  // packet by packet (contiguous in memory, no branch per entry), those of the block's own
+  // strict lower triangle one by one; the first block found nonzero is searched row by row.
   const Eigen::Index n = H.rows();
-  Eigen::Index last = -1;
-  for (Eigen::Index j = 0; j + 1 < n; ++j) {
-    for (Eigen::Index i = n - 1; i > std::max(j, last); --i) {
-      if (H(i, j) != 0.0) {
-        last = i;
-        break;
+  for (Eigen::Index end = n; end > 0; end -= kPaddedRows) {
+    const Eigen::Index begin = std::max<Eigen::Index>(end - kPaddedRows, 0);
+    if (hasEntryLeftOfDiagonal(H, begin, end)) {
+      Eigen::Index i = end - 1;
+      while (!hasEntryLeftOfDiagonal(H, i, i + 1)) {
+        --i;
       }
+      return i + 1;
     }
   }
-  return last + 1;
+  return 0;
 }
 
 Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H) {
   const Eigen::Index dense = denseLeadingSize(H);
-  const Eigen::Index n = H.rows();
-  auto tail = H.diagonal().tail(n - dense);
-  if (!(tail.array() > 0.0).all()) {
-    return -1;
-  }
-  tail = tail.cwiseSqrt();
-  return factorDenseInPlace(H.topLeftCorner(dense, dense)) ? dense : -1;
+  return factorWithDiagonalTail(H, dense) ? dense : -1;
+}
+
+bool choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H, Eigen::Index dense) {
+  return factorWithDiagonalTail(H, dense);
 }
 
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,

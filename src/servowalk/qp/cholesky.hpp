@@ -15,6 +15,11 @@ namespace servowalk::qp {
 // Allocation-free.
 [[nodiscard]] Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H);
 
+// The same with the size of the leading block given (denseLeadingSize(H) or more): only that
+// block's lower triangle and the diagonal after it are read and written. False when H is not
+// positive definite.
+[[nodiscard]] bool choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H, Eigen::Index dense);
+
 // X(0:n, 0:q) ← L⁻¹X(0:n, 0:q) for an n×n Cholesky factor from choleskyInPlace whose rows
 // from `dense` on are diagonal, with X's columns padded (padding.hpp: X has at least
 // paddedSize(n) rows, which are left as they are past row n, and its column stride is a

@@ -30,9 +30,28 @@ bool isEliminationCheaper(double n, double bounds, double rows) {
 }
 // Whether a and b (of one size, a valid problem's H) hold the same bits: one memcmp, where
 // Eigen's == compares entry by entry.
-bool isBitwiseEqual(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  const auto bytes = static_cast<std::size_t>(a.size()) * sizeof(double);
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), bytes) == 0;
+// Whether the lower triangle of H is bitwise that of the H whose factor is kept, of leading
+// dense size `dense` (cholesky.hpp): its dense block's lower triangle and the diagonal after
+// it as H_full holds them (hessian_product.hpp), and no entry left of the diagonal past the
+// block. A column's first difference ends the comparison.
+bool isFactoredHessian(const Eigen::MatrixXd& H, const Eigen::MatrixXd& H_full,
+                       Eigen::Index dense) {
+  const Eigen::Index n = H.rows();
+  const auto equal = [&](Eigen::Index i, Eigen::Index j, Eigen::Index count) {
+    return std::memcmp(&H(i, j), &H_full(i, j), static_cast<std::size_t>(count) * sizeof(double)) ==
+           0;
+  };
+  for (Eigen::Index j = 0; j < dense; ++j) {
+    if (!equal(j, j, dense - j)) {
+      return false;
+    }
+  }
+  for (Eigen::Index i = dense; i < n; ++i) {
+    if (!equal(i, i, 1)) {
+      return false;
+    }
+  }
+  return denseLeadingSize(H) <= dense;
 }
 // Steps of iterative refinement allowed to bring a warm start's Nᵀx = b to the tolerance.
 constexpr int kMaxRefinements = 3;
@@ -113,7 +132,6 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   range_.resize(n, n);  // at most n changes of a guess
   guess_.clear();
   guess_.reserve(n);
-  H_factored_.setZero(n, n);
   H_full_.setZero(n, n);
   L_.setZero(n, n);
   L_inverse_transpose_.setZero(n, n);
@@ -199,19 +217,23 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
 
 bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   if (has_factor_ && regularisation_factored_ == options_.regularisation &&
-      isBitwiseEqual(H, H_factored_)) {
+      isFactoredHessian(H, H_full_, dense_size_)) {
     result_.reused_factorization = true;
     return true;
   }
   has_factor_ = false;
   has_inverse_ = false;
-  H_factored_ = H;
   regularisation_factored_ = options_.regularisation;
-  L_ = H;
+  // Only what the factor reads: the dense block's lower triangle and the diagonal after it.
+  dense_size_ = denseLeadingSize(H);
+  const Eigen::Index n = H.rows();
+  for (Eigen::Index j = 0; j < dense_size_; ++j) {
+    L_.col(j).segment(j, dense_size_ - j) = H.col(j).segment(j, dense_size_ - j);
+  }
+  L_.diagonal().tail(n - dense_size_) = H.diagonal().tail(n - dense_size_);
   L_.diagonal().array() += options_.regularisation;
   const double max_diagonal = L_.diagonal().cwiseAbs().maxCoeff();
-  dense_size_ = choleskyInPlace(L_);
-  if (dense_size_ < 0 ||
+  if (!choleskyInPlace(L_, dense_size_) ||
       L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
     return false;
   }

@@ -114,12 +114,13 @@ class DualActiveSetSolver {
   Options options_;
   Result result_;
 
-  // Factorisation of H (+ regularisation·I), and the H it was computed from.
-  Eigen::MatrixXd H_factored_;
-  // H_factored_ with its lower triangle mirrored, where multiplyHessian reads it
-  // (hessian_product.hpp)
+  // Factorisation of H (+ regularisation·I), and the H it was computed from: its lower
+  // triangle mirrored where multiplyHessian reads it (hessian_product.hpp), the rest of the
+  // lower triangle being zero.
   Eigen::MatrixXd H_full_;
-  Eigen::MatrixXd L_;                    // n×n lower Cholesky factor, H = L Lᵀ
+  // n×n lower Cholesky factor, H = L Lᵀ: only the leading dense_size_ block's lower triangle
+  // and the diagonal after it are written and read.
+  Eigen::MatrixXd L_;
   Eigen::Index dense_size_ = 0;          // L_ is diagonal from this row on (cholesky.hpp)
   Eigen::MatrixXd L_inverse_transpose_;  // n×n upper triangular L⁻ᵀ, J of the empty set
   double regularisation_factored_ = 0.0;
