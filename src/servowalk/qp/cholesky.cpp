@@ -12,8 +12,8 @@ namespace {
 
 // A = L Lᵀ in place on the lower triangle, left-looking (Golub & Van Loan 2013, §4.2, the
 // gaxpy Cholesky): column j is A(j:n, j) − L(j:n, 0:j) L(j, 0:j)ᵀ, one matrix-vector product,
-// scaled by the reciprocal of its first entry's square root. At n ≤ 70 it is about twice as fast as
-// Eigen's blocked LLT. False if a pivot is not positive (or NaN).
+// scaled by the reciprocal of its first entry's square root. At n ≤ 70 it is about twice as
+// fast as Eigen's blocked LLT. False if a pivot is not positive (or NaN).
 bool factorDenseInPlace(Eigen::Ref<Eigen::MatrixXd> A) {
   const Eigen::Index n = A.rows();
   for (Eigen::Index j = 0; j < n; ++j) {

@@ -28,12 +28,11 @@ bool isEliminationCheaper(double n, double bounds, double rows) {
   return free * free * free / 6.0 + free * free * rows / 2.0 + free * rows * rows <
          n * n * q / 2.0 + n * q * q;
 }
-// Whether a and b (of one size, a valid problem's H) hold the same bits: one memcmp, where
-// Eigen's == compares entry by entry.
 // Whether the lower triangle of H is bitwise that of the H whose factor is kept, of leading
 // dense size `dense` (cholesky.hpp): its dense block's lower triangle and the diagonal after
 // it as H_full holds them (hessian_product.hpp), and no entry left of the diagonal past the
-// block. A column's first difference ends the comparison.
+// block. One memcmp per column (Eigen's == would compare entry by entry and take −0 for +0);
+// a column's first difference ends the comparison.
 bool isFactoredHessian(const Eigen::MatrixXd& H, const Eigen::MatrixXd& H_full,
                        Eigen::Index dense) {
   const Eigen::Index n = H.rows();

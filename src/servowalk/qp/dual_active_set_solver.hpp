@@ -115,8 +115,8 @@ class DualActiveSetSolver {
   Result result_;
 
   // Factorisation of H (+ regularisation·I), and the H it was computed from: its lower
-  // triangle mirrored where multiplyHessian reads it (hessian_product.hpp), the rest of the
-  // lower triangle being zero.
+  // triangle mirrored where multiplyHessian reads it (hessian_product.hpp), the dense block
+  // and the diagonal after it (that H being zero left of the diagonal past the block).
   Eigen::MatrixXd H_full_;
   // n×n lower Cholesky factor, H = L Lᵀ: only the leading dense_size_ block's lower triangle
   // and the diagonal after it are written and read.
