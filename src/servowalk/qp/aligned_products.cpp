@@ -1,5 +1,6 @@
 #include "servowalk/qp/aligned_products.hpp"
 
+#include <array>
 #include <type_traits>
 
 #include "servowalk/qp/padding.hpp"
@@ -135,30 +136,44 @@ Packet treeSum(const Packets<K>& terms) {
   }
 }
 
-// applyAlignedReflections on K packets held in registers.
-template <int K>
+// applyAlignedReflections on V vectors of K packets (v + i·v_stride, i < V) held in registers:
+// each vector's dots and updates are those of one vector on its own, and the V chains of a
+// reflection's dot, update and next dot are independent, so that the core overlaps them.
+template <int K, int V>
 void applyReflectionsInRegisters(const double* M, Eigen::Index stride, Eigen::Index count,
-                                 const double* tau, bool reverse, double* v) {
+                                 const double* tau, bool reverse, double* v,
+                                 Eigen::Index v_stride) {
   namespace internal = Eigen::internal;
-  Packets<K> x;
-  for (Eigen::Index k = 0; k < K; ++k) {
-    x.packet[k] = internal::pload<Packet>(v + k * kPacketSize);
+  std::array<Packets<K>, V> x;
+  for (int i = 0; i < V; ++i) {
+    for (Eigen::Index k = 0; k < K; ++k) {
+      x[i].packet[k] = internal::pload<Packet>(v + i * v_stride + k * kPacketSize);
+    }
   }
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const Eigen::Index j = reverse ? count - 1 - i : i;
+  for (Eigen::Index r = 0; r < count; ++r) {
+    const Eigen::Index j = reverse ? count - 1 - r : r;
     const double* m = M + j * stride;
-    Packets<K> terms;
-    for (Eigen::Index k = 0; k < K; ++k) {
-      terms.packet[k] = internal::pmul(internal::pload<Packet>(m + k * kPacketSize), x.packet[k]);
+    Packets<V> s;
+    for (int i = 0; i < V; ++i) {
+      Packets<K> terms;
+      for (Eigen::Index k = 0; k < K; ++k) {
+        terms.packet[k] =
+            internal::pmul(internal::pload<Packet>(m + k * kPacketSize), x[i].packet[k]);
+      }
+      s.packet[i] = internal::pset1<Packet>(tau[j] * internal::predux(treeSum<0, K>(terms)));
     }
-    const Packet s = internal::pset1<Packet>(tau[j] * internal::predux(treeSum<0, K>(terms)));
-    for (Eigen::Index k = 0; k < K; ++k) {
-      x.packet[k] = internal::psub(x.packet[k],
-                                   internal::pmul(s, internal::pload<Packet>(m + k * kPacketSize)));
+    for (int i = 0; i < V; ++i) {
+      for (Eigen::Index k = 0; k < K; ++k) {
+        x[i].packet[k] = internal::psub(
+            x[i].packet[k],
+            internal::pmul(s.packet[i], internal::pload<Packet>(m + k * kPacketSize)));
+      }
     }
   }
-  for (Eigen::Index k = 0; k < K; ++k) {
-    internal::pstore(v + k * kPacketSize, x.packet[k]);
+  for (int i = 0; i < V; ++i) {
+    for (Eigen::Index k = 0; k < K; ++k) {
+      internal::pstore(v + i * v_stride + k * kPacketSize, x[i].packet[k]);
+    }
   }
 }
 
@@ -227,7 +242,8 @@ void multiplyAlignedRows(const RowMajorMatrix& M, Eigen::Index first, Eigen::Ind
 }
 
 void applyAlignedReflections(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index count,
-                             Eigen::Index h, const double* tau, bool reverse, double* v) {
+                             Eigen::Index h, const double* tau, bool reverse, double* v,
+                             Eigen::Index vectors, Eigen::Index v_stride) {
   if (h == 0 || count == 0) {
     return;
   }
@@ -235,15 +251,29 @@ void applyAlignedReflections(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::In
   const double* first = &M(0, c);
   withPackets(h, [&](auto packets) {
     constexpr int P = decltype(packets)::value;
+    Eigen::Index i = 0;
     if constexpr (P > 0) {
       constexpr int K = P * kPaddedRows / kPacketSize;
-      applyReflectionsInRegisters<K>(first, stride, count, tau, reverse, v);
+      for (; i + 3 <= vectors; i += 3) {
+        applyReflectionsInRegisters<K, 3>(first, stride, count, tau, reverse, v + i * v_stride,
+                                          v_stride);
+      }
+      for (; i + 2 <= vectors; i += 2) {
+        applyReflectionsInRegisters<K, 2>(first, stride, count, tau, reverse, v + i * v_stride,
+                                          v_stride);
+      }
+      if (i < vectors) {
+        applyReflectionsInRegisters<K, 1>(first, stride, count, tau, reverse, v + i * v_stride,
+                                          v_stride);
+      }
     } else {
-      auto x = view<P>(v, h);
-      for (Eigen::Index i = 0; i < count; ++i) {
-        const Eigen::Index j = reverse ? count - 1 - i : i;
-        const auto m = view<P>(first + j * stride, h);
-        x -= (tau[j] * m.dot(x)) * m;
+      for (; i < vectors; ++i) {
+        auto x = view<P>(v + i * v_stride, h);
+        for (Eigen::Index r = 0; r < count; ++r) {
+          const Eigen::Index j = reverse ? count - 1 - r : r;
+          const auto m = view<P>(first + j * stride, h);
+          x -= (tau[j] * m.dot(x)) * m;
+        }
       }
     }
   });

@@ -131,6 +131,9 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   range_.resize(n, n);  // at most n changes of a guess
   guess_.clear();
   guess_.reserve(n);
+  pending_.clear();
+  pending_.reserve(n);
+  accepted_.assign(n, 0);
   H_full_.setZero(n, n);
   L_.setZero(n, n);
   L_inverse_transpose_.setZero(n, n);
@@ -447,11 +450,20 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   if (!has_violated) {
     return change;
   }
-  // findMostViolated left every constraint's violation in row_gap_ and bound_gap_.
-  const auto add = [&](const ActiveConstraint& c) {
-    if (!isActive(c)) {
-      count(addToGuess(problem, c, change != GuessChange::kRefactor));
+  // findMostViolated left every constraint's violation in row_gap_ and bound_gap_. Those that
+  // keep the factors enter together, in the same order, unless one that does not comes
+  // between them.
+  const auto addQueued = [&] {
+    for (int entered = addQueuedToGuess(problem); entered > 0; --entered) {
+      count(GuessChange::kFactorKept);
     }
+  };
+  const auto add = [&](const ActiveConstraint& c) {
+    if (isActive(c) || queueForGuess(c, change != GuessChange::kRefactor)) {
+      return;
+    }
+    addQueued();
+    count(addToGuess(problem, c, change != GuessChange::kRefactor));
   };
   add(violated);
   const double tolerance = options_.primal_tolerance;
@@ -465,6 +477,7 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
       add(violatedBound(problem, i));
     }
   }
+  addQueued();
   return change;
 }
 
@@ -522,6 +535,38 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::addToGuess(const Problem& 
   active_.insert(active_.begin() + rows, c);
   setActive(c, true);
   return GuessChange::kFactorKept;
+}
+
+bool DualActiveSetSolver::queueForGuess(const ActiveConstraint& c, bool factored) {
+  const auto n = static_cast<std::size_t>(dimensions_.variables);
+  if (!factored || (eliminating_bounds_ && c.kind == ConstraintKind::kBound) ||
+      active_.size() + pending_.size() == n) {
+    return false;
+  }
+  pending_.push_back(c);
+  setActive(c, true);
+  return true;
+}
+
+int DualActiveSetSolver::addQueuedToGuess(const Problem& problem) {
+  const int rows = range_.activeCount();
+  const auto count = static_cast<int>(
+      std::min<std::size_t>(pending_.size(), static_cast<std::size_t>(range_.freeCount() - rows)));
+  for (int i = 0; i < count; ++i) {
+    setGuessNormal(problem, pending_[i], rows + i);
+  }
+  range_.appendAll(count, options_.dependency_tolerance, accepted_);
+  int entered = 0;
+  for (std::size_t i = 0; i < pending_.size(); ++i) {
+    if (static_cast<int>(i) < count && accepted_[i] != 0) {
+      active_.insert(active_.begin() + rows + entered, pending_[i]);
+      ++entered;
+    } else {
+      setActive(pending_[i], false);
+    }
+  }
+  pending_.clear();
+  return entered;
 }
 
 bool DualActiveSetSolver::isVerifiedOptimal(const Problem& problem) {

@@ -75,6 +75,12 @@ class DualActiveSetSolver {
   // Adds c to the guess, to the range-space factors too if `factored`: kNone if it is
   // dependent on the guess or the guess is full.
   GuessChange addToGuess(const Problem& problem, const ActiveConstraint& c, bool factored);
+  // Whether c would enter the guess with the range-space factors kept (`factored`: they are
+  // still usable), and then queues it in pending_ (marked active) instead.
+  bool queueForGuess(const ActiveConstraint& c, bool factored);
+  // Adds the queued constraints to the guess and the factors together, as addToGuess would
+  // one after another (range_.appendAll): how many entered.
+  int addQueuedToGuess(const Problem& problem);
   [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
   // steps: the corrections made (x is as solveGuess left it when 0).
   bool refineOnGuess(const Problem& problem, int& steps);
@@ -132,6 +138,8 @@ class DualActiveSetSolver {
   // as it was changed.
   RangeSpaceSolver range_;
   std::vector<ActiveConstraint> guess_;
+  std::vector<ActiveConstraint> pending_;          // queueForGuess's constraints, n at most
+  std::vector<char> accepted_;                     // n, range_.appendAll's answer for each
   std::vector<std::pair<int, int>> normal_order_;  // (last nonzero + 1, position) of a normal
   // Whether the guess's bounds are eliminated (fixed_[i] = 1 on them) or are normals.
   bool eliminating_bounds_ = false;

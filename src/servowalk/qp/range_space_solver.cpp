@@ -60,6 +60,8 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   qc_.setZero(p);
   applied_ = 0;
   w_.setZero(p);
+  W_.setZero(p, n);
+  W_norm_.setZero(n);
   y_.setZero(p);
   panel_.setZero(p, kPaddedRows);
 }
@@ -202,6 +204,38 @@ bool RangeSpaceSolver::append(double dependency_tolerance) {
   return true;
 }
 
+void RangeSpaceSolver::appendAll(int count, double dependency_tolerance,
+                                 std::vector<char>& accepted) {
+  const int first = q_;
+  for (int i = 0; i < count; ++i) {
+    auto m = M_.col(first + i).head(nf_);
+    solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, m);
+    W_norm_(i) = m.squaredNorm();
+    W_.col(i).head(nf_) = m;
+    W_.col(i).tail(W_.rows() - nf_).setZero();
+  }
+  applyOperations(W_.data(), count, W_.outerStride(), 0, operations_.size(), true);
+  const std::size_t made_here = operations_.size();
+  const double tolerance = dependency_tolerance * dependency_tolerance;
+  for (int i = 0; i < count; ++i) {
+    accepted[i] = 0;
+    if (q_ == nf_ || reflections_ == n_ ||
+        static_cast<int>(operations_.size()) >= max_operations_) {
+      continue;
+    }
+    w_ = W_.col(i);
+    applyOperations(w_, made_here, operations_.size(), true);
+    const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
+    if (!(outside > tolerance * W_norm_(i))) {
+      continue;
+    }
+    R_.col(q_).head(q_) = w_.head(q_);
+    setDiagonalOfR(q_, reflectTail(w_, q_));
+    ++q_;
+    accepted[i] = 1;
+  }
+}
+
 void RangeSpaceSolver::setDiagonalOfR(int j, double value) {
   R_(j, j) = value;
   R_inverse_diagonal_(j) = 1.0 / value;
@@ -245,8 +279,8 @@ bool RangeSpaceSolver::remove(int k) {
   return true;
 }
 
-void RangeSpaceSolver::applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
-                                       bool transpose) const {
+void RangeSpaceSolver::applyOperations(double* v, Eigen::Index vectors, Eigen::Index stride,
+                                       std::size_t first, std::size_t last, bool transpose) const {
   // Qᵀ = ⋯ O₂ᵀ O₁ᵀ applies O₁ first; Q applies the last first.
   const auto isReflection = [&](std::size_t i) { return operations_[i].is_reflection; };
   if (transpose) {
@@ -255,7 +289,7 @@ void RangeSpaceSolver::applyOperations(Eigen::VectorXd& v, std::size_t first, st
       while (isReflection(begin) && end < last && isReflection(end)) {
         ++end;
       }
-      applyRun(v, begin, end, transpose);
+      applyRun(v, vectors, stride, begin, end, transpose);
       begin = end;
     }
     return;
@@ -265,22 +299,25 @@ void RangeSpaceSolver::applyOperations(Eigen::VectorXd& v, std::size_t first, st
     while (isReflection(end - 1) && begin > first && isReflection(begin - 1)) {
       --begin;
     }
-    applyRun(v, begin, end, transpose);
+    applyRun(v, vectors, stride, begin, end, transpose);
     end = begin;
   }
 }
 
-void RangeSpaceSolver::applyRun(Eigen::VectorXd& v, std::size_t begin, std::size_t end,
-                                bool transpose) const {
+void RangeSpaceSolver::applyRun(double* v, Eigen::Index vectors, Eigen::Index stride,
+                                std::size_t begin, std::size_t end, bool transpose) const {
   const Operation& o = operations_[begin];
   if (o.is_reflection) {
     // Reflections made one after another have consecutive columns: one call for the run.
     applyAlignedReflections(V_, o.index, static_cast<Eigen::Index>(end - begin), padded_free_,
-                            &tau_(o.index), !transpose, v.data());
+                            &tau_(o.index), !transpose, v, vectors, stride);
     return;
   }
   const Eigen::JacobiRotation<double> G(o.c, o.s);
-  v.applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
+  for (Eigen::Index i = 0; i < vectors; ++i) {
+    Eigen::Map<Eigen::VectorXd>(v + i * stride, padded_free_)
+        .applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
+  }
 }
 
 void RangeSpaceSolver::applyQTranspose(Eigen::VectorXd& v) const {

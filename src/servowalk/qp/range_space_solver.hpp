@@ -42,6 +42,11 @@ class RangeSpaceSolver {
   // Appends the normal set at activeCount() (< |F|); false, and the set unchanged, if it is
   // dependent on the others.
   bool append(double dependency_tolerance);
+  // append() for the `count` normals set at activeCount() … activeCount() + count − 1, in this
+  // order, with the same result to rounding: accepted[i] says whether normal i entered (a
+  // dependent one, or one past |F| normals, is left out). Their passes through the Q of the
+  // normals before them are made together (aligned_products.hpp).
+  void appendAll(int count, double dependency_tolerance, std::vector<char>& accepted);
   // Removes the k-th normal (0-based, in order of entry); false, and the factors unusable,
   // once max_changes changes have been made since factor().
   bool remove(int k);
@@ -80,11 +85,17 @@ class RangeSpaceSolver {
   // Makes the reflection that zeroes v below entry start (v(start) becomes β) and records it.
   double reflectTail(Eigen::VectorXd& v, int start);
   // v ← O_first+1 ⋯ O_last v (or its transpose), on the first |F| entries of v (padded, zero
-  // past |F|).
+  // past |F|), for the `vectors` vectors v + i·stride.
+  void applyOperations(double* v, Eigen::Index vectors, Eigen::Index stride, std::size_t first,
+                       std::size_t last, bool transpose) const;
   void applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
-                       bool transpose) const;
-  // Operations begin…end−1 on v: a run of reflections, or one rotation (end = begin + 1).
-  void applyRun(Eigen::VectorXd& v, std::size_t begin, std::size_t end, bool transpose) const;
+                       bool transpose) const {
+    applyOperations(v.data(), 1, 0, first, last, transpose);
+  }
+  // Operations begin…end−1 on the vectors: a run of reflections, or one rotation (end =
+  // begin + 1).
+  void applyRun(double* v, Eigen::Index vectors, Eigen::Index stride, std::size_t begin,
+                std::size_t end, bool transpose) const;
   void applyQTranspose(Eigen::VectorXd& v) const;
   void applyQ(Eigen::VectorXd& v) const;
   // With z the first q entries of w_ (the right-hand sides): z ← R⁻ᵀz and y_ ← L⁻ᵀQ [z; t]
@@ -119,9 +130,11 @@ class RangeSpaceSolver {
   Eigen::VectorXd c_;                  // n, g_F + H_FB x̄_B (first nf_ entries)
   Eigen::VectorXd qc_;                 // p, Qᵀc for the first applied_ operations
   std::size_t applied_ = 0;
-  Eigen::VectorXd w_;      // p, scratch
-  Eigen::VectorXd y_;      // p, scratch
-  Eigen::MatrixXd panel_;  // p×kPaddedRows, scratch for L⁻¹N (cholesky.hpp)
+  Eigen::VectorXd w_;       // p, scratch
+  Eigen::MatrixXd W_;       // p×n, appendAll's normals: L⁻¹m, then Qᵀ L⁻¹m
+  Eigen::VectorXd W_norm_;  // n, appendAll's ‖L⁻¹m‖²
+  Eigen::VectorXd y_;       // p, scratch
+  Eigen::MatrixXd panel_;   // p×kPaddedRows, scratch for L⁻¹N (cholesky.hpp)
   int max_operations_ = 0;
   int n_ = 0;
   int nf_ = 0;
