@@ -549,6 +549,9 @@ bool DualActiveSetSolver::queueForGuess(const ActiveConstraint& c, bool factored
 }
 
 int DualActiveSetSolver::addQueuedToGuess(const Problem& problem) {
+  if (pending_.empty()) {
+    return 0;
+  }
   const int rows = range_.activeCount();
   const auto count = static_cast<int>(
       std::min<std::size_t>(pending_.size(), static_cast<std::size_t>(range_.freeCount() - rows)));
