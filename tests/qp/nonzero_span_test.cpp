@@ -73,6 +73,15 @@ TEST(NonzeroSpanTest, EndMatchesTheLastNonzeroEntryAboveTheFloor) {
   }
 }
 
+// The squared norms of M's rows, one sum per row in another order than Eigen's: within 1e-15
+// of the largest.
+void expectSquaredNorms(const RowMajorMatrix& M, const Eigen::VectorXd& squared_norm, int cols) {
+  const Eigen::VectorXd expected = M.rowwise().squaredNorm();
+  EXPECT_LE((squared_norm - expected).lpNorm<Eigen::Infinity>(),
+            1e-15 * expected.lpNorm<Eigen::Infinity>())
+      << cols;
+}
+
 // The squared norms and the spans found on a first scan, against brute force, on rows padded
 // as the solver's C (every width a multiple of kPaddedRows up to 152).
 TEST(RowScanTest, FindsTheSpansAndTheSquaredNorms) {
@@ -82,10 +91,7 @@ TEST(RowScanTest, FindsTheSpansAndTheSquaredNorms) {
     Eigen::VectorXd squared_norm = Eigen::VectorXd::Constant(30, -1.0);
     std::vector<NonzeroSpan> spans(30);
     EXPECT_TRUE(scanRows(M, nullptr, squared_norm, spans).spans_changed) << cols;
-    const Eigen::VectorXd expected = M.rowwise().squaredNorm();
-    EXPECT_LE((squared_norm - expected).lpNorm<Eigen::Infinity>(),
-              1e-15 * expected.lpNorm<Eigen::Infinity>())
-        << cols;
+    expectSquaredNorms(M, squared_norm, cols);
     for (int i = 0; i < 30; ++i) {
       EXPECT_EQ(spans[i].begin, bruteForceSpan(M.row(i)).begin) << cols << " " << i;
       EXPECT_EQ(spans[i].end, bruteForceSpan(M.row(i)).end) << cols << " " << i;
@@ -118,10 +124,7 @@ TEST(RowScanTest, KeepsSpansThatStillHoldAndFindsTheOthersAgain) {
       EXPECT_EQ(spans[3].begin, alignedStart(cols - 1));
       EXPECT_EQ(spans[3].end, cols);
       // The second pass, which finds every span again, sums every norm again.
-      const Eigen::VectorXd expected = M.rowwise().squaredNorm();
-      EXPECT_LE((squared_norm - expected).lpNorm<Eigen::Infinity>(),
-                1e-15 * expected.lpNorm<Eigen::Infinity>())
-          << cols;
+      expectSquaredNorms(M, squared_norm, cols);
     }
   }
 }
@@ -139,10 +142,7 @@ TEST(RowScanTest, CopiesTheRowsIntoThePaddedMatrixAndScansTheCopy) {
     EXPECT_TRUE(scan.finite) << cols;
     EXPECT_EQ(padded.leftCols(cols), M) << cols;
     EXPECT_TRUE(padded.rightCols(paddedSize(cols) - cols).isZero(0.0)) << cols;
-    const Eigen::VectorXd expected = M.rowwise().squaredNorm();
-    EXPECT_LE((squared_norm - expected).lpNorm<Eigen::Infinity>(),
-              1e-15 * expected.lpNorm<Eigen::Infinity>())
-        << cols;
+    expectSquaredNorms(M, squared_norm, cols);
     for (int i = 0; i < 20; ++i) {
       EXPECT_EQ(spans[i].end, bruteForceSpan(M.row(i)).end) << cols << " " << i;
     }

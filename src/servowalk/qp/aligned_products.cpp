@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/simd_packet.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -57,19 +58,6 @@ void withPackets(Eigen::Index h, Kernel&& kernel) {
   }
 }
 
-// Eigen's widest packet of doubles, through its internal packet interface (the one its own
-// kernels use), and blocks of such packets.
-using Packet = Eigen::internal::packet_traits<double>::type;
-constexpr int kPacketSize = Eigen::internal::packet_traits<double>::size;
-// GCC warns that the SIMD type's may_alias attribute does not carry into a template argument;
-// the blocks only hold values loaded and stored through Eigen's intrinsics, and Eigen's own
-// headers silence the same warning.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-template <int K>
-using Packets = Eigen::internal::PacketBlock<Packet, K>;
-#pragma GCC diagnostic pop
-
 // Vectors up to this many packets (64 entries) have their dots taken kPacketSize at a time:
 // each dot accumulated in one packet, and the group's sums reduced together (a transpose and
 // kPacketSize − 1 additions) instead of one horizontal reduction per vector, whose chain of
@@ -92,12 +80,7 @@ void dotsOfGroup(const double* A, Eigen::Index stride, const Packets<K>& x, doub
                                        x.packet[k], sums.packet[r]);
     }
   }
-  internal::ptranspose(sums);
-  Packet total = sums.packet[0];
-  for (int r = 1; r < kPacketSize; ++r) {
-    total = internal::padd(total, sums.packet[r]);
-  }
-  internal::pstoreu(y, internal::pmul(internal::pset1<Packet>(s), total));
+  internal::pstoreu(y, internal::pmul(internal::pset1<Packet>(s), sumEachPacket(sums)));
 }
 
 // y[j] = s·a_jᵀx for the vectors a_j = A + j·stride, j < count.

@@ -2,6 +2,7 @@
 
 #include <Eigen/Jacobi>
 #include <algorithm>
+#include <array>
 
 #include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/cholesky.hpp"
@@ -187,25 +188,12 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
 }
 
 bool RangeSpaceSolver::append(double dependency_tolerance) {
-  if (reflections_ == n_ || static_cast<int>(operations_.size()) >= max_operations_) {
-    return false;
-  }
-  auto m = M_.col(q_).head(nf_);
-  solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, m);
-  w_.head(nf_) = m;
-  applyQTranspose(w_);
-  const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
-  if (!(outside > dependency_tolerance * dependency_tolerance * m.squaredNorm())) {
-    return false;
-  }
-  R_.col(q_).head(q_) = w_.head(q_);
-  setDiagonalOfR(q_, reflectTail(w_, q_));
-  ++q_;
-  return true;
+  std::array<char, 1> accepted{};
+  appendAll(1, dependency_tolerance, accepted);
+  return accepted[0] != 0;
 }
 
-void RangeSpaceSolver::appendAll(int count, double dependency_tolerance,
-                                 std::vector<char>& accepted) {
+void RangeSpaceSolver::appendAll(int count, double dependency_tolerance, std::span<char> accepted) {
   const int first = q_;
   for (int i = 0; i < count; ++i) {
     auto m = M_.col(first + i).head(nf_);
@@ -318,10 +306,6 @@ void RangeSpaceSolver::applyRun(double* v, Eigen::Index vectors, Eigen::Index st
     Eigen::Map<Eigen::VectorXd>(v + i * stride, padded_free_)
         .applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
   }
-}
-
-void RangeSpaceSolver::applyQTranspose(Eigen::VectorXd& v) const {
-  applyOperations(v, 0, operations_.size(), true);
 }
 
 void RangeSpaceSolver::applyQ(Eigen::VectorXd& v) const {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 namespace servowalk::qp {
@@ -39,14 +40,14 @@ class RangeSpaceSolver {
   // when not null, is H's L⁻ᵀ (with a zero strict lower triangle), used if no variable is
   // fixed.
   bool factor(int q, double dependency_tolerance, const Eigen::MatrixXd* L_inverse_transpose);
-  // Appends the normal set at activeCount() (< |F|); false, and the set unchanged, if it is
-  // dependent on the others.
+  // Appends the normal set at activeCount(); false, and the set unchanged, if it is dependent
+  // on the others or |F| normals are in: appendAll() of one.
   bool append(double dependency_tolerance);
   // append() for the `count` normals set at activeCount() … activeCount() + count − 1, in this
   // order, with the same result to rounding: accepted[i] says whether normal i entered (a
   // dependent one, or one past |F| normals, is left out). Their passes through the Q of the
   // normals before them are made together (aligned_products.hpp).
-  void appendAll(int count, double dependency_tolerance, std::vector<char>& accepted);
+  void appendAll(int count, double dependency_tolerance, std::span<char> accepted);
   // Removes the k-th normal (0-based, in order of entry); false, and the factors unusable,
   // once max_changes changes have been made since factor().
   bool remove(int k);
@@ -96,7 +97,6 @@ class RangeSpaceSolver {
   // begin + 1).
   void applyRun(double* v, Eigen::Index vectors, Eigen::Index stride, std::size_t begin,
                 std::size_t end, bool transpose) const;
-  void applyQTranspose(Eigen::VectorXd& v) const;
   void applyQ(Eigen::VectorXd& v) const;
   // With z the first q entries of w_ (the right-hand sides): z ← R⁻ᵀz and y_ ← L⁻ᵀQ [z; t]
   // over F, t = −Q₂ᵀc with the cost and 0 without; the x part of solve() and correct().

@@ -6,21 +6,14 @@
 #include <cstdint>
 
 #include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/simd_packet.hpp"
 
 namespace servowalk::qp {
 namespace {
 
 namespace internal = Eigen::internal;
 
-// Eigen's widest packet of doubles, through its internal packet interface.
-using Packet = internal::packet_traits<double>::type;
-constexpr int kPacketSize = internal::packet_traits<double>::size;
-// GCC warns that the SIMD type's may_alias attribute does not carry into a template argument;
-// the block only holds values loaded and stored through Eigen's intrinsics.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wignored-attributes"
-using RowSums = internal::PacketBlock<Packet, kPacketSize>;
-#pragma GCC diagnostic pop
+using RowSums = Packets<kPacketSize>;
 
 // A packet with all bits set in its first `lanes` lanes and clear in the others.
 Packet laneMask(int lanes) {
@@ -108,12 +101,7 @@ void storeSums(RowSums& sums, Eigen::Index count, double* squared_norm) {
     }
     return;
   }
-  internal::ptranspose(sums);
-  Packet total = sums.packet[0];
-  for (int r = 1; r < kPacketSize; ++r) {
-    total = internal::padd(total, sums.packet[r]);
-  }
-  internal::pstoreu(squared_norm, total);
+  internal::pstoreu(squared_norm, sumEachPacket(sums));
 }
 
 // Every row's span found again and its norm summed again (the second pass, when some row has

@@ -4,13 +4,12 @@
 #include <array>
 
 #include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/simd_packet.hpp"
 
 namespace servowalk::qp {
 namespace {
 
 using Eigen::Index;
-using Packet = Eigen::internal::packet_traits<double>::type;
-constexpr Index kPacketSize = Eigen::internal::packet_traits<double>::size;
 
 // S(r, c) of the triangle solved with: T(r, c), or T(c, r) when it is T's transpose.
 template <bool kTransposed>
@@ -108,7 +107,7 @@ void subtractDots(const double* T, Index stride, Index a, Index e, Index lo, Ind
     Packet even = internal::pset1<Packet>(0.0);
     Packet odd = internal::pset1<Packet>(0.0);
     Index p = a;
-    for (; p + kPacketSize < e; p += 2 * kPacketSize) {
+    for (; p + kPacketSize < e; p += Index{2} * kPacketSize) {
       even = internal::pmadd(internal::ploadu<Packet>(column + p), internal::ploadu<Packet>(x + p),
                              even);
       odd = internal::pmadd(internal::ploadu<Packet>(column + p + kPacketSize),
