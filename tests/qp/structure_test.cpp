@@ -90,6 +90,42 @@ TEST(DualActiveSetSolver, BoundsOnlyWithDiagonalHessianClampsTheUnconstrainedMin
   EXPECT_LE((result.y_bound - expected_y).lpNorm<Eigen::Infinity>(), 1e-13);
 }
 
+// min ½‖x − x₀‖² subject to x ≤ u, with x₀_i and u_i in turn from `pairs` (one row per pair).
+Problem upperLimitedProblem(const std::vector<std::array<double, 2>>& pairs, int rows) {
+  const Dimensions d{rows, 0, rows};
+  Problem p(d);
+  p.H.setIdentity();
+  p.C.setIdentity();
+  p.l.setConstant(-kInfinity);
+  for (int i = 0; i < rows; ++i) {
+    p.g(i) = -pairs[i % pairs.size()][0];
+    p.u(i) = pairs[i % pairs.size()][1];
+  }
+  return p;
+}
+
+// G&I's pricing runs in single precision, where 1 ± 2⁻³⁰ is 1: x₀_i = 1 + 2⁻³⁰ above
+// u_i = 1 + 2⁻³¹ (violated by 4.7e-10, above the 1e-10 tolerance) looks feasible there, and
+// x₀_i = 1 − 2⁻³⁰ below u_i = 1 − 2⁻³¹ looks violated. The first kind must enter, found by the
+// pass in double once single precision finds nothing more; the second must not, though single
+// precision picks it. Rows violated by 1 are there too, so that single precision picks
+// constraints that are violated first.
+TEST(DualActiveSetSolver, DecidesViolationsInDoubleWhenSinglePrecisionMisjudgesThem) {
+  constexpr int kRows = 24;
+  const std::array<double, 2> hidden{1.0 + 0x1p-30, 1.0 + 0x1p-31};
+  const std::array<double, 2> seeming{1.0 - 0x1p-30, 1.0 - 0x1p-31};
+  const std::array<double, 2> plain{2.0, 1.0};
+  for (const auto& pairs : {std::vector{hidden, plain}, std::vector{seeming, plain}}) {
+    const Problem p = upperLimitedProblem(pairs, kRows);
+    DualActiveSetSolver solver(p.dimensions());
+    const Result& result = solveExpectingOptimal(solver, p);
+    const Eigen::VectorXd expected = (-p.g).cwiseMin(p.u);
+    EXPECT_EQ(result.x, expected);
+    const auto entered = (expected.array() < -p.g.array()).count();
+    EXPECT_EQ(result.active_set.size(), static_cast<std::size_t>(entered));
+  }
+}
+
 TEST(DualActiveSetSolver, SkipsRedundantEqualities) {
   std::mt19937 rng(13);
   const Dimensions d{12, 5, 6};

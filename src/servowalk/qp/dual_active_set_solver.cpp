@@ -161,6 +161,9 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   C_padded_.setZero(m, paddedSize(n));
   x_padded_.setZero(paddedSize(n));
   has_padded_C_ = paddedSize(n) != n;
+  C_single_.setZero(m, singlePaddedSize(n));
+  x_single_.setZero(singlePaddedSize(n));
+  Cx_single_.setZero(m);
   z_.setZero(n);
   x_fixed_.setZero(n);
   r_.setZero(n);
@@ -183,6 +186,7 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   if (scan.spans_changed) {
     row_blocks_.partition(row_span_);
   }
+  has_single_C_ = false;
   if (!scan.finite) {
     return finish(problem, Status::kInvalidInput);
   }
@@ -741,7 +745,7 @@ void DualActiveSetSolver::dropNegativeMultipliers(const Problem& problem) {
 
 Status DualActiveSetSolver::iterate(const Problem& problem) {
   ActiveConstraint violated;
-  while (findMostViolated(problem, violated)) {
+  while (findViolated(problem, violated)) {
     Status status = Status::kOptimal;
     if (addConstraint(problem, violated, status) == Step::kStopped) {
       return status;
@@ -779,6 +783,34 @@ bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstra
   } else {
     row_blocks_.multiply(problem.C, result_.x, Cx_);
   }
+  return selectMostViolated(problem, violated);
+}
+
+bool DualActiveSetSolver::findViolated(const Problem& problem, ActiveConstraint& violated) {
+  // G&I may add any violated constraint (1983, §4, step 1). Pricing in single precision reads
+  // half of C's bytes; its pick enters only if violated in double, and only a pass in double
+  // finds that none is, so that no constraint is taken to hold on single precision's word.
+  if (dimensions_.inequalities > 0) {
+    multiplyInSingle(problem);
+    if (selectMostViolated(problem, violated) &&
+        violation(problem, violated) > options_.primal_tolerance) {
+      return true;
+    }
+  }
+  return findMostViolated(problem, violated);
+}
+
+void DualActiveSetSolver::multiplyInSingle(const Problem& problem) {
+  if (!has_single_C_) {
+    row_blocks_.round(has_padded_C_ ? C_padded_ : problem.C, C_single_);
+    has_single_C_ = true;
+  }
+  x_single_.head(dimensions_.variables) = result_.x.cast<float>();
+  row_blocks_.multiply(C_single_, x_single_, Cx_single_);
+  Cx_ = Cx_single_.cast<double>();
+}
+
+bool DualActiveSetSolver::selectMostViolated(const Problem& problem, ActiveConstraint& violated) {
   // The active constraints' gaps are −∞ (row_closed_, bound_closed_), so that both searches
   // are one vectorised maximum; the first constraint to reach it is taken, rows before bounds.
   row_gap_ =

@@ -92,7 +92,15 @@ class DualActiveSetSolver {
   Status warmStart(const Problem& problem, std::span<const ActiveConstraint> warm_start);
   Status iterate(const Problem& problem);
   Status refine(const Problem& problem);
+  // The most violated constraint at x, from C x in double: false if none is.
   bool findMostViolated(const Problem& problem, ActiveConstraint& violated);
+  // A violated constraint at x, the most violated by C x in single precision when that one is
+  // violated in double too; else findMostViolated.
+  bool findViolated(const Problem& problem, ActiveConstraint& violated);
+  void multiplyInSingle(const Problem& problem);
+  // The most violated constraint by Cx_ and x (findMostViolated's choice), leaving every
+  // constraint's violation in row_gap_ and bound_gap_.
+  bool selectMostViolated(const Problem& problem, ActiveConstraint& violated);
   // Row i or bound i on the side that the last findMostViolated() found it outside of.
   [[nodiscard]] ActiveConstraint violatedRow(const Problem& problem, int i) const;
   [[nodiscard]] ActiveConstraint violatedBound(const Problem& problem, int i) const;
@@ -182,6 +190,12 @@ class DualActiveSetSolver {
   bool has_padded_C_ = false;
   // C's rows in blocks by their spans, for the products C x.
   RowBlocks row_blocks_;
+  // C (C_padded_ when it is used) and x rounded to single precision, and their product, for
+  // findViolated. C is rounded when a solve first needs it (has_single_C_).
+  SingleRowMajorMatrix C_single_;
+  Eigen::VectorXf x_single_;
+  Eigen::VectorXf Cx_single_;
+  bool has_single_C_ = false;
   Eigen::VectorXd z_;        // n, scratch (unconstrained start, objective)
   Eigen::VectorXd x_fixed_;  // n, a warm start's bounds x̄_B on B, 0 on F
   Eigen::VectorXd r_;        // n, dual step direction of the active multipliers

@@ -61,4 +61,17 @@ void RowBlocks::multiply(const RowMajorMatrix& M, const Eigen::VectorXd& x,
   }
 }
 
+void RowBlocks::round(const RowMajorMatrix& M, SingleRowMajorMatrix& F) const {
+  for (const Block& b : blocks_) {
+    roundRows(M, b.first_row, b.rows, b.span, F);
+  }
+}
+
+void RowBlocks::multiply(const SingleRowMajorMatrix& F, const Eigen::VectorXf& x,
+                         Eigen::VectorXf& y) const {
+  for (const Block& b : blocks_) {
+    multiplySingleRows(F, b.first_row, b.rows, b.span, x.data(), &y(b.first_row));
+  }
+}
+
 }  // namespace servowalk::qp
