@@ -60,6 +60,27 @@ TEST(AlignedProductsTest, OuterProductMatchesEigensOnTheBlockAndLeavesTheRestAlo
   });
 }
 
+// The update of the block's columns from row 0 (h of the block's rows and more) as above, and
+// each updated column's product with x as Eigen's after it: within 1e-14·(1 + ‖M‖_F‖x‖).
+TEST(AlignedProductsTest, OuterProductThenProductsMatchEigensInTurn) {
+  forEachBlock(16, [](std::mt19937& rng, int rows, int cols, Block b, const std::string& where) {
+    const int h = b.r + b.h;
+    Eigen::MatrixXd M = testing::gaussian(rng, rows, cols);
+    const Eigen::VectorXd w = testing::gaussian(rng, rows, 1);
+    const Eigen::VectorXd v = testing::gaussian(rng, b.k, 1);
+    const Eigen::VectorXd x = testing::gaussian(rng, h, 1);
+    const double s = std::normal_distribution<double>()(rng);
+    Eigen::MatrixXd expected = M;
+    expected.block(0, b.c, h, b.k).noalias() -= w.head(h) * v.transpose();
+    const Eigen::VectorXd expected_y = s * (expected.block(0, b.c, h, b.k).transpose() * x);
+    Eigen::VectorXd y = Eigen::VectorXd::Constant(b.k, 1e300);
+    subtractAlignedOuterProductThenMultiply(w, v, M, b.c, h, x.data(), s, y.data());
+    EXPECT_LT((M - expected).lpNorm<Eigen::Infinity>(), 1e-15 * (1.0 + expected.norm())) << where;
+    const double scale = 1.0 + expected.norm() * x.norm() * (1.0 + std::abs(s));
+    EXPECT_LT((y - expected_y).lpNorm<Eigen::Infinity>(), 1e-14 * scale) << where;
+  });
+}
+
 // Sums of up to 176 products in another order than Eigen's: within 1e-14·(1 + ‖M‖_F‖x‖).
 TEST(AlignedProductsTest, ColumnProductsMatchEigens) {
   forEachBlock(12, [](std::mt19937& rng, int rows, int cols, Block b, const std::string& where) {

@@ -1,5 +1,6 @@
 #include "servowalk/qp/aligned_products.hpp"
 
+#include <algorithm>
 #include <array>
 #include <type_traits>
 
@@ -106,6 +107,45 @@ void dots(const double* A, Eigen::Index stride, Eigen::Index count, Eigen::Index
   });
 }
 
+// Column `column` ← column − v·w, then s·columnᵀx, for w and x of K packets each: the updated
+// packets go into the dot as they are stored.
+template <int K>
+Packet updateThenDot(double* column, double v, const Packets<K>& w, const Packets<K>& x) {
+  namespace internal = Eigen::internal;
+  const Packet scale = internal::pset1<Packet>(v);
+  Packet sum = internal::pset1<Packet>(0.0);
+  for (Eigen::Index k = 0; k < K; ++k) {
+    const Packet updated = internal::psub(internal::pload<Packet>(column + k * kPacketSize),
+                                          internal::pmul(scale, w.packet[k]));
+    internal::pstore(column + k * kPacketSize, updated);
+    sum = internal::pmadd(updated, x.packet[k], sum);
+  }
+  return sum;
+}
+
+template <int K>
+void updateThenDots(const double* w, const double* v, double* first, Eigen::Index stride,
+                    Eigen::Index count, const double* x, double s, double* y) {
+  namespace internal = Eigen::internal;
+  Packets<K> w_packets;
+  Packets<K> x_packets;
+  for (Eigen::Index k = 0; k < K; ++k) {
+    w_packets.packet[k] = internal::pload<Packet>(w + k * kPacketSize);
+    x_packets.packet[k] = internal::pload<Packet>(x + k * kPacketSize);
+  }
+  Eigen::Index j = 0;
+  for (; j + kPacketSize <= count; j += kPacketSize) {
+    Packets<kPacketSize> sums;
+    for (int r = 0; r < kPacketSize; ++r) {
+      sums.packet[r] = updateThenDot<K>(first + (j + r) * stride, v[j + r], w_packets, x_packets);
+    }
+    internal::pstoreu(y + j, internal::pmul(internal::pset1<Packet>(s), sumEachPacket(sums)));
+  }
+  for (; j < count; ++j) {
+    y[j] = s * internal::predux(updateThenDot<K>(first + j * stride, v[j], w_packets, x_packets));
+  }
+}
+
 // The sum of packets first…first+count−1 of `terms` as a balanced tree (depth log₂ count),
 // written out at compile time so that the packets stay in registers.
 template <int First, int Count, int K>
@@ -175,6 +215,28 @@ void subtractAlignedOuterProduct(const Eigen::Ref<const Eigen::VectorXd>& w,
     const auto w_shared = shared<P>(w.data(), h);
     for (Eigen::Index j = 0; j < v.size(); ++j) {
       view<P>(first + j * stride, h) -= v(j) * w_shared;
+    }
+  });
+}
+
+void subtractAlignedOuterProductThenMultiply(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                             const Eigen::Ref<const Eigen::VectorXd>& v,
+                                             Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index h,
+                                             const double* x, double s, double* y) {
+  const Eigen::Index count = v.size();
+  if (h == 0 || count == 0) {
+    std::fill(y, y + count, 0.0);
+    return;
+  }
+  const Eigen::Index stride = M.outerStride();
+  withPackets(h, [&](auto packets) {
+    constexpr int P = decltype(packets)::value;
+    if constexpr (P > 0) {
+      constexpr int K = P * kPaddedRows / kPacketSize;
+      updateThenDots<K>(w.data(), v.data(), &M(0, c), stride, count, x, s, y);
+    } else {
+      subtractAlignedOuterProduct(w, v, M, 0, c, h);
+      dots(&M(0, c), stride, count, h, x, s, y);
     }
   });
 }

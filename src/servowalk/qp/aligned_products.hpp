@@ -21,6 +21,14 @@ void subtractAlignedOuterProduct(const Eigen::Ref<const Eigen::VectorXd>& w,
                                  const Eigen::Ref<const Eigen::VectorXd>& v, Eigen::MatrixXd& M,
                                  Eigen::Index r, Eigen::Index c, Eigen::Index h);
 
+// subtractAlignedOuterProduct with r = 0, then y[j] = s·M(0:h, c+j)ᵀ x(0:h) of each column it
+// updated, in the same pass (x pointing at h entries): each column is read once for both, where
+// a product after the update would read it again.
+void subtractAlignedOuterProductThenMultiply(const Eigen::Ref<const Eigen::VectorXd>& w,
+                                             const Eigen::Ref<const Eigen::VectorXd>& v,
+                                             Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index h,
+                                             const double* x, double s, double* y);
+
 // y(j) = s·M(r:r+h, c+j)ᵀ x(0:h) for j < y.size(), x pointing at h entries.
 void multiplyAlignedTranspose(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c,
                               Eigen::Index h, const double* x, double s,

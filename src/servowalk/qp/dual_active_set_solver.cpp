@@ -655,9 +655,18 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
   std::sort(equality_order_.begin(), equality_order_.end(), [&](int a, int b) {
     return std::pair(equality_span_[a].end, a) < std::pair(equality_span_[b].end, b);
   });
-  for (const int i : equality_order_) {
-    const ActiveConstraint c{ConstraintKind::kEquality, Side::kLower, i};
-    setCandidate(problem, c);
+  // Each one entered makes the next the candidate in the same pass (activate).
+  const auto equality = [&](std::size_t k) {
+    return ActiveConstraint{ConstraintKind::kEquality, Side::kLower, equality_order_[k]};
+  };
+  bool is_candidate = false;
+  for (std::size_t k = 0; k < equality_order_.size(); ++k) {
+    const ActiveConstraint c = equality(k);
+    const int i = c.index;
+    if (!is_candidate) {
+      setCandidate(problem, c);
+    }
+    is_candidate = false;
     const double s = residual(problem, c, x);
     if (isDependent()) {
       if (std::abs(s) > options_.primal_tolerance * problem.A.row(i).norm()) {
@@ -673,7 +682,9 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
     factor_.dualDirection(r_.head(q));
     x += t * factor_.primalDirection();
     u_.head(q) -= t * r_.head(q);
-    activate(c, t);
+    is_candidate = k + 1 < equality_order_.size();
+    const ActiveConstraint next = is_candidate ? equality(k + 1) : c;
+    activate(problem, c, t, is_candidate ? &next : nullptr);
     ++result_.iterations;
   }
   return Status::kOptimal;
@@ -690,7 +701,7 @@ Status DualActiveSetSolver::warmStart(const Problem& problem,
     }
     setCandidate(problem, c);
     if (!isDependent()) {
-      activate(c, 0.0);
+      activate(problem, c, 0.0);
     }
   }
   solveOnActiveSet(problem);
@@ -745,13 +756,33 @@ void DualActiveSetSolver::dropNegativeMultipliers(const Problem& problem) {
 
 Status DualActiveSetSolver::iterate(const Problem& problem) {
   ActiveConstraint violated;
-  while (findViolated(problem, violated)) {
-    Status status = Status::kOptimal;
-    if (addConstraint(problem, violated, status) == Step::kStopped) {
-      return status;
-    }
+  Status status = Status::kOptimal;
+  for (Step step = setNextCandidate(problem, violated); step == Step::kNext;) {
+    step = addConstraint(problem, violated, status);
   }
-  return Status::kOptimal;
+  return status;
+}
+
+DualActiveSetSolver::Step DualActiveSetSolver::setNextCandidate(const Problem& problem,
+                                                                ActiveConstraint& constraint) {
+  if (!findViolated(problem, constraint)) {
+    return Step::kNoneLeft;
+  }
+  setCandidate(problem, constraint);
+  return Step::kNext;
+}
+
+DualActiveSetSolver::Step DualActiveSetSolver::enter(const Problem& problem,
+                                                     ActiveConstraint& constraint,
+                                                     double multiplier) {
+  // x has its step: the next constraint is found (with this one closed to the search) before
+  // the factors take this one.
+  setActive(constraint, true);
+  ActiveConstraint next;
+  const bool found = findViolated(problem, next);
+  activate(problem, constraint, multiplier, found ? &next : nullptr);
+  constraint = next;
+  return found ? Step::kNext : Step::kNoneLeft;
 }
 
 Status DualActiveSetSolver::refine(const Problem& problem) {
@@ -842,14 +873,13 @@ ActiveConstraint DualActiveSetSolver::violatedBound(const Problem& problem, int 
 }
 
 DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& problem,
-                                                             const ActiveConstraint& constraint,
+                                                             ActiveConstraint& constraint,
                                                              Status& status) {
   // G&I 1983, §4, step 2: move along (z, −r) until the constraint holds (full step t₂) or an
   // active multiplier reaches zero (partial step t₁, that constraint leaves), then repeat.
   double multiplier = 0.0;
   bool polished = false;
   // A drop rotates J, and d = Jᵀn with it (active_set_factor.hpp): n is multiplied once.
-  setCandidate(problem, constraint);
   for (;;) {
     if (result_.iterations >= options_.max_iterations) {
       status = Status::kIterationLimit;
@@ -878,7 +908,7 @@ DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& prob
       solveOnActiveSet(problem);
       dropNegativeMultipliers(problem);
       if (violation(problem, constraint) <= options_.primal_tolerance) {
-        return Step::kAdded;
+        return setNextCandidate(problem, constraint);
       }
       continue;
     }
@@ -893,32 +923,47 @@ DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& prob
     multiplier += t;
     ++result_.iterations;
     if (t2 <= t1) {
-      activate(constraint, multiplier);
-      return Step::kAdded;
+      return enter(problem, constraint, multiplier);
     }
     deactivate(blocking);
   }
 }
 
-void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c) {
+void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c,
+                                       bool append_first) {
+  const auto set = [&](const auto& row, double sign_of_row, NonzeroSpan span) {
+    if (append_first) {
+      factor_.appendThenSetNormal(row, sign_of_row, span);
+    } else {
+      factor_.setNormal(row, sign_of_row, span);
+    }
+  };
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      factor_.setNormal(problem.A.row(c.index).transpose(), 1.0, equality_span_[c.index]);
+      set(problem.A.row(c.index).transpose(), 1.0, equality_span_[c.index]);
       return;
     case ConstraintKind::kInequality:
-      factor_.setNormal(problem.C.row(c.index).transpose(), sign(c), row_span_[c.index]);
+      set(problem.C.row(c.index).transpose(), sign(c), row_span_[c.index]);
       return;
     case ConstraintKind::kBound:
+      if (append_first) {
+        factor_.append();
+      }
       factor_.setUnitNormal(c.index, sign(c));
       return;
   }
 }
 
-void DualActiveSetSolver::activate(const ActiveConstraint& constraint, double multiplier) {
+void DualActiveSetSolver::activate(const Problem& problem, const ActiveConstraint& constraint,
+                                   double multiplier, const ActiveConstraint* next) {
   u_(factor_.activeCount()) = multiplier;
-  factor_.append();
   active_.push_back(constraint);
   setActive(constraint, true);
+  if (next == nullptr) {
+    factor_.append();
+  } else {
+    setCandidate(problem, *next, true);
+  }
 }
 
 void DualActiveSetSolver::deactivate(int k) {

@@ -47,8 +47,9 @@ class DualActiveSetSolver {
 
  private:
   // How adding one violated constraint ended: it holds now (added, or found to hold after
-  // recomputing x), or the solve stops with a status.
-  enum class Step { kAdded, kStopped };
+  // recomputing x) and the next violated constraint is the candidate, or none is left; or
+  // the solve stops with a status.
+  enum class Step { kNext, kNoneLeft, kStopped };
   // How a change to a warm start left the range-space factors: none was made (the guess is
   // to be checked as it is), kept and updated, or to be factored again (B changed).
   enum class GuessChange { kNone, kFactorKept, kRefactor };
@@ -104,15 +105,28 @@ class DualActiveSetSolver {
   // Row i or bound i on the side that the last findMostViolated() found it outside of.
   [[nodiscard]] ActiveConstraint violatedRow(const Problem& problem, int i) const;
   [[nodiscard]] ActiveConstraint violatedBound(const Problem& problem, int i) const;
-  Step addConstraint(const Problem& problem, const ActiveConstraint& constraint, Status& status);
+  // Adds the candidate `constraint` (setCandidate made it), which then holds; on kNext
+  // `constraint` is the next candidate.
+  Step addConstraint(const Problem& problem, ActiveConstraint& constraint, Status& status);
+  // The next candidate, if some constraint is violated: findViolated, then setCandidate.
+  Step setNextCandidate(const Problem& problem, ActiveConstraint& constraint);
+  // Activates the candidate `constraint`, then as setNextCandidate, the factors taking the
+  // next normal's products in the same pass (appendThenSetNormal).
+  Step enter(const Problem& problem, ActiveConstraint& constraint, double multiplier);
   void solveOnActiveSet(const Problem& problem);
   void fillActiveRightHandSide(const Problem& problem);
   [[nodiscard]] int mostNegativeMultiplier(const Problem& problem) const;
   void dropNegativeMultipliers(const Problem& problem);
   const Result& finish(const Problem& problem, Status status);
 
-  void setCandidate(const Problem& problem, const ActiveConstraint& constraint);
-  void activate(const ActiveConstraint& constraint, double multiplier);
+  // Makes the constraint's normal the candidate; with `append_first`, after the present
+  // candidate is appended, in the same pass over J (appendThenSetNormal).
+  void setCandidate(const Problem& problem, const ActiveConstraint& constraint,
+                    bool append_first = false);
+  // Appends the candidate `constraint` with its multiplier; with `next`, makes that the
+  // candidate, its normal's products taken in the same pass over J (appendThenSetNormal).
+  void activate(const Problem& problem, const ActiveConstraint& constraint, double multiplier,
+                const ActiveConstraint* next = nullptr);
   void deactivate(int k);
   [[nodiscard]] bool isUsable(const Problem& problem, const ActiveConstraint& constraint) const;
   // Distance by which x violates the constraint's hyperplane, ≤ 0 when it holds.
