@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -219,18 +218,16 @@ TEST(RowBlocksTest, SingleProductIsWithinTheRoundingBoundOfTheDoubleOne) {
       const RowMajorMatrix M = spannedRows(rng, rows, cols);
       std::vector<NonzeroSpan> spans(rows);
       const RowBlocks blocks = blocksOf(M, spans);
-      SingleRowMajorMatrix F = SingleRowMajorMatrix::Zero(rows, singlePaddedSize(cols));
+      SingleRowMajorMatrix F = SingleRowMajorMatrix::Zero(rows, cols);
       blocks.round(M, F);
-      Eigen::VectorXf x = Eigen::VectorXf::Zero(F.cols());
       const Eigen::VectorXd x_double = testing::gaussian(rng, cols, 1);
-      x.head(cols) = x_double.cast<float>();
+      const Eigen::VectorXf x = x_double.cast<float>();
       Eigen::VectorXf y = Eigen::VectorXf::Constant(rows, 1e30F);
       blocks.multiply(F, x, y);
       const double k = static_cast<double>(F.cols());
       const double gamma = (k + 2.0) * kUnitRoundoff / (1.0 - (k + 2.0) * kUnitRoundoff);
       for (int i = 0; i < rows; ++i) {
-        const NonzeroSpan s = singleSpan(spans[i]);
-        for (int j = s.begin; j < std::min(s.end, cols); ++j) {
+        for (int j = spans[i].begin; j < spans[i].end; ++j) {
           ASSERT_EQ(F(i, j), static_cast<float>(M(i, j))) << cols << " " << rows << " " << i;
         }
         const double underflow =

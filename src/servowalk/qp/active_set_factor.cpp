@@ -100,7 +100,7 @@ void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) {
 }
 
 void ActiveSetFactor::append() {
-  appendReflecting(nullptr);
+  appendReflecting(std::nullopt);
 }
 
 void ActiveSetFactor::appendThenSetNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
@@ -108,7 +108,7 @@ void ActiveSetFactor::appendThenSetNormal(const Eigen::Ref<const Eigen::VectorXd
   const int copied = std::min(span.end, n_) - span.begin;
   next_.setZero();
   next_.segment(span.begin, copied) = row.segment(span.begin, copied);
-  const Updated updated = appendReflecting(&sign);
+  const Updated updated = appendReflecting(sign);
   // The columns the reflection left, before and after those it changed.
   const auto multiply = [&](int begin, int end) {
     multiplyAlignedTranspose(J_, span.begin, begin, span.end - span.begin, &next_(span.begin), sign,
@@ -119,7 +119,7 @@ void ActiveSetFactor::appendThenSetNormal(const Eigen::Ref<const Eigen::VectorXd
   d_.swap(next_d_);
 }
 
-ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(const double* sign) {
+ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(std::optional<double> next_sign) {
   // A reflection P with P d₂ = β e₁ turns J₂ into J₂ P, so that Jᵀ n = [d₁; β; 0]
   // (G&I 1983, §4, adding a constraint; a Householder form of their Givens sweep).
   // With v = (d₂ − β e₁)/(d₂(0) − β), J₂ v = (z − β J₂ e₁)/(d₂(0) − β) reuses z = J₂ d₂, so
@@ -140,11 +140,11 @@ ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(const double* sign) {
     const int rows = paddedSize(z_bottom_);
     w_.head(rows) = (tau / (d2_head - beta)) * (z_.head(rows) - beta * J2.col(0).head(rows));
     const auto v = d2.head(z_columns_ - q_);
-    if (sign == nullptr) {
+    if (!next_sign) {
       subtractAlignedOuterProduct(w_, v, J_, 0, q_, rows);
     } else {
       // The changed columns are zero from row `rows` on, as next_ is outside its span.
-      subtractAlignedOuterProductThenMultiply(w_, v, J_, q_, rows, next_.data(), *sign,
+      subtractAlignedOuterProductThenMultiply(w_, v, J_, q_, rows, next_.data(), *next_sign,
                                               &next_d_(q_));
       updated.end = z_columns_;
     }

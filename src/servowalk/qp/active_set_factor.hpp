@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "servowalk/qp/nonzero_span.hpp"
@@ -63,13 +64,13 @@ class ActiveSetFactor {
   const Eigen::VectorXd& padded(const Eigen::Ref<const Eigen::VectorXd>& v);
   // r_ = R⁻¹d₁ of the candidate, unless it is formed already.
   void formDualDirection();
-  // append(), and with `next` the products d of next_ (times sign) with the columns that the
+  // append(), and with `next_sign` the products d of next_sign·next_ with the columns that the
   // reflection changes, into next_d_: the columns [q, end) as it returns.
   struct Updated {
     int begin = 0;
     int end = 0;
   };
-  Updated appendReflecting(const double* sign);
+  Updated appendReflecting(std::optional<double> next_sign);
 
   Eigen::MatrixXd J_;  // p×n (p = n padded), L⁻ᵀ Q in its top n rows
   Eigen::MatrixXd R_;  // p×n storage of R, its top-left q×q upper triangle in use

@@ -67,23 +67,6 @@ void withPackets(Eigen::Index h, Kernel&& kernel) {
 // 10); BM_RowDots/118/40 in bench/qp/kernel_bench.cpp is the 5-packet case.
 constexpr int kMaxGroupedPackets = 8;
 
-// y[j] = s·a_jᵀx for the kPacketSize vectors a_j = A + j·stride, x being K packets.
-template <int K>
-void dotsOfGroup(const double* A, Eigen::Index stride, const Packets<K>& x, double s, double* y) {
-  namespace internal = Eigen::internal;
-  Packets<kPacketSize> sums;
-  for (int r = 0; r < kPacketSize; ++r) {
-    sums.packet[r] = internal::pmul(internal::pload<Packet>(A + r * stride), x.packet[0]);
-  }
-  for (Eigen::Index k = 1; k < K; ++k) {
-    for (int r = 0; r < kPacketSize; ++r) {
-      sums.packet[r] = internal::pmadd(internal::pload<Packet>(A + r * stride + k * kPacketSize),
-                                       x.packet[k], sums.packet[r]);
-    }
-  }
-  internal::pstoreu(y, internal::pmul(internal::pset1<Packet>(s), sumEachPacket(sums)));
-}
-
 // y[j] = s·a_jᵀx for the vectors a_j = A + j·stride, j < count.
 void dots(const double* A, Eigen::Index stride, Eigen::Index count, Eigen::Index h, const double* x,
           double s, double* y) {
@@ -97,7 +80,9 @@ void dots(const double* A, Eigen::Index stride, Eigen::Index count, Eigen::Index
         x_packets.packet[k] = Eigen::internal::pload<Packet>(x + k * kPacketSize);
       }
       for (; j + kPacketSize <= count; j += kPacketSize) {
-        dotsOfGroup<K>(A + j * stride, stride, x_packets, s, y + j);
+        Eigen::internal::pstoreu(
+            y + j, Eigen::internal::pmul(Eigen::internal::pset1<Packet>(s),
+                                         dotsOfGroup(A + j * stride, stride, x_packets)));
       }
     }
     const auto x_shared = shared<P>(x, h);

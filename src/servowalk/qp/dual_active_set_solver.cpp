@@ -161,8 +161,8 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   C_padded_.setZero(m, paddedSize(n));
   x_padded_.setZero(paddedSize(n));
   has_padded_C_ = paddedSize(n) != n;
-  C_single_.setZero(m, singlePaddedSize(n));
-  x_single_.setZero(singlePaddedSize(n));
+  C_single_.setZero(m, paddedSize(n));
+  x_single_.setZero(paddedSize(n));
   Cx_single_.setZero(m);
   z_.setZero(n);
   x_fixed_.setZero(n);
@@ -775,12 +775,12 @@ DualActiveSetSolver::Step DualActiveSetSolver::setNextCandidate(const Problem& p
 DualActiveSetSolver::Step DualActiveSetSolver::enter(const Problem& problem,
                                                      ActiveConstraint& constraint,
                                                      double multiplier) {
-  // x has its step: the next constraint is found (with this one closed to the search) before
-  // the factors take this one.
-  setActive(constraint, true);
+  // x has its step: the next constraint is found (with this one closed to the search, by
+  // enlist) before the factors take this one.
+  enlist(constraint, multiplier);
   ActiveConstraint next;
   const bool found = findViolated(problem, next);
-  activate(problem, constraint, multiplier, found ? &next : nullptr);
+  appendCandidate(problem, found ? &next : nullptr);
   constraint = next;
   return found ? Step::kNext : Step::kNoneLeft;
 }
@@ -956,9 +956,17 @@ void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConst
 
 void DualActiveSetSolver::activate(const Problem& problem, const ActiveConstraint& constraint,
                                    double multiplier, const ActiveConstraint* next) {
+  enlist(constraint, multiplier);
+  appendCandidate(problem, next);
+}
+
+void DualActiveSetSolver::enlist(const ActiveConstraint& constraint, double multiplier) {
   u_(factor_.activeCount()) = multiplier;
   active_.push_back(constraint);
   setActive(constraint, true);
+}
+
+void DualActiveSetSolver::appendCandidate(const Problem& problem, const ActiveConstraint* next) {
   if (next == nullptr) {
     factor_.append();
   } else {

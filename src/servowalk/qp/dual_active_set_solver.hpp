@@ -127,6 +127,10 @@ class DualActiveSetSolver {
   // candidate, its normal's products taken in the same pass over J (appendThenSetNormal).
   void activate(const Problem& problem, const ActiveConstraint& constraint, double multiplier,
                 const ActiveConstraint* next = nullptr);
+  // activate's two halves: the constraint and its multiplier in the active set (closed to the
+  // search), then the factors' append, with `next` made the candidate in the same pass.
+  void enlist(const ActiveConstraint& constraint, double multiplier);
+  void appendCandidate(const Problem& problem, const ActiveConstraint* next);
   void deactivate(int k);
   [[nodiscard]] bool isUsable(const Problem& problem, const ActiveConstraint& constraint) const;
   // Distance by which x violates the constraint's hyperplane, ≤ 0 when it holds.

@@ -25,7 +25,7 @@ class RowBlocks {
   // kPaddedRows, so that its rows start on packet boundaries (aligned_products.hpp).
   void multiply(const RowMajorMatrix& M, const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
   // F = M rounded to single precision on every block's span (roundRows), for M as above and
-  // F of M's rows and singlePaddedSize(M.cols()) columns, zero from M.cols() on.
+  // F of M's shape.
   void round(const RowMajorMatrix& M, SingleRowMajorMatrix& F) const;
   // y = F x summed in single precision, for F from round() and x of F's column count.
   void multiply(const SingleRowMajorMatrix& F, const Eigen::VectorXf& x, Eigen::VectorXf& y) const;

@@ -7,6 +7,8 @@ namespace servowalk::qp {
 // Eigen's widest packet of doubles, through its internal packet interface (the one its own
 // kernels use), and blocks of such packets: the qp layer's register kernels are written on
 // them (aligned_products.cpp, row_scan.cpp, triangular_solve.cpp, single_precision_rows.cpp).
+// kSinglePacketSize divides kPaddedRows (the packets have at most Packet's lanes), so that the
+// rows' spans (padding.hpp) come in whole packets of either.
 using Packet = Eigen::internal::packet_traits<double>::type;
 inline constexpr int kPacketSize = Eigen::internal::packet_traits<double>::size;
 // A packet of floats with Packet's lanes where there is one (half its bytes: 8 floats with
@@ -35,6 +37,27 @@ P sumEachPacket(Eigen::internal::PacketBlock<P, Eigen::internal::unpacket_traits
     total = Eigen::internal::padd(total, sums.packet[r]);
   }
   return total;
+}
+
+// The packet whose lane r is a_rᵀx for the rows a_r = A + r·stride (one per lane), x being K
+// packets: each dot accumulated in one packet, the group's sums reduced together
+// (sumEachPacket). A and x start on packet boundaries, as do the rows.
+template <typename P, int K>
+P dotsOfGroup(const typename Eigen::internal::unpacket_traits<P>::type* A, Eigen::Index stride,
+              const Eigen::internal::PacketBlock<P, K>& x) {
+  namespace internal = Eigen::internal;
+  constexpr int kLanes = internal::unpacket_traits<P>::size;
+  internal::PacketBlock<P, kLanes> sums;
+  for (int r = 0; r < kLanes; ++r) {
+    sums.packet[r] = internal::pmul(internal::pload<P>(A + r * stride), x.packet[0]);
+  }
+  for (Eigen::Index k = 1; k < K; ++k) {
+    for (int r = 0; r < kLanes; ++r) {
+      sums.packet[r] = internal::pmadd(internal::pload<P>(A + r * stride + k * kLanes), x.packet[k],
+                                       sums.packet[r]);
+    }
+  }
+  return sumEachPacket(sums);
 }
 
 }  // namespace servowalk::qp
