@@ -25,6 +25,13 @@ Eigen::MatrixXd randomPositiveDefinite(int n) {
   return H;
 }
 
+// H in the padded storage that choleskyInPlace factors in, zero past row n.
+Eigen::MatrixXd padded(const Eigen::MatrixXd& H) {
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(paddedSize(static_cast<int>(H.rows())), H.cols());
+  L.topRows(H.rows()) = H;
+  return L;
+}
+
 void BM_CholeskyEigenLlt(benchmark::State& state) {
   const Eigen::MatrixXd H = randomPositiveDefinite(static_cast<int>(state.range(0)));
   Eigen::MatrixXd L = H;
@@ -36,11 +43,11 @@ void BM_CholeskyEigenLlt(benchmark::State& state) {
 }
 
 void BM_CholeskyInPlace(benchmark::State& state) {
-  const Eigen::MatrixXd H = randomPositiveDefinite(static_cast<int>(state.range(0)));
+  const Eigen::MatrixXd H = padded(randomPositiveDefinite(static_cast<int>(state.range(0))));
   Eigen::MatrixXd L = H;
   for (auto _ : state) {
     L = H;
-    benchmark::DoNotOptimize(choleskyInPlace(L));
+    benchmark::DoNotOptimize(choleskyInPlace(L, H.cols()));
   }
 }
 
@@ -72,9 +79,9 @@ void invertRecursively(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Ei
 }
 
 Eigen::MatrixXd factorOf(int n) {
-  Eigen::MatrixXd L = randomPositiveDefinite(n);
-  benchmark::DoNotOptimize(choleskyInPlace(L));
-  return L;
+  Eigen::MatrixXd L = padded(randomPositiveDefinite(n));
+  benchmark::DoNotOptimize(choleskyInPlace(L, n));
+  return L.topRows(n);
 }
 
 void BM_InverseRecursive(benchmark::State& state) {
@@ -110,10 +117,10 @@ struct TriangularSolveCase {
 TriangularSolveCase triangularSolveCase(const benchmark::State& state) {
   constexpr int n = 70;
   const auto dense = static_cast<int>(state.range(0));
-  Eigen::MatrixXd H = Eigen::MatrixXd::Identity(n, n);
+  Eigen::MatrixXd H = padded(Eigen::MatrixXd::Identity(n, n));
   H.topLeftCorner(dense, dense) = randomPositiveDefinite(dense);
-  const Eigen::Index k = choleskyInPlace(H);
-  return {H, k, Eigen::MatrixXd::Random(n, state.range(1))};
+  const Eigen::Index k = choleskyInPlace(H, n);
+  return {H.topRows(n), k, Eigen::MatrixXd::Random(n, state.range(1))};
 }
 
 void BM_TriangularSolveEigen(benchmark::State& state) {

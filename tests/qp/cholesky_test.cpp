@@ -26,18 +26,25 @@ Eigen::MatrixXd structuredSpd(std::mt19937& rng, int n, int dense) {
   return H;
 }
 
+// H in the padded storage that choleskyInPlace factors in (padding.hpp), zero past row n.
+Eigen::MatrixXd padded(const Eigen::MatrixXd& H) {
+  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(paddedSize(static_cast<int>(H.rows())), H.cols());
+  L.topRows(H.rows()) = H;
+  return L;
+}
+
 TEST(CholeskyTest, FindsTheDiagonalTailAndFactorsLikeEigensLlt) {
   std::mt19937 rng(3);
   for (const auto& [n, dense] : std::vector<std::pair<int, int>>{
            {1, 1}, {1, 0}, {5, 0}, {5, 5}, {70, 38}, {72, 40}, {36, 36}, {150, 100}}) {
     const Eigen::MatrixXd H = structuredSpd(rng, n, dense);
-    Eigen::MatrixXd L = H;
+    Eigen::MatrixXd L = padded(H);
     // A dense block's last row may itself be decoupled (dense 1 is then 0).
     const Eigen::Index expected = denseLeadingSize(H);
     EXPECT_LE(expected, dense);
     EXPECT_GE(expected, dense - 1);
-    ASSERT_EQ(choleskyInPlace(L), expected) << n << " " << dense;
-    const Eigen::MatrixXd L_lower = L.triangularView<Eigen::Lower>();
+    ASSERT_EQ(choleskyInPlace(L, n), expected) << n << " " << dense;
+    const Eigen::MatrixXd L_lower = L.topRows(n).triangularView<Eigen::Lower>();
     EXPECT_LT((L_lower * L_lower.transpose() - H).norm(), 1e-10 * H.norm()) << n << " " << dense;
     const Eigen::MatrixXd L_eigen = Eigen::LLT<Eigen::MatrixXd>(H).matrixL();
     EXPECT_LT((L_lower - L_eigen).norm(), 1e-10 * L_eigen.norm()) << n << " " << dense;
@@ -80,9 +87,9 @@ TEST(CholeskyTest, FactorsLikeEigensLltOnEverySizeUpTo150) {
   for (int n = 1; n <= 150; ++n) {
     const int dense = std::uniform_int_distribution<int>(0, n)(rng);
     const Eigen::MatrixXd H = structuredSpd(rng, n, dense);
-    Eigen::MatrixXd L = H;
-    ASSERT_GE(choleskyInPlace(L), 0) << n << " " << dense;
-    const Eigen::MatrixXd L_lower = L.triangularView<Eigen::Lower>();
+    Eigen::MatrixXd L = padded(H);
+    ASSERT_GE(choleskyInPlace(L, n), 0) << n << " " << dense;
+    const Eigen::MatrixXd L_lower = L.topRows(n).triangularView<Eigen::Lower>();
     const Eigen::MatrixXd L_eigen = Eigen::LLT<Eigen::MatrixXd>(H).matrixL();
     EXPECT_LT((L_lower - L_eigen).norm(), 1e-10 * L_eigen.norm()) << n << " " << dense;
     EXPECT_LT((L_lower * L_lower.transpose() - H).norm(), 1e-12 * H.norm()) << n << " " << dense;
@@ -91,15 +98,55 @@ TEST(CholeskyTest, FactorsLikeEigensLltOnEverySizeUpTo150) {
 
 TEST(CholeskyTest, ReportsANonPositiveDefiniteBlockOrTail) {
   std::mt19937 rng(4);
-  Eigen::MatrixXd tail_zero = structuredSpd(rng, 10, 6);
+  Eigen::MatrixXd tail_zero = padded(structuredSpd(rng, 10, 6));
   tail_zero(8, 8) = 0.0;
-  EXPECT_EQ(choleskyInPlace(tail_zero), -1);
-  Eigen::MatrixXd tail_negative = structuredSpd(rng, 10, 6);
+  EXPECT_EQ(choleskyInPlace(tail_zero, 10), -1);
+  Eigen::MatrixXd tail_negative = padded(structuredSpd(rng, 10, 6));
   tail_negative(9, 9) = -1.0;
-  EXPECT_EQ(choleskyInPlace(tail_negative), -1);
-  Eigen::MatrixXd block_indefinite = structuredSpd(rng, 10, 6);
+  EXPECT_EQ(choleskyInPlace(tail_negative, 10), -1);
+  Eigen::MatrixXd block_indefinite = padded(structuredSpd(rng, 10, 6));
   block_indefinite(2, 2) = -5.0;
-  EXPECT_EQ(choleskyInPlace(block_indefinite), -1);
+  EXPECT_EQ(choleskyInPlace(block_indefinite, 10), -1);
+}
+
+// A NaN pivot is not positive, in the dense block and in the tail alike.
+TEST(CholeskyTest, ReportsANanPivot) {
+  std::mt19937 rng(9);
+  for (const int i : {0, 5, 12, 19}) {
+    Eigen::MatrixXd L = padded(structuredSpd(rng, 20, 16));
+    L(i, i) = std::nan("");
+    EXPECT_EQ(choleskyInPlace(L, 20), -1) << i;
+  }
+}
+
+// The panels work on whole packets of rows: on every size 1…40 and every dense block, with
+// storage one packet deeper than padded and 7 everywhere outside H's lower triangle, only the
+// factor is written, and the dense block's padding rows past n (scratch); the rest keeps its 7s.
+TEST(CholeskyTest, WritesOnlyTheFactorAndTheDenseBlocksPaddingRows) {
+  std::mt19937 rng(10);
+  for (int n = 1; n <= 40; ++n) {
+    for (int dense = 0; dense <= n; ++dense) {
+      const Eigen::MatrixXd H = structuredSpd(rng, n, dense);
+      Eigen::MatrixXd L = Eigen::MatrixXd::Constant(paddedSize(n) + kPaddedRows, n, 7.0);
+      L.topRows(n).triangularView<Eigen::Lower>() = H;
+      const Eigen::MatrixXd before = L;
+      const Eigen::Index k = choleskyInPlace(L, n);
+      ASSERT_GE(k, 0) << n << " " << dense;
+      const Eigen::Index scratch_end = paddedSize(static_cast<int>(k));
+      for (Eigen::Index j = 0; j < n; ++j) {
+        for (Eigen::Index i = 0; i < L.rows(); ++i) {
+          const bool scratch = j < k && i >= n && i < scratch_end;
+          if (!scratch && (i < j || i >= n)) {
+            EXPECT_EQ(L(i, j), before(i, j)) << n << " " << dense << " " << i << " " << j;
+          }
+        }
+      }
+      const Eigen::MatrixXd L_lower = L.topRows(n).triangularView<Eigen::Lower>();
+      EXPECT_LT((L_lower * L_lower.transpose() - H).norm(), 1e-12 * H.norm()) << n << " " << dense;
+      // The zeros left of the tail's diagonal stay zero.
+      EXPECT_TRUE(L.block(k, 0, n - k, k).isZero(0.0)) << n << " " << dense;
+    }
+  }
 }
 
 // L⁻¹X by blocks of 8 rows on every size 1…150 with a random dense block (whole and partial
@@ -109,8 +156,8 @@ TEST(CholeskyTest, SolveMatchesEigensTriangularSolveOnEverySizeUpTo150) {
   std::normal_distribution<double> normal;
   for (int n = 1; n <= 150; ++n) {
     const int dense = std::uniform_int_distribution<int>(0, n)(rng);
-    Eigen::MatrixXd L = structuredSpd(rng, n, dense);
-    const Eigen::Index k = choleskyInPlace(L);
+    Eigen::MatrixXd L = padded(structuredSpd(rng, n, dense));
+    const Eigen::Index k = choleskyInPlace(L, n);
     ASSERT_GE(k, 0);
     const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 44, [&] { return normal(rng); });
     // Padded columns, and more of them than the q solved, which must be left as they are.
@@ -118,8 +165,8 @@ TEST(CholeskyTest, SolveMatchesEigensTriangularSolveOnEverySizeUpTo150) {
     X.topLeftCorner(n, 44) = B;
     X.rightCols(6).setConstant(7.0);
     Eigen::MatrixXd panel(paddedSize(n), kPaddedRows);
-    solveLowerInPlace(L, k, X, 44, panel);
-    const Eigen::MatrixXd expected = L.triangularView<Eigen::Lower>().solve(B);
+    solveLowerInPlace(L.topRows(n), k, X, 44, panel);
+    const Eigen::MatrixXd expected = L.topRows(n).triangularView<Eigen::Lower>().solve(B);
     EXPECT_LT((X.topLeftCorner(n, 44) - expected).norm(), 1e-10 * expected.norm())
         << n << " " << dense;
     EXPECT_TRUE(X.bottomLeftCorner(paddedSize(n) - n, 44).isZero(0.0)) << n << " " << dense;
@@ -134,19 +181,19 @@ TEST(CholeskyTest, VectorSolvesMatchEigensOnEverySizeUpTo150) {
   std::normal_distribution<double> normal;
   for (int n = 1; n <= 150; ++n) {
     const int dense = std::uniform_int_distribution<int>(0, n)(rng);
-    Eigen::MatrixXd L = structuredSpd(rng, n, dense);
-    const Eigen::Index k = choleskyInPlace(L);
+    Eigen::MatrixXd L = padded(structuredSpd(rng, n, dense));
+    const Eigen::Index k = choleskyInPlace(L, n);
     ASSERT_GE(k, 0);
     const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });
     const Eigen::VectorXd inverse_diagonal = L.diagonal().cwiseInverse();
     Eigen::VectorXd x = b;
-    solveLowerVectorInPlace(L, k, inverse_diagonal, false, x);
-    const Eigen::VectorXd expected = L.triangularView<Eigen::Lower>().solve(b);
+    solveLowerVectorInPlace(L.topRows(n), k, inverse_diagonal, false, x);
+    const Eigen::VectorXd expected = L.topRows(n).triangularView<Eigen::Lower>().solve(b);
     EXPECT_LT((x - expected).norm(), 1e-10 * expected.norm()) << n << " " << dense;
     x = b;
-    solveLowerVectorInPlace(L, k, inverse_diagonal, true, x);
+    solveLowerVectorInPlace(L.topRows(n), k, inverse_diagonal, true, x);
     const Eigen::VectorXd expected_transposed =
-        L.triangularView<Eigen::Lower>().transpose().solve(b);
+        L.topRows(n).triangularView<Eigen::Lower>().transpose().solve(b);
     EXPECT_LT((x - expected_transposed).norm(), 1e-10 * expected_transposed.norm())
         << n << " " << dense;
   }

@@ -5,27 +5,199 @@
 #include <cmath>
 
 #include "servowalk/qp/padding.hpp"
+#include "servowalk/qp/simd_packet.hpp"
 #include "servowalk/qp/triangular_solve.hpp"
 
 namespace servowalk::qp {
 namespace {
 
-// A = L Lᵀ in place on the lower triangle, left-looking (Golub & Van Loan 2013, §4.2, the
-// gaxpy Cholesky): column j is A(j:n, j) − L(j:n, 0:j) L(j, 0:j)ᵀ, one matrix-vector product,
-// scaled by the reciprocal of its first entry's square root. At n ≤ 70 it is about twice as
-// fast as Eigen's blocked LLT. False if a pivot is not positive (or NaN).
-bool factorDenseInPlace(Eigen::Ref<Eigen::MatrixXd> A) {
-  const Eigen::Index n = A.rows();
-  for (Eigen::Index j = 0; j < n; ++j) {
-    auto column = A.col(j).tail(n - j);
-    if (j > 0) {
-      column.noalias() -= A.block(j, 0, n - j, j) * A.row(j).head(j).transpose();
+namespace internal = Eigen::internal;
+
+// The blocked factorisation's panels are kPaddedRows columns wide; its rows go by packets.
+constexpr int kPanel = kPaddedRows;
+constexpr int kDiagonalPackets = kPanel / kPacketSize;
+
+// Packets x[i].packet[c] of rows r + i·kPacketSize of the panel's columns k + c, c < B.
+template <int R, int B>
+using PanelRows = std::array<Packets<B>, R>;
+
+template <int R, int B>
+PanelRows<R, B> loadPanelRows(const double* A, Eigen::Index stride, Eigen::Index k,
+                              Eigen::Index r) {
+  PanelRows<R, B> x;
+  for (int c = 0; c < B; ++c) {
+    for (Eigen::Index i = 0; i < R; ++i) {
+      x[i].packet[c] = internal::pload<Packet>(A + (k + c) * stride + r + i * kPacketSize);
     }
-    const double pivot = column(0);
+  }
+  return x;
+}
+
+// x ← x − L(r:, 0:k) L(k:k+B, 0:k)ᵀ on those rows: the panel's update by the columns left of
+// it, summed apart and subtracted once (each product a multiply-add with its factor broadcast
+// from memory).
+template <int R, int B>
+void subtractLeftColumns(const double* A, Eigen::Index stride, Eigen::Index k, Eigen::Index r,
+                         PanelRows<R, B>& x) {
+  if (k == 0) {
+    return;
+  }
+  PanelRows<R, B> sum;
+  for (auto& row : sum) {
+    for (Packet& p : row.packet) {
+      p = internal::pset1<Packet>(0.0);
+    }
+  }
+  for (Eigen::Index m = 0; m < k; ++m) {
+    const double* column = A + m * stride;
+    Packets<R> left;
+    for (Eigen::Index i = 0; i < R; ++i) {
+      left.packet[i] = internal::pload<Packet>(column + r + i * kPacketSize);
+    }
+    for (int c = 0; c < B; ++c) {
+      const Packet factor = internal::pset1<Packet>(column[k + c]);
+      for (Eigen::Index i = 0; i < R; ++i) {
+        sum[i].packet[c] = internal::pmadd(left.packet[i], factor, sum[i].packet[c]);
+      }
+    }
+  }
+  for (int c = 0; c < B; ++c) {
+    for (Eigen::Index i = 0; i < R; ++i) {
+      x[i].packet[c] = internal::psub(x[i].packet[c], sum[i].packet[c]);
+    }
+  }
+}
+
+// The factor L_D = L̃ S of a panel's diagonal block: L̃ D L̃ᵀ (Golub & Van Loan 2013, §4.1.2),
+// whose chain of pivots holds no square root, and S = D^½.
+struct DiagonalFactor {
+  std::array<std::array<double, kPanel>, kPanel> minus_unit;  // [c][i] = −L̃(i, c), i > c
+  std::array<double, kPanel> root;                            // S
+  std::array<double, kPanel> inverse_root;                    // S⁻¹
+};
+
+// The updated diagonal block (block[c][i] = A(k + i, k + c), read for i ≥ c) → its factor,
+// written to A's lower triangle; false if a pivot is not positive (or NaN).
+template <int B>
+bool factorDiagonalBlock(std::array<std::array<double, kPanel>, B>& block, double* A,
+                         Eigen::Index stride, Eigen::Index k, DiagonalFactor& f) {
+  // Unrolled whole, so that the block stays in registers.
+#pragma GCC unroll 8
+  for (int c = 0; c < B; ++c) {
+    const double pivot = block[c][c];
     if (!(pivot > 0.0)) {
       return false;
     }
-    column *= 1.0 / std::sqrt(pivot);
+    const double inverse = 1.0 / pivot;
+    std::array<double, B> a{};
+#pragma GCC unroll 8
+    for (int j = c + 1; j < B; ++j) {
+      a[j] = block[c][j];
+      block[c][j] = a[j] * inverse;
+    }
+#pragma GCC unroll 8
+    for (int j = c + 1; j < B; ++j) {
+#pragma GCC unroll 8
+      for (int i = j; i < B; ++i) {
+        block[j][i] -= block[c][i] * a[j];
+      }
+    }
+    f.root[c] = std::sqrt(pivot);
+  }
+  for (int c = 0; c < B; ++c) {
+    f.inverse_root[c] = 1.0 / f.root[c];
+    double* column = A + (k + c) * stride + k;
+    column[c] = f.root[c];
+    for (int i = c + 1; i < B; ++i) {
+      f.minus_unit[c][i] = -block[c][i];
+      column[i] = block[c][i] * f.root[c];
+    }
+  }
+  return true;
+}
+
+// The panel's rows r… (R packets) below its diagonal block: updated, then X ← X L_D⁻ᵀ, i.e.
+// Y L̃ᵀ = X by columns and X = Y S⁻¹, in registers.
+template <int R, int B>
+void solvePanelRows(double* A, Eigen::Index stride, Eigen::Index k, Eigen::Index r,
+                    const DiagonalFactor& f) {
+  PanelRows<R, B> x = loadPanelRows<R, B>(A, stride, k, r);
+  subtractLeftColumns<R, B>(A, stride, k, r, x);
+#pragma GCC unroll 8
+  for (int c = 1; c < B; ++c) {
+#pragma GCC unroll 8
+    for (int m = 0; m < c; ++m) {
+      const Packet factor = internal::pset1<Packet>(f.minus_unit[m][c]);
+      for (Eigen::Index i = 0; i < R; ++i) {
+        x[i].packet[c] = internal::pmadd(x[i].packet[m], factor, x[i].packet[c]);
+      }
+    }
+  }
+  for (int c = 0; c < B; ++c) {
+    const Packet scale = internal::pset1<Packet>(f.inverse_root[c]);
+    for (Eigen::Index i = 0; i < R; ++i) {
+      internal::pstore(A + (k + c) * stride + r + i * kPacketSize,
+                       internal::pmul(x[i].packet[c], scale));
+    }
+  }
+}
+
+// Columns k…k+B−1 of the factor (right-looking within the panel, left-looking across panels:
+// Golub & Van Loan 2013, §4.2.9), rows up to `end` (a multiple of kPaddedRows).
+template <int B>
+bool factorPanel(double* A, Eigen::Index stride, Eigen::Index k, Eigen::Index end) {
+  alignas(EIGEN_MAX_ALIGN_BYTES) std::array<std::array<double, kPanel>, B> block;
+  {
+    PanelRows<kDiagonalPackets, B> x = loadPanelRows<kDiagonalPackets, B>(A, stride, k, k);
+    subtractLeftColumns<kDiagonalPackets, B>(A, stride, k, k, x);
+    for (int c = 0; c < B; ++c) {
+      for (Eigen::Index i = 0; i < kDiagonalPackets; ++i) {
+        internal::pstore(&block[c][i * kPacketSize], x[i].packet[c]);
+      }
+    }
+  }
+  DiagonalFactor f;
+  if (!factorDiagonalBlock<B>(block, A, stride, k, f)) {
+    return false;
+  }
+  constexpr Eigen::Index kPacketRows = kPacketSize;
+  Eigen::Index r = k + kPanel;
+  for (; r + 3 * kPacketRows <= end; r += 3 * kPacketRows) {  // three packets of rows at a time
+    solvePanelRows<3, B>(A, stride, k, r, f);
+  }
+  if (r + 2 * kPacketRows <= end) {
+    solvePanelRows<2, B>(A, stride, k, r, f);
+    r += 2 * kPacketRows;
+  }
+  for (; r < end; r += kPacketRows) {
+    solvePanelRows<1, B>(A, stride, k, r, f);
+  }
+  return true;
+}
+
+template <int B>
+bool factorPanelOfWidth(int width, double* A, Eigen::Index stride, Eigen::Index k,
+                        Eigen::Index end) {
+  if constexpr (B > 1) {
+    if (width < B) {
+      return factorPanelOfWidth<B - 1>(width, A, stride, k, end);
+    }
+  }
+  return factorPanel<B>(A, stride, k, end);
+}
+
+// A = L Lᵀ in place on the lower triangle of L's leading dense×dense block, by panels of
+// kPanel columns on whole packets of rows (L's storage is padded: padding.hpp). At a block of
+// 38 (bench/qp/kernel_bench.cpp, 3 rounds): 0.97 µs, against 1.61 for the left-looking gaxpy
+// Cholesky it replaced and 3.44 for Eigen's blocked LLT. False if a pivot is not positive (or
+// NaN).
+bool factorDenseInPlace(Eigen::MatrixXd& L, Eigen::Index dense) {
+  const auto end = static_cast<Eigen::Index>(paddedSize(static_cast<int>(dense)));
+  for (Eigen::Index k = 0; k < dense; k += kPanel) {
+    const auto width = static_cast<int>(std::min<Eigen::Index>(kPanel, dense - k));
+    if (!factorPanelOfWidth<kPanel>(width, L.data(), L.outerStride(), k, end)) {
+      return false;
+    }
   }
   return true;
 }
@@ -87,14 +259,13 @@ void solveBlockRows(const Square& inverse, const Eigen::MatrixXd& panel, Eigen::
 }
 
 // choleskyInPlace on a leading block of the given size.
-bool factorWithDiagonalTail(Eigen::Ref<Eigen::MatrixXd>& H, Eigen::Index dense) {
-  const Eigen::Index n = H.rows();
-  auto tail = H.diagonal().tail(n - dense);
+bool factorWithDiagonalTail(Eigen::MatrixXd& L, Eigen::Index n, Eigen::Index dense) {
+  auto tail = L.diagonal().segment(dense, n - dense);
   if (!(tail.array() > 0.0).all()) {
     return false;
   }
   tail = tail.cwiseSqrt();
-  return factorDenseInPlace(H.topLeftCorner(dense, dense));
+  return factorDenseInPlace(L, dense);
 }
 
 // Whether some row i of H in [begin, end) has a nonzero (or NaN) H(i, j), j < i.
@@ -137,13 +308,13 @@ Eigen::Index denseLeadingSize(const Eigen::Ref<const Eigen::MatrixXd>& H) {
   return 0;
 }
 
-Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H) {
-  const Eigen::Index dense = denseLeadingSize(H);
-  return factorWithDiagonalTail(H, dense) ? dense : -1;
+Eigen::Index choleskyInPlace(Eigen::MatrixXd& L, Eigen::Index n) {
+  const Eigen::Index dense = denseLeadingSize(L.topLeftCorner(n, n));
+  return factorWithDiagonalTail(L, n, dense) ? dense : -1;
 }
 
-bool choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H, Eigen::Index dense) {
-  return factorWithDiagonalTail(H, dense);
+bool choleskyInPlace(Eigen::MatrixXd& L, Eigen::Index n, Eigen::Index dense) {
+  return factorWithDiagonalTail(L, n, dense);
 }
 
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,

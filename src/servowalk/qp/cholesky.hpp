@@ -9,16 +9,19 @@ namespace servowalk::qp {
 // contact-force variables, which only the constraints couple to the accelerations.
 [[nodiscard]] Eigen::Index denseLeadingSize(const Eigen::Ref<const Eigen::MatrixXd>& H);
 
-// H = L Lᵀ in place: L overwrites H's lower triangle (the strict upper triangle is left as it
-// is). Only the leading denseLeadingSize block is factored densely (left-looking); the diagonal
-// tail's factor is its square root. Returns that size, or −1 when H is not positive definite.
-// Allocation-free.
-[[nodiscard]] Eigen::Index choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H);
+// H = L Lᵀ in place on the leading n×n block of L, which holds H's lower triangle on entry:
+// L's factor overwrites it (the strict upper triangle is left as it is). L's storage is padded
+// (padding.hpp: at least paddedSize(n) rows, a multiple of kPaddedRows), so that the dense
+// block is factored on whole packets of rows: its columns' rows from n to the next multiple of
+// kPaddedRows past the block are scratch. Only the leading denseLeadingSize block is factored
+// densely (by panels); the diagonal tail's factor is its square root. Returns that size, or −1
+// when H is not positive definite. Allocation-free.
+[[nodiscard]] Eigen::Index choleskyInPlace(Eigen::MatrixXd& L, Eigen::Index n);
 
-// The same with the size of the leading block given (denseLeadingSize(H) or more): only that
-// block's lower triangle and the diagonal after it are read and written. False when H is not
-// positive definite.
-[[nodiscard]] bool choleskyInPlace(Eigen::Ref<Eigen::MatrixXd> H, Eigen::Index dense);
+// The same with the size of the leading block given (denseLeadingSize or more): only that
+// block's lower triangle and the diagonal after it are read and written (and the scratch
+// rows). False when H is not positive definite.
+[[nodiscard]] bool choleskyInPlace(Eigen::MatrixXd& L, Eigen::Index n, Eigen::Index dense);
 
 // X(0:n, 0:q) ← L⁻¹X(0:n, 0:q) for an n×n Cholesky factor from choleskyInPlace whose rows
 // from `dense` on are diagonal, with X's columns padded (padding.hpp: X has at least

@@ -135,7 +135,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   pending_.reserve(n);
   accepted_.assign(n, 0);
   H_full_.setZero(n, n);
-  L_.setZero(n, n);
+  L_.setZero(paddedSize(n), n);  // padded for choleskyInPlace
   L_inverse_transpose_.setZero(n, n);
   has_factor_ = false;
   factor_.resize(n);
@@ -239,7 +239,7 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   L_.diagonal().tail(n - dense_size_) = H.diagonal().tail(n - dense_size_);
   L_.diagonal().array() += options_.regularisation;
   const double max_diagonal = L_.diagonal().cwiseAbs().maxCoeff();
-  if (!choleskyInPlace(L_, dense_size_) ||
+  if (!choleskyInPlace(L_, n, dense_size_) ||
       L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
     return false;
   }
@@ -254,7 +254,7 @@ void DualActiveSetSolver::invertFactor() {
     const Eigen::Index k = dense_size_;
     L_inverse_transpose_.setZero();
     invertTransposedLower(L_.topLeftCorner(k, k), L_inverse_transpose_.topLeftCorner(k, k));
-    const Eigen::Index t = L_.rows() - k;
+    const Eigen::Index t = L_.cols() - k;
     L_inverse_transpose_.diagonal().tail(t) = L_.diagonal().tail(t).cwiseInverse();
     has_inverse_ = true;
   }

@@ -150,8 +150,9 @@ class DualActiveSetSolver {
   // triangle mirrored where multiplyHessian reads it (hessian_product.hpp), the dense block
   // and the diagonal after it (that H being zero left of the diagonal past the block).
   Eigen::MatrixXd H_full_;
-  // n×n lower Cholesky factor, H = L Lᵀ: only the leading dense_size_ block's lower triangle
-  // and the diagonal after it are written and read.
+  // n×n lower Cholesky factor, H = L Lᵀ, its columns padded (paddedSize(n)×n storage,
+  // cholesky.hpp): only the leading dense_size_ block's lower triangle and the diagonal after it
+  // are written and read.
   Eigen::MatrixXd L_;
   Eigen::Index dense_size_ = 0;          // L_ is diagonal from this row on (cholesky.hpp)
   Eigen::MatrixXd L_inverse_transpose_;  // n×n upper triangular L⁻ᵀ, J of the empty set

@@ -45,7 +45,7 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   free_.reserve(n);
   normal_end_.assign(n, 0);
   const int p = paddedSize(n);
-  L_.setZero(n, n);
+  L_.setZero(p, n);  // padded for choleskyInPlace
   M_.setZero(n, n);
   R_.setZero(n, n);
   R_inverse_diagonal_.setZero(n);
@@ -98,7 +98,7 @@ bool RangeSpaceSolver::factorHessian(const Eigen::MatrixXd& H, double regularisa
     }
   }
   L.diagonal().array() += regularisation;
-  dense_ = choleskyInPlace(L);
+  dense_ = choleskyInPlace(L_, nf_);
   L_inverse_diagonal_.head(nf_) = L.diagonal().cwiseInverse();
   return dense_ >= 0;
 }

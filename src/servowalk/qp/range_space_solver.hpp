@@ -112,7 +112,8 @@ class RangeSpaceSolver {
   // the caller gives them), reflection j acts on entries j to the largest end of
   // M's columns up to j only.
   std::vector<int> normal_end_;
-  Eigen::MatrixXd L_;  // n×n storage of the lower Cholesky factor of H_FF when F is not a prefix
+  // n×n storage, its columns padded, of the lower Cholesky factor of H_FF when F is not a prefix
+  Eigen::MatrixXd L_;
   // L_, or the caller's L_H: set by every factorHessian(), before the factor is used.
   const Eigen::MatrixXd* factor_ = nullptr;
   // n×n storage of the normals N_F set for factor() and append(); append() turns its column
