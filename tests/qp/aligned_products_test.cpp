@@ -139,6 +139,21 @@ TEST(AlignedProductsTest, ReflectionsMatchEigensInTurnInBothOrders) {
       applyAlignedReflections(M, b.c, b.k, rows, &tau(b.c), reverse, actual.data());
       EXPECT_LT((actual - expected).lpNorm<Eigen::Infinity>(), 1e-14 * b.k * (1.0 + x.norm()))
           << where << (reverse ? ", reversed" : "");
+      // Two at a time, with the pairs' dots (an odd count leaves one reflection to apply alone).
+      Eigen::VectorXd pair_dots = Eigen::VectorXd::Zero(b.k);
+      if (b.k > 1) {
+        multiplyConsecutiveColumns(M, b.c, b.k - 1, rows, pair_dots.data());
+      }
+      for (int j = 0; j + 1 < b.k; ++j) {
+        const double dot = M.col(b.c + j).dot(M.col(b.c + j + 1));
+        EXPECT_NEAR(pair_dots(j), dot, 1e-14 * M.col(b.c + j).norm() * M.col(b.c + j + 1).norm())
+            << where;
+      }
+      Eigen::VectorXd paired = x;
+      applyAlignedReflections(M, b.c, b.k, rows, &tau(b.c), reverse, paired.data(), 1, 0,
+                              pair_dots.data());
+      EXPECT_LT((paired - expected).lpNorm<Eigen::Infinity>(), 1e-14 * b.k * (1.0 + x.norm()))
+          << where << (reverse ? ", reversed" : "") << ", in pairs";
     }
   });
 }

@@ -185,6 +185,80 @@ void applyReflectionsInRegisters(const double* M, Eigen::Index stride, Eigen::In
   }
 }
 
+// mᵀx for x of K packets in registers, summed in three partial sums: a chain of multiply-adds
+// a third as long as one sum's, with fewer registers than a tree of K products.
+template <int K>
+EIGEN_ALWAYS_INLINE double dotInRegisters(const double* m, const Packets<K>& x) {
+  namespace internal = Eigen::internal;
+  constexpr int kSums = std::min(K, 3);
+  Packets<kSums> sums;
+  for (Eigen::Index k = 0; k < kSums; ++k) {
+    sums.packet[k] = internal::pmul(internal::pload<Packet>(m + k * kPacketSize), x.packet[k]);
+  }
+  for (Eigen::Index k = kSums; k < K; ++k) {
+    sums.packet[k % kSums] = internal::pmadd(internal::pload<Packet>(m + k * kPacketSize),
+                                             x.packet[k], sums.packet[k % kSums]);
+  }
+  return internal::predux(treeSum<0, kSums>(sums));
+}
+
+// x ← x − a·m − b·m' on K packets.
+template <int K>
+EIGEN_ALWAYS_INLINE void subtractTwo(double a, const double* m, double b, const double* m_next,
+                                     Packets<K>& x) {
+  namespace internal = Eigen::internal;
+  const Packet minus_a = internal::pset1<Packet>(-a);
+  const Packet minus_b = internal::pset1<Packet>(-b);
+  for (Eigen::Index k = 0; k < K; ++k) {
+    x.packet[k] = internal::pmadd(
+        minus_b, internal::pload<Packet>(m_next + k * kPacketSize),
+        internal::pmadd(minus_a, internal::pload<Packet>(m + k * kPacketSize), x.packet[k]));
+  }
+}
+
+// applyAlignedReflections on one vector of K packets held in registers, two reflections at a
+// time: P_{j+1} P_j v = v − α m_j − β m_{j+1} with α = τ_j m_jᵀv and β = τ_{j+1}(m_{j+1}ᵀv −
+// α m_jᵀm_{j+1}) (the compact WY form of a pair, Golub & Van Loan 2013, §5.1.7), the other
+// order mirrored; pair_dots[j] = m_jᵀm_{j+1}. The two dots are independent, so that a pair
+// waits on one dot's chain: 44 reflections of 72 entries take 0.41–0.46 µs against 0.66 one at
+// a time (a probe, docs/qp.md, session 18).
+template <int K>
+void applyReflectionPairsInRegisters(const double* M, Eigen::Index stride, Eigen::Index count,
+                                     const double* tau, const double* pair_dots, bool reverse,
+                                     double* v) {
+  namespace internal = Eigen::internal;
+  Packets<K> x;
+  for (Eigen::Index k = 0; k < K; ++k) {
+    x.packet[k] = internal::pload<Packet>(v + k * kPacketSize);
+  }
+  Eigen::Index r = 0;
+  for (; r + 2 <= count; r += 2) {
+    const Eigen::Index j = reverse ? count - 2 - r : r;
+    const double* m = M + j * stride;
+    const double* m_next = m + stride;
+    const double dot = dotInRegisters<K>(m, x);
+    const double dot_next = dotInRegisters<K>(m_next, x);
+    double a = 0.0;
+    double b = 0.0;
+    if (reverse) {
+      b = tau[j + 1] * dot_next;
+      a = tau[j] * (dot - b * pair_dots[j]);
+    } else {
+      a = tau[j] * dot;
+      b = tau[j + 1] * (dot_next - a * pair_dots[j]);
+    }
+    subtractTwo<K>(a, m, b, m_next, x);
+  }
+  if (r < count) {
+    const Eigen::Index j = reverse ? 0 : count - 1;
+    const double* m = M + j * stride;
+    subtractTwo<K>(tau[j] * dotInRegisters<K>(m, x), m, 0.0, m, x);
+  }
+  for (Eigen::Index k = 0; k < K; ++k) {
+    internal::pstore(v + k * kPacketSize, x.packet[k]);
+  }
+}
+
 }  // namespace
 
 void subtractAlignedOuterProduct(const Eigen::Ref<const Eigen::VectorXd>& w,
@@ -271,9 +345,25 @@ void multiplyAlignedRows(const RowMajorMatrix& M, Eigen::Index first, Eigen::Ind
   dots(&M(first, c), M.outerStride(), y.size(), h, x, 1.0, y.data());
 }
 
+void multiplyConsecutiveColumns(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index count,
+                                Eigen::Index h, double* y) {
+  if (h == 0) {
+    std::fill(y, y + count, 0.0);
+    return;
+  }
+  const Eigen::Index stride = M.outerStride();
+  const double* first = &M(0, c);
+  withPackets(h, [&](auto packets) {
+    constexpr int P = decltype(packets)::value;
+    for (Eigen::Index j = 0; j < count; ++j) {
+      y[j] = view<P>(first + j * stride, h).dot(view<P>(first + (j + 1) * stride, h));
+    }
+  });
+}
+
 void applyAlignedReflections(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index count,
                              Eigen::Index h, const double* tau, bool reverse, double* v,
-                             Eigen::Index vectors, Eigen::Index v_stride) {
+                             Eigen::Index vectors, Eigen::Index v_stride, const double* pair_dots) {
   if (h == 0 || count == 0) {
     return;
   }
@@ -284,6 +374,10 @@ void applyAlignedReflections(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::In
     Eigen::Index i = 0;
     if constexpr (P > 0) {
       constexpr int K = P * kPaddedRows / kPacketSize;
+      if (vectors == 1 && pair_dots != nullptr) {
+        applyReflectionPairsInRegisters<K>(first, stride, count, tau, pair_dots, reverse, v);
+        return;
+      }
       for (; i + 3 <= vectors; i += 3) {
         applyReflectionsInRegisters<K, 3>(first, stride, count, tau, reverse, v + i * v_stride,
                                           v_stride);

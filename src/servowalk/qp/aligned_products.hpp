@@ -51,8 +51,15 @@ void multiplyAlignedRows(const RowMajorMatrix& M, Eigen::Index first, Eigen::Ind
 // three in registers together, whose chains of dots and updates the core overlaps: each takes
 // the operations it would alone (which the compiler may fuse differently), and 44 reflections
 // of 72 entries on 3 vectors cost 0.96 µs against 1.85 one after another (a probe).
+// With pair_dots (pair_dots[j] = m_{c+j}ᵀm_{c+j+1}, from multiplyConsecutiveColumns), one
+// vector meets the reflections two at a time, whose dots it takes together.
 void applyAlignedReflections(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index count,
                              Eigen::Index h, const double* tau, bool reverse, double* v,
-                             Eigen::Index vectors = 1, Eigen::Index v_stride = 0);
+                             Eigen::Index vectors = 1, Eigen::Index v_stride = 0,
+                             const double* pair_dots = nullptr);
+
+// y[j] = M(0:h, c+j)ᵀ M(0:h, c+j+1) for j < count: the dots of consecutive columns.
+void multiplyConsecutiveColumns(const Eigen::MatrixXd& M, Eigen::Index c, Eigen::Index count,
+                                Eigen::Index h, double* y);
 
 }  // namespace servowalk::qp

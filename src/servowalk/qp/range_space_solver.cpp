@@ -52,6 +52,7 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   L_inverse_diagonal_.setZero(n);
   V_.setZero(p, n + 1);  // one column more than the normals', for c (factor())
   tau_.setZero(n);
+  pair_dot_.setZero(n);
   // n reflections when factored, then at most n rotations or one reflection per change.
   max_operations_ = n * (1 + max_changes);
   operations_.clear();
@@ -181,6 +182,9 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     operations_.push_back({true, j});
   }
   reflections_ = q;
+  if (q > 1) {
+    multiplyConsecutiveColumns(V_, 0, q - 1, padded_free_, pair_dot_.data());
+  }
   q_ = q;
   qc_.head(nf_) = V_.col(q).head(nf_);
   applied_ = operations_.size();
@@ -235,6 +239,9 @@ double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
   const double beta =
       makeReflection(column, column.tail(column.size() - 1).squaredNorm(), tau_(reflections_));
   clearOutsideReflection(reflections_, start);
+  if (reflections_ > 0) {
+    multiplyConsecutiveColumns(V_, reflections_ - 1, 1, padded_free_, &pair_dot_(reflections_ - 1));
+  }
   operations_.push_back({true, reflections_});
   ++reflections_;
   return beta;
@@ -298,7 +305,7 @@ void RangeSpaceSolver::applyRun(double* v, Eigen::Index vectors, Eigen::Index st
   if (o.is_reflection) {
     // Reflections made one after another have consecutive columns: one call for the run.
     applyAlignedReflections(V_, o.index, static_cast<Eigen::Index>(end - begin), padded_free_,
-                            &tau_(o.index), !transpose, v, vectors, stride);
+                            &tau_(o.index), !transpose, v, vectors, stride, &pair_dot_(o.index));
     return;
   }
   const Eigen::JacobiRotation<double> G(o.c, o.s);

@@ -127,9 +127,12 @@ class RangeSpaceSolver {
   Eigen::MatrixXd V_;
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   Eigen::VectorXd tau_;                // n, τ of the reflection in each column of V_
-  int reflections_ = 0;                // columns of V_ in use
-  Eigen::VectorXd c_;                  // n, g_F + H_FB x̄_B (first nf_ entries)
-  Eigen::VectorXd qc_;                 // p, Qᵀc for the first applied_ operations
+  // n, pair_dot_(j) = V_(:, j)ᵀV_(:, j+1) for j + 1 < reflections_, so that one vector meets
+  // the reflections two at a time (applyAlignedReflections)
+  Eigen::VectorXd pair_dot_;
+  int reflections_ = 0;  // columns of V_ in use
+  Eigen::VectorXd c_;    // n, g_F + H_FB x̄_B (first nf_ entries)
+  Eigen::VectorXd qc_;   // p, Qᵀc for the first applied_ operations
   std::size_t applied_ = 0;
   Eigen::VectorXd w_;       // p, scratch
   Eigen::MatrixXd W_;       // p×n, appendAll's normals: L⁻¹m, then Qᵀ L⁻¹m
