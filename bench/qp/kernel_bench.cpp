@@ -147,9 +147,10 @@ void BM_TriangularSolvePadded(benchmark::State& state) {
   const Eigen::Index q = c.N.cols();
   Eigen::MatrixXd X = Eigen::MatrixXd::Zero(paddedSize(static_cast<int>(n)), q);
   Eigen::MatrixXd panel(X.rows(), kPaddedRows);
+  const Eigen::VectorXd inverse_diagonal = c.L.diagonal().cwiseInverse();
   for (auto _ : state) {
     X.topRows(n) = c.N;
-    solveLowerInPlace(c.L, c.dense, X, q, panel);
+    solveLowerInPlace(c.L, c.dense, inverse_diagonal, X, q, panel);
     benchmark::DoNotOptimize(X.data());
   }
 }

@@ -165,7 +165,7 @@ TEST(CholeskyTest, SolveMatchesEigensTriangularSolveOnEverySizeUpTo150) {
     X.topLeftCorner(n, 44) = B;
     X.rightCols(6).setConstant(7.0);
     Eigen::MatrixXd panel(paddedSize(n), kPaddedRows);
-    solveLowerInPlace(L.topRows(n), k, X, 44, panel);
+    solveLowerInPlace(L.topRows(n), k, L.diagonal().cwiseInverse(), X, 44, panel);
     const Eigen::MatrixXd expected = L.topRows(n).triangularView<Eigen::Lower>().solve(B);
     EXPECT_LT((X.topLeftCorner(n, 44) - expected).norm(), 1e-10 * expected.norm())
         << n << " " << dense;

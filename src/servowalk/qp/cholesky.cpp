@@ -210,8 +210,9 @@ using ConstAlignedColumn = Eigen::Map<const Column, Eigen::AlignedMax>;
 // The inverse of L's diagonal block of b ≤ kPaddedRows rows from row k, as a lower triangular
 // kPaddedRows-square matrix padded with the identity: forward substitution on the identity's
 // columns, which at this size costs less than Eigen's general triangular solve sets up.
-Square inverseOfLowerBlock(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index k,
-                           Eigen::Index b) {
+Square inverseOfLowerBlock(const Eigen::Ref<const Eigen::MatrixXd>& L,
+                           const Eigen::Ref<const Eigen::VectorXd>& inverse_diagonal,
+                           Eigen::Index k, Eigen::Index b) {
   Square inverse;
   inverse.setIdentity();
   for (Eigen::Index c = 0; c < b; ++c) {
@@ -220,7 +221,7 @@ Square inverseOfLowerBlock(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::In
       for (Eigen::Index m = c; m < i; ++m) {
         sum -= L(k + i, k + m) * inverse(m, c);
       }
-      inverse(i, c) = sum / L(k + i, k + i);
+      inverse(i, c) = sum * inverse_diagonal(k + i);
     }
   }
   return inverse;
@@ -318,6 +319,7 @@ bool choleskyInPlace(Eigen::MatrixXd& L, Eigen::Index n, Eigen::Index dense) {
 }
 
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
+                       const Eigen::Ref<const Eigen::VectorXd>& inverse_diagonal,
                        Eigen::MatrixXd& X, Eigen::Index q, Eigen::MatrixXd& panel) {
   // Block forward substitution (Golub & Van Loan 2013, §3.1): the rows of X of each block of
   // kPaddedRows rows of L are multiplied by the inverse of the block's diagonal triangle, then
@@ -328,7 +330,7 @@ void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index 
     // A last block short of kPaddedRows rows is padded with the identity, so that X's rows
     // after `dense` (the diagonal tail's) are left as they are; it has no rows below.
     const Eigen::Index b = std::min<Eigen::Index>(kPaddedRows, dense - k);
-    const Square inverse = inverseOfLowerBlock(L, k, b);
+    const Square inverse = inverseOfLowerBlock(L, inverse_diagonal, k, b);
     const Eigen::Index below = dense - k - b;
     const Eigen::Index rows = below > 0 ? end - k - b : 0;
     if (below > 0) {
@@ -344,7 +346,7 @@ void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index 
     }
   }
   const Eigen::Index n = L.rows();
-  X.block(dense, 0, n - dense, q).array().colwise() /= L.diagonal().tail(n - dense).array();
+  X.block(dense, 0, n - dense, q).array().colwise() *= inverse_diagonal.tail(n - dense).array();
 }
 
 void solveLowerVectorInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,

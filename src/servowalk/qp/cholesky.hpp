@@ -29,8 +29,10 @@ namespace servowalk::qp {
 // multiple of kPaddedRows), so that the updates run on whole packets, by blocks of
 // kPaddedRows rows of L and kPaddedRows columns of X at once; about twice as fast as Eigen's
 // triangular solve for 44 normals and a dense block of 38 (bench/qp/kernel_bench.cpp). panel
-// (at least paddedSize(dense) × kPaddedRows) is scratch. Allocation-free.
+// (at least paddedSize(dense) × kPaddedRows) is scratch; inverse_diagonal(i) = 1/L(i, i), by
+// which the diagonal blocks' substitutions and the tail multiply. Allocation-free.
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,
+                       const Eigen::Ref<const Eigen::VectorXd>& inverse_diagonal,
                        Eigen::MatrixXd& X, Eigen::Index q, Eigen::MatrixXd& panel);
 
 // x ← L⁻¹x (or L⁻ᵀx with `transpose`) for one vector and such a factor, inverse_diagonal(i) =

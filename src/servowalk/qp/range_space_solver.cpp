@@ -145,7 +145,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.topLeftCorner(n_, q));
   } else {
     V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
-    solveLowerInPlace(choleskyFactor(), dense_, V_, q, panel_);
+    solveLowerInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), V_, q, panel_);
   }
   auto c = V_.col(q).head(nf_);
   c = c_.head(nf_);
