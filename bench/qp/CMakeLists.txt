@@ -15,5 +15,8 @@ servowalk_add_bench(servowalk_qp_controller_bench
 
 # The dense kernels against the Eigen routines they replace.
 servowalk_add_bench(servowalk_qp_kernel_bench
-  SOURCES kernel_bench.cpp
+  SOURCES
+    kernel_bench.cpp
+    ${PROJECT_SOURCE_DIR}/tests/qp/random_problems.cpp
   LIBS servowalk_qp)
+target_include_directories(servowalk_qp_kernel_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/qp)

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <random>
 
+#include "random_problems.hpp"
 #include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/padding.hpp"
@@ -25,13 +26,6 @@ Eigen::MatrixXd randomPositiveDefinite(int n) {
   return H;
 }
 
-// H in the padded storage that choleskyInPlace factors in, zero past row n.
-Eigen::MatrixXd padded(const Eigen::MatrixXd& H) {
-  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(paddedSize(static_cast<int>(H.rows())), H.cols());
-  L.topRows(H.rows()) = H;
-  return L;
-}
-
 void BM_CholeskyEigenLlt(benchmark::State& state) {
   const Eigen::MatrixXd H = randomPositiveDefinite(static_cast<int>(state.range(0)));
   Eigen::MatrixXd L = H;
@@ -43,7 +37,8 @@ void BM_CholeskyEigenLlt(benchmark::State& state) {
 }
 
 void BM_CholeskyInPlace(benchmark::State& state) {
-  const Eigen::MatrixXd H = padded(randomPositiveDefinite(static_cast<int>(state.range(0))));
+  const Eigen::MatrixXd H =
+      testing::paddedCopy(randomPositiveDefinite(static_cast<int>(state.range(0))));
   Eigen::MatrixXd L = H;
   for (auto _ : state) {
     L = H;
@@ -79,7 +74,7 @@ void invertRecursively(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Ei
 }
 
 Eigen::MatrixXd factorOf(int n) {
-  Eigen::MatrixXd L = padded(randomPositiveDefinite(n));
+  Eigen::MatrixXd L = testing::paddedCopy(randomPositiveDefinite(n));
   benchmark::DoNotOptimize(choleskyInPlace(L, n));
   return L.topRows(n);
 }
@@ -117,7 +112,7 @@ struct TriangularSolveCase {
 TriangularSolveCase triangularSolveCase(const benchmark::State& state) {
   constexpr int n = 70;
   const auto dense = static_cast<int>(state.range(0));
-  Eigen::MatrixXd H = padded(Eigen::MatrixXd::Identity(n, n));
+  Eigen::MatrixXd H = testing::paddedCopy(Eigen::MatrixXd::Identity(n, n));
   H.topLeftCorner(dense, dense) = randomPositiveDefinite(dense);
   const Eigen::Index k = choleskyInPlace(H, n);
   return {H.topRows(n), k, Eigen::MatrixXd::Random(n, state.range(1))};

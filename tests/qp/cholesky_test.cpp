@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "random_problems.hpp"
 #include "servowalk/qp/padding.hpp"
 
 namespace servowalk::qp {
@@ -26,19 +27,12 @@ Eigen::MatrixXd structuredSpd(std::mt19937& rng, int n, int dense) {
   return H;
 }
 
-// H in the padded storage that choleskyInPlace factors in (padding.hpp), zero past row n.
-Eigen::MatrixXd padded(const Eigen::MatrixXd& H) {
-  Eigen::MatrixXd L = Eigen::MatrixXd::Zero(paddedSize(static_cast<int>(H.rows())), H.cols());
-  L.topRows(H.rows()) = H;
-  return L;
-}
-
 TEST(CholeskyTest, FindsTheDiagonalTailAndFactorsLikeEigensLlt) {
   std::mt19937 rng(3);
   for (const auto& [n, dense] : std::vector<std::pair<int, int>>{
            {1, 1}, {1, 0}, {5, 0}, {5, 5}, {70, 38}, {72, 40}, {36, 36}, {150, 100}}) {
     const Eigen::MatrixXd H = structuredSpd(rng, n, dense);
-    Eigen::MatrixXd L = padded(H);
+    Eigen::MatrixXd L = testing::paddedCopy(H);
     // A dense block's last row may itself be decoupled (dense 1 is then 0).
     const Eigen::Index expected = denseLeadingSize(H);
     EXPECT_LE(expected, dense);
@@ -87,7 +81,7 @@ TEST(CholeskyTest, FactorsLikeEigensLltOnEverySizeUpTo150) {
   for (int n = 1; n <= 150; ++n) {
     const int dense = std::uniform_int_distribution<int>(0, n)(rng);
     const Eigen::MatrixXd H = structuredSpd(rng, n, dense);
-    Eigen::MatrixXd L = padded(H);
+    Eigen::MatrixXd L = testing::paddedCopy(H);
     ASSERT_GE(choleskyInPlace(L, n), 0) << n << " " << dense;
     const Eigen::MatrixXd L_lower = L.topRows(n).triangularView<Eigen::Lower>();
     const Eigen::MatrixXd L_eigen = Eigen::LLT<Eigen::MatrixXd>(H).matrixL();
@@ -98,13 +92,13 @@ TEST(CholeskyTest, FactorsLikeEigensLltOnEverySizeUpTo150) {
 
 TEST(CholeskyTest, ReportsANonPositiveDefiniteBlockOrTail) {
   std::mt19937 rng(4);
-  Eigen::MatrixXd tail_zero = padded(structuredSpd(rng, 10, 6));
+  Eigen::MatrixXd tail_zero = testing::paddedCopy(structuredSpd(rng, 10, 6));
   tail_zero(8, 8) = 0.0;
   EXPECT_EQ(choleskyInPlace(tail_zero, 10), -1);
-  Eigen::MatrixXd tail_negative = padded(structuredSpd(rng, 10, 6));
+  Eigen::MatrixXd tail_negative = testing::paddedCopy(structuredSpd(rng, 10, 6));
   tail_negative(9, 9) = -1.0;
   EXPECT_EQ(choleskyInPlace(tail_negative, 10), -1);
-  Eigen::MatrixXd block_indefinite = padded(structuredSpd(rng, 10, 6));
+  Eigen::MatrixXd block_indefinite = testing::paddedCopy(structuredSpd(rng, 10, 6));
   block_indefinite(2, 2) = -5.0;
   EXPECT_EQ(choleskyInPlace(block_indefinite, 10), -1);
 }
@@ -113,7 +107,7 @@ TEST(CholeskyTest, ReportsANonPositiveDefiniteBlockOrTail) {
 TEST(CholeskyTest, ReportsANanPivot) {
   std::mt19937 rng(9);
   for (const int i : {0, 5, 12, 19}) {
-    Eigen::MatrixXd L = padded(structuredSpd(rng, 20, 16));
+    Eigen::MatrixXd L = testing::paddedCopy(structuredSpd(rng, 20, 16));
     L(i, i) = std::nan("");
     EXPECT_EQ(choleskyInPlace(L, 20), -1) << i;
   }
@@ -156,7 +150,7 @@ TEST(CholeskyTest, SolveMatchesEigensTriangularSolveOnEverySizeUpTo150) {
   std::normal_distribution<double> normal;
   for (int n = 1; n <= 150; ++n) {
     const int dense = std::uniform_int_distribution<int>(0, n)(rng);
-    Eigen::MatrixXd L = padded(structuredSpd(rng, n, dense));
+    Eigen::MatrixXd L = testing::paddedCopy(structuredSpd(rng, n, dense));
     const Eigen::Index k = choleskyInPlace(L, n);
     ASSERT_GE(k, 0);
     const Eigen::MatrixXd B = Eigen::MatrixXd::NullaryExpr(n, 44, [&] { return normal(rng); });
@@ -181,7 +175,7 @@ TEST(CholeskyTest, VectorSolvesMatchEigensOnEverySizeUpTo150) {
   std::normal_distribution<double> normal;
   for (int n = 1; n <= 150; ++n) {
     const int dense = std::uniform_int_distribution<int>(0, n)(rng);
-    Eigen::MatrixXd L = padded(structuredSpd(rng, n, dense));
+    Eigen::MatrixXd L = testing::paddedCopy(structuredSpd(rng, n, dense));
     const Eigen::Index k = choleskyInPlace(L, n);
     ASSERT_GE(k, 0);
     const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(n, [&] { return normal(rng); });

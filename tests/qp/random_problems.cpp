@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "servowalk/qp/padding.hpp"
+
 namespace servowalk::qp::testing {
 namespace {
 
@@ -41,6 +43,12 @@ void setBounds(std::mt19937& rng, const RandomProblemShape& shape, const Eigen::
 }
 
 }  // namespace
+
+Eigen::MatrixXd paddedCopy(const Eigen::MatrixXd& M) {
+  Eigen::MatrixXd padded = Eigen::MatrixXd::Zero(paddedSize(static_cast<int>(M.rows())), M.cols());
+  padded.topRows(M.rows()) = M;
+  return padded;
+}
 
 Eigen::MatrixXd gaussian(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols) {
   std::normal_distribution<double> normal;

@@ -17,6 +17,10 @@ struct RandomProblemShape {
   double pinned_row_share = 0.03;   // chance that a row has l = u
 };
 
+// M in padded storage (padding.hpp: paddedSize(rows) rows, zero past M's), as choleskyInPlace
+// takes it.
+Eigen::MatrixXd paddedCopy(const Eigen::MatrixXd& M);
+
 // A rows x cols matrix of independent standard normal entries.
 Eigen::MatrixXd gaussian(std::mt19937& rng, Eigen::Index rows, Eigen::Index cols);
 

@@ -9,9 +9,9 @@
 #include <random>
 #include <vector>
 
+#include "random_problems.hpp"
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
-#include "servowalk/qp/padding.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -97,10 +97,8 @@ Eigen::VectorXd reducedRightHandSide(const EqualityQp& qp) {
 // A solver factored on qp: H's own factor when no variable is fixed.
 class Factored {
  public:
-  explicit Factored(const EqualityQp& qp) {
+  explicit Factored(const EqualityQp& qp) : L_H_(testing::paddedCopy(qp.H)) {
     const auto n = static_cast<int>(qp.H.rows());
-    L_H_.setZero(paddedSize(n), n);  // padded, as choleskyInPlace takes it
-    L_H_.topRows(n) = qp.H;
     dense_ = choleskyInPlace(L_H_, n);
     H_full_.setZero(n, n);
     symmetrizeFromLower(qp.H, dense_, H_full_);

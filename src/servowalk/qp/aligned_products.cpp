@@ -202,17 +202,14 @@ EIGEN_ALWAYS_INLINE double dotInRegisters(const double* m, const Packets<K>& x) 
   return internal::predux(treeSum<0, kSums>(sums));
 }
 
-// x ← x − a·m − b·m' on K packets.
+// x ← x − a·m on K packets.
 template <int K>
-EIGEN_ALWAYS_INLINE void subtractTwo(double a, const double* m, double b, const double* m_next,
-                                     Packets<K>& x) {
+EIGEN_ALWAYS_INLINE void subtractMultiple(double a, const double* m, Packets<K>& x) {
   namespace internal = Eigen::internal;
   const Packet minus_a = internal::pset1<Packet>(-a);
-  const Packet minus_b = internal::pset1<Packet>(-b);
   for (Eigen::Index k = 0; k < K; ++k) {
-    x.packet[k] = internal::pmadd(
-        minus_b, internal::pload<Packet>(m_next + k * kPacketSize),
-        internal::pmadd(minus_a, internal::pload<Packet>(m + k * kPacketSize), x.packet[k]));
+    x.packet[k] =
+        internal::pmadd(minus_a, internal::pload<Packet>(m + k * kPacketSize), x.packet[k]);
   }
 }
 
@@ -247,12 +244,13 @@ void applyReflectionPairsInRegisters(const double* M, Eigen::Index stride, Eigen
       a = tau[j] * dot;
       b = tau[j + 1] * (dot_next - a * pair_dots[j]);
     }
-    subtractTwo<K>(a, m, b, m_next, x);
+    subtractMultiple<K>(a, m, x);
+    subtractMultiple<K>(b, m_next, x);
   }
   if (r < count) {
     const Eigen::Index j = reverse ? 0 : count - 1;
     const double* m = M + j * stride;
-    subtractTwo<K>(tau[j] * dotInRegisters<K>(m, x), m, 0.0, m, x);
+    subtractMultiple<K>(tau[j] * dotInRegisters<K>(m, x), m, x);
   }
   for (Eigen::Index k = 0; k < K; ++k) {
     internal::pstore(v + k * kPacketSize, x.packet[k]);

@@ -15,6 +15,7 @@ namespace internal = Eigen::internal;
 
 // The blocked factorisation's panels are kPaddedRows columns wide; its rows go by packets.
 constexpr int kPanel = kPaddedRows;
+static_assert(kPanel % kPacketSize == 0, "a panel's diagonal block comes in whole packets");
 constexpr int kDiagonalPackets = kPanel / kPacketSize;
 
 // Packets x[i].packet[c] of rows r + i·kPacketSize of the panel's columns k + c, c < B.
