@@ -45,8 +45,8 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   free_.reserve(n);
   normal_end_.assign(n, 0);
   const int p = paddedSize(n);
-  L_.setZero(p, n);  // padded for choleskyInPlace
-  M_.setZero(n, n);
+  L_.setZero(p, n);      // padded for choleskyInPlace
+  M_.setZero(p, n + 1);  // as V_, whose storage it takes in factor()
   R_.setZero(n, n);
   R_inverse_diagonal_.setZero(n);
   L_inverse_diagonal_.setZero(n);
@@ -112,7 +112,7 @@ void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>&
                                  int end) {
   if (nf_ == n_) {
     M_.col(j).head(end) = sign * row.head(end);
-    M_.col(j).tail(n_ - end).setZero();
+    M_.col(j).segment(end, n_ - end).setZero();
     normal_end_[j] = nonzeroEnd(M_.col(j).head(end), 0);
     return;
   }
@@ -140,11 +140,17 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
   if (q > nf_) {
     return false;
   }
+  const bool by_inverse = L_inverse_transpose != nullptr && nf_ == n_;
+  if (!by_inverse) {
+    // The normals' storage becomes V_ (a swap of buffers, in place of a copy); M_ takes the
+    // old reflections' as scratch for the appends.
+    V_.swap(M_);
+  }
   V_.block(nf_, 0, padded_free_ - nf_, q + 1).setZero();
-  if (L_inverse_transpose != nullptr && nf_ == n_) {
-    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.leftCols(q), V_.topLeftCorner(n_, q));
+  if (by_inverse) {
+    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.topLeftCorner(n_, q),
+                             V_.topLeftCorner(n_, q));
   } else {
-    V_.topLeftCorner(nf_, q) = M_.topLeftCorner(nf_, q);
     solveLowerInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), V_, q, panel_);
   }
   auto c = V_.col(q).head(nf_);

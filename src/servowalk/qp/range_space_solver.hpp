@@ -116,8 +116,8 @@ class RangeSpaceSolver {
   Eigen::MatrixXd L_;
   // L_, or the caller's L_H: set by every factorHessian(), before the factor is used.
   const Eigen::MatrixXd* factor_ = nullptr;
-  // n×n storage of the normals N_F set for factor() and append(); append() turns its column
-  // into L⁻¹n (factor() solves in V_).
+  // p×(n+1) storage, as V_'s, of the normals N_F set for factor() and append(); append() turns
+  // its column into L⁻¹n, and factor() swaps it with V_ unless it multiplies by L⁻ᵀ.
   Eigen::MatrixXd M_;
   Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
   Eigen::VectorXd R_inverse_diagonal_;  // n, 1/R(j, j) for j < q
