@@ -4,3 +4,9 @@ add_test(NAME plot_run
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/plot_run_test.sh" "$<TARGET_FILE:servowalk>"
           "${PROJECT_SOURCE_DIR}")
 set_tests_properties(plot_run PROPERTIES TIMEOUT 300)
+
+# scripts/compare_bench.py on two fake benchmark binaries whose times drift together
+# (compare_bench_test.sh).
+add_test(NAME compare_bench
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/compare_bench_test.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(compare_bench PROPERTIES TIMEOUT 120)
