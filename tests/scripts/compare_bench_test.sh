@@ -64,7 +64,8 @@ expect_error() {
   shift 2
   "$compare" "$@" >/dev/null 2>"$tmp/stderr" || status=$?
   [[ $status == "$status_wanted" ]] || fail "exit status $status on $*, expected $status_wanted"
-  grep -q -- "$what" "$tmp/stderr" || fail "the error on $* does not name $what: $(cat "$tmp/stderr")"
+  grep -q -- "$what" "$tmp/stderr" \
+    || fail "the error on $* does not name $what: $(cat "$tmp/stderr")"
   [[ $(wc -l <"$tmp/stderr") == 1 ]] || fail "not a one-line error on $*"
 }
 
