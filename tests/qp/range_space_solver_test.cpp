@@ -164,6 +164,8 @@ TEST(RangeSpaceSolver, SolvesTheKktSystemOnEveryShape) {
   }
 }
 
+// And the multipliers alone, taken first (so that Qᵀc has the new reflection and the rotations
+// still to meet), are the full solve's bit for bit: both take the same steps on them.
 TEST(RangeSpaceSolver, SolvesTheKktSystemAfterAppendsAndRemovals) {
   std::mt19937 rng(42);
   for (const Shape& s : kShapes) {
@@ -186,9 +188,14 @@ TEST(RangeSpaceSolver, SolvesTheKktSystemAfterAppendsAndRemovals) {
     changed.b << qp.b(0), qp.b.tail(s.q - 2);
     Eigen::VectorXd x = qp.x_fixed;
     Eigen::VectorXd u(s.q - 1);
+    Eigen::VectorXd u_alone(s.q - 1);
     const Eigen::VectorXd b_hat = reducedRightHandSide(changed);
+    factored.solver().solveMultipliers(b_hat, u_alone);
     factored.solver().solve(b_hat, x, u);
     expectKktSolution(changed, b_hat, x, u);
+    for (int j = 0; j < s.q - 1; ++j) {
+      EXPECT_EQ(u_alone(j), u(j)) << "n " << s.n << " q " << s.q << " j " << j;
+    }
   }
 }
 

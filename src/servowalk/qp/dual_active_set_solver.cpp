@@ -313,9 +313,19 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
     }
     factored = true;
     solveGuess(problem);
-    const GuessChange change = changeGuess(problem, round);
+    GuessChange change = changeGuess(problem, round);
     if (change == GuessChange::kNone) {
       break;
+    }
+    // Constraints that entered with the factors kept may take over from some in the guess,
+    // whose multipliers turn negative: those leave on the multipliers alone, from R (no x, no
+    // scan of C), before the next round solves and scans in full.
+    if (change == GuessChange::kFactorKept && guess_violated_ && round + 1 < kMaxGuessRounds) {
+      const GuessChange dropped = dropOnMultipliers(problem);
+      if (dropped != GuessChange::kNone) {
+        change = dropped;
+        ++round;
+      }
     }
     factored = change == GuessChange::kFactorKept;
   }
@@ -387,18 +397,48 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
                        has_inverse_ ? &L_inverse_transpose_ : nullptr);
 }
 
-void DualActiveSetSolver::solveGuess(const Problem& problem) {
+void DualActiveSetSolver::setGuessRightHandSides(const Problem& problem) {
   // b̂ = b − N_Bᵀ x̄_B is the residual's opposite at x = x̄_B on B and 0 on F: b itself (the
   // same number) when no bound is fixed.
-  const int rows = range_.activeCount();
-  for (int j = 0; j < rows; ++j) {
+  for (int j = 0; j < range_.activeCount(); ++j) {
     const ActiveConstraint& c = active_[j];
     b_active_(j) =
         eliminating_bounds_ ? -residual(problem, c, x_fixed_) : sign(c) * boundOf(problem, c);
   }
+}
+
+void DualActiveSetSolver::solveGuess(const Problem& problem) {
+  setGuessRightHandSides(problem);
+  const int rows = range_.activeCount();
   result_.x = x_fixed_;
   range_.solve(b_active_.head(rows), result_.x, u_.head(rows));
   solveBoundMultipliers(problem);
+}
+
+DualActiveSetSolver::GuessChange DualActiveSetSolver::dropOnMultipliers(const Problem& problem) {
+  // The normals' multipliers of the changed guess from R alone; those that are negative leave
+  // (from the last, as in changeGuess), and the round is counted as changeGuess counts one.
+  setGuessRightHandSides(problem);
+  const int rows = range_.activeCount();
+  range_.solveMultipliers(b_active_.head(rows), u_.head(rows));
+  int negative = 0;
+  for (int j = 0; j < rows; ++j) {
+    negative += hasNegativeMultiplier(problem, j) ? 1 : 0;
+  }
+  const int limit = std::min(dimensions_.variables, options_.max_iterations);
+  if (negative == 0 || result_.iterations + negative > limit) {
+    return GuessChange::kNone;
+  }
+  GuessChange change = GuessChange::kFactorKept;
+  for (int j = rows - 1; j >= 0; --j) {
+    if (hasNegativeMultiplier(problem, j)) {
+      ++result_.iterations;
+      if (dropFromGuess(j, change != GuessChange::kRefactor) == GuessChange::kRefactor) {
+        change = GuessChange::kRefactor;
+      }
+    }
+  }
+  return change;
 }
 
 void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {

@@ -61,7 +61,12 @@ class DualActiveSetSolver {
   bool solveOnGuess(const Problem& problem, std::span<const ActiveConstraint> warm_start);
   void orderNormalsByEnd(const Problem& problem);
   bool factorGuess(const Problem& problem);
+  // b_active_ ← the right-hand sides b̂ of the guess's normals.
+  void setGuessRightHandSides(const Problem& problem);
   void solveGuess(const Problem& problem);
+  // After a change that kept the factors: drops the normals whose multipliers (from R alone)
+  // are negative; kNone if there are none (or the iteration limit would be passed).
+  GuessChange dropOnMultipliers(const Problem& problem);
   void solveBoundMultipliers(const Problem& problem);
   GuessChange changeGuess(const Problem& problem, int round);
   // Whether the j-th active constraint is droppable and has a negative multiplier, and how

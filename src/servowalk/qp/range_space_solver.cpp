@@ -338,11 +338,25 @@ void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_den
   }
 }
 
-void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
-                             Eigen::Ref<Eigen::VectorXd> u) {
+void RangeSpaceSolver::updateQc() {
   // Qᵀc is kept: operations appended since the last solve are applied to it only.
   applyOperations(qc_, applied_, operations_.size(), true);
   applied_ = operations_.size();
+}
+
+void RangeSpaceSolver::solveMultipliers(const Eigen::Ref<const Eigen::VectorXd>& b_hat,
+                                        Eigen::Ref<Eigen::VectorXd> u) {
+  updateQc();
+  w_.head(q_) = b_hat;
+  solveWithR(true);
+  w_.head(q_) += qc_.head(q_);
+  solveWithR(false);
+  u = w_.head(q_);
+}
+
+void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
+                             Eigen::Ref<Eigen::VectorXd> u) {
+  updateQc();
   w_.head(q_) = b_hat;
   solvePrimal(true);
   for (int k = 0; k < nf_; ++k) {

@@ -59,6 +59,10 @@ class RangeSpaceSolver {
   // Writes x_F into x (x_B untouched) and u for the right-hand sides b̂ of the normals.
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
              Eigen::Ref<Eigen::VectorXd> u);
+  // u alone for the right-hand sides b̂ of the normals: u = R⁻¹(R⁻ᵀb̂ + Q₁ᵀc), as solve()
+  // computes it, with no pass of Q (Qᵀc is kept) and no x.
+  void solveMultipliers(const Eigen::Ref<const Eigen::VectorXd>& b_hat,
+                        Eigen::Ref<Eigen::VectorXd> u);
   // Adds to x_F and u the solution of the same problem with no cost (c = 0) and right-hand
   // sides r: x_F += L⁻ᵀQ [R⁻ᵀr; 0], u += R⁻¹R⁻ᵀr, a step of iterative refinement.
   void correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::VectorXd& x,
@@ -98,6 +102,8 @@ class RangeSpaceSolver {
   void applyRun(double* v, Eigen::Index vectors, Eigen::Index stride, std::size_t begin,
                 std::size_t end, bool transpose) const;
   void applyQ(Eigen::VectorXd& v) const;
+  // qc_ ← Qᵀc: the operations made since it was last brought up to date applied to it.
+  void updateQc();
   // With z the first q entries of w_ (the right-hand sides): z ← R⁻ᵀz and y_ ← L⁻ᵀQ [z; t]
   // over F, t = −Q₂ᵀc with the cost and 0 without; the x part of solve() and correct().
   void solvePrimal(bool with_cost);
