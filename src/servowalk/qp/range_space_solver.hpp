@@ -60,7 +60,8 @@ class RangeSpaceSolver {
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
              Eigen::Ref<Eigen::VectorXd> u);
   // u alone for the right-hand sides b̂ of the normals: u = R⁻¹(R⁻ᵀb̂ + Q₁ᵀc), as solve()
-  // computes it, with no pass of Q (Qᵀc is kept) and no x.
+  // computes it, with no x (so no pass of Q on x; Qᵀc is kept, and only the operations made
+  // since it was last brought up to date meet it).
   void solveMultipliers(const Eigen::Ref<const Eigen::VectorXd>& b_hat,
                         Eigen::Ref<Eigen::VectorXd> u);
   // Adds to x_F and u the solution of the same problem with no cost (c = 0) and right-hand
