@@ -99,9 +99,7 @@ def quartiles(values):
 
 def summarise(rounds):
     """Per benchmark that both binaries ran in every round: times and paired ratios."""
-    names = set(rounds[0]["old"]) & set(rounds[0]["new"])
-    for sample in rounds:
-        names &= set(sample["old"]) & set(sample["new"])
+    names = set.intersection(*(set(sample[side]) for sample in rounds for side in ("old", "new")))
     summary = {}
     for name in sorted(names):
         old = [sample["old"][name] for sample in rounds]

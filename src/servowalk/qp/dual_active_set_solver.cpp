@@ -317,9 +317,10 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
     if (change == GuessChange::kNone) {
       break;
     }
-    // Constraints that entered with the factors kept may take over from some in the guess,
-    // whose multipliers turn negative: those leave on the multipliers alone, from R (no x, no
-    // scan of C), before the next round solves and scans in full.
+    // Constraints that entered with the factors kept (the round found violated ones) may take
+    // over from some in the guess, whose multipliers turn negative: those leave on the
+    // multipliers alone, from R (no x, no scan of C), before the next round solves and scans
+    // in full.
     if (change == GuessChange::kFactorKept && guess_violated_ && round + 1 < kMaxGuessRounds) {
       const GuessChange dropped = dropOnMultipliers(problem);
       if (dropped != GuessChange::kNone) {
@@ -416,29 +417,33 @@ void DualActiveSetSolver::solveGuess(const Problem& problem) {
 }
 
 DualActiveSetSolver::GuessChange DualActiveSetSolver::dropOnMultipliers(const Problem& problem) {
-  // The normals' multipliers of the changed guess from R alone; those that are negative leave
-  // (from the last, as in changeGuess), and the round is counted as changeGuess counts one.
+  // The normals' multipliers of the changed guess from R alone (the bounds held fixed keep
+  // theirs from the last solve, which needs x): the negative ones leave as in changeGuess.
   setGuessRightHandSides(problem);
   const int rows = range_.activeCount();
   range_.solveMultipliers(b_active_.head(rows), u_.head(rows));
-  int negative = 0;
-  for (int j = 0; j < rows; ++j) {
-    negative += hasNegativeMultiplier(problem, j) ? 1 : 0;
-  }
-  const int limit = std::min(dimensions_.variables, options_.max_iterations);
-  if (negative == 0 || result_.iterations + negative > limit) {
+  const int negative = negativeMultiplierCount(problem, rows);
+  if (negative == 0 || result_.iterations + negative > guessIterationLimit()) {
     return GuessChange::kNone;
   }
-  GuessChange change = GuessChange::kFactorKept;
-  for (int j = rows - 1; j >= 0; --j) {
+  return dropNegativeMultipliers(problem, rows, GuessChange::kNone);
+}
+
+DualActiveSetSolver::GuessChange DualActiveSetSolver::dropNegativeMultipliers(
+    const Problem& problem, int count, GuessChange change) {
+  // From the last, so that the positions (and u_) of those still to be looked at stay.
+  for (int j = count - 1; j >= 0; --j) {
     if (hasNegativeMultiplier(problem, j)) {
       ++result_.iterations;
-      if (dropFromGuess(j, change != GuessChange::kRefactor) == GuessChange::kRefactor) {
-        change = GuessChange::kRefactor;
-      }
+      const GuessChange made = dropFromGuess(j, change != GuessChange::kRefactor);
+      change = change == GuessChange::kRefactor ? change : made;
     }
   }
   return change;
+}
+
+int DualActiveSetSolver::guessIterationLimit() const {
+  return std::min(dimensions_.variables, options_.max_iterations);
 }
 
 void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {
@@ -473,24 +478,20 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   ActiveConstraint violated;
   const bool has_violated = findMostViolated(problem, violated);
   guess_violated_ = has_violated;
-  const int changes = negativeMultiplierCount(problem) + (has_violated ? violatedCount() : 0);
-  const int limit = std::min(dimensions_.variables, options_.max_iterations);
-  if (changes == 0 || round == kMaxGuessRounds || result_.iterations + changes > limit) {
+  const auto active = static_cast<int>(active_.size());
+  const int changes =
+      negativeMultiplierCount(problem, active) + (has_violated ? violatedCount() : 0);
+  if (changes == 0 || round == kMaxGuessRounds ||
+      result_.iterations + changes > guessIterationLimit()) {
     return GuessChange::kNone;
   }
-  GuessChange change = GuessChange::kNone;
+  GuessChange change = dropNegativeMultipliers(problem, active, GuessChange::kNone);
   const auto count = [&](GuessChange made) {
     result_.iterations += made == GuessChange::kNone ? 0 : 1;
     if (change != GuessChange::kRefactor && made != GuessChange::kNone) {
       change = made;
     }
   };
-  // From the last, so that the positions (and u_) of those still to be looked at stay.
-  for (auto j = static_cast<int>(active_.size()) - 1; j >= 0; --j) {
-    if (hasNegativeMultiplier(problem, j)) {
-      count(dropFromGuess(j, change != GuessChange::kRefactor));
-    }
-  }
   if (!has_violated) {
     return change;
   }
@@ -529,12 +530,12 @@ bool DualActiveSetSolver::hasNegativeMultiplier(const Problem& problem, int j) c
   return u_(j) < 0.0 && isDroppable(problem, active_[j]);
 }
 
-int DualActiveSetSolver::negativeMultiplierCount(const Problem& problem) const {
-  int count = 0;
-  for (int j = 0; j < static_cast<int>(active_.size()); ++j) {
-    count += hasNegativeMultiplier(problem, j) ? 1 : 0;
+int DualActiveSetSolver::negativeMultiplierCount(const Problem& problem, int count) const {
+  int negative = 0;
+  for (int j = 0; j < count; ++j) {
+    negative += hasNegativeMultiplier(problem, j) ? 1 : 0;
   }
-  return count;
+  return negative;
 }
 
 int DualActiveSetSolver::violatedCount() const {

@@ -70,9 +70,14 @@ class DualActiveSetSolver {
   void solveBoundMultipliers(const Problem& problem);
   GuessChange changeGuess(const Problem& problem, int round);
   // Whether the j-th active constraint is droppable and has a negative multiplier, and how
-  // many do.
+  // many of the first `count` do.
   [[nodiscard]] bool hasNegativeMultiplier(const Problem& problem, int j) const;
-  [[nodiscard]] int negativeMultiplierCount(const Problem& problem) const;
+  [[nodiscard]] int negativeMultiplierCount(const Problem& problem, int count) const;
+  // Drops those of the first `count` constraints of the guess that have a negative multiplier,
+  // each an iteration; `change` is the round's change so far, and the result adds the drops'.
+  GuessChange dropNegativeMultipliers(const Problem& problem, int count, GuessChange change);
+  // The most iterations the changes to a guess may take (past them it goes to G&I as it is).
+  [[nodiscard]] int guessIterationLimit() const;
   // The constraints that the last findMostViolated() found violated.
   [[nodiscard]] int violatedCount() const;
   // Drops the j-th constraint of the guess, from the range-space factors too if `factored`

@@ -349,6 +349,10 @@ void RangeSpaceSolver::solveMultipliers(const Eigen::Ref<const Eigen::VectorXd>&
   updateQc();
   w_.head(q_) = b_hat;
   solveWithR(true);
+  finishMultipliers(u);
+}
+
+void RangeSpaceSolver::finishMultipliers(Eigen::Ref<Eigen::VectorXd>& u) {
   w_.head(q_) += qc_.head(q_);
   solveWithR(false);
   u = w_.head(q_);
@@ -362,9 +366,7 @@ void RangeSpaceSolver::solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eig
   for (int k = 0; k < nf_; ++k) {
     x(free_[k]) = y_(k);
   }
-  w_.head(q_) += qc_.head(q_);
-  solveWithR(false);
-  u = w_.head(q_);
+  finishMultipliers(u);
 }
 
 void RangeSpaceSolver::correct(const Eigen::Ref<const Eigen::VectorXd>& r, Eigen::VectorXd& x,

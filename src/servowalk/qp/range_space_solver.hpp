@@ -108,6 +108,9 @@ class RangeSpaceSolver {
   // With z the first q entries of w_ (the right-hand sides): z ← R⁻ᵀz and y_ ← L⁻ᵀQ [z; t]
   // over F, t = −Q₂ᵀc with the cost and 0 without; the x part of solve() and correct().
   void solvePrimal(bool with_cost);
+  // u = R⁻¹(z + Q₁ᵀc) for z = R⁻ᵀb̂ in the first q entries of w_: the multipliers' last
+  // steps, which solve() and solveMultipliers() share.
+  void finishMultipliers(Eigen::Ref<Eigen::VectorXd>& u);
   // The first q entries of w_ ← R⁻¹ times themselves (R⁻ᵀ with `transpose`).
   void solveWithR(bool transpose);
   // R(j, j) = value, and its reciprocal for the solves with R.
