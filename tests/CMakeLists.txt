@@ -10,7 +10,8 @@ function(servowalk_add_test name)
 endfunction()
 
 add_subdirectory(support)
-foreach(layer config model qp wbc vision walking coupling sim perception app robots scripts)
+foreach(layer config model qp wbc vision walking coupling control sim perception app robots
+              scripts)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

@@ -1,2 +1,2 @@
 servowalk_add_bench(walking_mpc_bench SOURCES walking_mpc_bench.cpp LIBS servowalk_walking)
-servowalk_add_bench(walking_tick_bench SOURCES walking_tick_bench.cpp LIBS servowalk_app)
+servowalk_add_bench(walking_tick_bench SOURCES walking_tick_bench.cpp LIBS servowalk_control)

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "servowalk/sim/standing_pose.hpp"
+#include "servowalk/model/standing_pose.hpp"
 
 namespace servowalk::app {
 namespace {
@@ -31,7 +31,7 @@ TEST(ReferencePlan, SwayFeedForwardIsTheDerivativeOfItsPosition) {
   const model::RobotModule module =
       model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
   wbc::WholeBodyController controller(module, {});
-  const wbc::RobotState state{sim::halfSittingOnFloor(module),
+  const wbc::RobotState state{model::halfSittingOnFloor(module),
                               Eigen::VectorXd::Zero(module.model.nv)};
   controller.reset(state, 0.0);
   Tasks tasks;

@@ -45,8 +45,9 @@ TEST(ScenarioTest, OverrideWithoutValueNamesTheOption) {
 }
 
 TEST(ScenarioTest, ModeIsPositionOrTorque) {
-  EXPECT_EQ(loadScenario(kStand, {"mode=torque"}).controller.mode, wbc::ControlMode::kTorque);
-  EXPECT_EQ(loadScenario(kStand, {}).controller.mode, wbc::ControlMode::kPosition);
+  EXPECT_EQ(loadScenario(kStand, {"mode=torque"}).controller.whole_body.mode,
+            wbc::ControlMode::kTorque);
+  EXPECT_EQ(loadScenario(kStand, {}).controller.whole_body.mode, wbc::ControlMode::kPosition);
   EXPECT_THROW((void)loadScenario(kStand, {"mode=velocity"}), config::LoadError);
 }
 
@@ -54,10 +55,13 @@ TEST(ScenarioTest, ControllerSettingsReachTheController) {
   const Scenario scenario = loadScenario(
       kStand,
       {"controller.com.stiffness=500", "controller.contact_ramp_time=0.2", "control.period=0.004"});
-  EXPECT_DOUBLE_EQ(scenario.controller.com.stiffness, 500.0);
-  EXPECT_DOUBLE_EQ(scenario.controller.com.weight, wbc::ControllerSettings{}.com.weight);
-  EXPECT_DOUBLE_EQ(scenario.controller.contact_ramp_time, 0.2);
-  EXPECT_DOUBLE_EQ(scenario.controller.dt, 0.004);
+  const wbc::ControllerSettings& whole_body = scenario.controller.whole_body;
+  EXPECT_DOUBLE_EQ(whole_body.com.stiffness, 500.0);
+  EXPECT_DOUBLE_EQ(whole_body.com.weight, wbc::ControllerSettings{}.com.weight);
+  EXPECT_DOUBLE_EQ(whole_body.contact_ramp_time, 0.2);
+  EXPECT_DOUBLE_EQ(whole_body.dt, 0.004);
+  EXPECT_FALSE(scenario.controller.walking.has_value());
+  EXPECT_FALSE(scenario.controller.visual.has_value());
 }
 
 // Each bad task key names itself: file and dotted key in the LoadError.
@@ -94,15 +98,17 @@ TEST(ScenarioTest, ShippedWalkLoadsItsSegmentsAndPatternSettings) {
   ASSERT_EQ(walk.segments.size(), 1U);
   EXPECT_DOUBLE_EQ(walk.segments[0].velocity.x(), 0.2);
   EXPECT_DOUBLE_EQ(walk.segments[0].measure, 6.0);
-  EXPECT_DOUBLE_EQ(walk.step_time, 0.8);
-  EXPECT_FALSE(walk.com_height.has_value());  // the half-sitting CoM's height
   EXPECT_FALSE(walk.push.has_value());
-  EXPECT_FALSE(walk.reachable.has_value());  // WalkingMpcSettings's
+  ASSERT_TRUE(scenario.controller.walking.has_value());
+  const control::WalkingSettings& settings = *scenario.controller.walking;
+  EXPECT_DOUBLE_EQ(settings.step_time, 0.8);
+  EXPECT_FALSE(settings.com_height.has_value());  // the half-sitting CoM's height
+  EXPECT_FALSE(settings.reachable.has_value());   // WalkingMpcSettings's
   const Scenario wide = loadScenario(
       file, {"tasks.walk.reachable=[[-0.2, 0.16], [0.25, 0.16], [0.25, 0.3], [0.05, 0.36], "
              "[-0.2, 0.32]]"});
-  ASSERT_TRUE(wide.tasks.walk->reachable.has_value());
-  EXPECT_DOUBLE_EQ((*wide.tasks.walk->reachable)[3].y(), 0.36);
+  ASSERT_TRUE(wide.controller.walking->reachable.has_value());
+  EXPECT_DOUBLE_EQ((*wide.controller.walking->reachable)[3].y(), 0.36);
 }
 
 // Each bad walk key names itself, and the step timing is checked against the control period

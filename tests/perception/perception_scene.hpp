@@ -8,10 +8,10 @@
 #include <string>
 
 #include "servowalk/model/robot_module.hpp"
+#include "servowalk/model/standing_pose.hpp"
 #include "servowalk/perception/tagged_target.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
 #include "servowalk/sim/simulation.hpp"
-#include "servowalk/sim/standing_pose.hpp"
 #include "servowalk/vision/pinhole_camera.hpp"
 #include "servowalk/vision/target_observation.hpp"
 
@@ -40,7 +40,7 @@ class PerceptionScene {
     addTaggedTarget(spec_, options);
     simulation_ = std::make_unique<sim::Simulation>(writeSceneMjcf(module_, options),
                                                     "perception test scene");
-    q_ = sim::halfSittingOnFloor(module_);
+    q_ = model::halfSittingOnFloor(module_);
     simulation_->setState(q_, Eigen::VectorXd::Zero(module_.model.nv));
     target_ = std::make_unique<TargetBody>(*simulation_, spec_.name);
     camera_id_ = findCamera(*simulation_, sim::kHeadCameraName);

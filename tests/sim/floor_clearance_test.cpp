@@ -11,9 +11,9 @@
 #include <random>
 
 #include "servowalk/model/robot_module.hpp"
+#include "servowalk/model/standing_pose.hpp"
 #include "servowalk/sim/foot_contacts.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
-#include "servowalk/sim/standing_pose.hpp"
 
 namespace servowalk::sim {
 namespace {
@@ -67,7 +67,7 @@ int otherContacts(const model::RobotModule& module, FloorCollision collision, do
   SceneOptions options;
   options.floor_collision = collision;
   Simulation simulation(writeSceneMjcf(module, options), "scene");
-  Eigen::VectorXd q = halfSittingOnFloor(module);
+  Eigen::VectorXd q = model::halfSittingOnFloor(module);
   q(2) -= drop;
   const Eigen::Quaterniond tilt(Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()));
   q.segment<4>(3) = (tilt * Eigen::Quaterniond(Eigen::Vector4d(q.segment<4>(3)))).coeffs();

@@ -6,11 +6,11 @@
 #include "servowalk/model/center_of_mass.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/robot_module.hpp"
+#include "servowalk/model/standing_pose.hpp"
 #include "servowalk/sim/foot_contacts.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
 #include "servowalk/sim/position_control.hpp"
 #include "servowalk/sim/simulation.hpp"
-#include "servowalk/sim/standing_pose.hpp"
 
 namespace servowalk::sim {
 namespace {
@@ -22,7 +22,7 @@ struct StandingScene {
       : module(model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/" + module_file)),
         simulation(writeSceneMjcf(module, options), "scene"),
         control(module),
-        q0(halfSittingOnFloor(module)),
+        q0(model::halfSittingOnFloor(module)),
         sensor(simulation, module.model.frames[module.left_foot.frame].body,
                module.model.frames[module.right_foot.frame].body) {
     simulation.setState(q0, Eigen::VectorXd::Zero(module.model.nv));

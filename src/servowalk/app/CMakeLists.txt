@@ -7,20 +7,24 @@ add_library(servowalk_app STATIC
   summary.cpp
   json_text.cpp
   reference_plan.cpp
+  walk_script.cpp
+  log_columns.cpp
+  run_grader.cpp
+  visual_world.cpp
+  visual_grader.cpp
+  control_loop.cpp
   scenario_runner.cpp
-  walk_plan.cpp
   walk_metrics.cpp
   yaml_pose.cpp
   visual_scenario.cpp
-  visual_servo.cpp
-  visual_walk.cpp
   campaign.cpp
   campaign_runner.cpp
   summary_reader.cpp
   run_recorder.cpp
 )
 target_include_directories(servowalk_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_coupling servowalk_vision servowalk_sim servowalk_walking servowalk_wbc servowalk_model servowalk_config Threads::Threads)
+target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_sim servowalk_control
+                                           servowalk_config Threads::Threads)
 
 add_executable(servowalk main.cpp)
 target_link_libraries(servowalk PRIVATE servowalk_app CLI11::CLI11)

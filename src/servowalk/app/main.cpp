@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -111,11 +112,11 @@ void printOutcome(const RunSummary& summary, const std::string& out_dir) {
 }
 
 // Loads everything the run needs; throws config::LoadError (or another exception) on bad input.
-std::optional<ScenarioRunner> prepare(const RunArguments& arguments, Scenario& scenario) {
+std::unique_ptr<ScenarioRunner> prepare(const RunArguments& arguments, Scenario& scenario) {
   scenario = servowalk::app::loadScenario(arguments.scenario, arguments.overrides);
   scenario.outputs.dir = arguments.out_dir;
-  std::optional<ScenarioRunner> runner(std::in_place, scenario);
   createOutDir(arguments.out_dir);
+  auto runner = std::make_unique<ScenarioRunner>(scenario);
   if (scenario.outputs.scene) {
     std::ofstream(arguments.out_dir + "/scene.xml") << runner->sceneMjcf();
   }
@@ -127,7 +128,7 @@ int runCommand(RunArguments arguments) {
     arguments.out_dir = defaultOutDir(arguments.scenario);
   }
   Scenario scenario;
-  std::optional<ScenarioRunner> runner;
+  std::unique_ptr<ScenarioRunner> runner;
   std::optional<servowalk::app::RunLog> log;
   try {
     runner = prepare(arguments, scenario);

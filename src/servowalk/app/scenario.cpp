@@ -180,7 +180,7 @@ std::array<Eigen::Vector2d, 5> readReachable(const config::YamlReader& walk) {
   return out;
 }
 
-Walk readWalk(const config::YamlReader& walk) {
+Walk readWalkScript(const config::YamlReader& walk) {
   Walk out;
   out.start = walk.numberOr("start", out.start, 0.0, 3600.0);
   const std::vector<config::YamlReader> segments =
@@ -204,6 +204,11 @@ Walk readWalk(const config::YamlReader& walk) {
     p.duration = push.number("duration", 0.0, 60.0);
     out.push = p;
   }
+  return out;
+}
+
+control::WalkingSettings readWalking(const config::YamlReader& walk) {
+  control::WalkingSettings out;
   out.step_height = walk.numberOr("step_height", out.step_height, 0.0, 0.3);
   out.stop_steps = walk.has("stop_steps") ? walk.integer("stop_steps", 1, 20) : out.stop_steps;
   out.max_relative_yaw = walk.numberOr("max_relative_yaw", out.max_relative_yaw, 0.0, 1.5);
@@ -241,14 +246,14 @@ Walk readWalk(const config::YamlReader& walk) {
   out.reanchor_share = walk.numberOr("reanchor_share", out.reanchor_share, 0.0, 1.0);
   if (walk.has("com_feedback")) {
     const std::string feedback = walk.choice("com_feedback", {"model", "measured", "none"});
-    out.com_feedback = feedback == "model"      ? ComFeedback::kModel
-                       : feedback == "measured" ? ComFeedback::kMeasured
-                                                : ComFeedback::kNone;
+    out.com_feedback = feedback == "model"      ? control::ComFeedback::kModel
+                       : feedback == "measured" ? control::ComFeedback::kMeasured
+                                                : control::ComFeedback::kNone;
   }
   return out;
 }
 
-Tasks readTasks(const config::YamlReader& tasks) {
+Tasks readTasks(const config::YamlReader& tasks, control::VisualWalkingSettings& controller) {
   Tasks out;
   if (tasks.has("com_sway")) {
     out.com_sway = readSway(tasks.child("com_sway"));
@@ -263,7 +268,8 @@ Tasks readTasks(const config::YamlReader& tasks) {
     if (out.com_sway || out.foot_lift) {
       tasks.fail("walk", "cannot be combined with com_sway or foot_lift (both drive the CoM)");
     }
-    out.walk = readWalk(tasks.child("walk"));
+    out.walk = readWalkScript(tasks.child("walk"));
+    controller.walking = readWalking(tasks.child("walk"));
   }
   return out;
 }
@@ -330,38 +336,39 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   reader.child("initial").choice("posture", {"half_sitting"});
   if (reader.has("controller")) {
     const config::YamlReader controller = reader.child("controller");
-    scenario.controller = readController(controller);
+    scenario.controller.whole_body = readController(controller);
     scenario.feedforward_torque =
         controller.booleanOr("feedforward_torque", scenario.feedforward_torque);
     if (controller.has("friction")) {
       scenario.friction = controller.number("friction", 0.05, 2.0);
     }
   } else {
-    scenario.controller.hand.weight = 1000.0;
+    scenario.controller.whole_body.hand.weight = 1000.0;
   }
-  scenario.controller.dt = scenario.control_period;
-  scenario.controller.mode =
+  wbc::ControllerSettings& whole_body = scenario.controller.whole_body;
+  whole_body.dt = scenario.control_period;
+  whole_body.mode =
       scenario.mode == "torque" ? wbc::ControlMode::kTorque : wbc::ControlMode::kPosition;
   if (reader.has("tasks")) {
     const config::YamlReader tasks = reader.child("tasks");
-    scenario.tasks = readTasks(tasks);
-    if (const auto& walk = scenario.tasks.walk) {
+    scenario.tasks = readTasks(tasks, scenario.controller);
+    if (const auto& walk = scenario.controller.walking) {
       const config::YamlReader walk_reader = tasks.child("walk");
       if (!isMultiple(walk->mpc_period, scenario.control_period)) {
         walk_reader.fail("mpc_period", "must be a whole multiple of control.period");
       }
       // The old support foot's contact ramps out during the step's double support (one MPC
       // period); a longer ramp would still hold the foot down when its swing starts.
-      if (scenario.controller.contact_ramp_time > walk->mpc_period + 1e-9) {
+      if (whole_body.contact_ramp_time > walk->mpc_period + 1e-9) {
         walk_reader.fail("mpc_period",
                          "the double support (one mpc_period) must be at least "
                          "controller.contact_ramp_time");
       }
     }
   }
-  scenario.visual = readVisual(reader);
+  scenario.visual = readVisual(reader, scenario.controller);
   if (const auto& walk = scenario.tasks.walk) {
-    const bool coupled = scenario.visual && scenario.visual->coupling;
+    const bool coupled = scenario.controller.coupling.has_value();
     if (coupled == !walk->segments.empty()) {
       reader.child("tasks").child("walk").fail(
           "segments", coupled ? "must be absent: tasks.coupling sets the walk's velocity"
@@ -369,8 +376,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     }
   }
   const auto& reach = scenario.tasks.reach;
-  if (reach && scenario.visual && scenario.visual->hand_pbvs &&
-      scenario.visual->hand_pbvs->hand == reach->hand) {
+  const auto& servo = scenario.controller.visual;
+  if (reach && servo && servo->hand && servo->hand->hand == reach->hand) {
     reader.child("tasks").fail("hand_pbvs", "drives the same hand as tasks.reach");
   }
   if (reader.has("criteria")) {

@@ -7,9 +7,8 @@
 #include <vector>
 
 #include "servowalk/app/visual_scenario.hpp"
+#include "servowalk/control/visual_walking_controller.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
-#include "servowalk/walking/pattern_generator.hpp"
-#include "servowalk/wbc/controller.hpp"
 
 namespace servowalk::app {
 
@@ -107,56 +106,13 @@ struct WalkPush {
   double duration = 0.1;                                  // s
 };
 
-// Where the walk's CoM measurement fed to the pattern generator comes from.
-enum class ComFeedback {
-  kModel,     // the controller's integrated model (what the CoM task tracks)
-  kMeasured,  // the simulator's state
-  kNone,      // open loop: the plan's own CoM
-};
-
-// Walking from a velocity reference (docs/scenario.md, tasks.walk): the Herdt MPC pattern
-// generator drives the controller's CoM, feet, contacts and torso yaw.
+// The scripted part of a walk (docs/scenario.md, tasks.walk): the velocity reference as
+// segments in time and a push. The pattern generator's settings are the controller's
+// (control::WalkingSettings, in Scenario::controller.walking).
 struct Walk {
   double start = 0.5;  // s, the first segment begins here; the reference is zero before
   std::vector<WalkSegment> segments;
   std::optional<WalkPush> push;
-  double step_height = 0.05;  // m, swing apex
-  // The pattern generator's (walking::PatternSettings, defaults from there): steps taken after
-  // the reference falls to zero, rad between consecutive feet, s to centre the CoM when
-  // stopping, s before touchdown from which the next footstep no longer moves.
-  int stop_steps = walking::PatternSettings{}.stop_steps;
-  double max_relative_yaw = walking::PatternSettings{}.max_relative_yaw;
-  double ending_time = walking::PatternSettings{}.ending_time;
-  double freeze_time = walking::WalkingMpcSettings{}.freeze_time;
-  double step_time = 0.8;   // s, a step: single support, then one mpc_period of double support
-  double mpc_period = 0.1;  // s, T
-  int horizon = 16;         // N samples
-  // m, the MPC's security margins inside the sole along its length and its width.
-  double zmp_margin_x = 0.02;
-  double zmp_margin_y = 0.02;
-  // The MPC's cost weights (Herdt et al. 2010): α velocity tracking, β ZMP centring on the
-  // footsteps, γ jerk.
-  double velocity_weight = 1.0;
-  int velocity_window = 1;  // samples averaged in the velocity term (WalkingMpcSettings)
-  double zmp_weight = 1e-6;
-  double jerk_weight = 1e-5;
-  // δ, sideways footsteps (WalkingMpcSettings)
-  double lateral_step_weight = walking::WalkingMpcSettings{}.lateral_step_weight;
-  std::optional<double> com_height;     // m above the floor; default: the half-sitting CoM's
-  std::optional<double> feet_distance;  // m, nearest lateral sole-centre distance; default:
-                                        // the initial stance's
-  // The MPC's reachable region of the next sole centre (WalkingMpcSettings::reachable): a
-  // convex pentagon, counter-clockwise, for a left foot placed from a right support, in m;
-  // shifted along y so that its first vertex (the inner rear corner) lies at feet_distance.
-  // Default: WalkingMpcSettings's.
-  std::optional<std::array<Eigen::Vector2d, 5>> reachable;
-  ComFeedback com_feedback = ComFeedback::kModel;
-  // Re-anchoring after a disturbance: while the simulator's DCM is more than
-  // reanchor_dcm_error (m, x-y) from the integrated model's (and until it is back within half
-  // of it), the controller removes reanchor_share of the measured − integrated floating base
-  // at each tick, so that the plan, fed back from the model, sees the push (0 m: off).
-  double reanchor_dcm_error = 0.025;
-  double reanchor_share = 0.1;
 
   // Total time of the segments, s.
   [[nodiscard]] double segmentsDuration() const;
@@ -172,19 +128,21 @@ struct Tasks {
 
 // A scenario file, validated (schema in docs/scenario.md).
 struct Scenario {
-  std::string file;                    // the scenario YAML
-  std::string robot_module;            // path of the robot module YAML, resolved against `file`
-  std::string mode = "position";       // "position" (joint servos) or "torque" (QP torques)
-  double duration = 5.0;               // s of simulated time
-  sim::SceneOptions physics;           // timestep (s) and integrator
-  double control_period = 0.005;       // s, a whole number of physics steps
-  wbc::ControllerSettings controller;  // gains and weights; dt and mode are set from the above
-  std::optional<double> friction;      // overrides the module's sole friction when set
+  std::string file;               // the scenario YAML
+  std::string robot_module;       // path of the robot module YAML, resolved against `file`
+  std::string mode = "position";  // "position" (joint servos) or "torque" (QP torques)
+  double duration = 5.0;          // s of simulated time
+  sim::SceneOptions physics;      // timestep (s) and integrator
+  double control_period = 0.005;  // s, a whole number of physics steps
+  // The controller: the whole-body controller's gains and weights (dt and mode set from the
+  // above), and the walk, the visual servoing and the coupling when the scenario has them.
+  control::VisualWalkingSettings controller;
+  std::optional<double> friction;  // overrides the module's sole friction when set
   // Position mode: the QP's joint torques are fed forward to the position servos
   // (τ = kp (q_d - q) + kd (q̇_d - q̇) + τ_qp), which removes their sag under load.
   bool feedforward_torque = true;
   Tasks tasks;
-  std::optional<Visual> visual;  // the target, its perception and the visual servoing tasks
+  std::optional<Visual> visual;  // the target and its perception, with visual servoing
   Criteria criteria;
   Outputs outputs;
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,28 +13,28 @@
 
 namespace servowalk::app {
 
-// Runs a scenario in MuJoCo: the robot starts in half-sitting with its soles on the floor and,
-// every control tick, the simulator's state (through the state bridge) goes to the
-// whole-body controller (wbc::WholeBodyController), whose command drives the robot until the
-// next tick: in position mode its integrated joint positions and rates become the targets of
-// the position servos, recomputed at every physics step; in torque mode its joint torques are
-// applied, held over the period. The scenario's references (ReferencePlan) are set before
-// each tick.
+class ControlLoop;
+
+// Runs a scenario in MuJoCo: loads the robot module, generates and compiles the scene (the
+// robot, the floor, the tagged target, the video camera) and builds the ControlLoop that the
+// run steps through, tick by tick, until the scenario's duration or a fall.
 class ScenarioRunner {
  public:
   // Called once per control tick with the simulated time (s).
   using Progress = std::function<void(double sim_time)>;
 
-  // Loads the robot module, generates and compiles the scene and checks that explicit PD is
-  // stable at the physics step. Every problem is a config::LoadError naming the file and key.
+  // Every problem (module, scene, a PD that explicit integration cannot keep stable at the
+  // physics step) is a config::LoadError naming the file and key.
   explicit ScenarioRunner(const Scenario& scenario);
+  ~ScenarioRunner();
+  ScenarioRunner(ScenarioRunner&&) = delete;
 
   [[nodiscard]] const std::string& sceneMjcf() const { return scene_mjcf_; }
   [[nodiscard]] const model::RobotModule& module() const { return module_; }
-  // Names of the controller's log columns (RunLog's extra columns).
-  [[nodiscard]] std::vector<std::string> logColumns() const;
+  // Names of the run's own log columns (RunLog's extra columns).
+  [[nodiscard]] const std::vector<std::string>& logColumns() const;
 
-  // Runs until the scenario's duration or a fall; logs every tick to `log` when not null.
+  // Runs; logs every tick to `log` when not null. Call once.
   [[nodiscard]] RunSummary run(RunLog* log, const Progress& progress);
 
  private:
@@ -43,6 +44,7 @@ class ScenarioRunner {
   model::RobotModule module_;
   std::string scene_mjcf_;
   sim::Simulation simulation_;
+  std::unique_ptr<ControlLoop> loop_;
 };
 
 }  // namespace servowalk::app

@@ -6,7 +6,6 @@
 
 #include "servowalk/app/run_metrics.hpp"
 #include "servowalk/app/visual_result.hpp"
-#include "servowalk/app/visual_walk.hpp"
 #include "servowalk/app/walk_metrics.hpp"
 
 namespace servowalk::app {

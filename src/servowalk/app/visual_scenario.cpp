@@ -84,7 +84,8 @@ perception::ImagePerceptionOptions readImage(const config::YamlReader& image) {
   return out;
 }
 
-Perception readPerception(const config::YamlReader& perception) {
+Perception readPerception(const config::YamlReader& perception,
+                          vision::TargetTracker::Settings& tracker) {
   Perception out;
   out.backend = perception.choice("backend", {"ground_truth", "image"}) == "image"
                     ? PerceptionBackend::kImage
@@ -95,7 +96,6 @@ Perception readPerception(const config::YamlReader& perception) {
   if (perception.has("image")) {
     out.image = readImage(perception.child("image"));
   }
-  vision::TargetTracker::Settings& tracker = out.tracker;
   tracker.lost_after = perception.numberOr("lost_after", tracker.lost_after, 0.01, 60.0);
   tracker.velocity_time_constant =
       perception.numberOr("velocity_time_constant", tracker.velocity_time_constant, 0.001, 60.0);
@@ -109,8 +109,8 @@ wbc::TaskSetting readGains(const config::YamlReader& task, const wbc::TaskSettin
           task.numberOr("weight", fallback.weight, 0.0, 1e6)};
 }
 
-Gaze readGaze(const config::YamlReader& gaze) {
-  Gaze out;
+control::GazeSettings readGaze(const config::YamlReader& gaze) {
+  control::GazeSettings out;
   out.start = gaze.numberOr("start", out.start, 0.0, kMaxTime);
   if (gaze.has("desired_px")) {
     out.desired = gaze.vector("desired_px", 2, -1e4, 1e4);
@@ -119,8 +119,8 @@ Gaze readGaze(const config::YamlReader& gaze) {
   return out;
 }
 
-HandPbvs readHandPbvs(const config::YamlReader& pbvs) {
-  HandPbvs out;
+control::HandServoSettings readHandPbvs(const config::YamlReader& pbvs) {
+  control::HandServoSettings out;
   out.hand =
       pbvs.choice("hand", {"left", "right"}) == "left" ? wbc::Foot::kLeft : wbc::Foot::kRight;
   out.start = pbvs.numberOr("start", out.start, 0.0, kMaxTime);
@@ -129,8 +129,8 @@ HandPbvs readHandPbvs(const config::YamlReader& pbvs) {
   return out;
 }
 
-VisualCoupling readCoupling(const config::YamlReader& coupling) {
-  VisualCoupling out;
+control::CouplingSupervisorSettings readCoupling(const config::YamlReader& coupling) {
+  control::CouplingSupervisorSettings out;
   coupling::CouplingSettings& law = out.law;
   law.k_v = coupling.numberOr("k_v", law.k_v, 0.0, 10.0);
   law.k_theta = coupling.numberOr("k_theta", law.k_theta, 0.0, 10.0);
@@ -176,11 +176,8 @@ model::SE3 Target::poseAt(double t) const {
   return X;
 }
 
-double Visual::servoStart() const {
-  return std::max(gaze ? gaze->start : 0.0, hand_pbvs ? hand_pbvs->start : 0.0);
-}
-
-std::optional<Visual> readVisual(const config::YamlReader& scenario) {
+std::optional<Visual> readVisual(const config::YamlReader& scenario,
+                                 control::VisualWalkingSettings& controller) {
   const bool has_tasks = scenario.has("tasks");
   const bool gaze = has_tasks && scenario.child("tasks").has("gaze");
   const bool pbvs = has_tasks && scenario.child("tasks").has("hand_pbvs");
@@ -199,13 +196,14 @@ std::optional<Visual> readVisual(const config::YamlReader& scenario) {
   }
   Visual out;
   out.target = readTarget(scenario.child("target"));
-  out.perception = readPerception(scenario.child("perception"));
+  control::VisualServoSettings& servo = controller.visual.emplace();
+  out.perception = readPerception(scenario.child("perception"), servo.tracker);
   const config::YamlReader tasks = scenario.child("tasks");
   if (gaze) {
-    out.gaze = readGaze(tasks.child("gaze"));
+    servo.gaze = readGaze(tasks.child("gaze"));
   }
   if (pbvs) {
-    out.hand_pbvs = readHandPbvs(tasks.child("hand_pbvs"));
+    servo.hand = readHandPbvs(tasks.child("hand_pbvs"));
   }
   if (tasks.has("coupling")) {
     if (!gaze || !pbvs) {
@@ -214,7 +212,7 @@ std::optional<Visual> readVisual(const config::YamlReader& scenario) {
     if (!tasks.has("walk")) {
       tasks.fail("coupling", "needs tasks.walk (its pattern generator settings)");
     }
-    out.coupling = readCoupling(tasks.child("coupling"));
+    controller.coupling = readCoupling(tasks.child("coupling"));
   }
   if (scenario.has("criteria")) {
     out.criteria = readVisualCriteria(scenario.child("criteria"));

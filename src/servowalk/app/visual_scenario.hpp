@@ -4,12 +4,10 @@
 #include <optional>
 
 #include "servowalk/config/yaml_reader.hpp"
-#include "servowalk/coupling/visual_walking_coupling.hpp"
+#include "servowalk/control/visual_walking_controller.hpp"
 #include "servowalk/model/se3.hpp"
 #include "servowalk/perception/ground_truth_perception.hpp"
 #include "servowalk/perception/image_perception.hpp"
-#include "servowalk/vision/target_tracker.hpp"
-#include "servowalk/wbc/controller.hpp"
 
 namespace servowalk::app {
 
@@ -43,27 +41,12 @@ struct Target {
 
 enum class PerceptionBackend { kGroundTruth, kImage };
 
-// How the target is perceived (docs/scenario.md, `perception`).
+// How the target is perceived (docs/scenario.md, `perception`); the tracker's keys there go to
+// the controller (control::VisualServoSettings::tracker).
 struct Perception {
   PerceptionBackend backend = PerceptionBackend::kGroundTruth;
   perception::GroundTruthOptions ground_truth;
   perception::ImagePerceptionOptions image;
-  vision::TargetTracker::Settings tracker;
-};
-
-// The IBVS gaze task: the target centre driven to a point of the head camera's image.
-struct Gaze {
-  double start = 0.5;                      // s
-  std::optional<Eigen::Vector2d> desired;  // px; default the principal point
-  wbc::TaskSetting gains{2.0, 500.0};      // mc_rtc's defaults for visual servoing tasks
-};
-
-// The PBVS hand task: a hand frame driven to the target pose composed with a grasp offset.
-struct HandPbvs {
-  wbc::Foot hand = wbc::Foot::kRight;
-  double start = 0.5;           // s
-  model::SE3 X_target_desired;  // the desired hand pose in the target frame
-  wbc::TaskSetting gains{2.0, 500.0};
 };
 
 // Success criteria of visual servoing, against the simulator's ground truth.
@@ -76,44 +59,19 @@ struct VisualCriteria {
   double max_settling_time = 5.0;
 };
 
-// Walking driven by the visual errors (tasks.coupling; design.md §5): the seed's law on the
-// PBVS forward error and the gaze yaw, with its direction-preserving bound and the start/stop
-// dead zones. While walking the hand task is off (the arm stays in the posture); once the robot
-// stands within reach it finishes the task standing.
-struct VisualCoupling {
-  coupling::CouplingSettings law;
-  // m: the forward distance from the CoM at which the hand's goal is comfortably within reach.
-  // The law and the decision use t_x = (forward distance of the hand's goal from the CoM) -
-  // reach_distance: the seed's PBVS t_x with the arm's reach taken out, measured from the body
-  // so that the arm's own motion does not drive the walk.
-  double reach_distance = 0.35;
-  // Rate limits on the velocity reference sent to the pattern generator (m/s², rad/s²): the
-  // law's output changes as fast as the visual errors do, the walk takes steps.
-  double max_acceleration = 0.1;
-  double max_yaw_acceleration = 0.2;
-  // Turning in place to look for a target not seen yet (rad/s, positive to the left; 0: stand
-  // still), up to search_angle (rad) of turn.
-  double search_yaw_rate = 0.0;
-  double search_angle = 6.2832;
-};
-
-// The parts of a scenario that visual servoing adds.
+// The parts of a scenario that visual servoing adds besides the controller's settings: the
+// target in the scene, how it is perceived, and how the run is graded.
 struct Visual {
   Target target;
   Perception perception;
-  std::optional<Gaze> gaze;
-  std::optional<HandPbvs> hand_pbvs;
-  std::optional<VisualCoupling> coupling;
   VisualCriteria criteria;
-
-  // Start of the later of the two tasks, s.
-  [[nodiscard]] double servoStart() const;
 };
 
 // Reads `target`, `perception`, `tasks.gaze`, `tasks.hand_pbvs`, `tasks.coupling` and the
-// visual criteria from a scenario; nullopt when the scenario has neither task. A task without
-// `target` (or the reverse), or a coupling without both tasks, is a config::LoadError naming
-// the key.
-[[nodiscard]] std::optional<Visual> readVisual(const config::YamlReader& scenario);
+// visual criteria from a scenario, the tasks and the coupling into `controller`; nullopt when
+// the scenario has neither task. A task without `target` (or the reverse), or a coupling
+// without both tasks or without tasks.walk, is a config::LoadError naming the key.
+[[nodiscard]] std::optional<Visual> readVisual(const config::YamlReader& scenario,
+                                               control::VisualWalkingSettings& controller);
 
 }  // namespace servowalk::app

@@ -8,7 +8,6 @@ add_library(servowalk_sim STATIC
   position_control.cpp
   torque_control.cpp
   support_polygon.cpp
-  standing_pose.cpp
 )
 target_include_directories(servowalk_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # MuJoCo stays PRIVATE in spirit: public headers only forward-declare mjModel_ and mjData_, but

@@ -1,0 +1,246 @@
+#include "servowalk/app/control_loop.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "servowalk/model/center_of_mass.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
+#include "servowalk/model/standing_pose.hpp"
+#include "servowalk/sim/foot_contacts.hpp"
+
+namespace servowalk::app {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Whether the run renders a video or screenshots (it needs an output folder).
+bool recordsPictures(const Scenario& scenario) {
+  return (scenario.outputs.video || scenario.outputs.screenshots) && !scenario.outputs.dir.empty();
+}
+
+// The ZMP (world x-y, m) of the QP's contact wrenches on the controller's model, the floor at
+// z = 0; zero when the contacts carry less than the floor sensor's threshold.
+Eigen::Vector2d qpZmp(const model::RobotModule& module, const wbc::WholeBodyController& wbc) {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (int c = 0; c < 2; ++c) {
+    const model::Vector6d wrench = wbc.qp().contactWrench(c);
+    const int frame = c == 0 ? module.left_foot.frame : module.right_foot.frame;
+    const Eigen::Vector3d p = model::framePlacement(module.model, wbc.data(), frame).p;
+    force += wrench.head<3>();
+    moment += wrench.tail<3>() + p.cross(Eigen::Vector3d(wrench.head<3>()));
+  }
+  if (force.z() <= sim::FootContactSensor::kMinNormalForce) {
+    return Eigen::Vector2d::Zero();
+  }
+  return {-moment.y() / force.z(), moment.x() / force.z()};
+}
+
+}  // namespace
+
+control::VisualWalkingSettings ControlLoop::controllerSettings(const Scenario& scenario) {
+  control::VisualWalkingSettings settings = scenario.controller;
+  // Both hands follow the posture until the scenario's reach gives one of them its weight.
+  settings.whole_body.hand.weight = 0.0;
+  return settings;
+}
+
+ControlLoop::ControlLoop(const Scenario& scenario, const model::RobotModule& module,
+                         sim::Simulation& simulation)
+    : scenario_(scenario),
+      module_(module),
+      simulation_(simulation),
+      ticks_(static_cast<int>(std::lround(scenario.duration / scenario.control_period))),
+      controller_(module, controllerSettings(scenario)),
+      plan_(scenario.tasks, module),
+      walk_(scenario.tasks.walk ? std::optional<WalkScript>(std::in_place, *scenario.tasks.walk)
+                                : std::nullopt),
+      grader_(scenario, module, simulation, plan_, controller_, walk_ ? &*walk_ : nullptr, ticks_),
+      position_(module),
+      torque_(module),
+      state_{model::halfSittingOnFloor(module), Eigen::VectorXd::Zero(module.model.nv)},
+      data_(module.model) {
+  simulation_.setState(state_.q, state_.v);
+  if (scenario.visual) {
+    world_ =
+        std::make_unique<VisualWorld>(*scenario.visual, module, simulation, scenario.outputs.dir);
+    visual_grader_.emplace(*scenario.visual, module, *controller_.visualServo(),
+                           scenario.control_period);
+  }
+  if (recordsPictures(scenario)) {
+    recorder_ = std::make_unique<RunRecorder>(scenario, module, simulation);
+  }
+  controller_.reset(state_, 0.0);
+  plan_.start(controller_.wholeBody(), scenario.controller.whole_body.hand.weight);
+  torso_body_ = module.model.frames[module.torso].body;
+  addColumns();
+  extra_ = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(columns_.names().size()));
+}
+
+void ControlLoop::updateKinematics() {
+  model::forwardKinematics(module_.model, data_, state_.q, state_.v);
+  model::centerOfMass(module_.model, data_);
+}
+
+bool ControlLoop::tick(int tick, RunLog* log) {
+  const double t = tick * scenario_.control_period;
+  simulation_.state(state_.q, state_.v);
+  updateKinematics();
+  const vision::TargetObservation& observation =
+      world_ ? world_->observe(simulation_) : nothing_seen_;
+  plan_.apply(controller_.wholeBody(), t);
+  if (walk_ && !controller_.coupling()) {
+    controller_.walking()->setVelocity(walk_->velocityAt(t));
+  }
+  const Clock::time_point start = Clock::now();
+  const wbc::Command& command = controller_.tick(state_, observation, t);
+  tick_us_ = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+
+  grader_.measure(tick, t, state_, data_, tick_us_);
+  if (visual_grader_) {
+    visual_grader_->measure(t, *world_, simulation_, data_, observation);
+  }
+
+  if (world_) {
+    world_->moveTarget(t + scenario_.control_period, simulation_);
+  }
+  if (walk_) {
+    simulation_.setExternalForce(torso_body_, walk_->pushAt(t));
+  }
+  if (!grader_.stopped()) {
+    const sim::HoldResult held = hold(command);
+    grader_.addHold(held.max_torque_ratio, held.status != sim::StepStatus::kOk);
+  }
+
+  if (recorder_) {
+    recorder_->step(t + scenario_.control_period, simulation_);
+  }
+  if (log != nullptr) {
+    columns_.fill(extra_);
+    const bool torque_mode = scenario_.controller.whole_body.mode == wbc::ControlMode::kTorque;
+    const Eigen::VectorXd& tau =
+        torque_mode ? torque_.appliedTorque() : position_.firstStepTorque();
+    log->write({t, state_.q, state_.v, tau, data_.p_world_com, grader_.contacts(),
+                grader_.zmpMargin(), extra_});
+  }
+  return !grader_.stopped();
+}
+
+sim::HoldResult ControlLoop::hold(const wbc::Command& command) {
+  const int steps = scenario_.stepsPerTick();
+  if (scenario_.controller.whole_body.mode == wbc::ControlMode::kTorque) {
+    return torque_.hold(simulation_, command.tau, steps);
+  }
+  if (scenario_.feedforward_torque) {
+    return position_.hold(simulation_, command.q_desired, command.v_desired, command.tau, steps);
+  }
+  return position_.hold(simulation_, command.q_desired, command.v_desired, steps);
+}
+
+void ControlLoop::finish() {
+  if (recorder_ && !recorder_->finish(simulation_, recorder_error_)) {
+    recorder_.reset();
+  }
+  simulation_.state(state_.q, state_.v);
+  updateKinematics();
+  grader_.finish(controller_, state_, data_);
+}
+
+RunSummary ControlLoop::summarize(int ticks, double wall_time_s) const {
+  RunSummary summary;
+  summary.scenario = scenario_.file;
+  summary.robot = module_.name;
+  summary.mode = scenario_.mode;
+  summary.control_ticks = ticks;
+  summary.sim_time_s = ticks * scenario_.control_period;
+  summary.wall_time_s = wall_time_s;
+  summary.realtime_factor = wall_time_s > 0.0 ? summary.sim_time_s / wall_time_s : 0.0;
+  summary.qp_failures = controller_.wholeBody().qpFailures();
+  grader_.fill(summary);
+  std::vector<std::string> visual_failures;
+  if (visual_grader_) {
+    summary.visual = visual_grader_->result(*world_);
+    visual_grader_->failures(*summary.visual, visual_failures);
+  }
+  summary.failures = grader_.failures(summary, visual_failures, recorder_error_);
+  summary.success = summary.failures.empty();
+  return summary;
+}
+
+void ControlLoop::addColumns() {
+  wbc::WholeBodyController& wbc = controller_.wholeBody();
+  columns_.addXyz("com_ref", [&wbc] { return wbc.com().referencePosition(); });
+  columns_.add("err_posture", [&wbc] { return wbc.posture().error().norm(); });
+  columns_.add("err_com", [&wbc] { return wbc.com().error().norm(); });
+  const auto frame_task = [this](const std::string& name, const wbc::Task& task) {
+    columns_.add({"err_" + name + "_pos", "err_" + name + "_rot"}, [&task](std::span<double> out) {
+      out[0] = task.error().head<3>().norm();
+      out[1] = task.error().tail<3>().norm();
+    });
+  };
+  frame_task("left_foot", wbc.foot(wbc::Foot::kLeft));
+  frame_task("right_foot", wbc.foot(wbc::Foot::kRight));
+  frame_task("torso", wbc.torso());
+  frame_task("left_hand", wbc.leftHand());
+  frame_task("right_hand", wbc.rightHand());
+  columns_.add({"qp_left_fz", "qp_right_fz", "qp_zmp_x", "qp_zmp_y", "qp_fallback"},
+               [this, &wbc](std::span<double> out) {
+                 out[0] = wbc.qp().contactWrench(0)[2];
+                 out[1] = wbc.qp().contactWrench(1)[2];
+                 const Eigen::Vector2d zmp = qpZmp(module_, wbc);
+                 out[2] = zmp.x();
+                 out[3] = zmp.y();
+                 out[4] = wbc.command().fallback ? 1.0 : 0.0;
+               });
+  columns_.add("tick_us", [this] { return tick_us_; });
+  const auto measured_frame = [this](const std::string& name, int frame) {
+    columns_.addXyz(name,
+                    [this, frame] { return model::framePlacement(module_.model, data_, frame).p; });
+  };
+  measured_frame("right_hand", module_.right_hand);
+  measured_frame("left_hand", module_.left_hand);
+  columns_.addXyz("left_foot_ref", [&wbc] { return wbc.foot(wbc::Foot::kLeft).reference().p; });
+  columns_.addXyz("right_foot_ref", [&wbc] { return wbc.foot(wbc::Foot::kRight).reference().p; });
+  measured_frame("left_sole", module_.left_foot.frame);
+  measured_frame("right_sole", module_.right_foot.frame);
+  columns_.add({"model_base_x", "model_base_y", "model_base_z", "model_base_qx", "model_base_qy",
+                "model_base_qz", "model_base_qw"},
+               [&wbc](std::span<double> out) {
+                 Eigen::Map<Eigen::Matrix<double, 7, 1>>(out.data()) =
+                     wbc.integratedConfiguration().head<7>();
+               });
+  columns_.add("max_joint_error", [this, &wbc] {
+    const Eigen::Index joints = module_.model.njoints();
+    return (state_.q.tail(joints) - wbc.integratedConfiguration().tail(joints))
+        .cwiseAbs()
+        .maxCoeff();
+  });
+  columns_.add("walk_dcm_divergence", [this] {
+    return controller_.walking() ? controller_.walking()->dcmDivergence() : 0.0;
+  });
+  if (visual_grader_) {
+    visual_grader_->addColumns(columns_);
+  }
+  if (const control::CouplingSupervisor* coupling = controller_.coupling()) {
+    const control::VisualServo& servo = *controller_.visualServo();
+    columns_.add({"coupling_t_x", "coupling_theta_gaze", "coupling_vx_unbounded",
+                  "coupling_yaw_rate_unbounded", "coupling_vx", "coupling_yaw_rate", "walk_vx_ref",
+                  "walk_yaw_rate_ref", "coupling_walking", "coupling_hand_on"},
+                 [coupling, &servo](std::span<double> out) {
+                   out[0] = coupling->errors().t_x;
+                   out[1] = coupling->errors().theta_gaze;
+                   out[2] = coupling->unbounded().vx;
+                   out[3] = coupling->unbounded().yaw_rate;
+                   out[4] = coupling->requested().vx;
+                   out[5] = coupling->requested().yaw_rate;
+                   out[6] = coupling->commanded().x();
+                   out[7] = coupling->commanded().z();
+                   out[8] = coupling->walking() ? 1.0 : 0.0;
+                   out[9] = servo.handEnabled() ? 1.0 : 0.0;
+                 });
+  }
+}
+
+}  // namespace servowalk::app

@@ -1,0 +1,94 @@
+#include "servowalk/control/visual_walking_controller.hpp"
+
+#include <stdexcept>
+
+#include "servowalk/model/center_of_mass.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+
+namespace servowalk::control {
+
+namespace {
+
+const VisualWalkingSettings& checked(const VisualWalkingSettings& settings) {
+  if (settings.coupling) {
+    if (!settings.walking) {
+      throw std::invalid_argument("VisualWalkingController: coupling needs walking settings");
+    }
+    if (!settings.visual || !settings.visual->gaze || !settings.visual->hand) {
+      throw std::invalid_argument(
+          "VisualWalkingController: coupling needs both the gaze and the hand task");
+    }
+  }
+  return settings;
+}
+
+}  // namespace
+
+VisualWalkingController::VisualWalkingController(const model::RobotModule& robot,
+                                                 const VisualWalkingSettings& settings)
+    : settings_(checked(settings)),
+      whole_body_(robot, settings.whole_body),
+      measured_data_(whole_body_.model()),
+      integrated_data_(whole_body_.model()),
+      solved_(&measured_data_) {
+  if (settings.visual) {
+    visual_.emplace(robot, *settings.visual, whole_body_);
+  }
+  if (settings.walking) {
+    walking_.emplace(*settings.walking, settings.whole_body.dt);
+  }
+  if (settings.coupling) {
+    coupling_.emplace(*settings.coupling);
+  }
+}
+
+void VisualWalkingController::reset(const wbc::RobotState& measured, double t) {
+  whole_body_.reset(measured, t);
+  if (visual_) {
+    visual_->reset();
+  }
+  if (walking_) {
+    walking_->start(whole_body_);
+  }
+  if (coupling_) {
+    coupling_.emplace(*settings_.coupling);
+  }
+}
+
+void VisualWalkingController::updateKinematics(const wbc::RobotState& measured) {
+  const bool torque_mode = settings_.whole_body.mode == wbc::ControlMode::kTorque;
+  if (walking_ || (visual_ && torque_mode)) {
+    model::forwardKinematics(whole_body_.model(), measured_data_, measured.q, measured.v);
+    model::centerOfMass(whole_body_.model(), measured_data_);
+  }
+  solved_ = &measured_data_;
+  if ((walking_ || visual_) && !torque_mode) {
+    model::forwardKinematics(whole_body_.model(), integrated_data_,
+                             whole_body_.integratedConfiguration(),
+                             whole_body_.integratedVelocity());
+    model::centerOfMass(whole_body_.model(), integrated_data_);
+    solved_ = &integrated_data_;
+  }
+}
+
+const wbc::Command& VisualWalkingController::tick(const wbc::RobotState& measured,
+                                                  const vision::TargetObservation& observation,
+                                                  double t) {
+  updateKinematics(measured);
+  if (visual_) {
+    visual_->update(t, observation, *solved_);
+  }
+  if (coupling_) {
+    coupling_->update(t, *visual_, *walking_);
+  }
+  if (walking_) {
+    walking_->apply(whole_body_, t, measured_data_, *solved_);
+  }
+  return whole_body_.tick(measured, t);
+}
+
+const wbc::Command& VisualWalkingController::tick(const wbc::RobotState& measured, double t) {
+  return tick(measured, nothing_seen_, t);
+}
+
+}  // namespace servowalk::control

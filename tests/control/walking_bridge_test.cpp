@@ -1,0 +1,93 @@
+// The walk's bridge to the whole-body controller, in closed loop on the controller's own
+// integrated state: the pattern generator's settings as the bridge starts them, and the
+// contact switches and foot references the plan gives the controller.
+#include "servowalk/control/walking_bridge.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "closed_loop.hpp"
+#include "servowalk/model/center_of_mass.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
+#include "servowalk/model/standing_pose.hpp"
+
+namespace servowalk::control {
+namespace {
+
+using testing::ClosedLoop;
+using testing::hrp4like;
+
+// The pattern settings a bridge starts with `settings` on hrp4like with its soles resized to
+// `soles` (length, width of the left and the right, m; 0 keeps the module's).
+walking::PatternSettings startedSettings(const WalkingSettings& settings,
+                                         const std::array<double, 4>& soles = {}) {
+  model::RobotModule module = hrp4like();
+  for (int side = 0; side < 2; ++side) {
+    model::Foot& foot = side == 0 ? module.left_foot : module.right_foot;
+    foot.length = soles[2 * side] > 0.0 ? soles[2 * side] : foot.length;
+    foot.width = soles[2 * side + 1] > 0.0 ? soles[2 * side + 1] : foot.width;
+  }
+  wbc::WholeBodyController controller(module, {});
+  controller.reset({model::halfSittingOnFloor(module), Eigen::VectorXd::Zero(module.model.nv)},
+                   0.0);
+  WalkingBridge bridge(settings, 0.005);
+  bridge.start(controller);
+  return bridge.patternSettings();
+}
+
+// A reachable region reaches the MPC shifted along y (as the default one is) so that its inner
+// rear corner lies at the feet distance.
+TEST(WalkingBridge, TheReachableRegionIsShiftedToTheFeetDistance) {
+  const std::array<Eigen::Vector2d, 5> fallback = startedSettings({}).mpc.reachable;
+  WalkingSettings wide;
+  wide.feet_distance = 0.18;
+  wide.reachable = std::array<Eigen::Vector2d, 5>{
+      Eigen::Vector2d(-0.2, 0.16), Eigen::Vector2d(0.25, 0.16), Eigen::Vector2d(0.25, 0.3),
+      Eigen::Vector2d(0.05, 0.36), Eigen::Vector2d(-0.2, 0.32)};
+  const walking::PatternSettings started = startedSettings(wide);
+  const std::array<Eigen::Vector2d, 5> expected{
+      Eigen::Vector2d(-0.2, 0.18), Eigen::Vector2d(0.25, 0.18), Eigen::Vector2d(0.25, 0.32),
+      Eigen::Vector2d(0.05, 0.38), Eigen::Vector2d(-0.2, 0.34)};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_NEAR((started.mpc.reachable[i] - expected[i]).norm(), 0.0, 1e-12) << "vertex " << i;
+  }
+  EXPECT_GT((fallback[3] - started.mpc.reachable[3]).norm(), 0.01);
+}
+
+// The MPC's ZMP constraints use the robot's soles (the controller's contact surfaces, from the
+// robot module), the smaller where the two differ, not a built-in size.
+TEST(WalkingBridge, TheMpcSoleIsTheRobotModules) {
+  const walking::PatternSettings shipped = startedSettings({});
+  EXPECT_NEAR(shipped.mpc.foot_length, 0.224, 1e-12);  // robots/hrp4like/module.yaml
+  EXPECT_NEAR(shipped.mpc.foot_width, 0.13, 1e-12);
+  const walking::PatternSettings resized = startedSettings({}, {0.20, 0.12, 0.21, 0.11});
+  EXPECT_NEAR(resized.mpc.foot_length, 0.20, 1e-12);
+  EXPECT_NEAR(resized.mpc.foot_width, 0.11, 1e-12);
+}
+
+// The step settings reach the pattern generator; the CoM height defaults to the initial CoM's
+// above the soles.
+TEST(WalkingBridge, TheStepSettingsReachThePatternGenerator) {
+  WalkingSettings settings;
+  settings.stop_steps = 3;
+  settings.max_relative_yaw = 0.3;
+  settings.ending_time = 2.0;
+  settings.freeze_time = 0.1;
+  settings.step_time = 0.6;
+  const walking::PatternSettings started = startedSettings(settings);
+  EXPECT_EQ(started.stop_steps, 3);
+  EXPECT_DOUBLE_EQ(started.max_relative_yaw, 0.3);
+  EXPECT_DOUBLE_EQ(started.ending_time, 2.0);
+  EXPECT_DOUBLE_EQ(started.mpc.freeze_time, 0.1);
+  EXPECT_EQ(started.mpc.step_samples, 6);
+  model::Data data(hrp4like().model);
+  model::forwardKinematics(hrp4like().model, data, model::halfSittingOnFloor(hrp4like()),
+                           Eigen::VectorXd::Zero(hrp4like().model.nv));
+  model::centerOfMass(hrp4like().model, data);
+  EXPECT_NEAR(started.mpc.com_height, data.p_world_com.z(), 1e-9);  // the soles at z = 0
+}
+
+}  // namespace
+}  // namespace servowalk::control
