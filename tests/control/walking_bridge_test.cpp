@@ -89,5 +89,45 @@ TEST(WalkingBridge, TheStepSettingsReachThePatternGenerator) {
   EXPECT_NEAR(started.mpc.com_height, data.p_world_com.z(), 1e-9);  // the soles at z = 0
 }
 
+// While walking, the controller's contacts follow the plan: a foot the plan swings carries no
+// force and is out of the QP's contacts, a foot it puts down is in; each step releases one
+// contact and adds it back; the swing foot's task follows the plan's sole pose.
+TEST(WalkingBridge, ContactsAndFootReferencesFollowThePlan) {
+  VisualWalkingSettings settings;
+  settings.whole_body.posture = {1.0, 0.1};
+  settings.walking.emplace().zmp_margin_x = 0.04;
+  ClosedLoop loop(hrp4like(), settings);
+  WalkingBridge& walk = *loop.controller().walking();
+  const wbc::WholeBodyController& wbc = loop.controller().wholeBody();
+  walk.setVelocity(Eigen::Vector3d(0.2, 0.0, 0.0));
+  std::array<int, 2> releases{0, 0};
+  std::array<bool, 2> was_in{true, true};
+  int swinging_ticks = 0;
+  loop.runUntil(6.0, [&](double t) {
+    for (int side = 0; side < 2; ++side) {
+      const wbc::Foot foot = static_cast<wbc::Foot>(side);
+      const bool planned = walk.plannedContact(side);
+      ASSERT_EQ(wbc.inContact(foot), planned) << "t = " << t << " side " << side;
+      if (!planned) {
+        ++swinging_ticks;
+        ASSERT_EQ(wbc.qp().contactWrench(side).norm(), 0.0) << "t = " << t;
+      }
+      releases[side] += was_in[side] && !planned ? 1 : 0;
+      was_in[side] = planned;
+      const walking::FootReference& plan = walk.generator().references().feet[side];
+      const model::SE3& X = loop.controller().wholeBody().foot(foot).reference();
+      ASSERT_NEAR(X.p.x(), plan.position.x(), 1e-12);
+      ASSERT_NEAR(X.p.y(), plan.position.y(), 1e-12);
+    }
+  });
+  EXPECT_TRUE(loop.healthy());
+  const int steps = walk.generator().steps();
+  EXPECT_GE(steps, 5);
+  EXPECT_NEAR(releases[0] + releases[1], steps, 1);  // the step in the air at the end
+  EXPECT_GT(swinging_ticks, 0);
+  // The integrated CoM walked forward at about the reference.
+  EXPECT_GT(loop.controller().solvedKinematics().p_world_com.x(), 0.6);
+}
+
 }  // namespace
 }  // namespace servowalk::control

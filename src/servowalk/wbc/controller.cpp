@@ -121,7 +121,13 @@ void WholeBodyController::updateContacts(double t) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   for (int c = 0; c < 2; ++c) {
     ContactRamp& ramp = ramps_[c];
-    const double s = std::clamp((t - ramp.start) / settings_.contact_ramp_time, 0.0, 1.0);
+    // A ramp that ends at this tick ends now, whatever the rounding of t - start: the walk
+    // releases a sole over a double support as long as the ramp, and its swing starts then.
+    constexpr double kTimeTolerance = 1e-9;  // s, far below any control period
+    const double elapsed = t - ramp.start;
+    const double s = elapsed >= settings_.contact_ramp_time - kTimeTolerance
+                         ? 1.0
+                         : std::clamp(elapsed / settings_.contact_ramp_time, 0.0, 1.0);
     if (ramp.phase == ContactRamp::Phase::kRampIn && s >= 1.0) {
       ramp.phase = ContactRamp::Phase::kOn;
     } else if (ramp.phase == ContactRamp::Phase::kRampOut && s >= 1.0) {
