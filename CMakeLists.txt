@@ -13,6 +13,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(SERVOWALK_NATIVE "Compile for this machine's CPU (-march=native)" ON)
 option(SERVOWALK_BUILD_TESTS "Build the tests" ON)
 option(SERVOWALK_BUILD_BENCH "Build the benchmarks" ON)
+option(SERVOWALK_BUILD_EXAMPLES "Build examples/ in the tree" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports Eigen's vectorised fixed-size code as out of bounds or uninitialised with
@@ -37,7 +38,16 @@ find_package(mujoco REQUIRED)
 # Where the shipped robots and scenarios live, for tests and the command line defaults.
 set(SERVOWALK_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
+include(GNUInstallDirs)
 add_subdirectory(src)
+include(cmake/install.cmake)
+
+if(SERVOWALK_BUILD_EXAMPLES)
+  # examples/ is a standalone project built here against the tree's targets, as a user builds
+  # it against the installed package.
+  set(servowalk_ROBOTS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/robots")
+  add_subdirectory(examples)
+endif()
 
 if(SERVOWALK_BUILD_TESTS)
   enable_testing()

@@ -22,7 +22,6 @@ add_library(servowalk_app STATIC
   summary_reader.cpp
   run_recorder.cpp
 )
-target_include_directories(servowalk_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_sim servowalk_control
                                            servowalk_config Threads::Threads)
 

@@ -4,6 +4,5 @@ add_library(servowalk_control STATIC
   coupling_supervisor.cpp
   visual_walking_controller.cpp
 )
-target_include_directories(servowalk_control PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_control PUBLIC servowalk_coupling servowalk_walking servowalk_vision
                                                servowalk_wbc servowalk_model)

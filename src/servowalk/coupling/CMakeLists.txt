@@ -1,3 +1,2 @@
 add_library(servowalk_coupling STATIC visual_walking_coupling.cpp)
-target_include_directories(servowalk_coupling PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_coupling PUBLIC servowalk_model)

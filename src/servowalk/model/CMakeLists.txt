@@ -13,5 +13,4 @@ add_library(servowalk_model STATIC
   robot_module.cpp
   standing_pose.cpp
 )
-target_include_directories(servowalk_model PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_model PUBLIC servowalk_config Eigen3::Eigen PRIVATE PkgConfig::URDFDOM)

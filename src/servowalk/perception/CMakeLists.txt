@@ -18,7 +18,6 @@ add_library(servowalk_perception STATIC
   detection_worker.cpp
   image_perception.cpp
 )
-target_include_directories(servowalk_perception PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(servowalk_perception SYSTEM PRIVATE ${APRILTAG_INCLUDE_DIR}
                                                                 ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(servowalk_perception

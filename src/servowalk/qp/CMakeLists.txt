@@ -14,5 +14,4 @@ add_library(servowalk_qp
   status.cpp
   triangular_inverse.cpp
   triangular_solve.cpp)
-target_include_directories(servowalk_qp PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_qp PUBLIC Eigen3::Eigen)

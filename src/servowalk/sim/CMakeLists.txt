@@ -9,7 +9,6 @@ add_library(servowalk_sim STATIC
   torque_control.cpp
   support_polygon.cpp
 )
-target_include_directories(servowalk_sim PUBLIC ${PROJECT_SOURCE_DIR}/src)
 # MuJoCo stays PRIVATE in spirit: public headers only forward-declare mjModel_ and mjData_, but
 # the tests and the benchmark of this layer include mujoco.h, so it is propagated.
 target_link_libraries(servowalk_sim PUBLIC servowalk_model mujoco::mujoco)

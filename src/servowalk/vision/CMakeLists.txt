@@ -5,5 +5,4 @@ add_library(servowalk_vision STATIC
   pbvs_task.cpp
   target_tracker.cpp
 )
-target_include_directories(servowalk_vision PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_vision PUBLIC servowalk_wbc)

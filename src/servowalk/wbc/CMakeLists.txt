@@ -8,5 +8,4 @@ add_library(servowalk_wbc STATIC
   whole_body_qp.cpp
   controller.cpp
 )
-target_include_directories(servowalk_wbc PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(servowalk_wbc PUBLIC servowalk_model servowalk_qp)

@@ -81,6 +81,9 @@ class WholeBodyController {
   // from now on (ControllerSettings::base_correction).
   void setBaseCorrection(double share) { settings_.base_correction = share; }
   [[nodiscard]] const Eigen::VectorXd& integratedVelocity() const { return v_; }
+  // The joint-space acceleration q̈ (nv) the last tick integrated: the QP's, or the damped stop
+  // of a fallback.
+  [[nodiscard]] const Eigen::VectorXd& acceleration() const { return qdd_; }
   [[nodiscard]] const Command& command() const { return command_; }
   [[nodiscard]] int qpFailures() const { return qp_failures_; }
   [[nodiscard]] qp::Status lastStatus() const { return last_status_; }
