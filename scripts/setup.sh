@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
   libmujoco-dev libqhull-dev libosmesa6-dev
   libapriltag-dev libpng-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev nlohmann-json3-dev jq
   python3-matplotlib ffmpeg
 )
 

@@ -1,4 +1,7 @@
-servowalk_add_test(app_cli_test SOURCES cli_test.cpp LIBS servowalk_config servowalk_test_files)
+find_package(nlohmann_json 3 REQUIRED)
+
+servowalk_add_test(app_cli_test SOURCES cli_test.cpp
+  LIBS servowalk_config servowalk_test_files nlohmann_json::nlohmann_json)
 target_compile_definitions(app_cli_test PRIVATE SERVOWALK_BINARY="$<TARGET_FILE:servowalk>")
 add_dependencies(app_cli_test servowalk)
 

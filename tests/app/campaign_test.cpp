@@ -1,7 +1,8 @@
 // Campaigns (issue 7): the run plan (grid order, random draws as a pure function of seed and
-// index, shards), bad campaign files and options, the summary reader against the project's own
-// summary writer and on invalid text, the runner on a stand-in binary (exit codes, crashes,
-// null fields), and one small campaign through the built `servowalk` in two shards and a merge.
+// index, shards), bad campaign files and options, the summary writer (keys, non-finite values as
+// null, doubles read back bit for bit, strict JSON to Python and jq) and the campaign's reader of
+// it, the runner on a stand-in binary (exit codes, crashes, null fields, summaries that are not
+// strict JSON), and one small campaign through the built `servowalk` in two shards and a merge.
 #include "servowalk/app/campaign.hpp"
 
 #include <gtest/gtest.h>
@@ -9,10 +10,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 #include <sstream>
@@ -21,9 +26,10 @@
 
 #include "scratch_directory.hpp"
 #include "servowalk/app/campaign_runner.hpp"
+#include "servowalk/app/json_file.hpp"
 #include "servowalk/app/summary.hpp"
-#include "servowalk/app/summary_reader.hpp"
 #include "servowalk/config/load_error.hpp"
+#include "strict_json.hpp"
 
 namespace {
 
@@ -39,6 +45,7 @@ app::Campaign parse(const std::string& text) {
 }
 
 using servowalk::testing::readTextFile;
+using servowalk::testing::strictJsonProblems;
 using servowalk::testing::writeTextFile;
 
 // "key=value" -> value.
@@ -306,14 +313,14 @@ TEST(CampaignPlan, MissingCampaignFileIsALoadErrorNamingIt) {
   }
 }
 
-// ---- the summary reader ----
+// ---- summaries: the writer, and the campaign's reader of them ----
 
-TEST(SummaryReader, ReadsFieldsByKeyPath) {
-  const app::SummaryReader json = app::SummaryReader::parse(
+TEST(JsonDocument, ReadsFieldsByKeyPath) {
+  const app::JsonDocument json = app::JsonDocument::parse(
       " {\"success\": true, \"fell\": false, \"x\": -1.5e-3, \"big\": 2E+3, \"zero\": 0,\n"
       "  \"mission\": null, \"visual\": {\"a\": {\"b\": 2, \"c\": []}},\n"
-      "  \"s\": \"q\\\"b\\\\\\u00e9\\ud83d\\ude00\\n\", \"list\": [1, [2, {}], \"x\", null],\n"
-      "  \"n\": nan, \"m\": -nan, \"i\": inf, \"j\": -inf} \n");
+      "  \"s\": \"q\\\"b\\\\\\u00e9\\ud83d\\ude00\\n\", \"list\": [1, [2, {}], \"x\", null]} \n",
+      "run/summary.json");
   EXPECT_EQ(json.boolean("success"), true);
   EXPECT_EQ(json.boolean("fell"), false);
   EXPECT_EQ(json.number("x"), -1.5e-3);
@@ -327,18 +334,63 @@ TEST(SummaryReader, ReadsFieldsByKeyPath) {
   EXPECT_FALSE(json.number("mission.steps").has_value());
   EXPECT_FALSE(json.has("absent"));
   EXPECT_FALSE(json.number("visual.a.absent").has_value());
-  EXPECT_TRUE(std::isnan(*json.number("n")));
-  EXPECT_TRUE(std::isnan(*json.number("m")));
-  EXPECT_EQ(json.number("i"), INFINITY);
-  EXPECT_EQ(json.number("j"), -INFINITY);
   EXPECT_THROW(static_cast<void>(json.number("success")), app::JsonError);  // wrong type
   EXPECT_THROW(static_cast<void>(json.boolean("x")), app::JsonError);
   EXPECT_THROW(static_cast<void>(json.number("x.y")), app::JsonError);  // through a number
   EXPECT_THROW(static_cast<void>(json.number("list.a")), app::JsonError);
+  try {
+    static_cast<void>(json.number("visual.a.c"));
+    ADD_FAILURE() << "read an array as a number";
+  } catch (const app::JsonError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("run/summary.json: visual.a.c: ", 0), 0U)
+        << error.what();
+  }
+}
+
+// The reader's contract with the writer, not a parser's corner cases (nlohmann's own tests cover
+// those): strict JSON only, so no comments and no non-finite literals, and one line naming the
+// file and the line when the text is refused.
+TEST(JsonDocument, RefusesTextThatIsNotStrictJson) {
+  const std::vector<std::string> bad = {
+      "",
+      "{",
+      "{\"a\": 1,}",
+      "{'a': 1}",
+      "// comment\n{}",
+      "{\"a\": 1 /* comment */}",
+      "{\"a\": nan}",
+      "{\"a\": -nan}",
+      "{\"a\": inf}",
+      "{\"a\": -inf}",
+      "{\"a\": NaN}",
+      "{\"a\": Infinity}",
+      "{\"a\": 1e999}",
+      "{\"a\": 1}{}",
+  };
+  for (const std::string& text : bad) {
+    EXPECT_THROW(static_cast<void>(app::JsonDocument::parse(text, "x.json")), app::JsonError)
+        << text;
+  }
+  try {
+    static_cast<void>(app::JsonDocument::parse("{\n  \"a\": 1,\n  \"b\": nan\n}", "d/x.json"));
+    ADD_FAILURE();
+  } catch (const app::JsonError& error) {
+    const std::string message = error.what();
+    EXPECT_EQ(message.rfind("d/x.json: ", 0), 0U) << message;
+    EXPECT_NE(message.find("line 3"), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  try {
+    static_cast<void>(app::JsonDocument::loadFile("/nonexistent/summary.json"));
+    ADD_FAILURE();
+  } catch (const app::JsonError& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("/nonexistent/summary.json: ", 0), 0U)
+        << error.what();
+  }
 }
 
 // The oracle is the project's own writer: what writeSummaryJson prints, the reader reads back.
-TEST(SummaryReader, ReadsBackWhatTheSummaryWriterWrites) {
+TEST(SummaryJson, ReadsBackWhatTheSummaryWriterWrites) {
   TempDir dir;
   app::RunSummary summary;
   summary.scenario = "scenarios/with \"quotes\".yaml";
@@ -358,7 +410,8 @@ TEST(SummaryReader, ReadsBackWhatTheSummaryWriterWrites) {
   summary.mission = app::MissionResult{1.86, 12.0};
   const std::string path = (dir.path() / "summary.json").string();
   app::writeSummaryJson(summary, path);
-  const app::SummaryReader json = app::SummaryReader::loadFile(path);
+  EXPECT_EQ(strictJsonProblems(path), "");
+  const app::JsonDocument json = app::JsonDocument::loadFile(path);
   EXPECT_EQ(json.boolean("success"), true);
   EXPECT_EQ(json.boolean("fell"), false);
   EXPECT_EQ(json.string("scenario"), summary.scenario);
@@ -374,71 +427,257 @@ TEST(SummaryReader, ReadsBackWhatTheSummaryWriterWrites) {
   EXPECT_EQ(json.number("mission.time_to_reach_s"), 14.25);
   EXPECT_EQ(json.number("mission.path_length_m"), 1.86);
   EXPECT_EQ(json.number("tasks.right_hand.orientation_rad"), 0.02);
+  EXPECT_FALSE(json.has("tasks.posture.orientation_rad"));
 
   app::RunSummary standing;  // no visual tasks, no mission
   app::writeSummaryJson(standing, path);
-  const app::SummaryReader plain = app::SummaryReader::loadFile(path);
+  const app::JsonDocument plain = app::JsonDocument::loadFile(path);
   EXPECT_FALSE(plain.number("hand_position_error_m").has_value());
   EXPECT_FALSE(plain.number("mission.steps").has_value());
   EXPECT_EQ(plain.boolean("success"), false);
 }
 
-TEST(SummaryReader, RejectsTextThatIsNotJson) {
-  const std::vector<std::string> bad = {
-      "",
-      "   ",
-      "{",
-      "{\"a\": 1,}",
-      "[1, 2,]",
-      "{a: 1}",
-      "{'a': 1}",
-      "{\"a\" 1}",
-      "{\"a\": 1 \"b\": 2}",
-      "01",
-      "1.",
-      ".5",
-      "-",
-      "1e",
-      "1e+",
-      "+1",
-      "0x10",
-      "1e999",
-      "NaN",
-      "Infinity",
-      "tru",
-      "nul",
-      "\"abc",
-      "\"a\nb\"",
-      "\"a\tb\"",
-      "\"\\x\"",
-      "\"\\u12g4\"",
-      "\"\\ud800\"",
-      "\"\\ude00\"",
-      "\"\\ud800\\u0041\"",
-      "{\"a\": 1} x",
-      "{\"a\": 1}{}",
-      "{\"a\": 1, \"a\": 2}",
-      "// comment\n{}",
-      "{\"a\": [1, 2}",
-      std::string(65, '[') + std::string(65, ']'),
+// A summary with every optional part present: a reach target, a walk with one segment, visual
+// tasks with image statistics, a mission.
+app::RunSummary fullSummary() {
+  app::RunSummary summary;
+  summary.scenario = "s.yaml";
+  summary.robot = "hrp4like";
+  summary.mode = "position";
+  summary.failures = {"a failure"};
+  summary.min_zmp_margin_m = 0.03;
+  summary.com_rms_error_m = 0.002;
+  summary.tasks = {
+      {"posture", 0.5, std::nullopt}, {"com", 0.001, std::nullopt}, {"right_hand", 0.01, 0.02}};
+  summary.reach = {{2.0, 0.001, 0.002}};
+  summary.walk = app::WalkResult{};
+  summary.walk->segments.push_back({});
+  summary.walk->foot_slip_m = {0.001, 0.002};
+  summary.visual = app::VisualResult{};
+  summary.visual->backend = "image";
+  summary.visual->image = servowalk::perception::ImagePerceptionStats{};
+  summary.mission = app::MissionResult{};
+  return summary;
+}
+
+// The summary's keys at every level, in their order: scripts and tests read them by name
+// (docs/scenario.md, Outputs).
+TEST(SummaryJson, KeepsEveryKeyInItsOrder) {
+  TempDir dir;
+  const std::string path = (dir.path() / "summary.json").string();
+  app::writeSummaryJson(fullSummary(), path);
+  const auto json = nlohmann::ordered_json::parse(readTextFile(path));
+  const auto keys = [](const nlohmann::ordered_json& object) {
+    std::vector<std::string> out;
+    for (const auto& item : object.items()) {
+      out.push_back(item.key());
+    }
+    return out;
   };
-  for (const std::string& text : bad) {
-    EXPECT_THROW(static_cast<void>(app::SummaryReader::parse(text)), app::JsonError) << text;
+  using Keys = std::vector<std::string>;
+  EXPECT_EQ(keys(json), (Keys{"scenario",
+                              "robot",
+                              "mode",
+                              "success",
+                              "fell",
+                              "diverged",
+                              "failures",
+                              "sim_time_s",
+                              "wall_time_s",
+                              "realtime_factor",
+                              "control_ticks",
+                              "tick_us",
+                              "com_drift_m",
+                              "min_zmp_margin_m",
+                              "max_torque_ratio",
+                              "max_joint_limit_violation_rad",
+                              "qp_failures",
+                              "com_rms_error_m",
+                              "max_contact_force_step_n",
+                              "contact_ramp_step_n",
+                              "reach",
+                              "walk",
+                              "hand_position_error_m",
+                              "hand_orientation_error_rad",
+                              "gaze_error_px",
+                              "visual",
+                              "mission",
+                              "tasks"}));
+  EXPECT_EQ(keys(json.at("tick_us")), (Keys{"median", "p99", "max"}));
+  EXPECT_EQ(keys(json.at("reach").at(0)),
+            (Keys{"time_s", "position_error_m", "orientation_error_rad"}));
+  EXPECT_EQ(keys(json.at("walk")), (Keys{"steps", "mpc_failures", "reanchorings", "segments",
+                                         "max_foot_slip_m", "foot_slip_m", "final_com_offset_m"}));
+  EXPECT_EQ(keys(json.at("walk").at("segments").at(0)),
+            (Keys{"reference", "window_s", "measured", "mean_velocity", "error"}));
+  EXPECT_EQ(keys(json.at("visual")),
+            (Keys{"backend", "camera_width", "camera_height", "settling_time_s",
+                  "max_hand_position_error_m", "max_hand_orientation_error_rad",
+                  "max_gaze_error_px", "time_to_reach_s", "seen", "target_visible_at_start",
+                  "visible_fraction", "target_lost_s", "lost_events", "captures", "image"}));
+  EXPECT_EQ(
+      keys(json.at("visual").at("image")),
+      (Keys{"frames", "detections", "truth_visible", "compared", "mean_position_error_m",
+            "max_position_error_m", "mean_orientation_error_rad", "max_orientation_error_rad",
+            "mean_pixel_error_px", "max_pixel_error_px", "mean_frame_time_s", "max_frame_time_s"}));
+  EXPECT_EQ(keys(json.at("mission")), (Keys{"steps", "time_to_reach_s", "path_length_m",
+                                            "walking_time_s", "search_turn_rad"}));
+  EXPECT_EQ(keys(json.at("tasks")), (Keys{"posture", "com", "right_hand"}));
+  EXPECT_EQ(keys(json.at("tasks").at("posture")), (Keys{"error_rad"}));
+  EXPECT_EQ(keys(json.at("tasks").at("com")), (Keys{"position_m"}));
+  EXPECT_EQ(keys(json.at("tasks").at("right_hand")), (Keys{"position_m", "orientation_rad"}));
+  EXPECT_EQ(json.at("failures"), nlohmann::ordered_json::array({"a failure"}));
+  EXPECT_TRUE(json.at("walk").at("segments").at(0).at("reference").is_array());
+  EXPECT_EQ(json.at("walk").at("segments").at(0).at("window_s").size(), 2U);
+  EXPECT_TRUE(json.at("walk").at("steps").is_number_integer());
+  EXPECT_TRUE(
+      json.at("visual").at("image").at("mean_position_error_m").is_null());  // nothing compared
+}
+
+// NaN, +inf and -inf in every kind of place a double goes: each is written as null, the
+// finite values beside them stay numbers, and the file is strict JSON to Python and jq.
+TEST(SummaryJson, NonFiniteFiguresAreWrittenAsNull) {
+  const double nan = std::nan("");
+  const double inf = INFINITY;
+  app::RunSummary summary = fullSummary();
+  summary.sim_time_s = nan;
+  summary.wall_time_s = inf;
+  summary.realtime_factor = -inf;
+  summary.tick_us.max = inf;
+  summary.com_drift_m = -nan;
+  summary.min_zmp_margin_m = -inf;
+  summary.max_torque_ratio = nan;
+  summary.com_rms_error_m = inf;
+  summary.tasks[0].error = nan;
+  summary.tasks[2].orientation_error = -inf;
+  summary.reach[0].position_error_m = nan;
+  summary.walk->segments[0].mean_velocity = {0.1, nan, 0.0};
+  summary.walk->foot_slip_m = {0.01, nan, inf};
+  summary.walk->final_com_offset_m = -inf;
+  summary.visual->hand_position_error_m = nan;
+  summary.visual->gaze_error_px = inf;
+  summary.visual->settling_time_s = nan;
+  summary.visual->max_hand_position_error_m = -inf;
+  summary.visual->max_gaze_error_px = nan;
+  summary.visual->visible_fraction = nan;
+  summary.visual->image->compared = 2;
+  summary.visual->image->sum_position_error_m = nan;
+  summary.visual->image->max_pixel_error_px = inf;
+  summary.mission->path_length_m = nan;
+  TempDir dir;
+  const std::string path = (dir.path() / "summary.json").string();
+  app::writeSummaryJson(summary, path);
+  EXPECT_EQ(strictJsonProblems(path), "") << readTextFile(path);
+
+  const auto json = nlohmann::json::parse(readTextFile(path));
+  for (const char* pointer : {"/sim_time_s",
+                              "/wall_time_s",
+                              "/realtime_factor",
+                              "/tick_us/max",
+                              "/com_drift_m",
+                              "/min_zmp_margin_m",
+                              "/max_torque_ratio",
+                              "/com_rms_error_m",
+                              "/tasks/posture/error_rad",
+                              "/tasks/right_hand/orientation_rad",
+                              "/reach/0/position_error_m",
+                              "/walk/segments/0/mean_velocity/1",
+                              "/walk/segments/0/error/1",
+                              "/walk/foot_slip_m/1",
+                              "/walk/foot_slip_m/2",
+                              "/walk/final_com_offset_m",
+                              "/hand_position_error_m",
+                              "/gaze_error_px",
+                              "/visual/max_hand_position_error_m",
+                              "/visual/max_gaze_error_px",
+                              "/visual/settling_time_s",
+                              "/visual/visible_fraction",
+                              "/visual/image/mean_position_error_m",
+                              "/visual/image/max_pixel_error_px",
+                              "/mission/path_length_m"}) {
+    const nlohmann::json::json_pointer at(pointer);
+    ASSERT_TRUE(json.contains(at)) << pointer;
+    EXPECT_TRUE(json.at(at).is_null()) << pointer << " is " << json.at(at);
   }
-  // Depth 64 is still fine, and so are the other scalars at the top level.
-  EXPECT_NO_THROW(
-      static_cast<void>(app::SummaryReader::parse(std::string(64, '[') + std::string(64, ']'))));
-  for (const std::string good : {"0", "-0.5e-2", "\"x\"", "null", "true", "[]", "{}"}) {
-    EXPECT_NO_THROW(static_cast<void>(app::SummaryReader::parse(good))) << good;
+  EXPECT_EQ(json.at("/walk/foot_slip_m/0"_json_pointer), 0.01);
+  EXPECT_EQ(json.at("/walk/segments/0/mean_velocity/0"_json_pointer), 0.1);
+  EXPECT_EQ(json.at("/tasks/right_hand/position_m"_json_pointer), 0.01);
+  EXPECT_EQ(json.at("/tick_us/p99"_json_pointer), 0.0);
+
+  // The campaign's reader sees those nulls as absent figures.
+  const app::JsonDocument read = app::JsonDocument::loadFile(path);
+  EXPECT_TRUE(read.has("sim_time_s"));
+  EXPECT_FALSE(read.number("sim_time_s").has_value());
+  EXPECT_FALSE(read.number("hand_position_error_m").has_value());
+  EXPECT_FALSE(read.number("mission.path_length_m").has_value());
+}
+
+// The bits of a double, to compare two without == (which equates 0 and -0).
+std::uint64_t bitsOf(double value) {
+  return std::bit_cast<std::uint64_t>(value);
+}
+
+// Doubles that a 9- or 15-digit printf would not keep (thirds, neighbours of 1, the smallest
+// subnormal, the largest double, 2^53 + 2) and seeded random bit patterns over every exponent:
+// the campaign's reader and Python both read back the very double the writer was given.
+TEST(SummaryJson, DoublesReadBackBitForBit) {
+  std::vector<double> values = {0.1,
+                                1.0 / 3.0,
+                                -2.0 / 3.0 * 1e-300,
+                                std::nextafter(1.0, 2.0),
+                                std::nextafter(1.0, 0.0),
+                                0.30000000000000004,
+                                5e-324,
+                                std::numeric_limits<double>::min(),
+                                std::numeric_limits<double>::max(),
+                                -std::numeric_limits<double>::max(),
+                                9007199254740994.0,
+                                123456789.12345679,
+                                1e21,
+                                1e-7,
+                                -0.0,
+                                0.0};
+  constexpr std::uint64_t kSeed = 20240611;
+  std::mt19937_64 engine(kSeed);
+  while (values.size() < 216) {
+    const double value = std::bit_cast<double>(engine());
+    if (std::isfinite(value)) {
+      values.push_back(value);
+    }
   }
-  try {
-    static_cast<void>(app::SummaryReader::parse("{\n  \"a\": 1,\n  \"b\": 01\n}"));
-    ADD_FAILURE();
-  } catch (const app::JsonError& error) {
-    EXPECT_NE(std::string(error.what()).find("line 3"), std::string::npos) << error.what();
+  TempDir dir;
+  const std::string path = (dir.path() / "summary.json").string();
+  app::RunSummary summary = fullSummary();
+  summary.walk->foot_slip_m = values;
+  for (const double value : values) {
+    summary.sim_time_s = value;
+    summary.visual->hand_position_error_m = value;
+    summary.mission->path_length_m = value;
+    app::writeSummaryJson(summary, path);
+    const app::JsonDocument json = app::JsonDocument::loadFile(path);
+    for (const char* key : {"sim_time_s", "hand_position_error_m", "mission.path_length_m"}) {
+      const std::optional<double> read = json.number(key);
+      ASSERT_TRUE(read.has_value()) << key;
+      EXPECT_EQ(bitsOf(*read), bitsOf(value)) << key << ": wrote " << std::hexfloat << value
+                                              << ", read " << *read << " (seed " << kSeed << ")";
+    }
   }
-  EXPECT_THROW(static_cast<void>(app::SummaryReader::loadFile("/nonexistent/summary.json")),
-               app::JsonError);
+  // Python prints each double of the list with repr (the shortest text that is that double);
+  // strtod, correctly rounded, turns it back into the double Python holds.
+  const std::string command =
+      "/usr/bin/python3 -c 'import json, sys; "
+      "[print(repr(x)) for x in json.load(open(sys.argv[1]))[\"walk\"][\"foot_slip_m\"]]' '" +
+      path + "' > '" + (dir.path() / "python.txt").string() + "'";
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  std::stringstream lines(readTextFile(dir.path() / "python.txt"));
+  std::size_t i = 0;
+  for (std::string line; std::getline(lines, line); ++i) {
+    ASSERT_LT(i, values.size());
+    EXPECT_EQ(bitsOf(std::strtod(line.c_str(), nullptr)), bitsOf(values[i]))
+        << "value " << i << ": wrote " << std::hexfloat << values[i] << ", Python read " << line
+        << " (seed " << kSeed << ")";
+  }
+  EXPECT_EQ(i, values.size());
 }
 
 TEST(CampaignTable, CsvRoundTripsQuotedFields) {
@@ -457,7 +696,8 @@ TEST(CampaignTable, CsvRoundTripsQuotedFields) {
 
 // A shell script standing in for `servowalk run`: it writes a summary.json as the real one
 // would and exits by the run's duration override: 1 s succeeds, 2 s fails, 3 s dies by SIGKILL
-// before writing anything.
+// before writing anything; 4 s and 5 s succeed but write a summary that is not strict JSON (a
+// `nan` literal) or has a field of the wrong type.
 const char* const kFakeRun = R"(#!/bin/sh
 out=""
 duration=""
@@ -477,6 +717,14 @@ done
 echo "fake run $duration progress $progress"
 echo "fake stderr" >&2
 [ "$duration" = 3 ] && kill -KILL $$
+if [ "$duration" = 4 ]; then
+  printf '{"success": true,\n "sim_time_s": nan}\n' > "$out/summary.json"
+  exit 0
+fi
+if [ "$duration" = 5 ]; then
+  printf '{"success": "yes", "sim_time_s": 5}\n' > "$out/summary.json"
+  exit 0
+fi
 success=true
 [ "$duration" = 2 ] && success=false
 cat > "$out/summary.json" <<EOF
@@ -522,15 +770,58 @@ TEST(CampaignRunner, RecordsExitCodesCrashesAndSummaryFields) {
   EXPECT_EQ(rows[4][0], "3");
   EXPECT_EQ(rows[4][2], "0");
 
-  const app::SummaryReader summary =
-      app::SummaryReader::loadFile((dir.path() / "out/summary-0-of-1.json").string());
+  const fs::path summary_path = dir.path() / "out/summary-0-of-1.json";
+  EXPECT_EQ(strictJsonProblems(summary_path), "");
+  const app::JsonDocument summary = app::JsonDocument::loadFile(summary_path.string());
+  EXPECT_EQ(summary.string("campaign"), kFile);
+  EXPECT_EQ(summary.string("scenario"), kStand);
   EXPECT_EQ(summary.number("runs"), 4.0);
   EXPECT_EQ(summary.number("successes"), 2.0);
   EXPECT_EQ(summary.number("success_rate"), 0.5);
   EXPECT_EQ(summary.number("shard"), 0.0);
   EXPECT_EQ(summary.number("shards"), 1.0);
-  EXPECT_NE(readTextFile(dir.path() / "out/summary-0-of-1.json").find("\"failures\": [1, 2]"),
-            std::string::npos);
+  EXPECT_EQ(summary.number("jobs"), 3.0);
+  EXPECT_GT(summary.number("wall_time_s").value_or(0.0), 0.0);
+  EXPECT_EQ(nlohmann::json::parse(readTextFile(summary_path))["failures"],
+            nlohmann::json::array({1, 2}));
+}
+
+// A run's summary that the strict reader refuses leaves the run's figures empty in its row and
+// is one progress line naming the file; the run's exit code still counts.
+TEST(CampaignRunner, ASummaryThatIsNotStrictJsonLeavesItsFieldsEmpty) {
+  TempDir dir;
+  const fs::path fake = dir.path() / "fake_servowalk";
+  writeTextFile(fake, kFakeRun);
+  ASSERT_EQ(chmod(fake.c_str(), 0755), 0);
+  const app::Campaign campaign =
+      parse("scenario: " + kStand + "\ngrid:\n  duration: [\"4\", \"5\", \"1\"]\n");
+  app::CampaignOptions options;
+  options.out_dir = (dir.path() / "out").string();
+  options.jobs = 1;
+  options.executable = fake.string();
+  std::ostringstream progress;
+  EXPECT_EQ(app::runCampaignShard(campaign, options, progress), 0) << progress.str();
+  const auto rows = app::parseCsv(readTextFile(dir.path() / "out/table-0-of-1.csv"));
+  ASSERT_EQ(rows.size(), 4U);
+  const std::vector<std::string> unread = {"", "", "", "", "", "", "", "", "", "", ""};
+  for (int k : {0, 1}) {
+    const auto& row = rows[static_cast<std::size_t>(k) + 1];
+    ASSERT_EQ(row.size(), 14U);
+    EXPECT_EQ(row[2], "0") << "run " << k;
+    EXPECT_EQ(std::vector<std::string>(row.begin() + 3, row.end()), unread) << "run " << k;
+  }
+  EXPECT_EQ(rows[3][3], "true");  // a strict summary beside them is read as before
+
+  const std::string lines = progress.str();
+  const std::string first = (dir.path() / "out/runs/0/summary.json").string();
+  const std::size_t at = lines.find("campaign: index 0: " + first + ": ");
+  ASSERT_NE(at, std::string::npos) << lines;
+  const std::string line = lines.substr(at, lines.find('\n', at) - at);
+  EXPECT_NE(line.find("line 2"), std::string::npos) << line;
+  EXPECT_NE(lines.find("campaign: index 1: " + (dir.path() / "out/runs/1/summary.json").string() +
+                       ": success: is string"),
+            std::string::npos)
+      << lines;
 }
 
 TEST(CampaignRunner, ABadOverrideStopsTheCampaignBeforeAnyRun) {
@@ -628,14 +919,21 @@ TEST(CampaignCli, TwoShardsMergeIntoOneTableAndSuccessRate) {
     EXPECT_TRUE(fs::exists(dir.path() / "out/runs" / std::to_string(k) / "summary.json"));
     EXPECT_FALSE(fs::exists(dir.path() / "out/runs" / std::to_string(k) / "log.csv"));
   }
-  const app::SummaryReader summary =
-      app::SummaryReader::loadFile((dir.path() / "out/summary.json").string());
+  for (const char* name : {"summary.json", "summary-0-of-2.json", "summary-1-of-2.json",
+                           "runs/0/summary.json", "runs/1/summary.json"}) {
+    EXPECT_EQ(strictJsonProblems(dir.path() / "out" / name), "") << name;
+  }
+  const app::JsonDocument summary =
+      app::JsonDocument::loadFile((dir.path() / "out/summary.json").string());
+  EXPECT_EQ(summary.string("campaign"), campaign.string());
   EXPECT_EQ(summary.number("runs"), 4.0);
   EXPECT_EQ(summary.number("successes"), 2.0);
   EXPECT_EQ(summary.number("success_rate"), 0.5);
   EXPECT_EQ(summary.number("shards"), 2.0);
-  EXPECT_NE(readTextFile(dir.path() / "out/summary.json").find("\"failures\": [1, 3]"),
-            std::string::npos);
+  EXPECT_EQ(summary.number("exit_codes.0"), 2.0);
+  EXPECT_EQ(summary.number("exit_codes.1"), 2.0);
+  EXPECT_EQ(nlohmann::json::parse(readTextFile(dir.path() / "out/summary.json"))["failures"],
+            nlohmann::json::array({1, 3}));
 
   // Tables that do not add up: of another shard count, or of another campaign.
   writeTextFile(dir.path() / "out/table-0-of-3.csv", std::string(app::kCampaignTableHeader) + "\n");

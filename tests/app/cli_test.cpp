@@ -10,12 +10,14 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "scratch_directory.hpp"
+#include "strict_json.hpp"
 
 namespace {
 
@@ -24,6 +26,7 @@ namespace fs = std::filesystem;
 const std::string kSourceDir = SERVOWALK_SOURCE_DIR;
 
 using servowalk::testing::readTextFile;
+using servowalk::testing::strictJsonProblems;
 using servowalk::testing::writeTextFile;
 
 // A number field of summary.json; NaN when absent.
@@ -144,15 +147,13 @@ TEST_P(ShippedScenarioTest, SwaysWithinFiveMillimetresRmsAndTheZmpInsideTheFeet)
 
 TEST_P(ShippedScenarioTest, RightHandReachesFivePointsWithinFiveMillimetresAndTwoDegrees) {
   const std::string summary = runShipped("reach_points");
-  const std::regex entry(
-      "\"position_error_m\": ([-0-9.eE+]+), \"orientation_error_rad\": ([-0-9.eE+]+)");
-  int targets = 0;
-  for (auto it = std::sregex_iterator(summary.begin(), summary.end(), entry);
-       it != std::sregex_iterator(); ++it, ++targets) {
-    EXPECT_LT(std::stod((*it)[1]), 0.005) << "target " << targets + 1;
-    EXPECT_LT(std::stod((*it)[2]), 2.0 * M_PI / 180.0) << "target " << targets + 1;
+  const auto reach = nlohmann::json::parse(summary).at("reach");
+  ASSERT_EQ(reach.size(), 5U) << summary;
+  for (std::size_t i = 0; i < reach.size(); ++i) {
+    EXPECT_LT(reach[i].at("position_error_m").get<double>(), 0.005) << "target " << i + 1;
+    EXPECT_LT(reach[i].at("orientation_error_rad").get<double>(), 2.0 * M_PI / 180.0)
+        << "target " << i + 1;
   }
-  EXPECT_EQ(targets, 5) << summary;
 }
 
 // The foot really leaves the floor (its measured force is zero for a while) and no foot's
@@ -377,8 +378,9 @@ TEST_F(CliTest, SummaryHasTheControllerFigures) {
     EXPECT_FALSE(std::isnan(jsonNumber(summary, key))) << key << " in " << summary;
   }
   EXPECT_GT(jsonNumber(summary, "p99"), 0.0) << summary;
-  EXPECT_NE(summary.find("\"tasks\": {"), std::string::npos) << summary;
-  EXPECT_NE(summary.find("\"com\": {\"position_m\": "), std::string::npos) << summary;
+  const auto json = nlohmann::json::parse(summary);
+  EXPECT_TRUE(json.at("tasks").is_object()) << summary;
+  EXPECT_TRUE(json.at("/tasks/com/position_m"_json_pointer).is_number()) << summary;
 }
 
 TEST_F(CliTest, BadTaskInputIsBadInput) {

@@ -1,11 +1,12 @@
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(servowalk_app STATIC
   scenario.cpp
   run_metrics.cpp
   run_log.cpp
   summary.cpp
-  json_text.cpp
+  json_file.cpp
   reference_plan.cpp
   scenario_runner.cpp
   walk_plan.cpp
@@ -16,11 +17,10 @@ add_library(servowalk_app STATIC
   visual_walk.cpp
   campaign.cpp
   campaign_runner.cpp
-  summary_reader.cpp
   run_recorder.cpp
 )
 target_include_directories(servowalk_app PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_coupling servowalk_vision servowalk_sim servowalk_walking servowalk_wbc servowalk_model servowalk_config Threads::Threads)
+target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_coupling servowalk_vision servowalk_sim servowalk_walking servowalk_wbc servowalk_model servowalk_config Threads::Threads nlohmann_json::nlohmann_json)
 
 add_executable(servowalk main.cpp)
 target_link_libraries(servowalk PRIVATE servowalk_app CLI11::CLI11)

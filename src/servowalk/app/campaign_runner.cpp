@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <regex>
@@ -23,9 +24,8 @@
 #include <system_error>
 #include <thread>
 
-#include "servowalk/app/json_text.hpp"
+#include "servowalk/app/json_file.hpp"
 #include "servowalk/app/scenario.hpp"
-#include "servowalk/app/summary_reader.hpp"
 #include "servowalk/config/load_error.hpp"
 
 namespace servowalk::app {
@@ -54,7 +54,8 @@ std::string joined(const std::vector<std::string>& items, const std::string& sep
   return out;
 }
 
-std::string jsonIndices(const std::vector<int>& indices) {
+// "[1, 5, 7]", for the progress lines and error messages.
+std::string listedIndices(const std::vector<int>& indices) {
   std::string out = "[";
   for (std::size_t i = 0; i < indices.size(); ++i) {
     out += (i == 0 ? "" : ", ") + std::to_string(indices[i]);
@@ -68,8 +69,9 @@ std::string number(double value) {
   return text;
 }
 
-std::string rate(int successes, int runs) {
-  return runs == 0 ? "null" : number(static_cast<double>(successes) / runs);
+nlohmann::ordered_json rate(int successes, int runs) {
+  return runs == 0 ? nlohmann::ordered_json(nullptr)
+                   : finiteOrNull(static_cast<double>(successes) / runs);
 }
 
 std::string tableName(const Shard& shard) {
@@ -128,7 +130,7 @@ std::string tableRow(const Campaign& campaign, const RunOutcome& run, const fs::
   const fs::path summary_path = run_dir / "summary.json";
   if (fs::exists(summary_path)) {
     try {
-      const SummaryReader summary = SummaryReader::loadFile(summary_path.string());
+      const JsonDocument summary = JsonDocument::loadFile(summary_path.string());
       addBoolean(summary.boolean("success"));
       addBoolean(summary.boolean("fell"));
       addNumber(summary.number("hand_position_error_m"));
@@ -466,17 +468,19 @@ int runCampaignShard(const Campaign& campaign, const CampaignOptions& options,
   const fs::path table_path = out_dir / tableName(options.shard);
   writeAtomically(table_path, table);
   const int runs = static_cast<int>(outcomes.size());
-  std::ostringstream json;
-  json << "{\n  \"campaign\": " << jsonQuoted(campaign.file)
-       << ",\n  \"scenario\": " << jsonQuoted(campaign.scenario)
-       << ",\n  \"shard\": " << options.shard.index << ",\n  \"shards\": " << options.shard.count
-       << ",\n  \"runs\": " << runs << ",\n  \"successes\": " << successes
-       << ",\n  \"success_rate\": " << rate(successes, runs)
-       << ",\n  \"failures\": " << jsonIndices(failures) << ",\n  \"jobs\": " << options.jobs
-       << ",\n  \"wall_time_s\": " << number(wall_time_s) << "\n}\n";
+  const nlohmann::ordered_json summary = {{"campaign", campaign.file},
+                                          {"scenario", campaign.scenario},
+                                          {"shard", options.shard.index},
+                                          {"shards", options.shard.count},
+                                          {"runs", runs},
+                                          {"successes", successes},
+                                          {"success_rate", rate(successes, runs)},
+                                          {"failures", failures},
+                                          {"jobs", options.jobs},
+                                          {"wall_time_s", finiteOrNull(wall_time_s)}};
   const std::string summary_name = "summary-" + std::to_string(options.shard.index) + "-of-" +
                                    std::to_string(options.shard.count) + ".json";
-  writeAtomically(out_dir / summary_name, json.str());
+  writeAtomically(out_dir / summary_name, jsonText(summary));
 
   char line[200];
   std::snprintf(
@@ -484,7 +488,7 @@ int runCampaignShard(const Campaign& campaign, const CampaignOptions& options,
       shard_text.c_str(), successes, runs, runs == 0 ? 0.0 : 100.0 * successes / runs, wall_time_s);
   progress << line << " -> " << table_path.string() << "\n";
   if (!failures.empty()) {
-    progress << "campaign: failed: " << jsonIndices(failures) << " (see " << options.out_dir
+    progress << "campaign: failed: " << listedIndices(failures) << " (see " << options.out_dir
              << "/runs/<index>/)\n";
   }
   progress << std::flush;
@@ -555,8 +559,9 @@ CampaignTotals mergeCampaign(const Campaign& campaign, const std::string& out_di
     std::vector<int> shown(missing.begin(),
                            missing.begin() + std::min<std::size_t>(10, missing.size()));
     throw config::LoadError(out_dir, "",
-                            std::to_string(missing.size()) + " runs missing from the tables: " +
-                                jsonIndices(shown) + (missing.size() > shown.size() ? " ..." : ""));
+                            std::to_string(missing.size()) +
+                                " runs missing from the tables: " + listedIndices(shown) +
+                                (missing.size() > shown.size() ? " ..." : ""));
   }
 
   CampaignTotals totals;
@@ -576,19 +581,19 @@ CampaignTotals mergeCampaign(const Campaign& campaign, const std::string& out_di
     table += joined(cells, ",") + "\n";
   }
   writeAtomically(dir / "table.csv", table);
-  std::ostringstream json;
-  json << "{\n  \"campaign\": " << jsonQuoted(campaign.file)
-       << ",\n  \"scenario\": " << jsonQuoted(campaign.scenario) << ",\n  \"shards\": " << count
-       << ",\n  \"runs\": " << totals.runs << ",\n  \"successes\": " << totals.successes
-       << ",\n  \"success_rate\": " << rate(totals.successes, totals.runs)
-       << ",\n  \"failures\": " << jsonIndices(totals.failures) << ",\n  \"exit_codes\": {";
-  bool first = true;
+  nlohmann::ordered_json codes = nlohmann::ordered_json::object();
   for (const auto& [code, runs] : exit_codes) {
-    json << (first ? "" : ", ") << jsonQuoted(code) << ": " << runs;
-    first = false;
+    codes[code] = runs;
   }
-  json << "}\n}\n";
-  writeAtomically(dir / "summary.json", json.str());
+  const nlohmann::ordered_json summary = {{"campaign", campaign.file},
+                                          {"scenario", campaign.scenario},
+                                          {"shards", count},
+                                          {"runs", totals.runs},
+                                          {"successes", totals.successes},
+                                          {"success_rate", rate(totals.successes, totals.runs)},
+                                          {"failures", totals.failures},
+                                          {"exit_codes", std::move(codes)}};
+  writeAtomically(dir / "summary.json", jsonText(summary));
   return totals;
 }
 

@@ -59,7 +59,9 @@ struct RunSummary {
   std::optional<MissionResult> mission;  // the coupled walk's figures; null without coupling
 };
 
-// Writes `summary` as JSON to `path`; throws std::runtime_error naming the path on failure.
+// Writes `summary` as strict JSON to `path` (docs/scenario.md, Outputs): keys in the order of
+// RunSummary, every non-finite double as null. Throws std::runtime_error naming the path on
+// failure.
 void writeSummaryJson(const RunSummary& summary, const std::string& path);
 
 }  // namespace servowalk::app
