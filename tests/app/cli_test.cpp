@@ -517,6 +517,25 @@ TEST_F(CliTest, RobotWithLimpServosFallsAndExitsWithOne) {
   EXPECT_LT(jsonNumber(summary, "sim_time_s"), 3.0);  // the run stops at the fall
 }
 
+// A run cut short by a fall (a 10 kN sideways push, the largest a scenario accepts, on a robot
+// standing with a walk that never steps) still writes a summary that strict JSON readers take:
+// Python's json module refusing NaN and Infinity, and jq.
+TEST_F(CliTest, AFallenRunsSummaryIsStrictJson) {
+  const std::string sets =
+      " --set duration=2 --set outputs.log=false --set outputs.progress=false"
+      " --set 'tasks.walk.segments=[{velocity: [0, 0, 0], duration: 1}]'"
+      " --set 'tasks.walk.push={force: [0, 10000, 0], start: 0.6, duration: 0.5}'";
+  const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml'" + sets);
+  EXPECT_EQ(outcome.exit_code, 1) << outcome.stdout_text << outcome.stderr_text;
+  const fs::path path = dir_ / "out/summary.json";
+  const std::string summary = readTextFile(path);
+  EXPECT_EQ(strictJsonProblems(path), "") << summary;
+  const auto json = nlohmann::json::parse(summary);
+  EXPECT_EQ(json.at("fell"), true) << summary;
+  EXPECT_LT(json.at("sim_time_s").get<double>(), 2.0) << summary;  // stopped at the fall
+  EXPECT_TRUE(json.at("walk").at("segments").at(0).at("measured") == false) << summary;
+}
+
 TEST_F(CliTest, GainsExplicitPdCannotHoldAreBadInput) {
   const fs::path scenario = writeBiped([](std::string&, std::string& module) {
     edit(module, "\\n  l_knee: \\{kp: [0-9.]+, kd: ([0-9.]+)", "100000");
