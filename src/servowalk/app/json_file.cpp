@@ -46,10 +46,11 @@ JsonDocument JsonDocument::parse(const std::string& text, const std::string& sou
 
 JsonDocument JsonDocument::loadFile(const std::string& path) {
   std::ifstream in(path);
-  std::stringstream text;
-  if (!in || !(text << in.rdbuf())) {
+  if (!in) {
     throw JsonError(path + ": cannot read the file");
   }
+  std::stringstream text;
+  text << in.rdbuf();  // an empty file reads as "" and fails to parse, naming the file
   return parse(text.str(), path);
 }
 
