@@ -1,11 +1,12 @@
 find_package(CLI11 CONFIG REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(servowalk_app STATIC
   scenario.cpp
   run_metrics.cpp
   run_log.cpp
   summary.cpp
-  json_text.cpp
+  json_file.cpp
   reference_plan.cpp
   walk_script.cpp
   log_columns.cpp
@@ -19,11 +20,11 @@ add_library(servowalk_app STATIC
   visual_scenario.cpp
   campaign.cpp
   campaign_runner.cpp
-  summary_reader.cpp
   run_recorder.cpp
 )
 target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_sim servowalk_control
-                                           servowalk_config Threads::Threads)
+                                           servowalk_config Threads::Threads
+                                           nlohmann_json::nlohmann_json)
 
 add_executable(servowalk main.cpp)
 target_link_libraries(servowalk PRIVATE servowalk_app CLI11::CLI11)
