@@ -24,7 +24,7 @@ using testing::hrp4like;
 walking::PatternSettings startedSettings(const WalkingSettings& settings,
                                          const std::array<double, 4>& soles = {}) {
   model::RobotModule module = hrp4like();
-  for (int side = 0; side < 2; ++side) {
+  for (std::size_t side = 0; side < 2; ++side) {
     model::Foot& foot = side == 0 ? module.left_foot : module.right_foot;
     foot.length = soles[2 * side] > 0.0 ? soles[2 * side] : foot.length;
     foot.width = soles[2 * side + 1] > 0.0 ? soles[2 * side + 1] : foot.width;
