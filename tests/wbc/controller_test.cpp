@@ -7,6 +7,8 @@
 #include "allocation_counter.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
+#include "servowalk/model/rnea.hpp"
+#include "servowalk/wbc/contact_zmp.hpp"
 
 namespace servowalk::wbc {
 namespace {
@@ -51,6 +53,39 @@ TEST(WholeBodyController, HalfSittingIsAnEquilibrium) {
   const double weight = robot().model.totalMass() * 9.81;
   const double vertical = controller.qp().contactWrench(0)[2] + controller.qp().contactWrench(1)[2];
   EXPECT_NEAR(vertical, weight, 1e-6 * weight);
+}
+
+// At rest the contact forces' ZMP is the CoM's ground projection (static balance). While the
+// CoM accelerates it is that of the net wrench the whole body's motion needs, which RNEA gives
+// independently of the QP: [f; τ] at the world origin, p = (−τ_y / f_z, τ_x / f_z).
+TEST(WholeBodyController, TheContactZmpIsTheNetWrenchsOfTheMotion) {
+  WholeBodyController controller(robot(), {});
+  const RobotState state = standingState();
+  controller.reset(state, 0.0);
+  controller.tick(state, 0.0);
+  const std::optional<Eigen::Vector2d> at_rest =
+      contactZmp(controller.qp(), controller.model(), controller.data(), 1.0);
+  ASSERT_TRUE(at_rest.has_value());
+  EXPECT_LT((*at_rest - controller.data().p_world_com.head<2>()).norm(), 1e-6);
+  const Eigen::Vector3d c0 = controller.com().referencePosition();
+  controller.com().setReference(c0, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 0.5, 0.0));
+  controller.tick(state, 0.005);
+  ASSERT_EQ(controller.lastStatus(), qp::Status::kOptimal);
+  const std::optional<Eigen::Vector2d> moving =
+      contactZmp(controller.qp(), controller.model(), controller.data(), 1.0);
+  ASSERT_TRUE(moving.has_value());
+  model::Data data(controller.model());
+  model::rnea(controller.model(), data, state.q, state.v, controller.qp().jointSpaceAcceleration());
+  const model::Vector6d& wrench = data.of[0];
+  const Eigen::Vector2d newton_euler(-wrench[4] / wrench[2], wrench[3] / wrench[2]);
+  EXPECT_LT((*moving - newton_euler).norm(), 1e-6);
+  EXPECT_GT(std::abs(moving->y() - at_rest->y()), 0.02);  // the acceleration moved it
+  controller.removeContact(Foot::kLeft, 0.01);
+  controller.removeContact(Foot::kRight, 0.01);
+  for (int k = 2; k < 40; ++k) {
+    controller.tick(state, k * 0.005);
+  }
+  EXPECT_FALSE(contactZmp(controller.qp(), controller.model(), controller.data(), 1.0));
 }
 
 TEST(WholeBodyController, SolutionSatisfiesDynamicsContactsAndLimits) {

@@ -8,6 +8,7 @@
 #include "servowalk/model/frames.hpp"
 #include "servowalk/model/standing_pose.hpp"
 #include "servowalk/sim/foot_contacts.hpp"
+#include "servowalk/wbc/contact_zmp.hpp"
 
 namespace servowalk::app {
 
@@ -18,24 +19,6 @@ using Clock = std::chrono::steady_clock;
 // Whether the run renders a video or screenshots (it needs an output folder).
 bool recordsPictures(const Scenario& scenario) {
   return (scenario.outputs.video || scenario.outputs.screenshots) && !scenario.outputs.dir.empty();
-}
-
-// The ZMP (world x-y, m) of the QP's contact wrenches on the controller's model, the floor at
-// z = 0; zero when the contacts carry less than the floor sensor's threshold.
-Eigen::Vector2d qpZmp(const model::RobotModule& module, const wbc::WholeBodyController& wbc) {
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
-  for (int c = 0; c < 2; ++c) {
-    const model::Vector6d wrench = wbc.qp().contactWrench(c);
-    const int frame = c == 0 ? module.left_foot.frame : module.right_foot.frame;
-    const Eigen::Vector3d p = model::framePlacement(module.model, wbc.data(), frame).p;
-    force += wrench.head<3>();
-    moment += wrench.tail<3>() + p.cross(Eigen::Vector3d(wrench.head<3>()));
-  }
-  if (force.z() <= sim::FootContactSensor::kMinNormalForce) {
-    return Eigen::Vector2d::Zero();
-  }
-  return {-moment.y() / force.z(), moment.x() / force.z()};
 }
 
 }  // namespace
@@ -170,29 +153,32 @@ RunSummary ControlLoop::summarize(int ticks, double wall_time_s) const {
 }
 
 void ControlLoop::addColumns() {
-  wbc::WholeBodyController& wbc = controller_.wholeBody();
-  columns_.addXyz("com_ref", [&wbc] { return wbc.com().referencePosition(); });
-  columns_.add("err_posture", [&wbc] { return wbc.posture().error().norm(); });
-  columns_.add("err_com", [&wbc] { return wbc.com().error().norm(); });
+  wbc::WholeBodyController& whole_body = controller_.wholeBody();
+  columns_.addXyz("com_ref", [&whole_body] { return whole_body.com().referencePosition(); });
+  columns_.add("err_posture", [&whole_body] { return whole_body.posture().error().norm(); });
+  columns_.add("err_com", [&whole_body] { return whole_body.com().error().norm(); });
   const auto frame_task = [this](const std::string& name, const wbc::Task& task) {
     columns_.add({"err_" + name + "_pos", "err_" + name + "_rot"}, [&task](std::span<double> out) {
       out[0] = task.error().head<3>().norm();
       out[1] = task.error().tail<3>().norm();
     });
   };
-  frame_task("left_foot", wbc.foot(wbc::Foot::kLeft));
-  frame_task("right_foot", wbc.foot(wbc::Foot::kRight));
-  frame_task("torso", wbc.torso());
-  frame_task("left_hand", wbc.leftHand());
-  frame_task("right_hand", wbc.rightHand());
+  frame_task("left_foot", whole_body.foot(wbc::Foot::kLeft));
+  frame_task("right_foot", whole_body.foot(wbc::Foot::kRight));
+  frame_task("torso", whole_body.torso());
+  frame_task("left_hand", whole_body.leftHand());
+  frame_task("right_hand", whole_body.rightHand());
   columns_.add({"qp_left_fz", "qp_right_fz", "qp_zmp_x", "qp_zmp_y", "qp_fallback"},
-               [this, &wbc](std::span<double> out) {
-                 out[0] = wbc.qp().contactWrench(0)[2];
-                 out[1] = wbc.qp().contactWrench(1)[2];
-                 const Eigen::Vector2d zmp = qpZmp(module_, wbc);
+               [this, &whole_body](std::span<double> out) {
+                 out[0] = whole_body.qp().contactWrench(0)[2];
+                 out[1] = whole_body.qp().contactWrench(1)[2];
+                 const Eigen::Vector2d zmp =
+                     wbc::contactZmp(whole_body.qp(), whole_body.model(), whole_body.data(),
+                                     sim::FootContactSensor::kMinNormalForce)
+                         .value_or(Eigen::Vector2d::Zero());
                  out[2] = zmp.x();
                  out[3] = zmp.y();
-                 out[4] = wbc.command().fallback ? 1.0 : 0.0;
+                 out[4] = whole_body.command().fallback ? 1.0 : 0.0;
                });
   columns_.add("tick_us", [this] { return tick_us_; });
   const auto measured_frame = [this](const std::string& name, int frame) {
@@ -201,19 +187,21 @@ void ControlLoop::addColumns() {
   };
   measured_frame("right_hand", module_.right_hand);
   measured_frame("left_hand", module_.left_hand);
-  columns_.addXyz("left_foot_ref", [&wbc] { return wbc.foot(wbc::Foot::kLeft).reference().p; });
-  columns_.addXyz("right_foot_ref", [&wbc] { return wbc.foot(wbc::Foot::kRight).reference().p; });
+  columns_.addXyz("left_foot_ref",
+                  [&whole_body] { return whole_body.foot(wbc::Foot::kLeft).reference().p; });
+  columns_.addXyz("right_foot_ref",
+                  [&whole_body] { return whole_body.foot(wbc::Foot::kRight).reference().p; });
   measured_frame("left_sole", module_.left_foot.frame);
   measured_frame("right_sole", module_.right_foot.frame);
   columns_.add({"model_base_x", "model_base_y", "model_base_z", "model_base_qx", "model_base_qy",
                 "model_base_qz", "model_base_qw"},
-               [&wbc](std::span<double> out) {
+               [&whole_body](std::span<double> out) {
                  Eigen::Map<Eigen::Matrix<double, 7, 1>>(out.data()) =
-                     wbc.integratedConfiguration().head<7>();
+                     whole_body.integratedConfiguration().head<7>();
                });
-  columns_.add("max_joint_error", [this, &wbc] {
+  columns_.add("max_joint_error", [this, &whole_body] {
     const Eigen::Index joints = module_.model.njoints();
-    return (state_.q.tail(joints) - wbc.integratedConfiguration().tail(joints))
+    return (state_.q.tail(joints) - whole_body.integratedConfiguration().tail(joints))
         .cwiseAbs()
         .maxCoeff();
   });

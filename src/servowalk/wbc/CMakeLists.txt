@@ -6,6 +6,7 @@ add_library(servowalk_wbc STATIC
   contact_surface.cpp
   joint_limit_damper.cpp
   whole_body_qp.cpp
+  contact_zmp.cpp
   controller.cpp
 )
 target_link_libraries(servowalk_wbc PUBLIC servowalk_model servowalk_qp)
