@@ -11,7 +11,7 @@ namespace servowalk::app {
 
 namespace {
 
-// Foot-lift phases, seconds after FootLift::start.
+// Foot-lift phases: the time (s, FootLift::start included) at which each begins.
 struct LiftTimes {
   double remove;      // contact ramps out
   double up;          // foot starts rising

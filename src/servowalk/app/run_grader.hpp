@@ -33,7 +33,8 @@ class RunGrader {
             const control::VisualWalkingController& controller, const WalkScript* walk, int ticks);
 
   // After the controller's tick at t (s), on the simulated state (whose kinematics and CoM
-  // `data` holds); `tick_us` is the controller's tick duration.
+  // `data` holds); `tick_us` is the duration of the controller's whole tick (µs,
+  // control::VisualWalkingController::tick).
   void measure(int tick, double t, const wbc::RobotState& state, const model::Data& data,
                double tick_us);
   // After the physics steps of a tick: the largest demanded |τ| / τ_max over them and whether

@@ -33,7 +33,8 @@ struct LogRow {
 // task errors and QP forces), then one row per control tick. Columns with no value (the ZMP in
 // the air, a non-finite extra value) are empty. write() only copies the row's numbers into a
 // preallocated ring; a writer thread formats and writes them, so the control loop does not
-// spend its time on text (26 µs a tick on hrp4like).
+// spend its time on text (formatting the several hundred numbers of a row costs a sizeable
+// share of a control tick).
 class RunLog {
  public:
   // Creates the file, writes the header and starts the writer; throws std::runtime_error

@@ -28,9 +28,10 @@ void addVideoCamera(const Scenario& scenario, const model::RobotModule& module,
 // Pictures of a run a person can look at (docs/scenario.md, outputs): an MP4 video from the
 // external camera (frames rendered headless and piped into Debian's ffmpeg, H.264), and at the
 // end screenshots from the external and the head camera (PNG). Renders on the CPU (OSMesa).
-// One renderer (one GL context: llvmpipe compiles its pipeline, ≈ 0.15 s, for each) renders the
-// video and both screenshots. Built before the run rather than on a second thread: compiling
-// beside the simulation slowed the 25 s mission from 20 to 13 times real time.
+// One renderer (one GL context: llvmpipe compiles its pipeline for each, which takes a
+// noticeable fraction of a second) renders the video and both screenshots. Built before the
+// run rather than on a second thread, where the compiling would compete with the simulation
+// for the cores.
 class RunRecorder {
  public:
   // Starts ffmpeg when a video is asked for; throws std::runtime_error naming what failed.

@@ -26,8 +26,7 @@ struct ReachError {
   double orientation_error_rad = 0.0;
 };
 
-// The outcome of one scenario run, as written to summary.json (fields as in issue 4 and
-// docs/scenario.md).
+// The outcome of one scenario run, as written to summary.json (docs/scenario.md, Outputs).
 struct RunSummary {
   std::string scenario;  // scenario file
   std::string robot;     // robot name

@@ -8,12 +8,13 @@
 
 namespace servowalk::control {
 
-// Settings of the coupled walk around the seed's law (docs/scenario.md, tasks.coupling).
+// Settings of the coupled walk around Agravante & Chaumette's coupling law (docs/scenario.md,
+// tasks.coupling).
 struct CouplingSupervisorSettings {
   coupling::CouplingSettings law;  // gains, bounds and the start/stop dead zones
   // m: the forward distance from the CoM at which the hand's goal is comfortably within reach.
   // The law sees t_x = (forward distance of the hand's goal from the walking frame's origin) −
-  // reach_distance: the seed's PBVS t_x with the arm's reach taken out, measured from the body
+  // reach_distance: the paper's PBVS t_x with the arm's reach taken out, measured from the body
   // so that the arm's own motion does not drive the walk.
   double reach_distance = 0.35;
   // Rate limits on the velocity reference sent to the pattern generator (m/s², rad/s²): the
@@ -26,16 +27,16 @@ struct CouplingSupervisorSettings {
   double search_angle = 6.2832;
 };
 
-// The seed's coupling of visual servoing and walking as a state machine, run every tick after
-// the visual servo's update and before the walk's references are set. The visual errors — t_x,
-// the forward distance of the tracker's desired hand pose from the walking frame's origin (the
-// planned CoM on the floor) less reach_distance, and θ_gaze, the gaze's yaw, both in the
+// Agravante & Chaumette's coupling of visual servoing and walking as a state machine, run every
+// tick after the visual servo's update and before the walk's references are set. The visual errors
+// — t_x, the forward distance of the tracker's desired hand pose from the walking frame's origin
+// (the planned CoM on the floor) less reach_distance, and θ_gaze, the gaze's yaw, both in the
 // walking frame (the generator's heading) of the controller's world — go through
 // coupling::couplingLaw (bounded, direction kept) into the walk's velocity reference, gated by
-// coupling::WalkDecision and rate-limited. The hand task is on only while the generator stands
-// and the decision is not to walk. A target lost stops the walk (the robot then stands, gazing
-// at the last estimate); one never seen yet makes the robot turn in place at search_yaw_rate,
-// up to search_angle, then stand.
+// coupling::WalkDecision and rate-limited. The hand task is on only while the generator stands and
+// the decision is not to walk. A target lost stops the walk (the robot then stands, gazing at the
+// last estimate); one never seen yet makes the robot turn in place at search_yaw_rate, up to
+// search_angle, then stand.
 class CouplingSupervisor {
  public:
   explicit CouplingSupervisor(const CouplingSupervisorSettings& settings);

@@ -26,7 +26,7 @@ struct VisualWalkingSettings {
 // acceleration resolved whole-body control framework": a wbc::WholeBodyController (the
 // weighted QP with a floating base and contact forces), visual servoing tasks inside its QP
 // (VisualServo), a Herdt et al. 2010 walking pattern generator bridged to its tasks and
-// contacts (WalkingBridge), and the seed's coupling of the visual errors to the walk
+// contacts (WalkingBridge), and the paper's coupling of the visual errors to the walk
 // (CouplingSupervisor). It reads a measured wbc::RobotState and the latest target observation
 // and writes a wbc::Command; it knows no simulator, camera driver or robot middleware, so a
 // user's own loop drives it as ours does (docs/architecture.md).

@@ -38,12 +38,12 @@ struct CouplingSettings {
 };
 
 // Bounds an error vector by dividing it by its largest limit violation max_i |e_i| / limit_i
-// when that exceeds 1, which keeps its direction (Agravante & Chaumette, the seed's e' = e/max).
+// when that exceeds 1, which keeps its direction (Agravante & Chaumette's e' = e/max).
 [[nodiscard]] Eigen::Vector2d boundPreservingDirection(const Eigen::Vector2d& e,
                                                        const Eigen::Vector2d& limits);
 
-// The seed's coupling: ċx_ref = k_v t_x, ċy_ref = 0, θ̇_ref = -k_θ θ_gaze, on the bounded
-// errors.
+// Agravante & Chaumette's coupling: ċx_ref = k_v t_x, ċy_ref = 0, θ̇_ref = -k_θ θ_gaze, on the
+// bounded errors.
 [[nodiscard]] WalkingReference couplingLaw(const VisualErrors& errors,
                                            const CouplingSettings& settings);
 

@@ -1,7 +1,8 @@
 # Perception backends: ground truth from the simulator, and the head camera rendered headless
 # (OSMesa) with an AprilTag detector. OSMesa only: never link libGL (glvnd) into the same binary,
-# MuJoCo would then resolve its GL functions through GLX (design.md §7). OSMesa is opened at
-# run time by the first renderer (offscreen_renderer.cpp): only its header is needed here.
+# MuJoCo would then resolve its GL functions through GLX, which needs a display. OSMesa is
+# opened at run time by the first renderer (offscreen_renderer.cpp): only its header is needed
+# here.
 pkg_check_modules(OSMESA REQUIRED osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 find_path(APRILTAG_INCLUDE_DIR apriltag/apriltag.h REQUIRED)

@@ -14,10 +14,10 @@ namespace servowalk::perception {
 
 namespace {
 
-// Debian's libosmesa6, opened by the first renderer rather than linked: loading it and the
-// LLVM it pulls in takes 70 ms at every start, which runs that never render (ground-truth
-// perception without pictures) need not pay. RTLD_GLOBAL, so that MuJoCo's renderer finds
-// OSMesa's GL entry points as it does when OSMesa is linked.
+// Debian's libosmesa6, opened by the first renderer rather than linked: loading it and the LLVM it
+// pulls in is a noticeable cost at every start, which runs that never render (ground-truth
+// perception without pictures) need not pay. RTLD_GLOBAL, so that MuJoCo's renderer finds OSMesa's
+// GL entry points as it does when OSMesa is linked.
 constexpr const char* kOsMesaLibrary = "libOSMesa.so.8";
 
 struct OsMesa {
@@ -136,7 +136,7 @@ OffscreenRenderer::OffscreenRenderer(const sim::Simulation& simulation, int widt
   if (gl_->render_context.currentBuffer != mjFB_OFFSCREEN) {
     throw std::runtime_error("MuJoCo's offscreen buffer is not available in the OSMesa context");
   }
-  // llvmpipe renders shadows and reflections on the CPU at ≈10x the cost (design.md §7).
+  // llvmpipe renders shadows and reflections on the CPU, at many times the cost of the frame.
   gl_->scene.flags[mjRND_SHADOW] = 0;
   gl_->scene.flags[mjRND_REFLECTION] = 0;
   gl_->scene.flags[mjRND_SKYBOX] = 0;

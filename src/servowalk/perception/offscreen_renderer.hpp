@@ -10,12 +10,12 @@
 
 namespace servowalk::perception {
 
-// Headless rendering of one MuJoCo camera on the CPU (Mesa's OSMesa, llvmpipe), following
-// design.md §7: a compatibility-profile OSMesa context, then mjr_makeContext; MuJoCo's
-// offscreen buffer (the scene's <visual><global offwidth/offheight>, at least width x height)
-// holds the frame, rendered into its bottom-left width x height viewport without shadows,
-// reflections or skybox. Each renderer owns its GL context and makes it current to draw, so
-// several may coexist in one thread, or be drawn on different threads. Not thread-safe.
+// Headless rendering of one MuJoCo camera on the CPU (Mesa's OSMesa, llvmpipe): a
+// compatibility-profile OSMesa context, then mjr_makeContext; MuJoCo's offscreen buffer (the
+// scene's <visual><global offwidth/offheight>, at least width x height) holds the frame, rendered
+// into its bottom-left width x height viewport without shadows, reflections or skybox. Each
+// renderer owns its GL context and makes it current to draw, so several may coexist in one thread,
+// or be drawn on different threads. Not thread-safe.
 class OffscreenRenderer {
  public:
   // Throws std::runtime_error when OSMesa cannot create the context or the scene's offscreen

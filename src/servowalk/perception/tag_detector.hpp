@@ -10,7 +10,8 @@
 
 namespace servowalk::perception {
 
-// Options of the AprilTag detection and pose estimation (YAML: perception.image.detector.*).
+// Options of the AprilTag detection and pose estimation (YAML: perception.image's quad_decimate,
+// threads and min_white_black_diff).
 struct TagDetectorOptions {
   float quad_decimate = 1.0f;  // AprilTag's quad search on a 1/decimate image (faster, coarser)
   int threads = 1;             // AprilTag's worker threads
@@ -21,8 +22,8 @@ struct TagDetectorOptions {
   int min_white_black_diff = 5;
   int max_hamming = 1;                // accept a code with at most this many corrected bits
   double min_decision_margin = 20.0;  // reject weaker decodes (AprilTag's margin, grey levels)
-  // Re-fit the four edges with sub-pixel step-edge location on the image, then refine the pose
-  // by Gauss-Newton on the corner reprojection error. AprilTag 3.3's own edge refinement is
+  // Re-fit the four edges with sub-pixel step-edge location on the image (refineQuadCorners)
+  // before the pose is refined (refinePose, always). AprilTag 3.3's own edge refinement is
   // biased by 0.1-0.3 px on rendered images, which tilts the pose of a 50 px tag by ≈ 2°.
   bool refine_corners = true;
 };
@@ -70,15 +71,15 @@ class TagDetector {
 };
 
 // Sub-pixel re-fit of a detected quad's four corners (our pixel convention, corners in
-// tagCornersInTarget order, dark square inside a light border): along each edge, the points
-// where the intensity profile across it crosses the mean of its dark and light sides, a line
-// fit through them, and the corners as intersections of adjacent lines. Returns false (and
-// leaves `corners_px` alone) if an edge has too few clean profiles or a corner would move by
-// more than 1.5 px.
+// tagCornersInTarget order, dark square inside a light border): along each edge, the step
+// edge located on intensity profiles across it by the area method (exact for any symmetric
+// blur of a step), a total-least-squares line through those points, and the corners as
+// intersections of adjacent lines. Returns false (and leaves `corners_px` alone) if an edge
+// has too few clean profiles or a corner would move by more than 1.5 px.
 bool refineQuadCorners(const GrayImage& image, std::array<Eigen::Vector2d, 4>& corners_px);
 
-// Gauss-Newton refinement of X_camera_target minimising the pixel reprojection error of the
-// tag's corners (tagCornersInTarget) against `corners_px`; returns the final RMS error (px).
+// Levenberg-Marquardt refinement of X_camera_target minimising the pixel reprojection error of
+// the tag's corners (tagCornersInTarget) against `corners_px`; returns the final RMS error (px).
 double refinePose(const std::array<Eigen::Vector2d, 4>& corners_px, double tag_size_m,
                   const vision::PinholeCamera& intrinsics, model::SE3& X_camera_target);
 

@@ -14,7 +14,7 @@ struct FootContact {
   [[nodiscard]] double normalForce() const { return force_world.z(); }  // N, on flat ground
 };
 
-// What the floor does to the robot at one instant, from mj_contactForce (design.md §7b).
+// What the floor does to the robot at one instant, from MuJoCo's mj_contactForce.
 struct FloorContacts {
   FootContact left;
   FootContact right;

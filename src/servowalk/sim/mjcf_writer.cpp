@@ -9,15 +9,16 @@
 
 namespace servowalk::sim {
 
-// Actuation choice: each joint gets a plain torque motor and the position servo (PdServo)
+// Actuation choice: each joint gets a plain torque motor and the position servo (PositionServo)
 // computes τ = kp (q_ref - q) + kd (q̇_ref - q̇) from fresh qpos/qvel before every physics step,
-// as mc_mujoco does (design.md §7b), rather than MuJoCo `<general>` position actuators:
+// as mc_mujoco does, rather than MuJoCo `<general>` position actuators:
 //  - one actuator kind serves both modes of the controller (position: our PD; torque: the QP's
 //    τ), so switching mode changes no scene;
 //  - the torque actually applied is known exactly, for the logs and the τ/τ_max ratio;
 //  - explicit PD at 1 ms is stable because the module gives each joint a realistic armature
-//    (the effective inertia must exceed h·kd/2 + h²·kp/4, which PdServo::firstUnstableJoint
-//    checks at load time), and the Euler integrator then needs no implicit actuator terms.
+//    (the effective inertia must exceed h·kd/2 + h²·kp/4, which
+//    PositionServo::firstUnstableJoint checks at load time), and the Euler integrator then
+//    needs no implicit actuator terms.
 namespace {
 
 using model::Geometry;
@@ -84,10 +85,10 @@ class MjcfWriter {
   }
 
  private:
-  // <size>: room for 100 contacts (4 pyramid rows each) and the joint limits; a walk uses at
-  // most 58 contacts, 234 constraint rows and 6718 stack numbers (d->maxuse_*). MuJoCo's
-  // default stack for njmax 2000 was 166 MB, zeroed twice at load: 0.9 s of every run here.
-  // The stack (16 MB) leaves room for dense nefc x nefc work at the full njmax.
+  // <size>: room for 100 contacts (4 pyramid rows each) and the joint limits, well above what a
+  // walk uses (d->maxuse_*). The stack is set explicitly (16 MB, room for dense nefc x nefc
+  // work at the full njmax): the stack MuJoCo would size from njmax is many times larger and
+  // is zeroed at load, which slows every run's start.
   void writeHeader() {
     out_ << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
          << "  <size njmax=\"500\" nconmax=\"100\" nstack=\"2000000\"/>\n"

@@ -12,8 +12,8 @@ enum class Integrator { kEuler, kRk4, kImplicit };
 // Which of the robot's collision geoms MuJoCo collides with the floor: all of them, or only the
 // feet's. A floor contact of any other geom ends a run as a fall, so its physics is never used;
 // with kFeetOnly, FootContactSensor finds those contacts from the geoms' poses instead
-// (floor_clearance.hpp), and MuJoCo's collision detection skips them (on the mission, 4.8
-// instead of 8.2 µs of a 39 µs physics step). kFeetOnly needs a robot module; with
+// (floor_clearance.hpp, once a control tick), and MuJoCo's collision detection, run at every
+// physics step, skips them, which makes it markedly cheaper. kFeetOnly needs a robot module; with
 // self_collision on, the other geoms stay in MuJoCo's collision detection (for each other).
 enum class FloorCollision { kAllGeoms, kFeetOnly };
 

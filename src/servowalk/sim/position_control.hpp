@@ -14,8 +14,9 @@ struct HoldResult {
 };
 
 // A robot in position mode: between two control ticks, its servos track the tick's targets,
-// held constant, with torques recomputed from the fresh MuJoCo state before every physics step
-// (design.md §7b). Owns its buffers, so holding allocates nothing.
+// held constant, with torques recomputed from the fresh MuJoCo state before every physics step,
+// as a robot's motor drivers run their PD faster than the controller. Owns its buffers, so
+// holding allocates nothing.
 class PositionControl {
  public:
   explicit PositionControl(const model::RobotModule& module);

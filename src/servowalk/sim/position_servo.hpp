@@ -25,7 +25,8 @@ class PositionServo {
 
   // The first joint for which explicit integration of the PD at step `timestep` (s) is
   // unstable: its inertia (`joint_inertia`, the joint's diagonal entry of M with armature, kg m²)
-  // must exceed h·kd/2 + h²·kp/4 (design.md §7b). nullopt when every joint is stable.
+  // must exceed h·kd/2 + h²·kp/4, the stability bound of semi-implicit Euler (MuJoCo's Euler
+  // integrator) for a PD recomputed at every step. nullopt when every joint is stable.
   [[nodiscard]] std::optional<int> firstUnstableJoint(
       const Eigen::Ref<const Eigen::VectorXd>& joint_inertia, double timestep) const;
 

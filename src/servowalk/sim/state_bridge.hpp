@@ -4,7 +4,8 @@
 
 namespace servowalk::sim {
 
-// The one place where MuJoCo's free-flyer state layout meets ours (style.md, "Free flyer").
+// The one place where MuJoCo's free-flyer state layout meets ours (docs/conventions.md, "Free
+// flyer").
 // Ours:   q = [p_world_base; quat_world_base (x, y, z, w); joints],
 //         v = [v_base (base axes); w_base (base axes); joint rates].
 // MuJoCo: qpos = [p_world_base; quat_world_base (w, x, y, z); joints],

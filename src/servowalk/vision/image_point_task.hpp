@@ -5,8 +5,9 @@
 
 namespace servowalk::vision {
 
-// IBVS gaze (the seed paper's image-based task): the normalised image point s = (X/Z, Y/Z) of
-// a target point in a camera's optical frame, driven to s* (default the image centre):
+// IBVS gaze (Agravante & Chaumette's image-based task): the normalised image point
+// s = (X/Z, Y/Z) of a target point in a camera's optical frame, driven to s* (default the image
+// centre):
 //   e = s - s*, ė = ṡ, J = L J_cam, J̇q̇ = L J̇_cam q̇ + L̇ J_cam q̇ (+ the target's own motion),
 // with L the point interaction matrix and J_cam the camera frame's local Jacobian, so that
 // ë = L J q̈ + L J̇ q̇ + L̇ J q̇ (Agravante & Chaumette). The target is given in the world as

@@ -5,8 +5,8 @@
 
 namespace servowalk::vision {
 
-// PBVS (the seed paper's position-based task, for the right hand by default): the pose of a
-// robot frame h relative to its desired frame d = target ∘ grasp offset, e = (t, θu) with
+// PBVS (Agravante & Chaumette's position-based task, for the right hand by default): the pose
+// of a robot frame h relative to its desired frame d = target ∘ grasp offset, e = (t, θu) with
 // t = p_d_h (m, in d) and θu = log(R_d_h) (rad). For the frame's local twist (v, ω):
 //   ė = L (v, ω),  L = blockdiag(R_d_h, L_θu R_d_h)   (Chaumette & Hutchinson 2006, §4),
 //   J = L J_h, J̇q̇ = L J̇_h q̇ + L̇ J_h q̇, L̇ = blockdiag(R_d_h [ω]x, L̇_θu R_d_h + L_θu R_d_h [ω]x).

@@ -7,7 +7,7 @@
 
 namespace servowalk::walking {
 
-// Settings of the walking pattern generator around the MPC (design.md §4 defaults).
+// Settings of the walking pattern generator around the MPC; defaults for an HRP-4-class robot.
 struct PatternSettings {
   WalkingMpcSettings mpc;
   double step_height = 0.05;      // m, swing apex above the ground

@@ -9,7 +9,8 @@
 
 namespace servowalk::walking {
 
-// Settings of the walking pattern generator; defaults are design.md §4's for HRP-4.
+// Settings of the walking MPC; defaults for an HRP-4-class robot (its sole and walking CoM
+// height).
 struct WalkingMpcSettings {
   int horizon = 16;          // N samples
   double period = 0.1;       // T, s
@@ -24,10 +25,10 @@ struct WalkingMpcSettings {
   double zmp_weight = 1e-6;   // β (ZMP centring on the footsteps)
   double jerk_weight = 1e-5;  // γ
   // δ, a term on the footsteps while the reference moves sideways (ours; 0 is Herdt et al.
-  // 2010's cost, whose per-sample velocity tracking avoids the CoM sway that wide sideways
-  // steps need and plans 0.03 m/s for 0.1): each step's lateral displacement from the foot
-  // before it toward vy times the step time, at feet_distance (m, the nearest lateral distance
-  // of the sole centres) from it.
+  // 2010's cost, whose per-sample velocity tracking penalises the CoM sway that wide sideways
+  // steps need, so that alone it plans a small fraction of a sideways reference): each step's
+  // lateral displacement from the foot before it toward vy times the step time, at
+  // feet_distance (m, the nearest lateral distance of the sole centres) from it.
   double lateral_step_weight = 0.0;
   double feet_distance = 0.16;
   double foot_length = 0.224;  // m, sole along the foot's x

@@ -19,7 +19,7 @@ struct TaskSetting {
   double weight = 0.0;
 };
 
-// Settings of the whole-body controller. Defaults follow mc_rtc's (design.md §2).
+// Settings of the whole-body controller. Defaults follow mc_rtc's.
 struct ControllerSettings {
   double dt = 0.005;  // control period, s
   ControlMode mode = ControlMode::kPosition;

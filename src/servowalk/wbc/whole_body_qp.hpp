@@ -10,8 +10,8 @@
 
 namespace servowalk::wbc {
 
-// The acceleration-resolved weighted QP of the whole-body controller (Vaillant et al. 2016;
-// design.md §2). Variables x = [q̈ (nv); λ (16 per contact surface)]:
+// The acceleration-resolved weighted QP of the whole-body controller (Vaillant et al. 2016,
+// as in Agravante & Chaumette). Variables x = [q̈ (nv); λ (16 per contact surface)]:
 //   min Σ_k w_k ‖J_k q̈ + J̇_k q̇ - ë*_k‖² + ε_q ‖q̈‖² + ε_λ ‖λ‖²
 //   s.t. M_b q̈ + h_b = Σ_c (J_cᵀ G_c)_b λ_c                (floating-base dynamics, 6 rows)
 //        J_c q̈ + J̇_c q̇ = -k_c v_c for each active contact  (velocity-damped contact)
