@@ -1,5 +1,5 @@
-// The full rigid-body model update of the HRP-4-class robot (issue 2 §6), ours and MuJoCo's
-// equivalent on the same model (the oracle scene), in one binary. Report the medians of
+// The full rigid-body model update of the HRP-4-class robot, ours and MuJoCo's equivalent on
+// the same model (the oracle scene), in one binary. Report the medians of
 //   model_update_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <mujoco/mujoco.h>
@@ -74,8 +74,8 @@ void BM_ServowalkModelUpdate(benchmark::State& state) {
 }
 BENCHMARK(BM_ServowalkModelUpdate);
 
-// MuJoCo's equivalent as issue 2 lists it: kinematics, CoM-frame quantities, composite inertia
-// and the dense mass matrix, velocities, RNE without the inertial term (the bias forces).
+// MuJoCo's equivalent: kinematics, CoM-frame quantities, composite inertia and the dense mass
+// matrix, velocities, RNE without the inertial term (the bias forces).
 void mujocoBundle(const mjModel* m, mjData* d, RowMajorMatrix& M, Eigen::VectorXd& bias) {
   mj_kinematics(m, d);
   mj_comPos(m, d);

@@ -1,7 +1,7 @@
-// The visual servoing tasks' update on the HRP-4-class robot (issue 5, speed): the IBVS gaze
-// (camera frame Jacobian, L, L̇, J̇q̇) and the PBVS hand task (θu, L_θu, L̇_θu, J̇q̇), at a
-// random moving state whose kinematics (forwardKinematics) are computed once, as the
-// controller does before updating its tasks. Run: build/bench/vision/servowalk_vision_bench
+// The visual servoing tasks' update on the HRP-4-class robot: the IBVS gaze (camera frame Jacobian,
+// L, L̇, J̇q̇) and the PBVS hand task (θu, L_θu, L̇_θu, J̇q̇), at a random moving state whose
+// kinematics (forwardKinematics) are computed once, as the controller does before updating its
+// tasks. Run: build/bench/vision/servowalk_vision_bench
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>

@@ -31,7 +31,7 @@ void solveRepeatedly(benchmark::State& state,
   }
 }
 
-// design.md's defaults, forward while turning.
+// The MPC's default settings (walking::WalkingMpcSettings), forward while turning.
 void BM_WalkingMpcSolve(benchmark::State& state) {
   solveRepeatedly(state, {}, Eigen::Vector3d(0.2, 0.0, 0.1));
 }

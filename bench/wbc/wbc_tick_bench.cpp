@@ -1,7 +1,7 @@
 // The whole-body controller's tick on hrp4like in double support with posture, CoM, torso and
-// both-hands tasks (issue 4's goal: median <= 150 µs, p99 <= 300 µs): model update (FK,
-// CRBA, nonlinear effects, CoM), QP build and solve, integration. The CoM sways and both
-// hands move on smooth references, so the QP's active set changes as in a run.
+// both-hands tasks (budget: median <= 150 µs, p99 <= 300 µs): model update (FK, CRBA, nonlinear
+// effects, CoM), QP build and solve, integration. The CoM sways and both hands move on smooth
+// references, so the QP's active set changes as in a run.
 // Run: servowalk_wbc_bench --benchmark_repetitions=1 (reports the median, p99 and max
 // over the ticks as counters, µs).
 #include <benchmark/benchmark.h>

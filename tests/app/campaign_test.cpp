@@ -1,8 +1,8 @@
-// Campaigns (issue 7): the run plan (grid order, random draws as a pure function of seed and
-// index, shards), bad campaign files and options, the summary writer (keys, non-finite values as
-// null, doubles read back bit for bit, strict JSON to Python and jq) and the campaign's reader of
-// it, the runner on a stand-in binary (exit codes, crashes, null fields, summaries that are not
-// strict JSON), and one small campaign through the built `servowalk` in two shards and a merge.
+// Campaigns: the run plan (grid order, random draws as a pure function of seed and index, shards),
+// bad campaign files and options, the summary writer (keys, non-finite values as null, doubles read
+// back bit for bit, strict JSON to Python and jq) and the campaign's reader of it, the runner on a
+// stand-in binary (exit codes, crashes, null fields, summaries that are not strict JSON), and one
+// small campaign through the built `servowalk` in two shards and a merge.
 #include "servowalk/app/campaign.hpp"
 
 #include <gtest/gtest.h>

@@ -113,8 +113,7 @@ TEST_F(CliTest, StandingInHalfSittingFor2SecondsSucceeds) {
   EXPECT_LE(jsonNumber(summary, "max_joint_limit_violation_rad"), 0.0);
 }
 
-// Issue 4's demonstrations, each the shipped scenario at its full length (a few seconds of wall
-// time each: the runs go at about 10x real time on one core).
+// The standing demonstrations, each the shipped scenario at its full length, in both modes.
 class ShippedScenarioTest : public CliTest, public ::testing::WithParamInterface<std::string> {
  protected:
   // Runs scenarios/<name>.yaml in the parameter's mode; returns summary.json.
@@ -207,7 +206,7 @@ std::vector<double> jsonNumbers(const std::string& json, const std::string& key,
   return out;
 }
 
-// The shipped walks (issue 6), run through the CLI.
+// The shipped walks, run through the CLI.
 class WalkCliTest : public CliTest {
  protected:
   // Runs scenarios/<name> with `sets` (more " --set key=value") and returns summary.json after
@@ -229,13 +228,12 @@ class WalkCliTest : public CliTest {
   }
 };
 
-// Issue 6, demo 1: scenarios/walk_forward.yaml in position mode (15 s simulated, about 1 s of
-// wall time). The outcomes the issue names: no fall, no QP or MPC failure, the ZMP inside the
-// support polygon, the mean forward velocity over the last 6 s of the segment within 10 % of
-// 0.2 m/s, feet slipping less than 1 cm per stance, and the robot standing at the end with its
-// CoM within 1 cm of the centre of its soles. The run's own `success` also needs the
-// force-jump criterion, which walking does not meet yet (docs/scenario.md, walking): it is
-// reported, not asserted.
+// scenarios/walk_forward.yaml in position mode (15 s simulated). Asserted: no fall, no QP or MPC
+// failure, the ZMP inside the support polygon, the mean forward velocity over the last 6 s of the
+// segment within 10 % of 0.2 m/s, feet slipping less than 1 cm per stance, and the robot standing
+// at the end with its CoM within 1 cm of the centre of its soles. The run's own `success` also
+// needs the force-jump criterion, which walking does not meet (an open problem: docs/scenario.md,
+// Walking): it is reported, not asserted.
 TEST_F(WalkCliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
   const std::string summary = runWalk("walk_forward.yaml", 15.0);
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
@@ -247,9 +245,9 @@ TEST_F(WalkCliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
   EXPECT_LT(jsonNumber(summary, "max_torque_ratio"), 1.0) << summary;
 }
 
-// Issue 6, demo 2: scenarios/walk_turn.yaml, turning in place at 0.3 rad/s for 6 s, then
-// stopping. Asserted: no fall, no QP or MPC failure, the ZMP inside the soles, the heading
-// rate within 10 %, no walking off, slip below 1 cm, the CoM centred at the end.
+// scenarios/walk_turn.yaml, turning in place at 0.3 rad/s for 6 s, then stopping. Asserted: no
+// fall, no QP or MPC failure, the ZMP inside the soles, the heading rate within 10 %, no walking
+// off, slip below 1 cm, the CoM centred at the end.
 TEST_F(WalkCliTest, TurnsInPlaceAtTheReferenceRate) {
   const std::string summary = runWalk("walk_turn.yaml", 11.0);
   const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
@@ -259,11 +257,11 @@ TEST_F(WalkCliTest, TurnsInPlaceAtTheReferenceRate) {
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
 }
 
-// Issue 6, demo 3: walking while turning (0.15 m/s, 0.2 rad/s), backward at 0.1 m/s and
-// sideways at 0.1 m/s, 6 s each on walk_forward.yaml's settings, then stopping. Asserted: the
-// mean velocity over the last 3 s within 10 % of the reference on each of its non-zero axes
-// (sideways needs the lateral step term: 0.022 m/s without it), the ZMP inside the soles, and
-// what every walk must show.
+// Walking while turning (0.15 m/s, 0.2 rad/s), backward at 0.1 m/s and sideways at 0.1 m/s,
+// 6 s each on walk_forward.yaml's settings, then stopping. Asserted: the mean velocity over the
+// last 3 s within 10 % of the reference on each of its non-zero axes (sideways needs the
+// lateral step term, tasks.walk.lateral_step_weight), the ZMP inside the soles, and what every
+// walk must show.
 TEST_F(WalkCliTest, WalksWhileTurningBackwardAndSidewaysAtTheReference) {
   for (const std::string velocity : {"0.15, 0, 0.2", "-0.1, 0, 0", "0, 0.1, 0"}) {
     const std::string summary =
@@ -283,10 +281,10 @@ TEST_F(WalkCliTest, WalksWhileTurningBackwardAndSidewaysAtTheReference) {
   }
 }
 
-// Issue 6, demo 4: scenarios/walk_mixed.yaml, a reference that changes every 2 s through
-// forward, turning, forward while turning, backward and sideways walking. Asserted: no fall,
-// no QP or MPC failure, the ZMP inside the soles, slip below 1 cm, the CoM centred at the
-// end, and every segment moving in its reference's direction.
+// scenarios/walk_mixed.yaml, a reference that changes every 2 s through forward, turning, forward
+// while turning, backward and sideways walking. Asserted: no fall, no QP or MPC failure, the ZMP
+// inside the soles, slip below 1 cm, the CoM centred at the end, and every segment moving in its
+// reference's direction.
 TEST_F(WalkCliTest, WalksThroughAReferenceThatChangesEveryTwoSeconds) {
   const std::string summary = runWalk("walk_mixed.yaml", 17.0);
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
@@ -301,11 +299,10 @@ TEST_F(WalkCliTest, WalksThroughAReferenceThatChangesEveryTwoSeconds) {
   }
 }
 
-// Issue 6, demo 5: scenarios/walk_push.yaml, a 30 N lateral push of 0.1 s while walking at
-// 0.2 m/s. Asserted: no fall, no QP or MPC failure, the ZMP inside the soles throughout (the
-// push too: 13 mm with the scenario's ZMP centring, on the sole's edge without it), the walk
-// goes on at the reference velocity after the push (within 10 %), slip below 1 cm, the CoM
-// centred at the end.
+// scenarios/walk_push.yaml, a 30 N lateral push of 0.1 s while walking at 0.2 m/s. Asserted:
+// no fall, no QP or MPC failure, the ZMP inside the soles throughout (the push too, which needs
+// the scenario's ZMP centring, tasks.walk.zmp_weight), the walk goes on at the reference
+// velocity after the push (within 10 %), slip below 1 cm, the CoM centred at the end.
 TEST_F(WalkCliTest, RecoversFromALateralPushAndKeepsWalking) {
   const std::string summary = runWalk("walk_push.yaml", 15.0);
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
@@ -314,10 +311,11 @@ TEST_F(WalkCliTest, RecoversFromALateralPushAndKeepsWalking) {
   EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
 }
 
-// Issue 6 in torque mode: walk_forward and walk_turn with the QP's torques driving the joints.
-// The pattern generator is fed back from the state the QP solves at, the measured one in
-// torque mode (feeding the integrated state there made the QP jump at every MPC sample and the
-// robot fall at 2.5 s). walk_turn meets every criterion of its own, the force-jump one too.
+// Torque mode: walk_forward and walk_turn with the QP's torques driving the joints. The pattern
+// generator is fed back from the state the QP solves at, the measured one in torque mode (the
+// integrated state is not what the QP solves at there, and feeding it back would make the CoM
+// reference jump at every MPC sample). walk_turn meets every criterion of its own, the
+// force-jump one too.
 TEST_F(WalkCliTest, WalksAndTurnsInTorqueMode) {
   std::string summary = runWalk("walk_forward.yaml", 15.0, " --set mode=torque");
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
@@ -349,9 +347,9 @@ TEST_F(CliTest, ShowcaseScenarioSucceeds) {
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
 }
 
-// Issue 7: the main job, scenarios/mission.yaml with its default image perception: the robot
-// turns toward the target 2 m away, walks, stops and places its hand, within the issue's
-// bounds (2 cm, 5°, 10 px), against ground truth.
+// The main job, scenarios/mission.yaml with its default image perception: the robot turns
+// toward the target 2 m away, walks, stops and places its hand, within the mission's bounds
+// (2 cm, 5°, 10 px), against ground truth.
 TEST_F(CliTest, MissionWalksToTheTargetItSeesAndPlacesItsHand) {
   const Outcome outcome =
       run("'" + kSourceDir + "/scenarios/mission.yaml' --set outputs.progress=false");

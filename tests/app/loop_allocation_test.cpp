@@ -2,8 +2,8 @@
 // ground-truth perception (perception, tracker, coupling, walking pattern generator and MPC,
 // controller, physics, contact sensing, metrics and the log's row), counted on the loop's
 // thread between two instants of the run through its progress callback; with ground-truth
-// and with image perception (12.3 million allocations with the render and AprilTag on the
-// loop's thread, session 4).
+// and with image perception (whose render and AprilTag, which allocate, run on the detection
+// worker's thread).
 #include <gtest/gtest.h>
 
 #include <memory>

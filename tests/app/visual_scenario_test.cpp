@@ -1,6 +1,6 @@
-// Issue 5's demos end to end: the shipped reach_and_gaze scenarios run through ScenarioRunner
-// with both perception backends. Every error is measured against the simulator's ground truth
-// (the target's scripted pose, MuJoCo's camera pose, the palm on the simulated state).
+// Visual servoing end to end: the shipped reach_and_gaze scenarios run through ScenarioRunner with
+// both perception backends. Every error is measured against the simulator's ground truth (the
+// target's scripted pose, MuJoCo's camera pose, the palm on the simulated state).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -82,7 +82,7 @@ std::string failures(const RunSummary& summary) {
   return out;
 }
 
-// Demo 1: ground truth; the issue's bounds are the scenario's criteria.
+// Ground truth, under the scenario's own criteria.
 TEST_F(VisualScenarioTest, GroundTruthReachesAndGazesWithinFiveSeconds) {
   const RunSummary summary = run("reach_and_gaze.yaml", {});
   ASSERT_TRUE(summary.success) << failures(summary);
@@ -103,7 +103,7 @@ TEST_F(VisualScenarioTest, GroundTruthReachesAndGazesWithinFiveSeconds) {
   EXPECT_GT(columns.at("gaze_error_px").front(), 100.0);
 }
 
-// Demo 2: the image backend, under the issue's image bounds (2 cm, 5°, 5 px).
+// The image backend, under wider bounds for its estimation errors (2 cm, 5°, 5 px).
 TEST_F(VisualScenarioTest, ImageBackendReachesAndGazesWithinFiveSeconds) {
   const RunSummary summary =
       run("reach_and_gaze.yaml",
@@ -123,7 +123,7 @@ TEST_F(VisualScenarioTest, ImageBackendReachesAndGazesWithinFiveSeconds) {
   EXPECT_TRUE(fs::exists(dir_ / "perception.csv"));
 }
 
-// Demo 3: the target slides 10 cm at 2 cm/s; the tracking errors stay bounded and the final
+// The target slides 10 cm at 2 cm/s; the tracking errors stay bounded and the final
 // estimate is where the target really is.
 TEST_F(VisualScenarioTest, MovingTargetIsTrackedWithABoundedError) {
   const RunSummary summary = run("reach_and_gaze_moving.yaml", {});
@@ -141,9 +141,9 @@ TEST_F(VisualScenarioTest, MovingTargetIsTrackedWithABoundedError) {
   }
 }
 
-// Demo 4: hidden from 1.0 s to 2.5 s, while the palm is on its way. Perception reports it
-// invisible, the tracker lost after 0.5 s; nothing is NaN, the palm moves on without a jump and
-// the run still succeeds.
+// Hidden from 1.0 s to 2.5 s, while the palm is on its way. Perception reports it invisible, the
+// tracker lost after 0.5 s; nothing is NaN, the palm moves on without a jump and the run still
+// succeeds.
 TEST_F(VisualScenarioTest, LostTargetHoldsSmoothlyAndServoingResumes) {
   const RunSummary summary = run("reach_and_gaze_lost.yaml", {});
   ASSERT_TRUE(summary.success) << failures(summary);
@@ -190,8 +190,8 @@ TEST_F(VisualScenarioTest, TargetNeverSeenLeavesTheRobotStandingAndFails) {
   EXPECT_NEAR(columns.at("right_hand_z").back(), columns.at("right_hand_z").front(), 1e-3);
 }
 
-// Issue 7, the short end-to-end run: the mission with ground-truth perception and the target
-// 1.1 m away, 15° to the left: a few steps, then the hand; the mission's bounds.
+// The short end-to-end run: the mission with ground-truth perception and the target 1.1 m away, 15°
+// to the left: a few steps, then the hand; the mission's bounds.
 TEST_F(VisualScenarioTest, ShortMissionWalksAFewStepsThenPlacesTheHand) {
   const RunSummary summary =
       run("mission.yaml",
@@ -257,8 +257,8 @@ TEST_F(VisualScenarioTest, RecordsAVideoAndScreenshots) {
 
 // The mission's search: a target 1.8 m away, 70° to the left, out of view at the start. The
 // robot turns in place (0.3 rad/s, left) until it sees it, then the coupling walks it there
-// and the hand is placed. (The ZMP touches a sole's edge, by 0.0003 mm, in this run: issue 6's
-// thin margins; the hand and the gaze are checked, not the whole success.)
+// and the hand is placed. (The ZMP comes within a hair of a sole's edge in this run, so the
+// hand and the gaze are checked, not the whole success.)
 TEST_F(VisualScenarioTest, MissionSearchesForATargetOutOfViewThenReachesIt) {
   const RunSummary summary =
       run("mission.yaml", {"perception.backend=ground_truth", "target.position=[0.6, 1.7, 0.95]"});

@@ -1,4 +1,5 @@
-// The shipped robot descriptions against the published HRP-4 figures (design.md §6).
+// The shipped robot descriptions against the published HRP-4 figures (Kaneko et al. 2011:
+// 1.51 m, 39 kg, 34 DoF; robots/hrp4like/README.md).
 #include <gtest/gtest.h>
 
 #include <numbers>

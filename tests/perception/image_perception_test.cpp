@@ -40,8 +40,8 @@ std::array<Eigen::Vector2d, 4> projectedCorners(const model::SE3& X_camera_targe
   return corners;
 }
 
-// One scene and one 640 x 480 backend for the suite: a GL context costs ≈ 0.1 s, a frame
-// ≈ 50-100 ms on this machine.
+// One scene and one 640 x 480 backend for the suite: a GL context and a frame rendered on the
+// CPU are costly.
 class ImagePerceptionTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -68,7 +68,8 @@ ImagePerception* ImagePerceptionTest::perception_ = nullptr;
 
 // The renderer's camera is our pinhole model: the tag's known corners, projected through the
 // intrinsics from the field of view (principal point (W-1)/2, (H-1)/2), land on the corners
-// found in the image. Tolerance 1 px (measured: ≤ 0.15 px refined, ≤ 0.35 px AprilTag's own).
+// found in the image. Tolerance 1 px: both the refined and AprilTag's own corners agree to a
+// fraction of a pixel, and a wrong camera model (principal point, focal length) is off by more.
 TEST_F(ImagePerceptionTest, RenderedCornersMatchThePinholeModel) {
   const vision::PinholeCamera& camera = perception_->imageIntrinsics();
   const vision::PinholeCamera nominal = scene_->nominalCamera();
@@ -108,8 +109,8 @@ TEST_F(ImagePerceptionTest, RenderedCornersMatchThePinholeModel) {
 
 // A static target at 1-2 m, facing the camera or turned by up to ≈ 30°, at the centre or
 // toward the image's corners (above the floor: see docs/perception.md for a target low in the
-// image against the checkered floor): pose error under 1 cm and 2° (the budget;
-// measured ≤ 1 mm and ≤ 0.3°, printed below and recorded in docs/perception.md).
+// image against the checkered floor): pose error under 1 cm and 2°, the budget visual servoing
+// needs (the errors are printed below).
 TEST_F(ImagePerceptionTest, PoseErrorAtOneToTwoMetresIsUnderOneCentimetreAndTwoDegrees) {
   double max_position = 0.0;
   double max_angle = 0.0;

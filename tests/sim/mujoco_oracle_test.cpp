@@ -1,6 +1,6 @@
-// The rigid-body algorithms of the model layer against MuJoCo (issue 2 §4): the same robot,
-// written as an oracle scene (no armature, damping, actuators or contacts), must give the same
-// mass matrix, nonlinear effects, frame Jacobians, CoM and CoM Jacobian at random states.
+// The rigid-body algorithms of the model layer against MuJoCo: the same robot, written as an oracle
+// scene (no armature, damping, actuators or contacts), must give the same mass matrix, nonlinear
+// effects, frame Jacobians, CoM and CoM Jacobian at random states.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -26,7 +26,7 @@ using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eig
 constexpr unsigned kSeed = 20240611;
 constexpr int kSamples = 20;
 // Both sides compute the same quantities in double precision by different recursions; they
-// agree to round-off (≈1e-13 relative here). 1e-8 is the bound issue 2 sets.
+// agree to round-off. 1e-8 is far above round-off and far below any modelling error.
 constexpr double kRelativeTolerance = 1e-8;
 
 // max |ours - mujoco| / max |mujoco|: the error relative to the quantity's own scale.
