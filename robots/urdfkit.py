@@ -474,7 +474,7 @@ class Model:
 
 
 def pd_stability_rows(joints_gains, h):
-    """Explicit-PD criterion (design.md §7b): armature > h kd / 2 + h^2 kp / 4."""
+    """Explicit-PD criterion (semi-implicit Euler): armature > h kd / 2 + h^2 kp / 4."""
     rows = []
     for name, (kp, kd, arm) in joints_gains.items():
         need = h * kd / 2.0 + h * h * kp / 4.0

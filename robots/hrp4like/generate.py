@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Writes hrp4like.urdf and module.yaml: an HRP-4-class humanoid written by us from published
-figures (design.md §6). Python 3 standard library only: /usr/bin/python3 generate.py
+figures (Kaneko et al., IROS 2011: 1.51 m, 39 kg, 34 DoF). Python 3 standard library only:
+/usr/bin/python3 generate.py
 
 Every segment length, mass, limit, gain and armature below is an ESTIMATE. Lengths and masses
 start from de Leva (1996) segment tables scaled to 1.51 m / 39 kg (printed by this script),
@@ -93,9 +94,9 @@ MIRRORED = {"HIP_Y", "HIP_R", "ANKLE_R", "SHOULDER_R", "SHOULDER_Y", "WRIST_Y", 
 # mass x length (39/62 x 1.51/1.71 = 0.56), so ours are those x ~0.6 (arm kd x 0.4: the arm
 # links are light and the explicit-PD margin below stays > 2.5x). The leg joints' kd is 60:
 # in single support the whole robot swings on the stance ankle's servo (about 14 kg m^2 on
-# kp 1800), and at kd 12 that mode was damped at 4 %: its ±20 mrad sway put the real ZMP
-# 1-3 cm off the model's, onto the sole's edge. kd 60 (20 %) keeps the explicit-PD margin
-# at 2x (ANKLE_R) and the real ZMP within about 1 cm of the model's (docs/scenario.md).
+# kp 1800), a mode that kd 12 damps at only 4 %, and whose sway takes the real ZMP away from
+# the model's, onto the sole's edge. kd 60 damps it at 20 % and keeps the explicit-PD margin
+# at 2x (ANKLE_R).
 # Armature = rotor inertia x gear ratio^2, e.g. a 1e-5 kg m^2 rotor through 100:1 = 0.1 kg m^2.
 GAINS = {  # (kp Nm/rad, kd Nm s/rad, armature kg m^2)
     "HIP_Y": (3000, 60, 0.08), "HIP_R": (3000, 60, 0.12), "HIP_P": (3000, 60, 0.12),
