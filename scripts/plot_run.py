@@ -8,7 +8,8 @@ DIR/summary.json (docs/scenario.md, Outputs), and writes:
 - com_zmp.png, task_errors.png: every run;
 - footsteps.png, velocity.png: walking runs (the summary has a walk, or a foot
   reference moved more than 1 cm);
-- image_plane.png, visual_errors.png: visual-servoing runs (log.csv has gaze_u).
+- image_plane.png, visual_errors.png: visual-servoing runs (log.csv has gaze_u);
+- coupling.png: coupled walks (log.csv has coupling_t_x).
 Prints the path of each file written. Exit status 2, with one line on stderr
 naming the file, when DIR/log.csv or DIR/summary.json is missing or unreadable
 or lacks a column a plot needs.
