@@ -1,9 +1,9 @@
-# A campaign over the mission (issue 7): the mission of mission.yaml with ground-truth
-# perception, the tagged target placed at 8 places: a 2 x 2 grid (two positions, each with its
-# face turned 3.0 or 3.3 rad, i.e. within about 8 degrees of facing back along -x) and 4 random
-# positions drawn within x 1.3 - 2.0 m, y -0.6 - 0.6 m, z 0.9 - 0.98 m, their face toward the
-# robot's start (the head camera, pitched 33 degrees down, sees a target 2 m away only below
-# about 1 m). Runs: 0-3 the grid, 4-7 the random ones.
+# A campaign over the mission: the mission of mission.yaml with ground-truth perception, the tagged
+# target placed at 8 places: a 2 x 2 grid (two positions, each with its face turned 3.0 or 3.3 rad,
+# i.e. within about 8 degrees of facing back along -x) and 4 random positions drawn within x 1.3 -
+# 2.0 m, y -0.6 - 0.6 m, z 0.9 - 0.98 m, their face toward the robot's start (the head camera,
+# pitched 33 degrees down, sees a target 2 m away only below about 1 m). Runs: 0-3 the grid, 4-7
+# the random ones.
 #   servowalk campaign scenarios/campaign_mission.yaml [--jobs J] [--shard i/N]
 #   servowalk campaign scenarios/campaign_mission.yaml --merge      # after all N shards
 # Outputs in out/campaign_campaign_mission/ (table.csv, summary.json, runs/<k>/). Logs, scenes,

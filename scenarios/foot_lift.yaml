@@ -1,11 +1,11 @@
-# Lifting the right foot 5 cm and putting it back (issue 4, demo 4): the CoM moves over the
-# left sole, the right contact's force bound ramps out, the sole rises 5 cm, holds, comes back
-# down, its contact ramps in, and the CoM returns. Success: no fall, no QP failure, and no
-# foot's measured normal force changes over one control tick by more than the contact ramp
-# allows plus criteria.force_jump_tolerance. Schema: docs/scenario.md.
+# Lifting the right foot 5 cm and putting it back: the CoM moves over the left sole, the right
+# contact's force bound ramps out, the sole rises 5 cm, holds, comes back down, its contact ramps
+# in, and the CoM returns. Success: no fall, no QP failure, and no foot's measured normal force
+# changes over one control tick by more than the contact ramp allows plus
+# criteria.force_jump_tolerance. Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
-duration: 8.5                           # s, simulated: the lift takes 7.7 s from its start
+duration: 8.5                           # s, simulated: the lift ends at 6.7 s, then it stands
 physics:
   timestep: 0.001                       # s
   integrator: Euler                     # Euler | RK4 | implicit

@@ -1,11 +1,11 @@
-# The mission (issue 7; the main job of the README and scripts/main.sh): the HRP-4-class
-# robot starts in half-sitting; a target carrying an AprilTag stands 2 m away and 24 degrees to
-# its right, its tag at hand height (0.95 m) and its face toward the robot. The head camera
-# sees it; the gaze (IBVS) turns the head toward it and the coupling (design.md §5) turns and
-# walks the robot toward it: forward speed k_v (t_x - reach_distance), yaw rate -k_theta
-# theta_gaze, bounded with their direction kept. Once the target is within reach the robot
-# stops, and the PBVS task places the right palm beside the tag while the gaze keeps the tag
-# centred. Image perception by default:
+# The mission (the main job of README.md and scripts/main.sh): the HRP-4-class robot starts in
+# half-sitting; a target carrying an AprilTag stands 2 m away and 24 degrees to its right, its tag
+# at hand height (0.95 m) and its face toward the robot. The head camera sees it; the gaze (IBVS)
+# turns the head toward it and the coupling (Agravante & Chaumette's law, docs/scenario.md) turns
+# and walks the robot toward it: forward speed k_v (t_x - reach_distance), yaw rate -k_theta
+# theta_gaze, bounded with their direction kept. Once the target is within reach the robot stops,
+# and the PBVS task places the right palm beside the tag while the gaze keeps the tag centred.
+# Image perception by default:
 #   servowalk run scenarios/mission.yaml [--set perception.backend=ground_truth]
 #   servowalk run scenarios/mission.yaml --set target.position=[2.0,0.5,0.95]
 # (the camera, pitched 33 degrees down, sees a target 2 m away only below about 1 m).
@@ -34,12 +34,11 @@ target:                                 # the tag's frame: origin at its centre,
 perception:
   backend: image                        # image | ground_truth
   # Render size: the camera's (640 x 480). quad_decimate 2: AprilTag searches quads on a
-  # half-size image, our corner refit stays at full size; min_white_black_diff 40: its
-  # threshold skips the floor checker's edges (38 grey levels) around the tag. Measured on this
-  # mission: the same pose accuracy (mean 0.07 mm), every frame detected, 2.6x real time
-  # instead of 1.6x. latency_s 0.034, about a frame, as a camera and its detector have: the
-  # render's drawing and the detection (10.5 ms of compute) then overlap the physics on the
-  # perception worker's thread (3.7x real time instead of 2.9x at 0, the same accuracy).
+  # half-size image while our corner refit stays at full size, so the pose keeps its accuracy
+  # at a fraction of the detection time; min_white_black_diff 40: AprilTag's threshold skips
+  # the floor checker's edges (38 grey levels) around the tag. latency_s 0.034, about a frame,
+  # as a camera and its detector have: the drawing and the detection of a capture then overlap
+  # the physics on the perception worker's thread (docs/perception.md).
   image: {rate_hz: 30, latency_s: 0.034, quad_decimate: 2, min_white_black_diff: 40}
   ground_truth: {rate_hz: 30, latency_s: 0.0, pixel_noise_px: 0.0}
   lost_after: 0.5                       # s without a detection: the target is lost
@@ -60,7 +59,7 @@ tasks:
   coupling:
     k_v: 0.5                            # 1/s
     # k_theta 3 k_v: the bound keeps (t_x, theta) proportional, so at k_theta = k_v the robot
-    # would face the target only on arrival; measured: at 0.5 it passes beside it and falls.
+    # would face the target only on arrival, walking past its side.
     k_theta: 1.5                        # 1/s
     t_x_limit: 0.4                      # m: at most 0.2 m/s forward
     theta_limit: 0.6                    # rad: at most 0.3 rad/s
@@ -70,7 +69,7 @@ tasks:
     stop_theta: 0.08                    # rad, ... and this
     reach_distance: 0.35                # m, forward distance of a comfortable reach from the CoM
     max_acceleration: 0.1               # m/s^2 on the walk's velocity reference
-    max_yaw_acceleration: 0.2           # rad/s^2 (without: it fell turning and slowing at once)
+    max_yaw_acceleration: 0.2           # rad/s^2 (turning and slowing at once, unbounded, tips it)
     search_yaw_rate: 0.3                # rad/s: a target not in view at the start is looked for
     search_angle: 6.2832                # rad, turning in place (left), then it stands
   walk:                                 # the pattern generator (Herdt et al. 2010)
@@ -93,9 +92,9 @@ criteria:
   max_qp_failures: 0
   max_foot_slip: 0.01                   # m
   max_final_com_offset: 0.02            # m, the reach leans the body
-  # Not a mission criterion: the lift-off force jump (about 100 N per tick, issue 6's open
-  # problem: the model's contact timing against the real foot's) is reported in the summary
-  # (max_contact_force_step_n) but does not fail the mission.
+  # Not a mission criterion: the walk's force steps as a foot takes or sheds its load (an open
+  # problem: the model's contact timing against the real foot's; docs/scenario.md, Walking) are
+  # reported in the summary (max_contact_force_step_n) but do not fail the mission.
   force_jump_tolerance: 1000.0          # N
 outputs:
   log: true

@@ -1,9 +1,9 @@
-# Visual servoing while standing (issue 5): a tagged target stands in front of the robot, to
-# its right, within reach. The head camera sees it; the IBVS gaze task centres its tag in the
-# image while the PBVS task puts the right palm on the target, 5 cm in front of its face and
-# 16 cm below the tag's centre (so the hand does not hide the tag from the head camera).
-# perception.backend selects ground_truth (the simulator's poses, projected) or image (the
-# head camera rendered headless, the AprilTag detected and its pose estimated):
+# Visual servoing while standing: a tagged target stands in front of the robot, to its right, within
+# reach. The head camera sees it; the IBVS gaze task centres its tag in the image while the PBVS
+# task puts the right palm on the target, 5 cm in front of its face and 16 cm below the tag's centre
+# (so the hand does not hide the tag from the head camera). perception.backend selects ground_truth
+# (the simulator's poses, projected) or image (the head camera rendered headless, the AprilTag
+# detected and its pose estimated):
 #   servowalk run scenarios/reach_and_gaze.yaml --set perception.backend=image
 # Success (against the simulator's ground truth): within 5 s of the tasks' start, the palm
 # within 1 cm and 3 degrees of its desired pose and the tag centre within 3 px of the image
@@ -21,7 +21,7 @@ initial:
   posture: half_sitting
 # The posture task's weight is lowered from 10 to 1 and the visual tasks' stiffness raised from
 # mc_rtc's 2 to 10: with mc_rtc's values the posture (half-sitting, arms down) holds the palm
-# 7 cm short of its goal (measured: hand_position_error_m 0.072 after 8 s).
+# centimetres short of its goal.
 controller:
   posture: {stiffness: 1, weight: 1}
 target:                                 # the tag's frame: origin at its centre, z out of its face

@@ -1,11 +1,10 @@
-# The target lost in the middle of a run (issue 5, demo 4): the scene of reach_and_gaze.yaml,
-# and from 1.0 s to 2.5 s, while the palm is still on its way, the target is out of the
-# camera's sight (moved 5 m behind the robot; the ground truth the errors are measured against
-# stays where it was). Perception stops delivering it; after perception.lost_after (0.5 s) the
-# tracker declares it lost; the tasks keep its last estimate, so the robot goes on smoothly to
-# where it last saw the target and holds there. When the target comes back the servoing
-# resumes. The summary reports visual.lost_time_s and lost_events. Success: as reach_and_gaze.
-# Schema: docs/scenario.md.
+# The target lost in the middle of a run: the scene of reach_and_gaze.yaml, and from 1.0 s to 2.5 s,
+# while the palm is still on its way, the target is out of the camera's sight (moved 5 m behind the
+# robot; the ground truth the errors are measured against stays where it was). Perception stops
+# delivering it; after perception.lost_after (0.5 s) the tracker declares it lost; the tasks keep
+# its last estimate, so the robot goes on smoothly to where it last saw the target and holds there.
+# When the target comes back the servoing resumes. The summary reports visual.lost_time_s and
+# lost_events. Success: as reach_and_gaze. Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
 duration: 8.0                           # s, simulated
@@ -18,7 +17,7 @@ initial:
   posture: half_sitting
 # The posture task's weight is lowered from 10 to 1 and the visual tasks' stiffness raised from
 # mc_rtc's 2 to 10: with mc_rtc's values the posture (half-sitting, arms down) holds the palm
-# 7 cm short of its goal (measured: hand_position_error_m 0.072 after 8 s).
+# centimetres short of its goal.
 controller:
   posture: {stiffness: 1, weight: 1}
 target:                                 # the tag's frame: origin at its centre, z out of its face

@@ -1,10 +1,10 @@
-# A target moving slowly within reach (issue 5, demo 3): the scene of reach_and_gaze.yaml, and
-# from 3 s to 8 s the target slides 10 cm to the robot's left at 2 cm/s, then stops. The gaze
-# and the palm follow it; the tracker's velocity estimate (a 0.3 s low-pass) feeds both tasks
-# forward. Success: the same bounds as reach_and_gaze for the hand; for the gaze, 12 px while
-# the target moves: one velocity time constant of motion (0.3 s x 2 cm/s = 6 mm, 9.5 px at the
-# tag's 0.35 m depth) beyond the static 3 px. `max_settling_time` is the time after which the
-# tracking errors must stay within these bounds. Schema: docs/scenario.md.
+# A target moving slowly within reach: the scene of reach_and_gaze.yaml, and from 3 s to 8 s the
+# target slides 10 cm to the robot's left at 2 cm/s, then stops. The gaze and the palm follow it;
+# the tracker's velocity estimate (a 0.3 s low-pass) feeds both tasks forward. Success: the same
+# bounds as reach_and_gaze for the hand; for the gaze, 12 px while the target moves: one velocity
+# time constant of motion (0.3 s x 2 cm/s = 6 mm, 9.5 px at the tag's 0.35 m depth) beyond the
+# static 3 px. `max_settling_time` is the time after which the tracking errors must stay within
+# these bounds. Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
 duration: 10.0                          # s, simulated
@@ -17,7 +17,7 @@ initial:
   posture: half_sitting
 # The posture task's weight is lowered from 10 to 1 and the visual tasks' stiffness raised from
 # mc_rtc's 2 to 10: with mc_rtc's values the posture (half-sitting, arms down) holds the palm
-# 7 cm short of its goal (measured: hand_position_error_m 0.072 after 8 s).
+# centimetres short of its goal.
 controller:
   posture: {stiffness: 1, weight: 1}
 target:                                 # the tag's frame: origin at its centre, z out of its face

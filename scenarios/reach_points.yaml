@@ -1,8 +1,8 @@
-# Right-hand reaching (issue 4, demo 3): the right palm visits five fixed points around the
-# body, within arm's reach, 3 s each (1.5 s minimum-jerk move, then hold), in double support.
-# Success: at the end of each 3 s window the measured palm is within 5 mm and 2 degrees of
-# the target, no fall. The robot stands at the world origin facing +x; its right palm starts
-# at about (0.134, -0.267, 0.649) m. Schema: docs/scenario.md.
+# Right-hand reaching: the right palm visits five fixed points around the body, within arm's reach,
+# 3 s each (1.5 s minimum-jerk move, then hold), in double support. Success: at the end of each 3 s
+# window the measured palm is within 5 mm and 2 degrees of the target, no fall. The robot stands at
+# the world origin facing +x; its right palm starts at about (0.134, -0.267, 0.649) m. Schema:
+# docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
 duration: 16.0                          # s, simulated: 0.5 s start + 5 x 3 s + 0.5 s

@@ -1,5 +1,5 @@
-# Standing still in half-sitting under the whole-body controller (issue 4, demo 1): 10 s, no
-# fall, CoM drift under 5 mm. `mode` is position or torque (--set mode=torque).
+# Standing still in half-sitting under the whole-body controller: 10 s, no fall, CoM drift
+# under 5 mm. `mode` is position or torque (--set mode=torque).
 # Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position: joint servos track the integrated state; torque: QP torques

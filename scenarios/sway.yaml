@@ -1,6 +1,6 @@
-# CoM sway (issue 4, demo 2): a 4 cm lateral sinusoid at 0.5 Hz in double support, faded in
-# and out over one period; RMS tracking error of the measured CoM under 5 mm and the ZMP
-# (from MuJoCo's contact forces) inside the feet throughout. Schema: docs/scenario.md.
+# CoM sway: a 4 cm lateral sinusoid at 0.5 Hz in double support, faded in and out over one period;
+# RMS tracking error of the measured CoM under 5 mm and the ZMP (from MuJoCo's contact forces)
+# inside the feet throughout. Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
 duration: 8.0                           # s, simulated

@@ -1,10 +1,11 @@
-# Walking forward at 0.2 m/s for 10 s, then stopping (issue 6, demo 1): the Herdt MPC pattern
-# generator plans the CoM and the footsteps from the velocity reference, the whole-body
-# controller follows them. Success: no fall, no QP or MPC failure, the ZMP (from the contact
+# Walking forward at 0.2 m/s for 10 s, then stopping: the Herdt MPC pattern generator plans
+# the CoM and the footsteps from the velocity reference, the whole-body controller follows
+# them. Success: no fall, no QP or MPC failure, the ZMP (from the contact
 # forces) inside the support polygon, the mean forward velocity over the last 6 s of the
 # segment within 10 % of the reference, each foot slipping less than 1 cm while in contact,
 # and the robot standing at the end with its CoM within 1 cm of the centre of its soles.
-# Known failure: the force-jump criterion (see docs/scenario.md, walking).
+# Known open problem: the run fails the force-jump criterion (a foot's load changes faster than
+# the contact ramp allows as it lands; docs/scenario.md, Walking).
 # Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
@@ -19,9 +20,9 @@ initial:
 controller:
   contact_ramp_time: 0.1                # s, one MPC period: the double support of a step
   # The posture task's damping (2 sqrt(K) q_dot) opposes the leg motion that walking needs:
-  # at the default weight 10 it pulls the model's CoM 2-5 mm off its plan in single support,
-  # which at CoM stiffness 1000 moves the ZMP by centimetres (onto the sole's edge: the robot
-  # rolled and fell after 7 steps). At 0.1 the CoM error stays below 0.2 mm.
+  # at the default weight 10 it pulls the model's CoM millimetres off its plan in single
+  # support, which at CoM stiffness 1000 moves the ZMP by centimetres, onto the sole's edge.
+  # At 0.1 the CoM follows its plan closely.
   posture: {stiffness: 1.0, weight: 0.1}
 tasks:
   walk:
@@ -33,17 +34,18 @@ tasks:
     mpc_period: 0.1                     # s
     horizon: 16                         # samples
     # m, the MPC's ZMP margin inside the sole along its length: the swing leg's dynamics, which
-    # the LIPM ignores, move the ZMP by up to 2 cm along the sole (at 0.02 the first single
-    # support put the controller's own ZMP on the toe); 0.04 leaves 8 mm of margin.
+    # the LIPM ignores, move the controller's ZMP by up to about 2 cm along the sole, which at
+    # a 0.02 margin reaches the toe.
     zmp_margin_x: 0.04
     zmp_margin_y: 0.02                  # m, across
-    # β, the MPC's ZMP centring on the footsteps (Herdt 2010; design.md's 1e-6 is the default).
-    # At 1e-6 the plan puts the ZMP on its margins' edge (40-44 mm across from the sole centre)
-    # and the servos' compliance takes the simulator's ZMP to 0-8 mm of the sole's edge; at 10
-    # it stays 17 mm from the centre and every walk keeps 13-39 mm (docs/scenario.md, Walking).
+    # β, the MPC's ZMP centring on the footsteps (Herdt et al. 2010; the default is 1e-6). At
+    # 1e-6 the plan puts the ZMP on its margins' edge and the servos' compliance takes the
+    # simulator's ZMP to within millimetres of the sole's edge; at 10 the plan keeps it near the
+    # sole's centre, which leaves centimetres of margin (docs/scenario.md, Walking).
     zmp_weight: 10.0
-    # δ, the footsteps' lateral displacement toward the reference while it moves sideways (0,
-    # Herdt 2010's cost alone, walks sideways at a fifth of 0.1 m/s; docs/scenario.md, Walking).
+    # δ, the footsteps' lateral displacement toward the reference while it moves sideways (at 0,
+    # Herdt et al. 2010's cost alone, a sideways walk reaches a small fraction of its reference;
+    # docs/scenario.md, Walking).
     lateral_step_weight: 300.0
     com_feedback: model                 # model | measured | none
 criteria:

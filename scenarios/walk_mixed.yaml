@@ -1,11 +1,10 @@
 # A velocity reference that changes every 2 s through forward, turning in place, walking while
-# turning, backward and sideways walking (issue 6, demo 4), then stops. Success: no fall, no QP
-# or MPC failure, the ZMP (from the contact forces) inside the support polygon, each foot
-# slipping less than 1 cm while in contact, and the CoM within 1 cm of the soles' centre at the
-# end. The segments are too short for the velocity criterion (a step lasts 0.8 s and the
-# generator needs about a step to change its pace), so each segment's mean velocity is reported
-# but its bound is off here; walk_forward.yaml and walk_turn.yaml check the tracking.
-# Schema: docs/scenario.md.
+# turning, backward and sideways walking, then stops. Success: no fall, no QP or MPC failure, the
+# ZMP (from the contact forces) inside the support polygon, each foot slipping less than 1 cm while
+# in contact, and the CoM within 1 cm of the soles' centre at the end. The segments are too short
+# for the velocity criterion (a step lasts 0.8 s and the generator needs about a step to change its
+# pace), so each segment's mean velocity is reported but its bound is off here; walk_forward.yaml
+# and walk_turn.yaml check the tracking. Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
 duration: 17.0                          # s: 0.5 standing, 12 walking, 2 steps to stop, centring

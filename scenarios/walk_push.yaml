@@ -1,5 +1,5 @@
-# Walking forward at 0.2 m/s when a 30 N lateral push lasting 0.1 s hits the torso (issue 6,
-# demo 5; the force and its timing are the keys of tasks.walk.push). Success: the robot
+# Walking forward at 0.2 m/s when a 30 N lateral push lasting 0.1 s hits the torso (the force
+# and its timing are the keys of tasks.walk.push). Success: the robot
 # recovers and keeps walking: no fall, no QP or MPC failure, the ZMP (from the contact forces)
 # inside the support polygon throughout, the mean forward velocity over the last 4 s of walking
 # (after the push) within 10 % of the reference, each foot slipping less than 1 cm while in

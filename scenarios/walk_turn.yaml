@@ -1,11 +1,10 @@
-# Turning in place at 0.3 rad/s for 6 s, then stopping (issue 6, demo 2): the pattern
-# generator plans the feet's yaws first (within 0.4 rad between the feet), then the CoM and the
-# footsteps; the torso's yaw follows the heading. Success: no fall, no QP or MPC failure, the
-# heading rate (the measured torso's yaw) over the last 4.8 s (three gait cycles) within 10 %
-# of the reference, each foot slipping less than 1 cm while in contact, the CoM within 1 cm of
-# the soles' centre at the end, and the ZMP inside the support polygon.
-# Known failure: the force-jump criterion at touchdown (docs/scenario.md, walking).
-# Schema: docs/scenario.md.
+# Turning in place at 0.3 rad/s for 6 s, then stopping: the pattern generator plans the feet's yaws
+# first (within 0.4 rad between the feet), then the CoM and the footsteps; the torso's yaw follows
+# the heading. Success: no fall, no QP or MPC failure, the heading rate (the measured torso's yaw)
+# over the last 4.8 s (three gait cycles) within 10 % of the reference, each foot slipping less than
+# 1 cm while in contact, the CoM within 1 cm of the soles' centre at the end, and the ZMP inside the
+# support polygon. Known open problem: the run fails the force-jump criterion at touchdown
+# (docs/scenario.md, Walking). Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
 duration: 11.0                          # s: 0.5 standing, 6 turning, 2 steps to stop, centring
