@@ -87,5 +87,26 @@ TEST(RobotModule, RejectsAnUnknownFrame) {
   EXPECT_NE(message.find("r_heel"), std::string::npos) << message;
 }
 
+// The sensors default to an IMU on the floating base's link and force/torque sensors at the
+// soles; a module may place them elsewhere, a force/torque sensor only on its foot's body.
+TEST(RobotModule, SensorsDefaultToTheBaseAndTheSoles) {
+  const RobotModule module = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
+  EXPECT_EQ(module.model.frames[module.sensors.imu].body, 0);
+  EXPECT_EQ(module.sensors.force_torque[0], module.left_foot.frame);
+  EXPECT_EQ(module.sensors.force_torque[1], module.right_foot.frame);
+}
+
+TEST(RobotModule, RejectsAForceTorqueSensorOffItsFoot) {
+  const std::string sensors =
+      "\nsensors:\n  imu: {frame: torso}\n  force_torque:\n    left: {frame: l_sole}\n"
+      "    right: {frame: R_KNEE_P_LINK}\n";
+  const std::string message = errorOfEditedModule([&](std::string s) { return s + sensors; });
+  EXPECT_NE(message.find("sensors.force_torque.right.frame"), std::string::npos) << message;
+  EXPECT_EQ(errorOfEditedModule([&](std::string s) {
+              return s + replaced(sensors, "R_KNEE_P_LINK", "r_sole");
+            }),
+            "");
+}
+
 }  // namespace
 }  // namespace servowalk::model

@@ -75,6 +75,38 @@ std::vector<JointDrive> readDrives(Model& model, const YamlReader& node) {
   return drives;
 }
 
+// `sensors` (optional): the IMU on the floating base's link and the force/torque sensors at the
+// soles unless given; a force/torque sensor must be on its foot's body.
+SensorFrames readSensors(const Model& model, const YamlReader& root, const Foot& left,
+                         const Foot& right) {
+  SensorFrames out;
+  out.imu = *model.findFrame(model.body_names[0]);
+  out.force_torque = {left.frame, right.frame};
+  if (!root.has("sensors")) {
+    return out;
+  }
+  const YamlReader sensors = root.child("sensors");
+  if (sensors.has("imu")) {
+    out.imu = frameOf(model, sensors.child("imu"), "frame");
+  }
+  if (sensors.has("force_torque")) {
+    const YamlReader force = sensors.child("force_torque");
+    const std::array<const char*, 2> sides{"left", "right"};
+    const std::array<const Foot*, 2> feet{&left, &right};
+    for (int side = 0; side < 2; ++side) {
+      const YamlReader sensor = force.child(sides[side]);
+      const int frame = frameOf(model, sensor, "frame");
+      const int foot_body = model.frames[feet[side]->frame].body;
+      if (model.frames[frame].body != foot_body) {
+        sensor.fail("frame", "must be on the " + std::string(sides[side]) + " foot's body (" +
+                                 model.body_names[foot_body] + ")");
+      }
+      out.force_torque[side] = frame;
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 RobotModule loadRobotModule(const std::string& path) {
@@ -95,6 +127,7 @@ RobotModule loadRobotModule(const std::string& path) {
   module.right_hand = frameOf(model, hands.child("right"), "frame");
   module.torso = frameOf(model, root.child("torso"), "frame");
   module.camera = readCamera(model, root.child("camera"));
+  module.sensors = readSensors(model, root, module.left_foot, module.right_foot);
   module.half_sitting = readHalfSitting(model, root.child("half_sitting_deg"));
   module.drives = readDrives(module.model, root.child("joints"));
   root.rejectUnknownKeys();

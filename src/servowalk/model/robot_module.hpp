@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,14 @@ struct CameraSpec {
   int width = 0;    // px
   int height = 0;   // px
   double hfov = 0;  // horizontal field of view, rad
+};
+
+// Where the sensors a real humanoid has are mounted: an IMU (orientation, angular velocity,
+// linear acceleration, in its frame's axes) and a six-axis force/torque sensor on each foot,
+// measuring the wrench its body receives from the leg above it.
+struct SensorFrames {
+  int imu = 0;                        // frame index, on any body
+  std::array<int, 2> force_torque{};  // frame indices (left, right), on the feet's bodies
 };
 
 // Position-mode gains and reflected rotor inertia of one actuated joint.
@@ -43,6 +52,7 @@ struct RobotModule {
   int right_hand = 0;  // frame index
   int torso = 0;       // frame index
   CameraSpec camera;
+  SensorFrames sensors;
   Eigen::VectorXd half_sitting;    // configuration (nq), base at the origin
   std::vector<JointDrive> drives;  // every actuated joint, in command order
 };

@@ -80,6 +80,7 @@ class MjcfWriter {
     out_ << options_.extra_worldbody;
     out_ << "  </worldbody>\n";
     writeActuators();
+    writeSensors();
     out_ << "</mujoco>\n";
     return out_.str();
   }
@@ -134,6 +135,7 @@ class MjcfWriter {
       }
     }
     writeCamera(body, indent + "  ");
+    writeSensorSites(body, indent + "  ");
     for (int child : children_[body]) {
       writeBody(child, depth + 1);
     }
@@ -232,6 +234,57 @@ class MjcfWriter {
         2.0 * std::atan(std::tan(camera.hfov / 2.0) * camera.height / camera.width);
     out_ << indent << "<camera name=\"" << kHeadCameraName << "\" " << Numbers::pose(X_body_mjcam)
          << " fovy=\"" << Numbers::one(fovy_rad * 180.0 / std::numbers::pi) << "\"/>\n";
+  }
+
+  bool hasSensors() const { return module_ != nullptr && !options_.oracle; }
+
+  void writeSite(const char* name, int frame, const std::string& indent) {
+    out_ << indent << "<site name=\"" << name << "\" "
+         << Numbers::pose(model_.frames[frame].X_body_frame) << " size=\"0.005\" group=\""
+         << kSensorSiteGroup << "\"/>\n";
+  }
+
+  void writeSensorSites(int body, const std::string& indent) {
+    if (!hasSensors()) {
+      return;
+    }
+    const model::SensorFrames& sensors = module_->sensors;
+    if (model_.frames[sensors.imu].body == body) {
+      writeSite(kImuSiteName, sensors.imu, indent);
+    }
+    for (int side = 0; side < 2; ++side) {
+      if (model_.frames[sensors.force_torque[side]].body == body) {
+        writeSite(kForceTorqueSiteNames[side], sensors.force_torque[side], indent);
+      }
+    }
+  }
+
+  // Encoders, IMU and force/torque sensors, then the base's true state (for grading). The
+  // sensors' names are SensorReader's.
+  void writeSensors() {
+    if (!hasSensors()) {
+      return;
+    }
+    out_ << "  <sensor>\n";
+    for (int joint = 1; joint < model_.nbodies; ++joint) {
+      const std::string& name = model_.joint_names[joint];
+      out_ << "    <jointpos name=\"q_" << name << "\" joint=\"" << name << "\"/>\n"
+           << "    <jointvel name=\"v_" << name << "\" joint=\"" << name << "\"/>\n";
+    }
+    out_ << "    <framequat name=\"imu_quat\" objtype=\"site\" objname=\"" << kImuSiteName
+         << "\"/>\n"
+         << "    <gyro name=\"imu_gyro\" site=\"" << kImuSiteName << "\"/>\n"
+         << "    <accelerometer name=\"imu_accelerometer\" site=\"" << kImuSiteName << "\"/>\n";
+    for (const char* site : kForceTorqueSiteNames) {
+      out_ << "    <force name=\"" << site << "_force\" site=\"" << site << "\"/>\n"
+           << "    <torque name=\"" << site << "_torque\" site=\"" << site << "\"/>\n";
+    }
+    const std::string& base = model_.body_names[0];
+    for (const char* kind : {"framepos", "framequat", "framelinvel", "frameangvel"}) {
+      out_ << "    <" << kind << " name=\"truth_" << kind << "\" objtype=\"xbody\" objname=\""
+           << base << "\"/>\n";
+    }
+    out_ << "  </sensor>\n";
   }
 
   // Torque motors in actuated-joint order: ctrl[j] is the torque of joint j (N m or N).

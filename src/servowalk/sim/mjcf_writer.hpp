@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <string>
 
 #include "servowalk/model/robot_module.hpp"
@@ -37,16 +38,27 @@ struct SceneOptions {
 
 // The MuJoCo geom group of the robot's visual geoms (its collision geoms are in group 0).
 inline constexpr int kVisualGeomGroup = 1;
+// The group of the sensors' sites, which MuJoCo does not draw by default.
+inline constexpr int kSensorSiteGroup = 3;
 
 // Name of the floor geom in every generated scene.
 inline constexpr const char* kFloorGeomName = "floor";
 // Name of the head camera in a scene built from a robot module.
 inline constexpr const char* kHeadCameraName = "head_camera";
 
+// Names of the sites of the robot module's sensors in a scene built from a module
+// (model::RobotModule::sensors): the IMU's, and the force/torque sensors' (left, right).
+inline constexpr const char* kImuSiteName = "imu";
+inline constexpr std::array<const char*, 2> kForceTorqueSiteNames{"left_force_torque",
+                                                                  "right_force_torque"};
+
 // MJCF text of a scene holding the module's robot on a free joint (its MuJoCo bodies are our
 // bodies, in our order, body frame = our body frame), a floor plane and lights. Each actuated
 // joint gets a torque motor limited to ±tau_max (see the .cpp for why torque and not MuJoCo
-// position servos), its armature from the module and its limits.
+// position servos), its armature from the module and its limits. The module's sensors are
+// MuJoCo sensors (SensorReader reads them): joint positions and velocities, the IMU's
+// orientation, gyro and accelerometer, the feet's force and torque, and, for grading only, the
+// floating base's true pose and velocity.
 [[nodiscard]] std::string writeSceneMjcf(const model::RobotModule& module,
                                          const SceneOptions& options);
 

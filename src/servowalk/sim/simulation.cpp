@@ -80,6 +80,7 @@ void Simulation::setState(const Eigen::Ref<const Eigen::VectorXd>& q,
   Eigen::Map<Eigen::VectorXd>(data_->qpos, model_->nq) = qpos_;
   Eigen::Map<Eigen::VectorXd>(data_->qvel, model_->nv) = qvel_;
   mj_forward(model_.get(), data_.get());
+  derived_time_ = data_->time;
 }
 
 void Simulation::state(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v) const {
@@ -90,6 +91,7 @@ void Simulation::state(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd
 StepStatus Simulation::step(const Eigen::Ref<const Eigen::VectorXd>& ctrl) {
   Eigen::Map<Eigen::VectorXd>(data_->ctrl, model_->nu) = ctrl;
   const int bad_before = data_->warning[mjWARN_BADQACC].number;
+  derived_time_ = data_->time;
   mj_step(model_.get(), data_.get());
   const bool finite = Eigen::Map<const Eigen::VectorXd>(data_->qpos, model_->nq).allFinite() &&
                       Eigen::Map<const Eigen::VectorXd>(data_->qvel, model_->nv).allFinite();

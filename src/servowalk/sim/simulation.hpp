@@ -35,6 +35,10 @@ class Simulation {
   [[nodiscard]] int nu() const;           // number of actuators (one torque motor per joint)
   [[nodiscard]] double timestep() const;  // s
   [[nodiscard]] double time() const;      // s since the start
+  // The instant (s) that MuJoCo's derived data — sensors, contacts, body poses — describe: a
+  // step computes them from the state it starts from, so after a step they are one timestep
+  // older than the state; after setState they are the state's.
+  [[nodiscard]] double derivedTime() const { return derived_time_; }
 
   // Sets the robot state (our convention, sizes nq and nv), zeroes the time and the warnings,
   // and runs mj_forward so that every derived quantity matches it.
@@ -66,6 +70,7 @@ class Simulation {
   std::unique_ptr<mjData_, DataDeleter> data_;
   Eigen::VectorXd qpos_;  // staging buffers for the state bridge (nq, nv)
   Eigen::VectorXd qvel_;
+  double derived_time_ = 0.0;
 };
 
 }  // namespace servowalk::sim
