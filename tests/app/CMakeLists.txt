@@ -9,7 +9,7 @@ servowalk_add_test(app_test SOURCES scenario_test.cpp run_metrics_test.cpp refer
   log_columns_test.cpp
   LIBS servowalk_app)
 
-servowalk_add_test(app_visual_test SOURCES visual_scenario_test.cpp
+servowalk_add_test(app_visual_test SOURCES visual_scenario_test.cpp estimation_test.cpp
   LIBS servowalk_app servowalk_test_files)
 
 servowalk_add_test(app_campaign_test SOURCES campaign_test.cpp

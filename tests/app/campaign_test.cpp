@@ -438,7 +438,7 @@ TEST(SummaryJson, ReadsBackWhatTheSummaryWriterWrites) {
 }
 
 // A summary with every optional part present: a reach target, a walk with one segment, visual
-// tasks with image statistics, a mission.
+// tasks with image statistics, a mission, an estimation.
 app::RunSummary fullSummary() {
   app::RunSummary summary;
   summary.scenario = "s.yaml";
@@ -457,6 +457,7 @@ app::RunSummary fullSummary() {
   summary.visual->backend = "image";
   summary.visual->image = servowalk::perception::ImagePerceptionStats{};
   summary.mission = app::MissionResult{};
+  summary.estimation = app::EstimationResult{};
   return summary;
 }
 
@@ -502,7 +503,11 @@ TEST(SummaryJson, KeepsEveryKeyInItsOrder) {
                               "gaze_error_px",
                               "visual",
                               "mission",
+                              "estimation",
                               "tasks"}));
+  EXPECT_EQ(keys(json.at("estimation")),
+            (Keys{"max_position_error_m", "rms_position_error_m", "max_orientation_error_rad",
+                  "max_velocity_error_m_s"}));
   EXPECT_EQ(keys(json.at("tick_us")), (Keys{"median", "p99", "max"}));
   EXPECT_EQ(keys(json.at("reach").at(0)),
             (Keys{"time_s", "position_error_m", "orientation_error_rad"}));

@@ -54,6 +54,12 @@ TEST(ControlLoop, AllocatesNothingWhileTheMissionWalksAndReaches) {
   EXPECT_EQ(missionLoopAllocations({"perception.backend=ground_truth"}), 0U);
 }
 
+// The controller reading the sensors and estimating its floating base.
+TEST(ControlLoop, AllocatesNothingReadingTheSensors) {
+  EXPECT_EQ(missionLoopAllocations({"perception.backend=ground_truth", "state_source=sensors"}),
+            0U);
+}
+
 // With the mission's own image perception: the render's GL drawing and AprilTag run on the
 // perception worker's thread, the scene update, the ground truth and the CSV log on the loop's.
 TEST(ControlLoop, AllocatesNothingWithImagePerception) {

@@ -38,6 +38,22 @@ model::SE3 targetFacingTheOrigin(const Eigen::Vector3d& p_world_target) {
   return X;
 }
 
+wbc::SensorReadings idealReadings(const model::RobotModule& robot, const wbc::RobotState& state,
+                                  double t) {
+  model::Data data(robot.model);
+  model::forwardKinematics(robot.model, data, state.q, state.v);
+  const int nj = robot.model.njoints();
+  wbc::SensorReadings readings;
+  readings.stamp = t;
+  readings.joint_positions = state.q.tail(nj);
+  readings.joint_velocities = state.v.tail(nj);
+  const int imu = robot.sensors.imu;
+  readings.imu.orientation = Eigen::Quaterniond(model::framePlacement(robot.model, data, imu).R);
+  readings.imu.angular_velocity =
+      model::frameVelocity(robot.model, data, imu, model::Reference::kLocal).tail<3>();
+  return readings;
+}
+
 VisualWalkingSettings missionSettings() {
   VisualWalkingSettings settings;
   settings.whole_body.posture = {1.0, 0.1};

@@ -11,6 +11,7 @@
 #include "servowalk/model/robot_module.hpp"
 #include "servowalk/vision/pinhole_camera.hpp"
 #include "servowalk/vision/target_observation.hpp"
+#include "servowalk/wbc/sensor_readings.hpp"
 
 namespace servowalk::control::testing {
 
@@ -19,6 +20,11 @@ const model::RobotModule& hrp4like();
 
 // A target pose (world) whose tagged face (z) looks horizontally back at the origin, y up.
 model::SE3 targetFacingTheOrigin(const Eigen::Vector3d& p_world_target);
+
+// What ideal sensors on `robot` would read in `state` at time t: the joints, the IMU's
+// orientation and angular velocity (no accelerometer), no force.
+wbc::SensorReadings idealReadings(const model::RobotModule& robot, const wbc::RobotState& state,
+                                  double t);
 
 // scenarios/mission.yaml's controller: walking, gaze, hand and coupling.
 VisualWalkingSettings missionSettings();

@@ -41,6 +41,8 @@ ControlLoop::ControlLoop(const Scenario& scenario, const model::RobotModule& mod
       walk_(scenario.tasks.walk ? std::optional<WalkScript>(std::in_place, *scenario.tasks.walk)
                                 : std::nullopt),
       grader_(scenario, module, simulation, plan_, controller_, walk_ ? &*walk_ : nullptr, ticks_),
+      sensors_(simulation, module),
+      readings_(sensors_.makeReadings()),
       position_(module),
       torque_(module),
       state_{model::halfSittingOnFloor(module), Eigen::VectorXd::Zero(module.model.nv)},
@@ -77,11 +79,19 @@ bool ControlLoop::tick(int tick, RunLog* log) {
   if (walk_ && !controller_.coupling()) {
     controller_.walking()->setVelocity(walk_->velocityAt(t));
   }
+  if (scenario_.state_from_sensors) {
+    sensors_.read(simulation_, readings_);
+  }
   const Clock::time_point start = Clock::now();
-  const wbc::Command& command = controller_.tick(state_, observation, t);
+  const wbc::Command& command = scenario_.state_from_sensors
+                                    ? controller_.tick(readings_, observation, t)
+                                    : controller_.tick(state_, observation, t);
   tick_us_ = std::chrono::duration<double, std::micro>(Clock::now() - start).count();
 
   grader_.measure(tick, t, state_, data_, tick_us_);
+  if (scenario_.state_from_sensors) {
+    grader_.measureEstimate(controller_.estimator().state(), sensors_.truth(simulation_));
+  }
   if (visual_grader_) {
     visual_grader_->measure(t, *world_, simulation_, data_, observation);
   }
@@ -205,6 +215,18 @@ void ControlLoop::addColumns() {
         .cwiseAbs()
         .maxCoeff();
   });
+  columns_.add({"est_base_x", "est_base_y", "est_base_z", "est_base_vx", "est_base_vy",
+                "est_base_vz", "est_left_fz", "est_right_fz"},
+               [this](std::span<double> out) {
+                 const control::FloatingBaseEstimator& estimator = controller_.estimator();
+                 const wbc::RobotState& estimate = estimator.state();
+                 const Eigen::Quaterniond quat(estimate.q.segment<4>(3));
+                 Eigen::Map<Eigen::Vector3d>(out.data()) = estimate.q.head<3>();
+                 Eigen::Map<Eigen::Vector3d>(out.data() + 3) =
+                     quat * Eigen::Vector3d(estimate.v.head<3>());
+                 out[6] = estimator.feet().normalForce(0);
+                 out[7] = estimator.feet().normalForce(1);
+               });
   columns_.add("walk_dcm_divergence", [this] {
     return controller_.walking() ? controller_.walking()->dcmDivergence() : 0.0;
   });

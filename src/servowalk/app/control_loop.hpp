@@ -18,6 +18,7 @@
 #include "servowalk/model/data.hpp"
 #include "servowalk/model/robot_module.hpp"
 #include "servowalk/sim/position_control.hpp"
+#include "servowalk/sim/sensor_reader.hpp"
 #include "servowalk/sim/simulation.hpp"
 #include "servowalk/sim/torque_control.hpp"
 #include "servowalk/wbc/robot_state.hpp"
@@ -26,7 +27,8 @@ namespace servowalk::app {
 
 // One run of a scenario in MuJoCo around the control layer's controller. The robot starts in
 // half-sitting with its soles on the floor; each control tick reads, top to bottom:
-//   1. state:      the simulator's state (sim::StateBridge's convention);
+//   1. state:      the robot's sensors (sim::SensorReader) and, for grading, the simulator's
+//                  state;
 //   2. perception: the target observation delivered by now (VisualWorld), with a target;
 //   3. script:     the scenario's scripted references (ReferencePlan, WalkScript);
 //   4. controller: control::VisualWalkingController::tick, timed;
@@ -70,6 +72,8 @@ class ControlLoop {
   std::unique_ptr<RunRecorder> recorder_;
   std::string recorder_error_;
   RunGrader grader_;
+  sim::SensorReader sensors_;
+  wbc::SensorReadings readings_;
   sim::PositionControl position_;
   sim::TorqueControl torque_;
   int torso_body_ = 0;

@@ -157,6 +157,21 @@ void RunGrader::measure(int tick, double t, const wbc::RobotState& state, const 
   }
 }
 
+void RunGrader::measureEstimate(const wbc::RobotState& estimate, const sim::BaseTruth& truth) {
+  const Eigen::Quaterniond quat_world_base(estimate.q.segment<4>(3));
+  const double position = (estimate.q.head<3>() - truth.p_world_base).norm();
+  const double orientation = quat_world_base.angularDistance(truth.quat_world_base);
+  const double velocity =
+      (quat_world_base * Eigen::Vector3d(estimate.v.head<3>()) - truth.v_world_base).norm();
+  EstimationResult& result = estimation_ ? *estimation_ : estimation_.emplace();
+  result.max_position_error_m = std::max(result.max_position_error_m, position);
+  result.max_orientation_error_rad = std::max(result.max_orientation_error_rad, orientation);
+  result.max_velocity_error_m_s = std::max(result.max_velocity_error_m_s, velocity);
+  estimation_squared_sum_ += position * position;
+  ++estimation_samples_;
+  result.rms_position_error_m = std::sqrt(estimation_squared_sum_ / estimation_samples_);
+}
+
 void RunGrader::measureReach(double t, const model::Data& data) {
   const std::vector<ReachCheckpoint>& checkpoints = plan_.reachCheckpoints();
   const std::size_t next = reach_errors_.size();
@@ -214,6 +229,7 @@ void RunGrader::fill(RunSummary& summary) const {
   if (const control::CouplingSupervisor* coupling = controller_.coupling()) {
     summary.mission = MissionResult{path_length_, coupling->walkingTime(), coupling->searchTurn()};
   }
+  summary.estimation = estimation_;
 }
 
 std::vector<std::string> RunGrader::failures(const RunSummary& summary,

@@ -15,6 +15,7 @@
 #include "servowalk/model/data.hpp"
 #include "servowalk/model/robot_module.hpp"
 #include "servowalk/sim/foot_contacts.hpp"
+#include "servowalk/sim/sensor_reader.hpp"
 #include "servowalk/sim/simulation.hpp"
 #include "servowalk/wbc/robot_state.hpp"
 
@@ -37,6 +38,9 @@ class RunGrader {
   // control::VisualWalkingController::tick).
   void measure(int tick, double t, const wbc::RobotState& state, const model::Data& data,
                double tick_us);
+  // After the controller's tick, with sensors: the floating-base estimate against the
+  // simulator's base at the readings' instant.
+  void measureEstimate(const wbc::RobotState& estimate, const sim::BaseTruth& truth);
   // After the physics steps of a tick: the largest demanded |τ| / τ_max over them and whether
   // the physics diverged.
   void addHold(double max_torque_ratio, bool diverged);
@@ -79,6 +83,9 @@ class RunGrader {
   std::vector<ReachError> reach_errors_;
   std::vector<TaskError> task_errors_;
   double com_height0_ = 0.0;
+  std::optional<EstimationResult> estimation_;
+  double estimation_squared_sum_ = 0.0;
+  int estimation_samples_ = 0;
   double path_length_ = 0.0;  // the simulated CoM's path on the floor (x-y), m
   std::optional<Eigen::Vector2d> previous_com_;
   bool fell_ = false;

@@ -325,6 +325,10 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   scenario.file = path;
   scenario.robot_module = resolveAgainst(path, reader.string("robot"));
   scenario.mode = reader.choice("mode", {"position", "torque"});
+  if (reader.has("state_source")) {
+    scenario.state_from_sensors =
+        reader.choice("state_source", {"sensors", "simulator"}) == "sensors";
+  }
   scenario.duration = reader.number("duration", 0.0, 3600.0);
   scenario.physics = readPhysics(reader.child("physics"));
   const config::YamlReader control = reader.child("control");

@@ -131,6 +131,10 @@ struct Scenario {
   std::string file;               // the scenario YAML
   std::string robot_module;       // path of the robot module YAML, resolved against `file`
   std::string mode = "position";  // "position" (joint servos) or "torque" (QP torques)
+  // What the controller reads: the robot's sensors, the floating base estimated from them
+  // (control::FloatingBaseEstimator), or the simulator's state, free joint included
+  // (state_source: sensors | simulator).
+  bool state_from_sensors = false;
   double duration = 5.0;          // s of simulated time
   sim::SceneOptions physics;      // timestep (s) and integrator
   double control_period = 0.005;  // s, a whole number of physics steps

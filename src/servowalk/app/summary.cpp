@@ -128,6 +128,16 @@ Json missionResult(const RunSummary& s) {
           {"search_turn_rad", number(s.mission->search_turn_rad)}};
 }
 
+Json estimationResult(const std::optional<EstimationResult>& estimation) {
+  if (!estimation) {
+    return nullptr;
+  }
+  return {{"max_position_error_m", number(estimation->max_position_error_m)},
+          {"rms_position_error_m", number(estimation->rms_position_error_m)},
+          {"max_orientation_error_rad", number(estimation->max_orientation_error_rad)},
+          {"max_velocity_error_m_s", number(estimation->max_velocity_error_m_s)}};
+}
+
 }  // namespace
 
 void writeSummaryJson(const RunSummary& s, const std::string& path) {
@@ -165,6 +175,7 @@ void writeSummaryJson(const RunSummary& s, const std::string& path) {
   summary["gaze_error_px"] = visualError(&VisualResult::gaze_error_px);
   summary["visual"] = visualResult(s.visual);
   summary["mission"] = missionResult(s);
+  summary["estimation"] = estimationResult(s.estimation);
   summary["tasks"] = taskErrors(s.tasks);
   std::ofstream out(path);
   out << jsonText(summary);

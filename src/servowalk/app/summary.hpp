@@ -26,6 +26,15 @@ struct ReachError {
   double orientation_error_rad = 0.0;
 };
 
+// How far the controller's floating-base estimate (from the sensors) was from the simulator's
+// truth at the same instants, over the run.
+struct EstimationResult {
+  double max_position_error_m = 0.0;
+  double rms_position_error_m = 0.0;
+  double max_orientation_error_rad = 0.0;
+  double max_velocity_error_m_s = 0.0;  // the base's linear velocity, world axes
+};
+
 // The outcome of one scenario run, as written to summary.json (docs/scenario.md, Outputs).
 struct RunSummary {
   std::string scenario;  // scenario file
@@ -55,6 +64,8 @@ struct RunSummary {
   std::optional<WalkResult> walk;        // tasks.walk's figures; null without a walk
   std::optional<VisualResult> visual;    // visual servoing's figures; null without its tasks
   std::optional<MissionResult> mission;  // the coupled walk's figures; null without coupling
+  // The floating-base estimate's errors; null when the controller read the simulator's state.
+  std::optional<EstimationResult> estimation;
 };
 
 // Writes `summary` as strict JSON to `path` (docs/scenario.md, Outputs): keys in the order of

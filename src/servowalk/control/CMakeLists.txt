@@ -2,6 +2,8 @@ add_library(servowalk_control STATIC
   walking_bridge.cpp
   visual_servo.cpp
   coupling_supervisor.cpp
+  foot_force_sensors.cpp
+  floating_base_estimator.cpp
   visual_walking_controller.cpp
 )
 target_link_libraries(servowalk_control PUBLIC servowalk_coupling servowalk_walking servowalk_vision

@@ -28,6 +28,7 @@ VisualWalkingController::VisualWalkingController(const model::RobotModule& robot
                                                  const VisualWalkingSettings& settings)
     : settings_(checked(settings)),
       whole_body_(robot, settings.whole_body),
+      estimator_(robot, settings.estimator),
       measured_data_(whole_body_.model()),
       integrated_data_(whole_body_.model()),
       solved_(&measured_data_) {
@@ -44,6 +45,7 @@ VisualWalkingController::VisualWalkingController(const model::RobotModule& robot
 
 void VisualWalkingController::reset(const wbc::RobotState& measured, double t) {
   whole_body_.reset(measured, t);
+  estimator_.reset(measured);
   if (visual_) {
     visual_->reset();
   }
@@ -89,6 +91,12 @@ const wbc::Command& VisualWalkingController::tick(const wbc::RobotState& measure
 
 const wbc::Command& VisualWalkingController::tick(const wbc::RobotState& measured, double t) {
   return tick(measured, nothing_seen_, t);
+}
+
+const wbc::Command& VisualWalkingController::tick(const wbc::SensorReadings& readings,
+                                                  const vision::TargetObservation& observation,
+                                                  double t) {
+  return tick(estimator_.update(readings), observation, t);
 }
 
 }  // namespace servowalk::control

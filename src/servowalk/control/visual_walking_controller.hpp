@@ -3,6 +3,7 @@
 #include <optional>
 
 #include "servowalk/control/coupling_supervisor.hpp"
+#include "servowalk/control/floating_base_estimator.hpp"
 #include "servowalk/control/visual_servo.hpp"
 #include "servowalk/control/walking_bridge.hpp"
 #include "servowalk/model/data.hpp"
@@ -10,6 +11,7 @@
 #include "servowalk/vision/target_observation.hpp"
 #include "servowalk/wbc/controller.hpp"
 #include "servowalk/wbc/robot_state.hpp"
+#include "servowalk/wbc/sensor_readings.hpp"
 
 namespace servowalk::control {
 
@@ -17,6 +19,7 @@ namespace servowalk::control {
 // controller alone stands (its tasks' references are then the caller's to move).
 struct VisualWalkingSettings {
   wbc::ControllerSettings whole_body;                  // gains, weights, control period and mode
+  FloatingBaseEstimator::Settings estimator;           // ticks from sensor readings
   std::optional<WalkingSettings> walking;              // the pattern generator and its bridge
   std::optional<VisualServoSettings> visual;           // the tracker, gaze and hand tasks
   std::optional<CouplingSupervisorSettings> coupling;  // needs walking, gaze and hand
@@ -57,6 +60,11 @@ class VisualWalkingController {
                            const vision::TargetObservation& observation, double t);
   // One tick with nothing observed.
   const wbc::Command& tick(const wbc::RobotState& measured, double t);
+  // One tick from what a real robot measures: the floating base is estimated from the
+  // encoders, the IMU and the feet's force/torque sensors (FloatingBaseEstimator), then the
+  // tick runs on that estimate.
+  const wbc::Command& tick(const wbc::SensorReadings& readings,
+                           const vision::TargetObservation& observation, double t);
 
   // The parts; walking(), visualServo() and coupling() are null when not configured.
   [[nodiscard]] wbc::WholeBodyController& wholeBody() { return whole_body_; }
@@ -69,6 +77,8 @@ class VisualWalkingController {
     return coupling_ ? &*coupling_ : nullptr;
   }
   [[nodiscard]] const VisualWalkingSettings& settings() const { return settings_; }
+  // The estimator of the ticks from sensor readings, reset with the controller.
+  [[nodiscard]] const FloatingBaseEstimator& estimator() const { return estimator_; }
 
   // Kinematics and CoM of the state the last tick's tasks and walk were set at (step 1).
   [[nodiscard]] const model::Data& solvedKinematics() const { return *solved_; }
@@ -78,6 +88,7 @@ class VisualWalkingController {
 
   VisualWalkingSettings settings_;
   wbc::WholeBodyController whole_body_;
+  FloatingBaseEstimator estimator_;
   std::optional<VisualServo> visual_;
   std::optional<WalkingBridge> walking_;
   std::optional<CouplingSupervisor> coupling_;

@@ -39,7 +39,7 @@ HoldResult PositionControl::hold(Simulation& simulation,
     if (step == 0) {
       tau_first_ = tau_applied_;
     }
-    result.status = simulation.step(tau_applied_);
+    result.status = simulation.step(tau_applied_, step == steps - 1);
   }
   return result;
 }

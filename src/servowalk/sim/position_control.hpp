@@ -16,7 +16,8 @@ struct HoldResult {
 // A robot in position mode: between two control ticks, its servos track the tick's targets,
 // held constant, with torques recomputed from the fresh MuJoCo state before every physics step,
 // as a robot's motor drivers run their PD faster than the controller. Owns its buffers, so
-// holding allocates nothing.
+// holding allocates nothing. MuJoCo's sensors are computed in the last step of a hold only
+// (the readings of the control tick that follows).
 class PositionControl {
  public:
   explicit PositionControl(const model::RobotModule& module);

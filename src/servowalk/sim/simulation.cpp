@@ -88,10 +88,15 @@ void Simulation::state(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd
                   Eigen::Map<const Eigen::VectorXd>(data_->qvel, model_->nv), q, v);
 }
 
-StepStatus Simulation::step(const Eigen::Ref<const Eigen::VectorXd>& ctrl) {
+StepStatus Simulation::step(const Eigen::Ref<const Eigen::VectorXd>& ctrl, bool sensors) {
   Eigen::Map<Eigen::VectorXd>(data_->ctrl, model_->nu) = ctrl;
   const int bad_before = data_->warning[mjWARN_BADQACC].number;
   derived_time_ = data_->time;
+  if (sensors) {
+    model_->opt.disableflags &= ~mjDSBL_SENSOR;
+  } else {
+    model_->opt.disableflags |= mjDSBL_SENSOR;
+  }
   mj_step(model_.get(), data_.get());
   const bool finite = Eigen::Map<const Eigen::VectorXd>(data_->qpos, model_->nq).allFinite() &&
                       Eigen::Map<const Eigen::VectorXd>(data_->qvel, model_->nv).allFinite();

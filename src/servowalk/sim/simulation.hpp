@@ -48,8 +48,11 @@ class Simulation {
   void state(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v) const;
 
   // One physics step with actuator controls `ctrl` (size nu; joint torques, N m or N, which
-  // MuJoCo clamps to ±tau_max). Allocation-free.
-  StepStatus step(const Eigen::Ref<const Eigen::VectorXd>& ctrl);
+  // MuJoCo clamps to ±tau_max). `sensors` false skips MuJoCo's sensors in this step (their
+  // data keep the last computed values): a control tick reads them after its last step only,
+  // and the accelerometer and force/torque sensors cost a pass of the dynamics per step.
+  // Allocation-free.
+  StepStatus step(const Eigen::Ref<const Eigen::VectorXd>& ctrl, bool sensors = true);
   // An external force (N, world axes) on our body `body` at its centre of mass, applied by
   // every following step until changed (MuJoCo's xfrc_applied; body 0 is MuJoCo's body 1).
   void setExternalForce(int body, const Eigen::Vector3d& force_world);

@@ -11,7 +11,7 @@ HoldResult TorqueControl::hold(Simulation& simulation, const Eigen::Ref<const Ei
   result.max_torque_ratio = tau.cwiseAbs().cwiseQuotient(tau_max_).maxCoeff();
   tau_applied_ = tau.cwiseMax(-tau_max_).cwiseMin(tau_max_);
   for (int step = 0; step < steps && result.status == StepStatus::kOk; ++step) {
-    result.status = simulation.step(tau_applied_);
+    result.status = simulation.step(tau_applied_, step == steps - 1);
   }
   return result;
 }

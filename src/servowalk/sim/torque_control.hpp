@@ -10,7 +10,8 @@ namespace servowalk::sim {
 
 // A robot in torque mode: the control tick's joint torques (N m, per actuated joint) are held
 // constant over the physics steps of one control period, saturated at ±tau_max as the motors
-// would. Owns its buffers, so holding allocates nothing.
+// would. Owns its buffers, so holding allocates nothing. MuJoCo's sensors are computed in the last
+// step of a hold only (the readings of the control tick that follows).
 class TorqueControl {
  public:
   explicit TorqueControl(const model::RobotModule& module);

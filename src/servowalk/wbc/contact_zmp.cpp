@@ -4,6 +4,14 @@
 
 namespace servowalk::wbc {
 
+std::optional<Eigen::Vector2d> zmpOnFloor(const Eigen::Vector3d& force,
+                                          const Eigen::Vector3d& moment, double min_normal_force) {
+  if (force.z() <= min_normal_force) {
+    return std::nullopt;
+  }
+  return Eigen::Vector2d(-moment.y() / force.z(), moment.x() / force.z());
+}
+
 std::optional<Eigen::Vector2d> contactZmp(const WholeBodyQp& qp, const model::Model& model,
                                           const model::Data& data, double min_normal_force) {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
@@ -15,10 +23,7 @@ std::optional<Eigen::Vector2d> contactZmp(const WholeBodyQp& qp, const model::Mo
     force += f;
     moment += wrench.tail<3>() + p.cross(f);
   }
-  if (force.z() <= min_normal_force) {
-    return std::nullopt;
-  }
-  return Eigen::Vector2d(-moment.y() / force.z(), moment.x() / force.z());
+  return zmpOnFloor(force, moment, min_normal_force);
 }
 
 }  // namespace servowalk::wbc
