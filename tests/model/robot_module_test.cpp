@@ -102,9 +102,8 @@ TEST(RobotModule, RejectsAForceTorqueSensorOffItsFoot) {
       "    right: {frame: R_KNEE_P_LINK}\n";
   const std::string message = errorOfEditedModule([&](std::string s) { return s + sensors; });
   EXPECT_NE(message.find("sensors.force_torque.right.frame"), std::string::npos) << message;
-  EXPECT_EQ(errorOfEditedModule([&](std::string s) {
-              return s + replaced(sensors, "R_KNEE_P_LINK", "r_sole");
-            }),
+  EXPECT_EQ(errorOfEditedModule(
+                [&](std::string s) { return s + replaced(sensors, "R_KNEE_P_LINK", "r_sole"); }),
             "");
 }
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "servowalk/model/center_of_mass.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
@@ -15,6 +16,7 @@ namespace servowalk::app {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Whether the run renders a video or screenshots (it needs an output folder).
 bool recordsPictures(const Scenario& scenario) {
@@ -203,6 +205,17 @@ void ControlLoop::addColumns() {
                   [&whole_body] { return whole_body.foot(wbc::Foot::kRight).reference().p; });
   measured_frame("left_sole", module_.left_foot.frame);
   measured_frame("right_sole", module_.right_foot.frame);
+  // The soles' tilt from the floor (rad): the z axis's x and y components.
+  columns_.add({"left_sole_tilt_x", "left_sole_tilt_y", "right_sole_tilt_x", "right_sole_tilt_y"},
+               [this](std::span<double> out) {
+                 for (int side = 0; side < 2; ++side) {
+                   const int frame = side == 0 ? module_.left_foot.frame : module_.right_foot.frame;
+                   const Eigen::Vector3d z =
+                       model::framePlacement(module_.model, data_, frame).R.col(2);
+                   out[2 * side] = z.x();
+                   out[2 * side + 1] = z.y();
+                 }
+               });
   columns_.add({"model_base_x", "model_base_y", "model_base_z", "model_base_qx", "model_base_qy",
                 "model_base_qz", "model_base_qw"},
                [&whole_body](std::span<double> out) {
@@ -227,6 +240,32 @@ void ControlLoop::addColumns() {
                  out[6] = estimator.feet().normalForce(0);
                  out[7] = estimator.feet().normalForce(1);
                });
+  if (controller_.stabilizer() != nullptr) {
+    columns_.add(
+        {"stab_zmp_x", "stab_zmp_y", "stab_dcm_error_x", "stab_dcm_error_y", "sensed_zmp_x",
+         "sensed_zmp_y", "stab_left_fz", "stab_right_fz", "stab_height_difference",
+         "stab_left_roll", "stab_left_pitch", "stab_right_roll", "stab_right_pitch"},
+        [this](std::span<double> out) {
+          const control::Stabilizer& stabilizer = *controller_.stabilizer();
+          const control::FloatingBaseEstimator& estimator = controller_.estimator();
+          const Eigen::Vector2d sensed = estimator.feet()
+                                             .zmp(estimator.state().q.head<3>(), 1.0)
+                                             .value_or(Eigen::Vector2d::Constant(kNaN));
+          out[0] = stabilizer.desiredZmp().x();
+          out[1] = stabilizer.desiredZmp().y();
+          out[2] = stabilizer.dcmError().x();
+          out[3] = stabilizer.dcmError().y();
+          out[4] = sensed.x();
+          out[5] = sensed.y();
+          out[6] = stabilizer.distribution().wrench(0)[2];
+          out[7] = stabilizer.distribution().wrench(1)[2];
+          out[8] = stabilizer.heightDifference();
+          out[9] = stabilizer.footRotation(0).x();
+          out[10] = stabilizer.footRotation(0).y();
+          out[11] = stabilizer.footRotation(1).x();
+          out[12] = stabilizer.footRotation(1).y();
+        });
+  }
   columns_.add("walk_dcm_divergence", [this] {
     return controller_.walking() ? controller_.walking()->dcmDivergence() : 0.0;
   });

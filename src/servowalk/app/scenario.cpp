@@ -253,6 +253,36 @@ control::WalkingSettings readWalking(const config::YamlReader& walk) {
   return out;
 }
 
+// tasks.walk.stabilizer: the walking stabiliser's gains (control::StabilizerSettings).
+control::StabilizerSettings readStabilizer(const config::YamlReader& node) {
+  control::StabilizerSettings out;
+  out.dcm_gain = node.numberOr("dcm_gain", out.dcm_gain, 0.0, 20.0);
+  out.dcm_integral_gain = node.numberOr("dcm_integral_gain", out.dcm_integral_gain, 0.0, 100.0);
+  out.dcm_integral_time_constant =
+      node.numberOr("dcm_integral_time_constant", out.dcm_integral_time_constant, 0.01, 1000.0);
+  out.cop_admittance = node.numberOr("cop_admittance", out.cop_admittance, 0.0, 1.0);
+  out.force_difference_admittance =
+      node.numberOr("force_difference_admittance", out.force_difference_admittance, 0.0, 0.01);
+  out.leak_time_constant =
+      node.numberOr("leak_time_constant", out.leak_time_constant, 0.005, 100.0);
+  out.max_foot_rotation = node.numberOr("max_foot_rotation", out.max_foot_rotation, 0.0, 1.0);
+  out.swing_feedback = node.numberOr("swing_feedback", out.swing_feedback, 0.0, 1000.0);
+  out.swing_proportional = node.numberOr("swing_proportional", out.swing_proportional, 0.0, 10.0);
+  out.max_rotation_rate = node.numberOr("max_rotation_rate", out.max_rotation_rate, 0.0, 10.0);
+  out.landing_speed = node.numberOr("landing_speed", out.landing_speed, 0.0, 1.0);
+  out.max_height_difference =
+      node.numberOr("max_height_difference", out.max_height_difference, 0.0, 0.2);
+  control::WrenchDistributionSettings& distribution = out.distribution;
+  distribution.net_wrench_weight =
+      node.numberOr("net_wrench_weight", distribution.net_wrench_weight, 0.0, 1e8);
+  distribution.ankle_torque_weight =
+      node.numberOr("ankle_torque_weight", distribution.ankle_torque_weight, 0.0, 1e8);
+  distribution.pressure_weight =
+      node.numberOr("pressure_weight", distribution.pressure_weight, 0.0, 1e8);
+  distribution.cop_margin = node.numberOr("cop_margin", distribution.cop_margin, 0.0, 0.1);
+  return out;
+}
+
 Tasks readTasks(const config::YamlReader& tasks, control::VisualWalkingSettings& controller) {
   Tasks out;
   if (tasks.has("com_sway")) {
@@ -270,6 +300,9 @@ Tasks readTasks(const config::YamlReader& tasks, control::VisualWalkingSettings&
     }
     out.walk = readWalkScript(tasks.child("walk"));
     controller.walking = readWalking(tasks.child("walk"));
+    if (tasks.child("walk").has("stabilizer")) {
+      controller.stabilizer = readStabilizer(tasks.child("walk").child("stabilizer"));
+    }
   }
   return out;
 }

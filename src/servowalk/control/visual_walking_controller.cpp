@@ -1,5 +1,6 @@
 #include "servowalk/control/visual_walking_controller.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "servowalk/model/center_of_mass.hpp"
@@ -10,6 +11,9 @@ namespace servowalk::control {
 namespace {
 
 const VisualWalkingSettings& checked(const VisualWalkingSettings& settings) {
+  if (settings.stabilizer && !settings.walking) {
+    throw std::invalid_argument("VisualWalkingController: the stabiliser needs walking settings");
+  }
   if (settings.coupling) {
     if (!settings.walking) {
       throw std::invalid_argument("VisualWalkingController: coupling needs walking settings");
@@ -41,6 +45,10 @@ VisualWalkingController::VisualWalkingController(const model::RobotModule& robot
   if (settings.coupling) {
     coupling_.emplace(*settings.coupling);
   }
+  if (settings.stabilizer) {
+    stabilizer_.emplace(robot, *settings.stabilizer, settings.whole_body.dt);
+  }
+  command_ = whole_body_.command();
 }
 
 void VisualWalkingController::reset(const wbc::RobotState& measured, double t) {
@@ -55,6 +63,10 @@ void VisualWalkingController::reset(const wbc::RobotState& measured, double t) {
   if (coupling_) {
     coupling_.emplace(*settings_.coupling);
   }
+  if (stabilizer_) {
+    stabilizer_->reset();
+  }
+  command_ = whole_body_.command();
 }
 
 void VisualWalkingController::updateKinematics(const wbc::RobotState& measured) {
@@ -96,7 +108,33 @@ const wbc::Command& VisualWalkingController::tick(const wbc::RobotState& measure
 const wbc::Command& VisualWalkingController::tick(const wbc::SensorReadings& readings,
                                                   const vision::TargetObservation& observation,
                                                   double t) {
-  return tick(estimator_.update(readings), observation, t);
+  command_ = tick(estimator_.update(readings), observation, t);
+  if (stabilizer_ && settings_.whole_body.mode == wbc::ControlMode::kPosition) {
+    stabilize();
+  }
+  return command_;
+}
+
+void VisualWalkingController::stabilize() {
+  const wbc::WholeBodyQp& qp = whole_body_.qp();
+  const double left = std::max(qp.contactWrench(0)[2], 0.0);
+  const double right = std::max(qp.contactWrench(1)[2], 0.0);
+  const WalkingBridge& walk = *walking_;
+  Stabilizer::Input input;
+  input.plan = &walk.generator().references();
+  input.omega = walk.omega();
+  input.floor_z = walk.floorHeight();
+  input.X_world_sole_ref = {whole_body_.foot(wbc::Foot::kLeft).reference(),
+                            whole_body_.foot(wbc::Foot::kRight).reference()};
+  input.planned_contact = {whole_body_.inContact(wbc::Foot::kLeft),
+                           whole_body_.inContact(wbc::Foot::kRight)};
+  input.sensed_contact = estimator_.inContact();
+  input.left_share = left + right > 0.0 ? left / (left + right) : 0.5;
+  input.measured = &measured_data_;
+  input.forces = &estimator_.feet();
+  input.solved = &whole_body_.data();
+  stabilizer_->update(input);
+  command_.q_desired += stabilizer_->jointOffsets();
 }
 
 }  // namespace servowalk::control

@@ -4,6 +4,7 @@
 
 #include "servowalk/control/coupling_supervisor.hpp"
 #include "servowalk/control/floating_base_estimator.hpp"
+#include "servowalk/control/stabilizer.hpp"
 #include "servowalk/control/visual_servo.hpp"
 #include "servowalk/control/walking_bridge.hpp"
 #include "servowalk/model/data.hpp"
@@ -23,6 +24,8 @@ struct VisualWalkingSettings {
   std::optional<WalkingSettings> walking;              // the pattern generator and its bridge
   std::optional<VisualServoSettings> visual;           // the tracker, gaze and hand tasks
   std::optional<CouplingSupervisorSettings> coupling;  // needs walking, gaze and hand
+  // The walking stabiliser (needs walking), for ticks from sensor readings in position mode.
+  std::optional<StabilizerSettings> stabilizer;
 };
 
 // The controller of Agravante & Chaumette, "Combining visual servoing and walking in an
@@ -61,8 +64,9 @@ class VisualWalkingController {
   // One tick with nothing observed.
   const wbc::Command& tick(const wbc::RobotState& measured, double t);
   // One tick from what a real robot measures: the floating base is estimated from the
-  // encoders, the IMU and the feet's force/torque sensors (FloatingBaseEstimator), then the
-  // tick runs on that estimate.
+  // encoders, the IMU and the feet's force/torque sensors (FloatingBaseEstimator), the tick
+  // runs on that estimate and, walking in position mode with a stabiliser, the stabiliser's
+  // joint offsets are added to the joint targets.
   const wbc::Command& tick(const wbc::SensorReadings& readings,
                            const vision::TargetObservation& observation, double t);
 
@@ -76,6 +80,9 @@ class VisualWalkingController {
   [[nodiscard]] const CouplingSupervisor* coupling() const {
     return coupling_ ? &*coupling_ : nullptr;
   }
+  [[nodiscard]] const Stabilizer* stabilizer() const {
+    return stabilizer_ ? &*stabilizer_ : nullptr;
+  }
   [[nodiscard]] const VisualWalkingSettings& settings() const { return settings_; }
   // The estimator of the ticks from sensor readings, reset with the controller.
   [[nodiscard]] const FloatingBaseEstimator& estimator() const { return estimator_; }
@@ -85,6 +92,7 @@ class VisualWalkingController {
 
  private:
   void updateKinematics(const wbc::RobotState& measured);
+  void stabilize();
 
   VisualWalkingSettings settings_;
   wbc::WholeBodyController whole_body_;
@@ -92,10 +100,12 @@ class VisualWalkingController {
   std::optional<VisualServo> visual_;
   std::optional<WalkingBridge> walking_;
   std::optional<CouplingSupervisor> coupling_;
+  std::optional<Stabilizer> stabilizer_;
   model::Data measured_data_;    // kinematics of the measured state
   model::Data integrated_data_;  // kinematics of the controller's integrated state
   const model::Data* solved_;
   vision::TargetObservation nothing_seen_;
+  wbc::Command command_;  // the whole-body controller's, with the stabiliser's offsets
 };
 
 }  // namespace servowalk::control

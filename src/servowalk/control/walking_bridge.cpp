@@ -44,6 +44,7 @@ void WalkingBridge::start(wbc::WholeBodyController& controller) {
   p_world_torso0_ = X_world_torso.p;
 
   const double floor_z = 0.5 * (X_world_foot0_[0].p.z() + X_world_foot0_[1].p.z());
+  floor_z_ = floor_z;
   const Eigen::Vector3d p_world_com = controller.com().referencePosition();
   walking::WalkingMpcSettings& mpc = pattern_.mpc;
   mpc.horizon = settings_.horizon;

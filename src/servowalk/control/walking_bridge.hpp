@@ -84,6 +84,9 @@ class WalkingBridge {
   // True while the generator plans foot `side` (0 left, 1 right) on the ground.
   [[nodiscard]] bool plannedContact(int side) const;
   [[nodiscard]] int mpcFailures() const { return mpc_failures_; }
+  // ω = √(g/h) of the MPC's LIPM (1/s) and the floor's height under the initial soles (m).
+  [[nodiscard]] double omega() const { return omega_; }
+  [[nodiscard]] double floorHeight() const { return floor_z_; }
   // |ξ_measured − ξ_solved| (m, x-y) at the last tick, and how many times re-anchoring began.
   [[nodiscard]] double dcmDivergence() const { return dcm_divergence_; }
   [[nodiscard]] int reanchorings() const { return reanchorings_; }
@@ -108,6 +111,7 @@ class WalkingBridge {
   std::array<bool, 2> releasing_{false, false};
   int mpc_failures_ = 0;
   double omega_ = 1.0;            // 1/s, √(g/h) of the MPC's LIPM
+  double floor_z_ = 0.0;          // m
   double base_correction_ = 0.0;  // the controller's own base_correction, restored after
   double dcm_divergence_ = 0.0;
   bool reanchoring_ = false;

@@ -1,0 +1,145 @@
+// The stabiliser's feedback laws, one at a time, on hrp4like standing in half-sitting: the DCM
+// feedback's desired ZMP, and the directions the admittance moves the soles relative to the
+// base (checked on the kinematics of the joint offsets it gives).
+#include "servowalk/control/stabilizer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include "closed_loop.hpp"
+#include "servowalk/model/center_of_mass.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
+#include "servowalk/model/standing_pose.hpp"
+
+namespace servowalk::control {
+namespace {
+
+using testing::hrp4like;
+
+constexpr double kDt = 0.005;
+
+// Readings whose feet's sensors give the floor wrenches `ground` (at the soles, world axes) on
+// hrp4like standing in `q` (FootForceSensors' foot-at-rest formula, inverted).
+wbc::SensorReadings readingsFor(const Eigen::VectorXd& q,
+                                const std::array<model::Vector6d, 2>& ground) {
+  const model::RobotModule& robot = hrp4like();
+  const model::Model& model = robot.model;
+  model::Data data(model);
+  model::forwardKinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+  wbc::SensorReadings readings =
+      testing::idealReadings(robot, {q, Eigen::VectorXd::Zero(model.nv)}, 0.0);
+  const std::array<int, 2> soles{robot.left_foot.frame, robot.right_foot.frame};
+  for (int side = 0; side < 2; ++side) {
+    const int sensor = robot.sensors.force_torque[side];
+    const int body = model.frames[sensor].body;
+    const model::SE3 X_s = model::framePlacement(model, data, sensor);
+    const Eigen::Vector3d o = model::framePlacement(model, data, soles[side]).p;
+    const Eigen::Vector3d c = data.oMi[body].actPoint(model.inertias[body].com);
+    const Eigen::Vector3d weight = model.inertias[body].mass * model.gravity;
+    const Eigen::Vector3d f_leg = -ground[side].head<3>() - weight;
+    const Eigen::Vector3d tau_leg =
+        -ground[side].tail<3>() - (X_s.p - o).cross(f_leg) - (c - o).cross(weight);
+    readings.foot_wrenches[side] << X_s.R.transpose() * f_leg, X_s.R.transpose() * tau_leg;
+  }
+  return readings;
+}
+
+struct Standing {
+  Standing()
+      : q(model::halfSittingOnFloor(hrp4like())), data(hrp4like().model), forces(hrp4like()) {
+    model::forwardKinematics(hrp4like().model, data, q, Eigen::VectorXd::Zero(hrp4like().model.nv));
+    model::centerOfMass(hrp4like().model, data);
+    plan.com_position = data.p_world_com;
+    for (int side = 0; side < 2; ++side) {
+      X_sole[side] = model::framePlacement(hrp4like().model, data, frames[side]);
+    }
+  }
+  // One update with the floor pushing `ground` on the feet, both planned and sensed down.
+  void update(Stabilizer& stabilizer, const std::array<model::Vector6d, 2>& ground) {
+    model::Data relative(hrp4like().model);
+    Eigen::VectorXd q_relative = q;
+    q_relative.head<7>() << 0, 0, 0, 0, 0, 0, 1;
+    model::forwardKinematics(hrp4like().model, relative, q_relative,
+                             Eigen::VectorXd::Zero(hrp4like().model.nv));
+    const Eigen::Matrix3d R = Eigen::Quaterniond(q.segment<4>(3)).toRotationMatrix();
+    forces.update(readingsFor(q, ground), relative, R);
+    Stabilizer::Input input;
+    input.plan = &plan;
+    input.omega = std::sqrt(9.81 / (data.p_world_com.z()));
+    input.floor_z = 0.0;
+    input.X_world_sole_ref = X_sole;
+    input.planned_contact = {true, true};
+    input.sensed_contact = {true, true};
+    input.left_share = 0.5;
+    input.measured = &data;
+    input.forces = &forces;
+    input.solved = &data;
+    stabilizer.update(input);
+  }
+  // The soles' poses relative to the base after the stabiliser's joint offsets.
+  std::array<model::SE3, 2> solesAfter(const Stabilizer& stabilizer) const {
+    Eigen::VectorXd q_offset = q;
+    q_offset.tail(hrp4like().model.njoints()) += stabilizer.jointOffsets();
+    model::Data after(hrp4like().model);
+    model::forwardKinematics(hrp4like().model, after, q_offset,
+                             Eigen::VectorXd::Zero(hrp4like().model.nv));
+    return {model::framePlacement(hrp4like().model, after, frames[0]),
+            model::framePlacement(hrp4like().model, after, frames[1])};
+  }
+  // The floor's wrench on a foot of normal force f_z with its CoP at `cop` in the sole frame.
+  model::Vector6d wrenchAt(int side, double f_z, const Eigen::Vector2d& cop) const {
+    const Eigen::Vector3d p_world = X_sole[side].actPoint({cop.x(), cop.y(), 0.0});
+    const Eigen::Vector3d f(0.0, 0.0, f_z);
+    model::Vector6d w;
+    w << f, (p_world - X_sole[side].p).cross(f);
+    return w;
+  }
+
+  Eigen::VectorXd q;
+  model::Data data;
+  FootForceSensors forces;
+  walking::WalkingReferences plan;
+  std::array<int, 2> frames{hrp4like().left_foot.frame, hrp4like().right_foot.frame};
+  std::array<model::SE3, 2> X_sole;
+};
+
+TEST(Stabilizer, TheDesiredZmpLeadsTheDcmErrorByTheGain) {
+  Standing standing;
+  StabilizerSettings settings;
+  Stabilizer stabilizer(hrp4like(), settings, kDt);
+  standing.data.v_world_com = Eigen::Vector3d(0.1, -0.05, 0.0);  // measured, the plan still
+  const double weight = hrp4like().model.totalMass() * 9.81;
+  standing.update(stabilizer, {standing.wrenchAt(0, weight / 2, {0.0, 0.0}),
+                               standing.wrenchAt(1, weight / 2, {0.0, 0.0})});
+  const double omega = std::sqrt(9.81 / standing.data.p_world_com.z());
+  const Eigen::Vector2d expected = standing.data.p_world_com.head<2>() +
+                                   settings.dcm_gain * standing.data.v_world_com.head<2>() / omega;
+  EXPECT_LT((stabilizer.desiredZmp() - expected).norm(), 1e-12);
+}
+
+// The measured CoPs behind the desired ones: both soles pitch toes down relative to the base.
+// The left foot carrying less than the right while they should share: the left sole moves
+// down relative to the base, the right one up.
+TEST(Stabilizer, TheAdmittanceMovesTheSolesTowardTheirDesiredWrenches) {
+  Standing standing;
+  Stabilizer stabilizer(hrp4like(), {}, kDt);
+  const double weight = hrp4like().model.totalMass() * 9.81;
+  for (int k = 0; k < 20; ++k) {
+    standing.update(stabilizer, {standing.wrenchAt(0, 0.4 * weight, {-0.05, 0.0}),
+                                 standing.wrenchAt(1, 0.6 * weight, {-0.05, 0.0})});
+  }
+  const std::array<model::SE3, 2> after = standing.solesAfter(stabilizer);
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::AngleAxisd turn(standing.X_sole[side].R.transpose() * after[side].R);
+    const Eigen::Vector3d rotation = turn.angle() * turn.axis();  // sole axes
+    EXPECT_GT(rotation.y(), 1e-4) << "side " << side;             // about +y: toes down
+    EXPECT_NEAR(rotation.y(), stabilizer.footRotation(side).y(), 1e-6);
+  }
+  EXPECT_LT(after[0].p.z() - standing.X_sole[0].p.z(), -1e-6);
+  EXPECT_GT(after[1].p.z() - standing.X_sole[1].p.z(), 1e-6);
+}
+
+}  // namespace
+}  // namespace servowalk::control
