@@ -6,7 +6,7 @@ target_compile_definitions(app_cli_test PRIVATE SERVOWALK_BINARY="$<TARGET_FILE:
 add_dependencies(app_cli_test servowalk)
 
 servowalk_add_test(app_test SOURCES scenario_test.cpp run_metrics_test.cpp reference_plan_test.cpp
-  log_columns_test.cpp
+  log_columns_test.cpp model_error_test.cpp
   LIBS servowalk_app)
 
 servowalk_add_test(app_visual_test SOURCES visual_scenario_test.cpp estimation_test.cpp

@@ -458,6 +458,7 @@ app::RunSummary fullSummary() {
   summary.visual->image = servowalk::perception::ImagePerceptionStats{};
   summary.mission = app::MissionResult{};
   summary.estimation = app::EstimationResult{};
+  summary.model_error = app::ModelErrorResult{};
   return summary;
 }
 
@@ -504,7 +505,11 @@ TEST(SummaryJson, KeepsEveryKeyInItsOrder) {
                               "visual",
                               "mission",
                               "estimation",
+                              "model_error",
                               "tasks"}));
+  EXPECT_EQ(keys(json.at("model_error")),
+            (Keys{"mass_scale", "mass_noise", "seed", "com_offset_m", "model_mass_kg",
+                  "simulated_mass_kg"}));
   EXPECT_EQ(keys(json.at("estimation")),
             (Keys{"max_position_error_m", "rms_position_error_m", "max_orientation_error_rad",
                   "max_velocity_error_m_s"}));

@@ -9,6 +9,7 @@ add_library(servowalk_app STATIC
   json_file.cpp
   reference_plan.cpp
   walk_script.cpp
+  model_error.cpp
   log_columns.cpp
   run_grader.cpp
   visual_world.cpp

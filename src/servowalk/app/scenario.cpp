@@ -307,6 +307,17 @@ Tasks readTasks(const config::YamlReader& tasks, control::VisualWalkingSettings&
   return out;
 }
 
+ModelError readModelError(const config::YamlReader& error) {
+  ModelError out;
+  out.mass_scale = error.numberOr("mass_scale", out.mass_scale, 0.5, 2.0);
+  out.mass_noise = error.numberOr("mass_noise", out.mass_noise, 0.0, 0.5);
+  out.seed = error.has("seed") ? error.integer("seed", 0, 1 << 30) : out.seed;
+  if (error.has("com_offset")) {
+    out.com_offset = error.vector("com_offset", 3, -0.1, 0.1);
+  }
+  return out;
+}
+
 Outputs readOutputs(const config::YamlReader& outputs) {
   Outputs out;
   out.log = outputs.booleanOr("log", out.log);
@@ -416,6 +427,9 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   const auto& servo = scenario.controller.visual;
   if (reach && servo && servo->hand && servo->hand->hand == reach->hand) {
     reader.child("tasks").fail("hand_pbvs", "drives the same hand as tasks.reach");
+  }
+  if (reader.has("model_error")) {
+    scenario.model_error = readModelError(reader.child("model_error"));
   }
   if (reader.has("criteria")) {
     scenario.criteria = readCriteria(reader.child("criteria"));

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "servowalk/app/model_error.hpp"
 #include "servowalk/app/visual_scenario.hpp"
 #include "servowalk/control/visual_walking_controller.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
@@ -142,6 +143,7 @@ struct Scenario {
   // above), and the walk, the visual servoing and the coupling when the scenario has them.
   control::VisualWalkingSettings controller;
   std::optional<double> friction;  // overrides the module's sole friction when set
+  ModelError model_error;          // the simulated robot's difference from the module
   // Position mode: the QP's joint torques are fed forward to the position servos
   // (τ = kp (q_d - q) + kd (q̇_d - q̇) + τ_qp), which removes their sag under load.
   bool feedforward_torque = true;

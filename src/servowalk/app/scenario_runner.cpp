@@ -42,7 +42,8 @@ model::RobotModule loadModule(const Scenario& scenario) {
 ScenarioRunner::ScenarioRunner(const Scenario& scenario)
     : scenario_(scenario),
       module_(loadModule(scenario)),
-      scene_mjcf_(sim::writeSceneMjcf(module_, sceneOptions(scenario, module_))),
+      simulated_module_(withModelError(module_, scenario.model_error)),
+      scene_mjcf_(sim::writeSceneMjcf(simulated_module_, sceneOptions(scenario, module_))),
       simulation_(scene_mjcf_, "MuJoCo scene generated from " + module_.file) {
   if (scenario.controller.whole_body.mode == wbc::ControlMode::kPosition) {
     checkPdStability();
@@ -57,7 +58,7 @@ const std::vector<std::string>& ScenarioRunner::logColumns() const {
 }
 
 void ScenarioRunner::checkPdStability() const {
-  const model::Model& model = module_.model;
+  const model::Model& model = simulated_module_.model;
   model::Data data(model);
   model::forwardKinematics(model, data, module_.half_sitting, Eigen::VectorXd::Zero(model.nv));
   model::crba(model, data);
@@ -87,7 +88,14 @@ RunSummary ScenarioRunner::run(RunLog* log, const Progress& progress) {
     ++done;
   }
   loop_->finish();
-  return loop_->summarize(done, std::chrono::duration<double>(Clock::now() - start).count());
+  RunSummary summary =
+      loop_->summarize(done, std::chrono::duration<double>(Clock::now() - start).count());
+  if (const ModelError& error = scenario_.model_error; error.any()) {
+    summary.model_error = ModelErrorResult{
+        error.mass_scale, error.mass_noise,          error.seed,
+        error.com_offset, module_.model.totalMass(), simulated_module_.model.totalMass()};
+  }
+  return summary;
 }
 
 }  // namespace servowalk::app

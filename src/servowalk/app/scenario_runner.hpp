@@ -41,7 +41,8 @@ class ScenarioRunner {
   void checkPdStability() const;
 
   Scenario scenario_;
-  model::RobotModule module_;
+  model::RobotModule module_;            // the controller's
+  model::RobotModule simulated_module_;  // the simulated robot's (scenario.model_error)
   std::string scene_mjcf_;
   sim::Simulation simulation_;
   std::unique_ptr<ControlLoop> loop_;

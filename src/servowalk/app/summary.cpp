@@ -138,6 +138,18 @@ Json estimationResult(const std::optional<EstimationResult>& estimation) {
           {"max_velocity_error_m_s", number(estimation->max_velocity_error_m_s)}};
 }
 
+Json modelErrorResult(const std::optional<ModelErrorResult>& error) {
+  if (!error) {
+    return nullptr;
+  }
+  return {{"mass_scale", number(error->mass_scale)},
+          {"mass_noise", number(error->mass_noise)},
+          {"seed", error->seed},
+          {"com_offset_m", vector3(error->com_offset_m)},
+          {"model_mass_kg", number(error->model_mass_kg)},
+          {"simulated_mass_kg", number(error->simulated_mass_kg)}};
+}
+
 }  // namespace
 
 void writeSummaryJson(const RunSummary& s, const std::string& path) {
@@ -176,6 +188,7 @@ void writeSummaryJson(const RunSummary& s, const std::string& path) {
   summary["visual"] = visualResult(s.visual);
   summary["mission"] = missionResult(s);
   summary["estimation"] = estimationResult(s.estimation);
+  summary["model_error"] = modelErrorResult(s.model_error);
   summary["tasks"] = taskErrors(s.tasks);
   std::ofstream out(path);
   out << jsonText(summary);

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <Eigen/Core>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +37,16 @@ struct EstimationResult {
   double max_velocity_error_m_s = 0.0;  // the base's linear velocity, world axes
 };
 
+// The simulated robot's difference from the controller's model (scenario.model_error).
+struct ModelErrorResult {
+  double mass_scale = 1.0;
+  double mass_noise = 0.0;
+  std::uint64_t seed = 0;
+  Eigen::Vector3d com_offset_m = Eigen::Vector3d::Zero();
+  double model_mass_kg = 0.0;      // the controller's
+  double simulated_mass_kg = 0.0;  // the simulated robot's
+};
+
 // The outcome of one scenario run, as written to summary.json (docs/scenario.md, Outputs).
 struct RunSummary {
   std::string scenario;  // scenario file
@@ -66,6 +78,7 @@ struct RunSummary {
   std::optional<MissionResult> mission;  // the coupled walk's figures; null without coupling
   // The floating-base estimate's errors; null when the controller read the simulator's state.
   std::optional<EstimationResult> estimation;
+  std::optional<ModelErrorResult> model_error;  // null when the simulated robot is the model
 };
 
 // Writes `summary` as strict JSON to `path` (docs/scenario.md, Outputs): keys in the order of
