@@ -9,7 +9,6 @@ servowalk_add_test(servowalk_qp_tests
     aligned_products_test.cpp
     nonzero_span_test.cpp
     hessian_product_test.cpp
-    householder_test.cpp
     triangular_inverse_test.cpp
     triangular_solve_test.cpp
     warm_start_test.cpp

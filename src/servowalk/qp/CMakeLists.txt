@@ -4,7 +4,6 @@ add_library(servowalk_qp
   cholesky.cpp
   dual_active_set_solver.cpp
   hessian_product.cpp
-  householder.cpp
   nonzero_span.cpp
   row_blocks.cpp
   row_scan.cpp

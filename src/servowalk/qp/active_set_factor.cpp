@@ -133,7 +133,7 @@ ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(std::optional<double>
   const int nonzero = std::max(z_columns_ - q_, 1);
   auto d2_nonzero = d2.head(nonzero);
   double tau = 0.0;
-  const double beta = makeReflection(d2_nonzero, d2_nonzero.tail(nonzero - 1).squaredNorm(), tau);
+  const double beta = makeReflection(d2_nonzero, tau);
   Updated updated{q_, q_};
   if (tau != 0.0) {
     // v is zero from column z_columns_ on, and J₂v (so the update) from row z_bottom_ on.

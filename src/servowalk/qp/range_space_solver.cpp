@@ -176,7 +176,7 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
       return false;
     }
     R_.col(j).head(j) = column.head(j);
-    setDiagonalOfR(j, makeReflection(column.segment(j, end - j), below, tau_(j)));
+    setDiagonalOfR(j, makeReflection(column.segment(j, end - j), tau_(j)));
     clearOutsideReflection(j, j);
     // From the aligned start on: v is zero above j, so R's rows there are left as they are;
     // and zero from `end` on, where the trailing block is zero too.
@@ -242,8 +242,7 @@ void RangeSpaceSolver::setDiagonalOfR(int j, double value) {
 double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
   auto column = V_.col(reflections_).segment(start, nf_ - start);
   column = v.segment(start, nf_ - start);
-  const double beta =
-      makeReflection(column, column.tail(column.size() - 1).squaredNorm(), tau_(reflections_));
+  const double beta = makeReflection(column, tau_(reflections_));
   clearOutsideReflection(reflections_, start);
   if (reflections_ > 0) {
     multiplyConsecutiveColumns(V_, reflections_ - 1, 1, padded_free_, &pair_dot_(reflections_ - 1));
