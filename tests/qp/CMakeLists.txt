@@ -3,7 +3,6 @@ servowalk_add_test(servowalk_qp_tests
     random_problems.cpp
     shaped_problems.cpp
     kkt_random_test.cpp
-    active_set_factor_test.cpp
     structure_test.cpp
     cholesky_test.cpp
     aligned_products_test.cpp

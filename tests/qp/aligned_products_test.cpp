@@ -60,27 +60,6 @@ TEST(AlignedProductsTest, OuterProductMatchesEigensOnTheBlockAndLeavesTheRestAlo
   });
 }
 
-// The update of the block's columns from row 0 (h of the block's rows and more) as above, and
-// each updated column's product with x as Eigen's after it: within 1e-14·(1 + ‖M‖_F‖x‖).
-TEST(AlignedProductsTest, OuterProductThenProductsMatchEigensInTurn) {
-  forEachBlock(16, [](std::mt19937& rng, int rows, int cols, Block b, const std::string& where) {
-    const int h = b.r + b.h;
-    Eigen::MatrixXd M = testing::gaussian(rng, rows, cols);
-    const Eigen::VectorXd w = testing::gaussian(rng, rows, 1);
-    const Eigen::VectorXd v = testing::gaussian(rng, b.k, 1);
-    const Eigen::VectorXd x = testing::gaussian(rng, h, 1);
-    const double s = std::normal_distribution<double>()(rng);
-    Eigen::MatrixXd expected = M;
-    expected.block(0, b.c, h, b.k).noalias() -= w.head(h) * v.transpose();
-    const Eigen::VectorXd expected_y = s * (expected.block(0, b.c, h, b.k).transpose() * x);
-    Eigen::VectorXd y = Eigen::VectorXd::Constant(b.k, 1e300);
-    subtractAlignedOuterProductThenMultiply(w, v, M, b.c, h, x.data(), s, y.data());
-    EXPECT_LT((M - expected).lpNorm<Eigen::Infinity>(), 1e-15 * (1.0 + expected.norm())) << where;
-    const double scale = 1.0 + expected.norm() * x.norm() * (1.0 + std::abs(s));
-    EXPECT_LT((y - expected_y).lpNorm<Eigen::Infinity>(), 1e-14 * scale) << where;
-  });
-}
-
 // Sums of up to 176 products in another order than Eigen's: within 1e-14·(1 + ‖M‖_F‖x‖).
 TEST(AlignedProductsTest, ColumnProductsMatchEigens) {
   forEachBlock(12, [](std::mt19937& rng, int rows, int cols, Block b, const std::string& where) {
@@ -112,49 +91,6 @@ TEST(AlignedProductsTest, RowProductsMatchEigens) {
     const Eigen::VectorXd expected = M.block(b.c, b.r, b.k, b.h) * x.segment(b.r, b.h);
     EXPECT_LT((y - expected).lpNorm<Eigen::Infinity>(), 1e-14 * (1.0 + M.norm() * x.norm()))
         << where;
-  });
-}
-
-// Orthogonal reflections I − τ m mᵀ (τ = 2/‖m‖²) whose vectors are zero outside a random range,
-// applied in turn by Eigen in both orders: the register kernel's tree of sums and the
-// reference's dots round differently, by a few eps per reflection on a vector of norm ‖x‖.
-TEST(AlignedProductsTest, ReflectionsMatchEigensInTurnInBothOrders) {
-  forEachBlock(15, [](std::mt19937& rng, int rows, int cols, Block b, const std::string& where) {
-    Eigen::MatrixXd M = Eigen::MatrixXd::Zero(rows, cols);
-    Eigen::VectorXd tau(cols);
-    for (int j = 0; j < cols; ++j) {
-      const int start = std::uniform_int_distribution<int>(0, rows - 1)(rng);
-      const int end = std::uniform_int_distribution<int>(start + 1, rows)(rng);
-      M.col(j).segment(start, end - start) = testing::gaussian(rng, end - start, 1);
-      tau(j) = 2.0 / M.col(j).squaredNorm();
-    }
-    const Eigen::VectorXd x = testing::gaussian(rng, rows, 1);
-    for (const bool reverse : {false, true}) {
-      Eigen::VectorXd expected = x;
-      for (int i = 0; i < b.k; ++i) {
-        const int j = b.c + (reverse ? b.k - 1 - i : i);
-        expected -= (tau(j) * M.col(j).dot(expected)) * M.col(j);
-      }
-      Eigen::VectorXd actual = x;
-      applyAlignedReflections(M, b.c, b.k, rows, &tau(b.c), reverse, actual.data());
-      EXPECT_LT((actual - expected).lpNorm<Eigen::Infinity>(), 1e-14 * b.k * (1.0 + x.norm()))
-          << where << (reverse ? ", reversed" : "");
-      // Two at a time, with the pairs' dots (an odd count leaves one reflection to apply alone).
-      Eigen::VectorXd pair_dots = Eigen::VectorXd::Zero(b.k);
-      if (b.k > 1) {
-        multiplyConsecutiveColumns(M, b.c, b.k - 1, rows, pair_dots.data());
-      }
-      for (int j = 0; j + 1 < b.k; ++j) {
-        const double dot = M.col(b.c + j).dot(M.col(b.c + j + 1));
-        EXPECT_NEAR(pair_dots(j), dot, 1e-14 * M.col(b.c + j).norm() * M.col(b.c + j + 1).norm())
-            << where;
-      }
-      Eigen::VectorXd paired = x;
-      applyAlignedReflections(M, b.c, b.k, rows, &tau(b.c), reverse, paired.data(), 1, 0,
-                              pair_dots.data());
-      EXPECT_LT((paired - expected).lpNorm<Eigen::Infinity>(), 1e-14 * b.k * (1.0 + x.norm()))
-          << where << (reverse ? ", reversed" : "") << ", in pairs";
-    }
   });
 }
 

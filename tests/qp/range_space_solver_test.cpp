@@ -199,55 +199,6 @@ TEST(RangeSpaceSolver, SolvesTheKktSystemAfterAppendsAndRemovals) {
   }
 }
 
-// appendAll against append() one normal after another, after a removal (so that Q holds
-// rotations too): the same normals enter (a copy of one already in is left out, and so is a
-// normal past |F| on a shape whose normals fill F), and the next solve is the same to a few eps
-// (the compiler may fuse a product and a sum in one kernel's code and not in another's).
-TEST(RangeSpaceSolver, AppendsTogetherAsOneAfterAnother) {
-  std::mt19937 rng(44);
-  std::vector<Shape> shapes = kShapes;
-  shapes.push_back({6, 6, 6, 0});
-  for (const Shape& s : shapes) {
-    if (s.q < 4) {
-      continue;
-    }
-    const EqualityQp qp = randomQp(rng, s.n, s.dense, s.q, s.fixed);
-    EqualityQp first = qp;
-    first.N = qp.N.leftCols(s.q - 3);
-    first.b = qp.b.head(s.q - 3);
-    Factored together(first);
-    Factored in_turn(first);
-    ASSERT_TRUE(together.solver().remove(1));
-    ASSERT_TRUE(in_turn.solver().remove(1));
-    const int rows = together.solver().activeCount();
-    const std::vector<int> columns = {s.q - 3, 0, s.q - 2, s.q - 1};
-    std::vector<char> expected;
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      const auto n = static_cast<int>(s.n);
-      together.solver().setNormal(rows + static_cast<int>(i), qp.N.col(columns[i]), 1.0, n);
-      in_turn.solver().setNormal(in_turn.solver().activeCount(), qp.N.col(columns[i]), 1.0, n);
-      const bool room = in_turn.solver().activeCount() < in_turn.solver().freeCount();
-      expected.push_back(room && in_turn.solver().append(kTolerance) ? 1 : 0);
-    }
-    std::vector<char> accepted(s.n, 2);
-    together.solver().appendAll(static_cast<int>(columns.size()), kTolerance, accepted);
-    const std::string where = "n " + std::to_string(s.n) + " q " + std::to_string(s.q);
-    EXPECT_EQ(std::vector<char>(accepted.begin(), accepted.begin() + 4), expected) << where;
-    EXPECT_EQ(expected[1], 0) << where;  // normal 0 is in the set already
-    const int q = together.solver().activeCount();
-    ASSERT_EQ(q, in_turn.solver().activeCount()) << where;
-    const Eigen::VectorXd b_hat = Eigen::VectorXd::LinSpaced(q, 1.0, 2.0);
-    Eigen::VectorXd x_together = qp.x_fixed;
-    Eigen::VectorXd x_in_turn = qp.x_fixed;
-    Eigen::VectorXd u_together(q);
-    Eigen::VectorXd u_in_turn(q);
-    together.solver().solve(b_hat, x_together, u_together);
-    in_turn.solver().solve(b_hat, x_in_turn, u_in_turn);
-    EXPECT_LE((x_together - x_in_turn).norm(), 1e-13 * x_in_turn.norm()) << where;
-    EXPECT_LE((u_together - u_in_turn).norm(), 1e-13 * u_in_turn.norm()) << where;
-  }
-}
-
 // The correction is the solution's change with the right-hand sides: x(b̂) + δx(r) = x(b̂ + r).
 TEST(RangeSpaceSolver, CorrectionAddsTheSolutionForTheChangeOfTheRightHandSides) {
   std::mt19937 rng(43);

@@ -27,8 +27,6 @@ void ActiveSetFactor::resize(int n) {
   w_.setZero(p);
   x_.setZero(p);
   padded_.setZero(p);
-  next_.setZero(p);
-  next_d_.setZero(n);
   bottom_.resize(n);
   for (int j = 0; j < n; ++j) {
     bottom_[j] = j + 1;
@@ -100,26 +98,6 @@ void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) {
 }
 
 void ActiveSetFactor::append() {
-  appendReflecting(std::nullopt);
-}
-
-void ActiveSetFactor::appendThenSetNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
-                                          NonzeroSpan span) {
-  const int copied = std::min(span.end, n_) - span.begin;
-  next_.setZero();
-  next_.segment(span.begin, copied) = row.segment(span.begin, copied);
-  const Updated updated = appendReflecting(sign);
-  // The columns the reflection left, before and after those it changed.
-  const auto multiply = [&](int begin, int end) {
-    multiplyAlignedTranspose(J_, span.begin, begin, span.end - span.begin, &next_(span.begin), sign,
-                             next_d_.segment(begin, end - begin));
-  };
-  multiply(0, updated.begin);
-  multiply(updated.end, n_);
-  d_.swap(next_d_);
-}
-
-ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(std::optional<double> next_sign) {
   // A reflection P with P d₂ = β e₁ turns J₂ into J₂ P, so that Jᵀ n = [d₁; β; 0]
   // (G&I 1983, §4, adding a constraint; a Householder form of their Givens sweep).
   // With v = (d₂ − β e₁)/(d₂(0) − β), J₂ v = (z − β J₂ e₁)/(d₂(0) − β) reuses z = J₂ d₂, so
@@ -134,20 +112,11 @@ ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(std::optional<double>
   auto d2_nonzero = d2.head(nonzero);
   double tau = 0.0;
   const double beta = makeReflection(d2_nonzero, tau);
-  Updated updated{q_, q_};
   if (tau != 0.0) {
     // v is zero from column z_columns_ on, and J₂v (so the update) from row z_bottom_ on.
     const int rows = paddedSize(z_bottom_);
     w_.head(rows) = (tau / (d2_head - beta)) * (z_.head(rows) - beta * J2.col(0).head(rows));
-    const auto v = d2.head(z_columns_ - q_);
-    if (!next_sign) {
-      subtractAlignedOuterProduct(w_, v, J_, 0, q_, rows);
-    } else {
-      // The changed columns are zero from row `rows` on, as next_ is outside its span.
-      subtractAlignedOuterProductThenMultiply(w_, v, J_, q_, rows, next_.data(), *next_sign,
-                                              &next_d_(q_));
-      updated.end = z_columns_;
-    }
+    subtractAlignedOuterProduct(w_, d2.head(z_columns_ - q_), J_, 0, q_, rows);
     if (bottom_[q_] != z_bottom_) {  // else all of them are z_bottom_ already
       std::fill(bottom_.begin() + q_, bottom_.begin() + z_columns_, z_bottom_);
     }
@@ -164,7 +133,6 @@ ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(std::optional<double>
   ++q_;
   has_r_ = false;
   has_z_ = false;
-  return updated;
 }
 
 void ActiveSetFactor::remove(int k) {

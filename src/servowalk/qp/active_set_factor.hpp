@@ -1,7 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <optional>
 #include <vector>
 
 #include "servowalk/qp/nonzero_span.hpp"
@@ -45,10 +44,6 @@ class ActiveSetFactor {
   void dualDirection(Eigen::Ref<Eigen::VectorXd> r);
   // Appends the candidate normal to the active set; requires nullSpaceSquaredNorm() > 0.
   void append();
-  // append(), then setNormal(row, sign, span): the reflection's pass over J₂ takes the new
-  // normal's products with the columns it changes, which setNormal would read again.
-  void appendThenSetNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
-                           NonzeroSpan span);
   // Removes the k-th active constraint (0-based, in order of entry). The candidate stays:
   // J ← J G turns d into Gᵀd, so n is not multiplied again.
   void remove(int k);
@@ -64,13 +59,6 @@ class ActiveSetFactor {
   const Eigen::VectorXd& padded(const Eigen::Ref<const Eigen::VectorXd>& v);
   // r_ = R⁻¹d₁ of the candidate, unless it is formed already.
   void formDualDirection();
-  // append(), and with `next_sign` the products d of next_sign·next_ with the columns that the
-  // reflection changes, into next_d_: the columns [q, end) as it returns.
-  struct Updated {
-    int begin = 0;
-    int end = 0;
-  };
-  Updated appendReflecting(std::optional<double> next_sign);
 
   Eigen::MatrixXd J_;  // p×n (p = n padded), L⁻ᵀ Q in its top n rows
   Eigen::MatrixXd R_;  // p×n storage of R, its top-left q×q upper triangle in use
@@ -86,8 +74,6 @@ class ActiveSetFactor {
   Eigen::VectorXd w_;       // p, scratch: J₂ v in append(), Jᵀ g in solveOnActiveSet()
   Eigen::VectorXd x_;       // p, scratch: x in solveOnActiveSet()
   Eigen::VectorXd padded_;  // p, a vector of length n followed by zeros
-  Eigen::VectorXd next_;    // p, appendThenSetNormal's row, zero outside its span
-  Eigen::VectorXd next_d_;  // n, Jᵀ n of that row, made while d_ is still the candidate's
   // bottom_[j]: the rows of column j of J from bottom_[j] on are zero. Non-decreasing in j
   // (as in L⁻ᵀ), which every update keeps: a reflection gives its columns the last one's
   // bottom, a rotation gives both columns the second one's.

@@ -131,9 +131,6 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   range_.resize(n, n);  // at most n changes of a guess
   guess_.clear();
   guess_.reserve(n);
-  pending_.clear();
-  pending_.reserve(n);
-  accepted_.assign(n, 0);
   H_full_.setZero(n, n);
   L_.setZero(paddedSize(n), n);  // padded for choleskyInPlace
   L_inverse_transpose_.setZero(n, n);
@@ -495,20 +492,11 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   if (!has_violated) {
     return change;
   }
-  // findMostViolated left every constraint's violation in row_gap_ and bound_gap_. Those that
-  // keep the factors enter together, in the same order, unless one that does not comes
-  // between them.
-  const auto addQueued = [&] {
-    for (int entered = addQueuedToGuess(problem); entered > 0; --entered) {
-      count(GuessChange::kFactorKept);
-    }
-  };
+  // findMostViolated left every constraint's violation in row_gap_ and bound_gap_.
   const auto add = [&](const ActiveConstraint& c) {
-    if (isActive(c) || queueForGuess(c, change != GuessChange::kRefactor)) {
-      return;
+    if (!isActive(c)) {
+      count(addToGuess(problem, c, change != GuessChange::kRefactor));
     }
-    addQueued();
-    count(addToGuess(problem, c, change != GuessChange::kRefactor));
   };
   add(violated);
   const double tolerance = options_.primal_tolerance;
@@ -522,7 +510,6 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
       add(violatedBound(problem, i));
     }
   }
-  addQueued();
   return change;
 }
 
@@ -580,41 +567,6 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::addToGuess(const Problem& 
   active_.insert(active_.begin() + rows, c);
   setActive(c, true);
   return GuessChange::kFactorKept;
-}
-
-bool DualActiveSetSolver::queueForGuess(const ActiveConstraint& c, bool factored) {
-  const auto n = static_cast<std::size_t>(dimensions_.variables);
-  if (!factored || (eliminating_bounds_ && c.kind == ConstraintKind::kBound) ||
-      active_.size() + pending_.size() == n) {
-    return false;
-  }
-  pending_.push_back(c);
-  setActive(c, true);
-  return true;
-}
-
-int DualActiveSetSolver::addQueuedToGuess(const Problem& problem) {
-  if (pending_.empty()) {
-    return 0;
-  }
-  const int rows = range_.activeCount();
-  const auto count = static_cast<int>(
-      std::min<std::size_t>(pending_.size(), static_cast<std::size_t>(range_.freeCount() - rows)));
-  for (int i = 0; i < count; ++i) {
-    setGuessNormal(problem, pending_[i], rows + i);
-  }
-  range_.appendAll(count, options_.dependency_tolerance, accepted_);
-  int entered = 0;
-  for (std::size_t i = 0; i < pending_.size(); ++i) {
-    if (static_cast<int>(i) < count && accepted_[i] != 0) {
-      active_.insert(active_.begin() + rows + entered, pending_[i]);
-      ++entered;
-    } else {
-      setActive(pending_[i], false);
-    }
-  }
-  pending_.clear();
-  return entered;
 }
 
 bool DualActiveSetSolver::isVerifiedOptimal(const Problem& problem) {
@@ -696,18 +648,9 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
   std::sort(equality_order_.begin(), equality_order_.end(), [&](int a, int b) {
     return std::pair(equality_span_[a].end, a) < std::pair(equality_span_[b].end, b);
   });
-  // Each one entered makes the next the candidate in the same pass (activate).
-  const auto equality = [&](std::size_t k) {
-    return ActiveConstraint{ConstraintKind::kEquality, Side::kLower, equality_order_[k]};
-  };
-  bool is_candidate = false;
-  for (std::size_t k = 0; k < equality_order_.size(); ++k) {
-    const ActiveConstraint c = equality(k);
-    const int i = c.index;
-    if (!is_candidate) {
-      setCandidate(problem, c);
-    }
-    is_candidate = false;
+  for (const int i : equality_order_) {
+    const ActiveConstraint c{ConstraintKind::kEquality, Side::kLower, i};
+    setCandidate(problem, c);
     const double s = residual(problem, c, x);
     if (isDependent()) {
       if (std::abs(s) > options_.primal_tolerance * problem.A.row(i).norm()) {
@@ -723,9 +666,7 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
     factor_.dualDirection(r_.head(q));
     x += t * factor_.primalDirection();
     u_.head(q) -= t * r_.head(q);
-    is_candidate = k + 1 < equality_order_.size();
-    const ActiveConstraint next = is_candidate ? equality(k + 1) : c;
-    activate(problem, c, t, is_candidate ? &next : nullptr);
+    activate(c, t);
     ++result_.iterations;
   }
   return Status::kOptimal;
@@ -742,7 +683,7 @@ Status DualActiveSetSolver::warmStart(const Problem& problem,
     }
     setCandidate(problem, c);
     if (!isDependent()) {
-      activate(problem, c, 0.0);
+      activate(c, 0.0);
     }
   }
   solveOnActiveSet(problem);
@@ -811,19 +752,6 @@ DualActiveSetSolver::Step DualActiveSetSolver::setNextCandidate(const Problem& p
   }
   setCandidate(problem, constraint);
   return Step::kNext;
-}
-
-DualActiveSetSolver::Step DualActiveSetSolver::enter(const Problem& problem,
-                                                     ActiveConstraint& constraint,
-                                                     double multiplier) {
-  // x has its step: the next constraint is found (with this one closed to the search, by
-  // enlist) before the factors take this one.
-  enlist(constraint, multiplier);
-  ActiveConstraint next;
-  const bool found = findViolated(problem, next);
-  appendCandidate(problem, found ? &next : nullptr);
-  constraint = next;
-  return found ? Step::kNext : Step::kNoneLeft;
 }
 
 Status DualActiveSetSolver::refine(const Problem& problem) {
@@ -964,55 +892,32 @@ DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& prob
     multiplier += t;
     ++result_.iterations;
     if (t2 <= t1) {
-      return enter(problem, constraint, multiplier);
+      activate(constraint, multiplier);
+      return setNextCandidate(problem, constraint);
     }
     deactivate(blocking);
   }
 }
 
-void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c,
-                                       bool append_first) {
-  const auto set = [&](const auto& row, double sign_of_row, NonzeroSpan span) {
-    if (append_first) {
-      factor_.appendThenSetNormal(row, sign_of_row, span);
-    } else {
-      factor_.setNormal(row, sign_of_row, span);
-    }
-  };
+void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      set(problem.A.row(c.index).transpose(), 1.0, equality_span_[c.index]);
+      factor_.setNormal(problem.A.row(c.index).transpose(), 1.0, equality_span_[c.index]);
       return;
     case ConstraintKind::kInequality:
-      set(problem.C.row(c.index).transpose(), sign(c), row_span_[c.index]);
+      factor_.setNormal(problem.C.row(c.index).transpose(), sign(c), row_span_[c.index]);
       return;
     case ConstraintKind::kBound:
-      if (append_first) {
-        factor_.append();
-      }
       factor_.setUnitNormal(c.index, sign(c));
       return;
   }
 }
 
-void DualActiveSetSolver::activate(const Problem& problem, const ActiveConstraint& constraint,
-                                   double multiplier, const ActiveConstraint* next) {
-  enlist(constraint, multiplier);
-  appendCandidate(problem, next);
-}
-
-void DualActiveSetSolver::enlist(const ActiveConstraint& constraint, double multiplier) {
+void DualActiveSetSolver::activate(const ActiveConstraint& constraint, double multiplier) {
   u_(factor_.activeCount()) = multiplier;
   active_.push_back(constraint);
   setActive(constraint, true);
-}
-
-void DualActiveSetSolver::appendCandidate(const Problem& problem, const ActiveConstraint* next) {
-  if (next == nullptr) {
-    factor_.append();
-  } else {
-    setCandidate(problem, *next, true);
-  }
+  factor_.append();
 }
 
 void DualActiveSetSolver::deactivate(int k) {

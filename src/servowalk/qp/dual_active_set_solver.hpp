@@ -86,12 +86,6 @@ class DualActiveSetSolver {
   // Adds c to the guess, to the range-space factors too if `factored`: kNone if it is
   // dependent on the guess or the guess is full.
   GuessChange addToGuess(const Problem& problem, const ActiveConstraint& c, bool factored);
-  // Whether c would enter the guess with the range-space factors kept (`factored`: they are
-  // still usable), and then queues it in pending_ (marked active) instead.
-  bool queueForGuess(const ActiveConstraint& c, bool factored);
-  // Adds the queued constraints to the guess and the factors together, as addToGuess would
-  // one after another (range_.appendAll): how many entered.
-  int addQueuedToGuess(const Problem& problem);
   [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
   // steps: the corrections made (x is as solveGuess left it when 0).
   bool refineOnGuess(const Problem& problem, int& steps);
@@ -120,27 +114,16 @@ class DualActiveSetSolver {
   Step addConstraint(const Problem& problem, ActiveConstraint& constraint, Status& status);
   // The next candidate, if some constraint is violated: findViolated, then setCandidate.
   Step setNextCandidate(const Problem& problem, ActiveConstraint& constraint);
-  // Activates the candidate `constraint`, then as setNextCandidate, the factors taking the
-  // next normal's products in the same pass (appendThenSetNormal).
-  Step enter(const Problem& problem, ActiveConstraint& constraint, double multiplier);
   void solveOnActiveSet(const Problem& problem);
   void fillActiveRightHandSide(const Problem& problem);
   [[nodiscard]] int mostNegativeMultiplier(const Problem& problem) const;
   void dropNegativeMultipliers(const Problem& problem);
   const Result& finish(const Problem& problem, Status status);
 
-  // Makes the constraint's normal the candidate; with `append_first`, after the present
-  // candidate is appended, in the same pass over J (appendThenSetNormal).
-  void setCandidate(const Problem& problem, const ActiveConstraint& constraint,
-                    bool append_first = false);
-  // Appends the candidate `constraint` with its multiplier; with `next`, makes that the
-  // candidate, its normal's products taken in the same pass over J (appendThenSetNormal).
-  void activate(const Problem& problem, const ActiveConstraint& constraint, double multiplier,
-                const ActiveConstraint* next = nullptr);
-  // activate's two halves: the constraint and its multiplier in the active set (closed to the
-  // search), then the factors' append, with `next` made the candidate in the same pass.
-  void enlist(const ActiveConstraint& constraint, double multiplier);
-  void appendCandidate(const Problem& problem, const ActiveConstraint* next);
+  // Makes the constraint's normal the candidate.
+  void setCandidate(const Problem& problem, const ActiveConstraint& constraint);
+  // Appends the candidate `constraint` with its multiplier to the active set and the factors.
+  void activate(const ActiveConstraint& constraint, double multiplier);
   void deactivate(int k);
   [[nodiscard]] bool isUsable(const Problem& problem, const ActiveConstraint& constraint) const;
   // Distance by which x violates the constraint's hyperplane, ≤ 0 when it holds.
@@ -175,8 +158,6 @@ class DualActiveSetSolver {
   // as it was changed.
   RangeSpaceSolver range_;
   std::vector<ActiveConstraint> guess_;
-  std::vector<ActiveConstraint> pending_;          // queueForGuess's constraints, n at most
-  std::vector<char> accepted_;                     // n, range_.appendAll's answer for each
   std::vector<std::pair<int, int>> normal_order_;  // (last nonzero + 1, position) of a normal
   // Whether the guess's bounds are eliminated (fixed_[i] = 1 on them) or are normals.
   bool eliminating_bounds_ = false;

@@ -52,7 +52,6 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   L_inverse_diagonal_.setZero(n);
   V_.setZero(p, n + 1);  // one column more than the normals', for c (factor())
   tau_.setZero(n);
-  pair_dot_.setZero(n);
   // n reflections when factored, then at most n rotations or one reflection per change.
   max_operations_ = n * (1 + max_changes);
   operations_.clear();
@@ -62,8 +61,6 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   qc_.setZero(p);
   applied_ = 0;
   w_.setZero(p);
-  W_.setZero(p, n);
-  W_norm_.setZero(n);
   y_.setZero(p);
   panel_.setZero(p, kPaddedRows);
 }
@@ -188,9 +185,6 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
     operations_.push_back({true, j});
   }
   reflections_ = q;
-  if (q > 1) {
-    multiplyConsecutiveColumns(V_, 0, q - 1, padded_free_, pair_dot_.data());
-  }
   q_ = q;
   qc_.head(nf_) = V_.col(q).head(nf_);
   applied_ = operations_.size();
@@ -198,40 +192,22 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
 }
 
 bool RangeSpaceSolver::append(double dependency_tolerance) {
-  std::array<char, 1> accepted{};
-  appendAll(1, dependency_tolerance, accepted);
-  return accepted[0] != 0;
-}
-
-void RangeSpaceSolver::appendAll(int count, double dependency_tolerance, std::span<char> accepted) {
-  const int first = q_;
-  for (int i = 0; i < count; ++i) {
-    auto m = M_.col(first + i).head(nf_);
-    solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, m);
-    W_norm_(i) = m.squaredNorm();
-    W_.col(i).head(nf_) = m;
-    W_.col(i).tail(W_.rows() - nf_).setZero();
+  if (q_ == nf_ || reflections_ == n_ || static_cast<int>(operations_.size()) >= max_operations_) {
+    return false;
   }
-  applyOperations(W_.data(), count, W_.outerStride(), 0, operations_.size(), true);
-  const std::size_t made_here = operations_.size();
-  const double tolerance = dependency_tolerance * dependency_tolerance;
-  for (int i = 0; i < count; ++i) {
-    accepted[i] = 0;
-    if (q_ == nf_ || reflections_ == n_ ||
-        static_cast<int>(operations_.size()) >= max_operations_) {
-      continue;
-    }
-    w_ = W_.col(i);
-    applyOperations(w_, made_here, operations_.size(), true);
-    const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
-    if (!(outside > tolerance * W_norm_(i))) {
-      continue;
-    }
-    R_.col(q_).head(q_) = w_.head(q_);
-    setDiagonalOfR(q_, reflectTail(w_, q_));
-    ++q_;
-    accepted[i] = 1;
+  auto m = M_.col(q_).head(nf_);
+  solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, m);
+  w_.head(nf_) = m;
+  w_.tail(w_.size() - nf_).setZero();
+  applyOperations(w_, 0, operations_.size(), true);
+  const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
+  if (!(outside > dependency_tolerance * dependency_tolerance * m.squaredNorm())) {
+    return false;
   }
+  R_.col(q_).head(q_) = w_.head(q_);
+  setDiagonalOfR(q_, reflectTail(w_, q_));
+  ++q_;
+  return true;
 }
 
 void RangeSpaceSolver::setDiagonalOfR(int j, double value) {
@@ -244,9 +220,6 @@ double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
   column = v.segment(start, nf_ - start);
   const double beta = makeReflection(column, tau_(reflections_));
   clearOutsideReflection(reflections_, start);
-  if (reflections_ > 0) {
-    multiplyConsecutiveColumns(V_, reflections_ - 1, 1, padded_free_, &pair_dot_(reflections_ - 1));
-  }
   operations_.push_back({true, reflections_});
   ++reflections_;
   return beta;
@@ -279,44 +252,19 @@ bool RangeSpaceSolver::remove(int k) {
   return true;
 }
 
-void RangeSpaceSolver::applyOperations(double* v, Eigen::Index vectors, Eigen::Index stride,
-                                       std::size_t first, std::size_t last, bool transpose) const {
+void RangeSpaceSolver::applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
+                                       bool transpose) const {
   // Qᵀ = ⋯ O₂ᵀ O₁ᵀ applies O₁ first; Q applies the last first.
-  const auto isReflection = [&](std::size_t i) { return operations_[i].is_reflection; };
-  if (transpose) {
-    for (std::size_t begin = first; begin < last;) {
-      std::size_t end = begin + 1;
-      while (isReflection(begin) && end < last && isReflection(end)) {
-        ++end;
-      }
-      applyRun(v, vectors, stride, begin, end, transpose);
-      begin = end;
+  auto x = v.head(padded_free_);
+  for (std::size_t k = 0; k < last - first; ++k) {
+    const Operation& o = operations_[transpose ? first + k : last - 1 - k];
+    if (o.is_reflection) {
+      const auto m = V_.col(o.index).head(padded_free_);
+      x -= (tau_(o.index) * m.dot(x)) * m;
+    } else {
+      const Eigen::JacobiRotation<double> G(o.c, o.s);
+      x.applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
     }
-    return;
-  }
-  for (std::size_t end = last; end > first;) {
-    std::size_t begin = end - 1;
-    while (isReflection(end - 1) && begin > first && isReflection(begin - 1)) {
-      --begin;
-    }
-    applyRun(v, vectors, stride, begin, end, transpose);
-    end = begin;
-  }
-}
-
-void RangeSpaceSolver::applyRun(double* v, Eigen::Index vectors, Eigen::Index stride,
-                                std::size_t begin, std::size_t end, bool transpose) const {
-  const Operation& o = operations_[begin];
-  if (o.is_reflection) {
-    // Reflections made one after another have consecutive columns: one call for the run.
-    applyAlignedReflections(V_, o.index, static_cast<Eigen::Index>(end - begin), padded_free_,
-                            &tau_(o.index), !transpose, v, vectors, stride, &pair_dot_(o.index));
-    return;
-  }
-  const Eigen::JacobiRotation<double> G(o.c, o.s);
-  for (Eigen::Index i = 0; i < vectors; ++i) {
-    Eigen::Map<Eigen::VectorXd>(v + i * stride, padded_free_)
-        .applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
   }
 }
 

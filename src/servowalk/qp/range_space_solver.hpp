@@ -1,7 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <span>
 #include <vector>
 
 namespace servowalk::qp {
@@ -41,13 +40,8 @@ class RangeSpaceSolver {
   // fixed.
   bool factor(int q, double dependency_tolerance, const Eigen::MatrixXd* L_inverse_transpose);
   // Appends the normal set at activeCount(); false, and the set unchanged, if it is dependent
-  // on the others or |F| normals are in: appendAll() of one.
+  // on the others (as factor() judges it) or |F| normals are in.
   bool append(double dependency_tolerance);
-  // append() for the `count` normals set at activeCount() … activeCount() + count − 1, in this
-  // order, with the same result to rounding: accepted[i] says whether normal i entered (a
-  // dependent one, or one past |F| normals, is left out). Their passes through the Q of the
-  // normals before them are made together (aligned_products.hpp).
-  void appendAll(int count, double dependency_tolerance, std::span<char> accepted);
   // Removes the k-th normal (0-based, in order of entry); false, and the factors unusable,
   // once max_changes changes have been made since factor().
   bool remove(int k);
@@ -91,17 +85,9 @@ class RangeSpaceSolver {
   // Makes the reflection that zeroes v below entry start (v(start) becomes β) and records it.
   double reflectTail(Eigen::VectorXd& v, int start);
   // v ← O_first+1 ⋯ O_last v (or its transpose), on the first |F| entries of v (padded, zero
-  // past |F|), for the `vectors` vectors v + i·stride.
-  void applyOperations(double* v, Eigen::Index vectors, Eigen::Index stride, std::size_t first,
-                       std::size_t last, bool transpose) const;
+  // past |F|).
   void applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
-                       bool transpose) const {
-    applyOperations(v.data(), 1, 0, first, last, transpose);
-  }
-  // Operations begin…end−1 on the vectors: a run of reflections, or one rotation (end =
-  // begin + 1).
-  void applyRun(double* v, Eigen::Index vectors, Eigen::Index stride, std::size_t begin,
-                std::size_t end, bool transpose) const;
+                       bool transpose) const;
   void applyQ(Eigen::VectorXd& v) const;
   // qc_ ← Qᵀc: the operations made since it was last brought up to date applied to it.
   void updateQc();
@@ -137,18 +123,13 @@ class RangeSpaceSolver {
   Eigen::MatrixXd V_;
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   Eigen::VectorXd tau_;                // n, τ of the reflection in each column of V_
-  // n, pair_dot_(j) = V_(:, j)ᵀV_(:, j+1) for j + 1 < reflections_, so that one vector meets
-  // the reflections two at a time (applyAlignedReflections)
-  Eigen::VectorXd pair_dot_;
-  int reflections_ = 0;  // columns of V_ in use
-  Eigen::VectorXd c_;    // n, g_F + H_FB x̄_B (first nf_ entries)
-  Eigen::VectorXd qc_;   // p, Qᵀc for the first applied_ operations
+  int reflections_ = 0;                // columns of V_ in use
+  Eigen::VectorXd c_;                  // n, g_F + H_FB x̄_B (first nf_ entries)
+  Eigen::VectorXd qc_;                 // p, Qᵀc for the first applied_ operations
   std::size_t applied_ = 0;
-  Eigen::VectorXd w_;       // p, scratch
-  Eigen::MatrixXd W_;       // p×n, appendAll's normals: L⁻¹m, then Qᵀ L⁻¹m
-  Eigen::VectorXd W_norm_;  // n, appendAll's ‖L⁻¹m‖²
-  Eigen::VectorXd y_;       // p, scratch
-  Eigen::MatrixXd panel_;   // p×kPaddedRows, scratch for L⁻¹N (cholesky.hpp)
+  Eigen::VectorXd w_;      // p, scratch
+  Eigen::VectorXd y_;      // p, scratch
+  Eigen::MatrixXd panel_;  // p×kPaddedRows, scratch for L⁻¹N (cholesky.hpp)
   int max_operations_ = 0;
   int n_ = 0;
   int nf_ = 0;
