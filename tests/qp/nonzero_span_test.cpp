@@ -100,8 +100,8 @@ TEST(RowScanTest, FindsTheSpansAndTheSquaredNorms) {
   }
 }
 
-// Spans are kept while every row stays inside its own; one row outside makes every span be
-// found again.
+// Spans are kept while every row stays inside its own; a row outside its span has it found
+// again.
 TEST(RowScanTest, KeepsSpansThatStillHoldAndFindsTheOthersAgain) {
   std::mt19937 rng(5);
   for (int cols = 8; cols <= 152; cols += 8) {
@@ -124,7 +124,7 @@ TEST(RowScanTest, KeepsSpansThatStillHoldAndFindsTheOthersAgain) {
       EXPECT_TRUE(scanRows(M, nullptr, squared_norm, spans).spans_changed) << cols;
       EXPECT_EQ(spans[3].begin, alignedStart(cols - 1));
       EXPECT_EQ(spans[3].end, cols);
-      // The second pass, which finds every span again, sums every norm again.
+      // The norms are those of the rows as they are now.
       expectSquaredNorms(M, squared_norm, cols);
     }
   }
