@@ -1,6 +1,6 @@
 #include "servowalk/qp/problem.hpp"
 
-#include <array>
+#include <cmath>
 #include <limits>
 
 namespace servowalk::qp {
@@ -8,34 +8,11 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// 0·v is 0 for every finite v and NaN for ±∞ and NaN, so one vectorised sum finds any of
-// them (Eigen's allFinite() compares v − v with itself, several times slower). The sum runs in
-// kSums packets at once: one chain of additions would wait on each addition's latency.
+// 0·v is ±0 for every finite v and NaN for ±∞ and NaN: one vectorised sum finds any of them,
+// where Eigen's allFinite() tests entry by entry.
 template <typename Derived>
-bool isFinite(const Eigen::PlainObjectBase<Derived>& m) {
-  constexpr Eigen::Index kWidth = 8;
-  constexpr Eigen::Index kSums = 8;
-  using Packet = Eigen::Array<double, kWidth, 1>;
-  std::array<Packet, kSums> sums;
-  sums.fill(Packet::Zero());
-  const double* v = m.data();
-  const Eigen::Index size = m.size();
-  Eigen::Index i = 0;
-  for (; i + kWidth * kSums <= size; i += kWidth * kSums) {
-    for (Eigen::Index k = 0; k < kSums; ++k) {
-      sums[k] += Eigen::Map<const Packet>(v + i + k * kWidth) * 0.0;
-    }
-  }
-  for (Eigen::Index k = 1; k < kSums; ++k) {
-    sums[0] += sums[k];
-  }
-  // The lanes added one by one (Eigen's horizontal sum of a 512-bit packet trips GCC 12's
-  // uninitialised-value warning in its intrinsics).
-  double total = (Eigen::Map<const Eigen::ArrayXd>(v + i, size - i) * 0.0).sum();
-  for (Eigen::Index k = 0; k < kWidth; ++k) {
-    total += sums[0](k);
-  }
-  return total == 0.0;
+bool isFinite(const Eigen::DenseBase<Derived>& m) {
+  return !std::isnan((m.derived().array() * 0.0).sum());
 }
 
 // Interval bounds lower ≤ upper, none NaN (a comparison with NaN is false), and each side able
