@@ -13,7 +13,6 @@
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/row_blocks.hpp"
 #include "servowalk/qp/row_scan.hpp"
-#include "servowalk/qp/single_precision_rows.hpp"
 
 namespace servowalk::qp {
 namespace {

@@ -7,7 +7,6 @@ add_library(servowalk_qp
   nonzero_span.cpp
   row_blocks.cpp
   row_scan.cpp
-  single_precision_rows.cpp
   problem.cpp
   range_space_solver.cpp
   status.cpp

@@ -12,27 +12,35 @@ namespace {
 constexpr int kMaxPackets = 20;
 
 // A vector of P · kPaddedRows entries (P > 0), or of run-time length (P = 0).
-template <int P>
-using Packed =
-    std::conditional_t<P == 0, Eigen::VectorXd, Eigen::Matrix<double, kPaddedRows * P, 1>>;
+template <int P, typename Scalar = double>
+using Packed = std::conditional_t<P == 0, Eigen::Matrix<Scalar, Eigen::Dynamic, 1>,
+                                  Eigen::Matrix<Scalar, kPaddedRows * P, 1>>;
+
+// Double vectors start on a packet boundary; single ones (rows of half the bytes) may not.
+template <typename Scalar>
+constexpr int kAlignment = std::is_same_v<std::remove_const_t<Scalar>, double>
+                               ? static_cast<int>(Eigen::AlignedMax)
+                               : static_cast<int>(Eigen::Unaligned);
 
 template <int P, typename Scalar>
 auto view(Scalar* data, Eigen::Index h) {
-  using Vector = std::conditional_t<std::is_const_v<Scalar>, const Packed<P>, Packed<P>>;
+  using Plain = std::remove_const_t<Scalar>;
+  using Vector =
+      std::conditional_t<std::is_const_v<Scalar>, const Packed<P, Plain>, Packed<P, Plain>>;
   if constexpr (P == 0) {
-    return Eigen::Map<Vector, Eigen::AlignedMax>(data, h);
+    return Eigen::Map<Vector, kAlignment<Scalar>>(data, h);
   } else {
-    return Eigen::Map<Vector, Eigen::AlignedMax>(data);
+    return Eigen::Map<Vector, kAlignment<Scalar>>(data);
   }
 }
 
 // A vector read by every column: a copy held in registers when its length is fixed.
-template <int P>
-auto shared(const double* data, Eigen::Index h) {
+template <int P, typename Scalar>
+auto shared(const Scalar* data, Eigen::Index h) {
   if constexpr (P == 0) {
     return view<P>(data, h);
   } else {
-    return Packed<P>(view<P>(data, h));
+    return Packed<P, Scalar>(view<P>(data, h));
   }
 }
 
@@ -50,8 +58,9 @@ void withPackets(Eigen::Index h, Kernel&& kernel) {
 }
 
 // y[j] = s·a_jᵀx for the vectors a_j = A + j·stride, j < count.
-void dots(const double* A, Eigen::Index stride, Eigen::Index count, Eigen::Index h, const double* x,
-          double s, double* y) {
+template <typename Scalar>
+void dots(const Scalar* A, Eigen::Index stride, Eigen::Index count, Eigen::Index h, const Scalar* x,
+          Scalar s, Scalar* y) {
   withPackets(h, [&](auto packets) {
     constexpr int P = decltype(packets)::value;
     const auto x_shared = shared<P>(x, h);
@@ -120,6 +129,15 @@ void multiplyAlignedRows(const RowMajorMatrix& M, Eigen::Index first, Eigen::Ind
     return;
   }
   dots(&M(first, c), M.outerStride(), y.size(), h, x, 1.0, y.data());
+}
+
+void multiplyAlignedRows(const SingleRowMajorMatrix& F, Eigen::Index first, Eigen::Index c,
+                         Eigen::Index h, const float* x, Eigen::Ref<Eigen::VectorXf> y) {
+  if (h == 0 || y.size() == 0) {
+    y.setZero();
+    return;
+  }
+  dots(&F(first, c), F.outerStride(), y.size(), h, x, 1.0F, y.data());
 }
 
 }  // namespace servowalk::qp

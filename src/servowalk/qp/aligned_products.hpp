@@ -28,8 +28,17 @@ void multiplyAlignedTranspose(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::I
 void multiplyAligned(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c, Eigen::Index h,
                      const Eigen::Ref<const Eigen::VectorXd>& x, double* y);
 
+// Rows of a matrix in single precision, for products whose result only guides a choice (G&I's
+// pick of the constraint to add, which the solver then checks in double): a row takes half the
+// bytes, so that C and J together stay closer to the L1 data cache's size.
+using SingleRowMajorMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 // y(i) = M(first + i, c:c+h) x(0:h) for i < y.size(): rows of a row-major M.
 void multiplyAlignedRows(const RowMajorMatrix& M, Eigen::Index first, Eigen::Index c,
                          Eigen::Index h, const double* x, Eigen::Ref<Eigen::VectorXd> y);
+// The same in single precision, summed in single precision (F's rows and x need not start on a
+// packet boundary).
+void multiplyAlignedRows(const SingleRowMajorMatrix& F, Eigen::Index first, Eigen::Index c,
+                         Eigen::Index h, const float* x, Eigen::Ref<Eigen::VectorXf> y);
 
 }  // namespace servowalk::qp

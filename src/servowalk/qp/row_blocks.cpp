@@ -63,14 +63,17 @@ void RowBlocks::multiply(const RowMajorMatrix& M, const Eigen::VectorXd& x,
 
 void RowBlocks::round(const RowMajorMatrix& M, SingleRowMajorMatrix& F) const {
   for (const Block& b : blocks_) {
-    roundRows(M, b.first_row, b.rows, b.span, F);
+    const int width = b.span.end - b.span.begin;
+    F.block(b.first_row, b.span.begin, b.rows, width) =
+        M.block(b.first_row, b.span.begin, b.rows, width).cast<float>();
   }
 }
 
 void RowBlocks::multiply(const SingleRowMajorMatrix& F, const Eigen::VectorXf& x,
                          Eigen::VectorXf& y) const {
   for (const Block& b : blocks_) {
-    multiplySingleRows(F, b.first_row, b.rows, b.span, x.data(), &y(b.first_row));
+    multiplyAlignedRows(F, b.first_row, b.span.begin, b.span.end - b.span.begin, &x(b.span.begin),
+                        y.segment(b.first_row, b.rows));
   }
 }
 

@@ -3,9 +3,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/nonzero_span.hpp"
 #include "servowalk/qp/problem.hpp"
-#include "servowalk/qp/single_precision_rows.hpp"
 
 namespace servowalk::qp {
 
@@ -24,8 +24,8 @@ class RowBlocks {
   // past the last span's end (up to the padded size). M's column count is a multiple of
   // kPaddedRows, so that its rows start on packet boundaries (aligned_products.hpp).
   void multiply(const RowMajorMatrix& M, const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
-  // F = M rounded to single precision on every block's span (roundRows), for M as above and
-  // F of M's shape.
+  // F = M rounded to single precision on every block's span, for M as above and F of M's
+  // shape.
   void round(const RowMajorMatrix& M, SingleRowMajorMatrix& F) const;
   // y = F x summed in single precision, for F from round() and x of F's column count.
   void multiply(const SingleRowMajorMatrix& F, const Eigen::VectorXf& x, Eigen::VectorXf& y) const;
