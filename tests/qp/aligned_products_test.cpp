@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <string>
 
@@ -91,6 +92,31 @@ TEST(AlignedProductsTest, RowProductsMatchEigens) {
     const Eigen::VectorXd expected = M.block(b.c, b.r, b.k, b.h) * x.segment(b.r, b.h);
     EXPECT_LT((y - expected).lpNorm<Eigen::Infinity>(), 1e-14 * (1.0 + M.norm() * x.norm()))
         << where;
+  });
+}
+
+// Single precision: each entry of y is within the rounding error bound of an h-term dot
+// product whose terms are rounded too, γ_{h+2} Σ|f_j x_j| (Higham 2002, §3.1, with
+// γ_k = ku/(1 − ku), u = 2⁻²⁴), whatever the order of the sums, plus what underflow may add: at
+// most η = 2⁻¹⁵⁰ to each rounding of a product or sum (§2.1). F and x are exact here (the
+// rounding of C happens before), so that the bound is on the products and sums alone; a row
+// read at a wrong offset or a sum lost is off by O(‖f‖‖x‖).
+TEST(AlignedProductsTest, SingleRowProductsAreWithinTheRoundingBound) {
+  constexpr double kUnitRoundoff = 0x1p-24;
+  constexpr double kUnderflow = 0x1p-150;
+  forEachBlock(14, [&](std::mt19937& rng, int cols, int rows, Block b, const std::string& where) {
+    const SingleRowMajorMatrix F = testing::gaussian(rng, rows, cols).cast<float>();
+    const Eigen::VectorXf x = testing::gaussian(rng, cols, 1).cast<float>();
+    Eigen::VectorXf y = Eigen::VectorXf::Constant(b.k, 1e30F);
+    multiplyAlignedRows(F, b.c, b.r, b.h, &x(b.r), y);
+    const double h = b.h;
+    const double gamma = (h + 2.0) * kUnitRoundoff / (1.0 - (h + 2.0) * kUnitRoundoff);
+    for (int i = 0; i < b.k; ++i) {
+      const Eigen::VectorXd f = F.row(b.c + i).segment(b.r, b.h).cast<double>().transpose();
+      const Eigen::VectorXd xs = x.segment(b.r, b.h).cast<double>();
+      const double bound = gamma * f.cwiseAbs().dot(xs.cwiseAbs()) + kUnderflow * 2.0 * h;
+      EXPECT_LE(std::abs(static_cast<double>(y(i)) - f.dot(xs)), bound) << where << " " << i;
+    }
   });
 }
 

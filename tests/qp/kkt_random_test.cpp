@@ -70,7 +70,7 @@ TEST(DualActiveSetSolver, SatisfiesKktOnBoundsOnlyProblems) {
 }
 
 // The solver skips the zeros that sparse rows and a block-diagonal H leave in its factors
-// (active_set_factor.hpp, row_blocks.hpp): a zero assumed where there is none would show here.
+// (active_set_factor.hpp): a zero assumed where there is none would show here.
 TEST(DualActiveSetSolver, SatisfiesKktOnProblemsWithSparseRowsAndABlockDiagonalHessian) {
   expectKktOnRandomProblems(2000, [](std::mt19937& rng, int n) {
     testing::RandomProblemShape shape;

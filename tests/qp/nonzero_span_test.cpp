@@ -1,5 +1,4 @@
-// The spans of a row's nonzeros, the scan of C's rows and the row blocks built on the spans
-// (their products in double and in single precision), against brute force.
+// The spans of a row's nonzeros and the scan of C's rows, against brute force.
 #include "servowalk/qp/nonzero_span.hpp"
 
 #include <gtest/gtest.h>
@@ -11,7 +10,6 @@
 
 #include "random_problems.hpp"
 #include "servowalk/qp/padding.hpp"
-#include "servowalk/qp/row_blocks.hpp"
 #include "servowalk/qp/row_scan.hpp"
 
 namespace servowalk::qp {
@@ -170,70 +168,6 @@ TEST(RowScanTest, FindsANonFiniteEntryAnywhere) {
         N(i, j) = bad;
         EXPECT_FALSE(scanRows(N, &padded, squared_norm, spans).finite)
             << bad << " " << i << " " << j;
-      }
-    }
-  }
-}
-
-// M's rows in blocks by the spans that scanRows finds, left in `spans` (one per row).
-RowBlocks blocksOf(const RowMajorMatrix& M, std::vector<NonzeroSpan>& spans) {
-  Eigen::VectorXd squared_norm(M.rows());
-  scanRows(M, nullptr, squared_norm, spans);
-  RowBlocks blocks;
-  blocks.resize(static_cast<int>(M.rows()));
-  blocks.partition(spans);
-  return blocks;
-}
-
-// Each entry of y is one row's sum either way, in another order: a few eps of ‖row‖‖x‖.
-TEST(RowBlocksTest, ProductMatchesTheDenseProduct) {
-  std::mt19937 rng(7);
-  for (int cols = 8; cols <= 152; cols += 8) {
-    for (const int rows : {1, 7, 40, 150}) {
-      const RowMajorMatrix M = spannedRows(rng, rows, cols);
-      std::vector<NonzeroSpan> spans(rows);
-      const RowBlocks blocks = blocksOf(M, spans);
-      const Eigen::VectorXd x = testing::gaussian(rng, cols, 1);
-      Eigen::VectorXd y = Eigen::VectorXd::Constant(rows, 1e300);
-      blocks.multiply(M, x, y);
-      const Eigen::VectorXd expected = M * x;
-      const double scale = M.rowwise().norm().maxCoeff() * x.norm();
-      EXPECT_LE((y - expected).lpNorm<Eigen::Infinity>(), 1e-14 * scale) << cols << " " << rows;
-    }
-  }
-}
-
-// Single precision: F is M's rounding wherever it is read, and each entry of y is within the
-// rounding error bound of a k-term dot product whose terms are rounded too, γ_{k+2} Σ|c_j x_j|
-// (Higham 2002, §3.1, with γ_k = ku/(1 − ku), u = 2⁻²⁴), whatever the order of the sums, plus
-// what underflow may add: at most η = 2⁻¹⁵⁰ to each rounding of an entry of c or x and of a
-// product or sum (§2.1), each scaled by the factor it meets (M's tiny entry rounds to 0).
-TEST(RowBlocksTest, SingleProductIsWithinTheRoundingBoundOfTheDoubleOne) {
-  std::mt19937 rng(8);
-  constexpr double kUnitRoundoff = 0x1p-24;
-  constexpr double kUnderflow = 0x1p-150;
-  for (int cols = 8; cols <= 152; cols += 8) {
-    for (const int rows : {1, 7, 8, 9, 40, 150}) {
-      const RowMajorMatrix M = spannedRows(rng, rows, cols);
-      std::vector<NonzeroSpan> spans(rows);
-      const RowBlocks blocks = blocksOf(M, spans);
-      SingleRowMajorMatrix F = SingleRowMajorMatrix::Zero(rows, cols);
-      blocks.round(M, F);
-      const Eigen::VectorXd x_double = testing::gaussian(rng, cols, 1);
-      const Eigen::VectorXf x = x_double.cast<float>();
-      Eigen::VectorXf y = Eigen::VectorXf::Constant(rows, 1e30F);
-      blocks.multiply(F, x, y);
-      const double k = static_cast<double>(F.cols());
-      const double gamma = (k + 2.0) * kUnitRoundoff / (1.0 - (k + 2.0) * kUnitRoundoff);
-      for (int i = 0; i < rows; ++i) {
-        for (int j = spans[i].begin; j < spans[i].end; ++j) {
-          ASSERT_EQ(F(i, j), static_cast<float>(M(i, j))) << cols << " " << rows << " " << i;
-        }
-        const double underflow =
-            kUnderflow * (x_double.lpNorm<1>() + M.row(i).lpNorm<1>() + 2.0 * k);
-        const double bound = gamma * M.row(i).cwiseAbs().dot(x_double.cwiseAbs()) + underflow;
-        EXPECT_LE(std::abs(y(i) - M.row(i).dot(x_double)), bound)
-            << cols << " " << rows << " " << i;
       }
     }
   }

@@ -5,7 +5,6 @@ add_library(servowalk_qp
   dual_active_set_solver.cpp
   hessian_product.cpp
   nonzero_span.cpp
-  row_blocks.cpp
   row_scan.cpp
   problem.cpp
   range_space_solver.cpp

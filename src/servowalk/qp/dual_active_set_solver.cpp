@@ -146,8 +146,6 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   equality_order_.assign(dimensions.equalities, 0);
   equality_span_.assign(dimensions.equalities, {});
   row_span_.assign(m, {});
-  row_blocks_.resize(m);
-  row_blocks_.partition(row_span_);
   normal_order_.clear();
   normal_order_.reserve(n);
   row_norm_.setZero(m);
@@ -180,9 +178,6 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   // scanRows checks C's entries and leaves the squared norms, whose roots are taken together.
   const RowScan scan =
       scanRows(problem.C, has_padded_C_ ? &C_padded_ : nullptr, row_norm_, row_span_);
-  if (scan.spans_changed) {
-    row_blocks_.partition(row_span_);
-  }
   has_single_C_ = false;
   if (!scan.finite) {
     return finish(problem, Status::kInvalidInput);
@@ -777,12 +772,9 @@ Status DualActiveSetSolver::refine(const Problem& problem) {
 bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstraint& violated) {
   // Violations are measured as distances to the constraint's hyperplane, so that the
   // choice and the tolerance do not depend on how a row is scaled.
-  if (has_padded_C_) {
-    x_padded_.head(dimensions_.variables) = result_.x;
-    row_blocks_.multiply(C_padded_, x_padded_, Cx_);
-  } else {
-    row_blocks_.multiply(problem.C, result_.x, Cx_);
-  }
+  const RowMajorMatrix& C = has_padded_C_ ? C_padded_ : problem.C;
+  x_padded_.head(dimensions_.variables) = result_.x;
+  multiplyAlignedRows(C, 0, 0, C.cols(), x_padded_.data(), Cx_);
   return selectMostViolated(problem, violated);
 }
 
@@ -802,11 +794,11 @@ bool DualActiveSetSolver::findViolated(const Problem& problem, ActiveConstraint&
 
 void DualActiveSetSolver::multiplyInSingle(const Problem& problem) {
   if (!has_single_C_) {
-    row_blocks_.round(has_padded_C_ ? C_padded_ : problem.C, C_single_);
+    C_single_.leftCols(dimensions_.variables) = problem.C.cast<float>();
     has_single_C_ = true;
   }
   x_single_.head(dimensions_.variables) = result_.x.cast<float>();
-  row_blocks_.multiply(C_single_, x_single_, Cx_single_);
+  multiplyAlignedRows(C_single_, 0, 0, C_single_.cols(), x_single_.data(), Cx_single_);
   Cx_ = Cx_single_.cast<double>();
 }
 

@@ -7,12 +7,12 @@
 
 #include "servowalk/qp/active_constraint.hpp"
 #include "servowalk/qp/active_set_factor.hpp"
+#include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/nonzero_span.hpp"
 #include "servowalk/qp/options.hpp"
 #include "servowalk/qp/problem.hpp"
 #include "servowalk/qp/range_space_solver.hpp"
 #include "servowalk/qp/result.hpp"
-#include "servowalk/qp/row_blocks.hpp"
 #include "servowalk/qp/status.hpp"
 
 namespace servowalk::qp {
@@ -193,14 +193,13 @@ class DualActiveSetSolver {
   bool guess_violated_ = false;
   Eigen::VectorXd Cx_;  // n_ineq, C x at the current iterate
   // C with its rows padded by zeros (padding.hpp), and x likewise, so that the products C x
-  // (G&I's, and the warm fast path's, one per round) run on whole packets; copied in every
-  // solve when n is not a multiple of kPaddedRows.
+  // (G&I's, and the warm fast path's, one per round) run on whole packets
+  // (aligned_products.hpp); C is copied in every solve when n is not a multiple of
+  // kPaddedRows.
   RowMajorMatrix C_padded_;
   Eigen::VectorXd x_padded_;
   bool has_padded_C_ = false;
-  // C's rows in blocks by their spans, for the products C x.
-  RowBlocks row_blocks_;
-  // C (C_padded_ when it is used) and x rounded to single precision, and their product, for
+  // C and x rounded to single precision (their rows padded likewise), and their product, for
   // findViolated. C is rounded when a solve first needs it (has_single_C_).
   SingleRowMajorMatrix C_single_;
   Eigen::VectorXf x_single_;
