@@ -5,68 +5,40 @@
 #include <cmath>
 
 #include "servowalk/qp/padding.hpp"
-#include "servowalk/qp/simd_packet.hpp"
 #include "servowalk/qp/triangular_solve.hpp"
 
 namespace servowalk::qp {
 namespace {
 
-namespace internal = Eigen::internal;
-
-// The blocked factorisation's panels are kPaddedRows columns wide; its rows go by packets.
+// The blocked factorisation's panels are kPaddedRows columns wide, and its rows go by blocks of
+// kPaddedRows too (L's storage is padded, padding.hpp): fixed-size Eigen blocks, which stay in
+// registers.
 constexpr int kPanel = kPaddedRows;
-static_assert(kPanel % kPacketSize == 0, "a panel's diagonal block comes in whole packets");
-constexpr int kDiagonalPackets = kPanel / kPacketSize;
 
-// Packets x[i].packet[c] of rows r + i·kPacketSize of the panel's columns k + c, c < B.
-template <int R, int B>
-using PanelRows = std::array<Packets<B>, R>;
+// Rows r…r+Rows−1 of the panel's columns k…k+B−1.
+template <int Rows, int B>
+using PanelRows = Eigen::Matrix<double, Rows, B>;
+template <int Rows, int B>
+using PanelMap = Eigen::Map<PanelRows<Rows, B>, Eigen::AlignedMax, Eigen::OuterStride<>>;
+template <int Rows>
+using ConstColumnMap = Eigen::Map<const Eigen::Matrix<double, Rows, 1>, Eigen::AlignedMax>;
 
-template <int R, int B>
-PanelRows<R, B> loadPanelRows(const double* A, Eigen::Index stride, Eigen::Index k,
-                              Eigen::Index r) {
-  PanelRows<R, B> x;
-  for (int c = 0; c < B; ++c) {
-    for (Eigen::Index i = 0; i < R; ++i) {
-      x[i].packet[c] = internal::pload<Packet>(A + (k + c) * stride + r + i * kPacketSize);
-    }
-  }
-  return x;
-}
-
-// x ← x − L(r:, 0:k) L(k:k+B, 0:k)ᵀ on those rows: the panel's update by the columns left of
-// it, summed apart and subtracted once (each product a multiply-add with its factor broadcast
-// from memory).
-template <int R, int B>
-void subtractLeftColumns(const double* A, Eigen::Index stride, Eigen::Index k, Eigen::Index r,
-                         PanelRows<R, B>& x) {
+// The panel's rows r… less L(r:, 0:k) L(k:k+B, 0:k)ᵀ, their update by the columns left of
+// the panel, summed apart and subtracted once.
+template <int Rows, int B>
+PanelRows<Rows, B> updatedPanelRows(double* A, Eigen::Index stride, Eigen::Index k,
+                                    Eigen::Index r) {
+  PanelRows<Rows, B> x = PanelMap<Rows, B>(A + k * stride + r, Eigen::OuterStride<>(stride));
   if (k == 0) {
-    return;
+    return x;
   }
-  PanelRows<R, B> sum;
-  for (auto& row : sum) {
-    for (Packet& p : row.packet) {
-      p = internal::pset1<Packet>(0.0);
-    }
-  }
+  PanelRows<Rows, B> sum = PanelRows<Rows, B>::Zero();
   for (Eigen::Index m = 0; m < k; ++m) {
     const double* column = A + m * stride;
-    Packets<R> left;
-    for (Eigen::Index i = 0; i < R; ++i) {
-      left.packet[i] = internal::pload<Packet>(column + r + i * kPacketSize);
-    }
-    for (int c = 0; c < B; ++c) {
-      const Packet factor = internal::pset1<Packet>(column[k + c]);
-      for (Eigen::Index i = 0; i < R; ++i) {
-        sum[i].packet[c] = internal::pmadd(left.packet[i], factor, sum[i].packet[c]);
-      }
-    }
+    sum.noalias() += ConstColumnMap<Rows>(column + r) *
+                     Eigen::Map<const Eigen::Matrix<double, 1, B>>(column + k);
   }
-  for (int c = 0; c < B; ++c) {
-    for (Eigen::Index i = 0; i < R; ++i) {
-      x[i].packet[c] = internal::psub(x[i].packet[c], sum[i].packet[c]);
-    }
-  }
+  return x - sum;
 }
 
 // The factor L_D = L̃ S of a panel's diagonal block: L̃ D L̃ᵀ (Golub & Van Loan 2013, §4.1.2),
@@ -77,15 +49,15 @@ struct DiagonalFactor {
   std::array<double, kPanel> inverse_root;                    // S⁻¹
 };
 
-// The updated diagonal block (block[c][i] = A(k + i, k + c), read for i ≥ c) → its factor,
+// The updated diagonal block (block(i, c) = A(k + i, k + c), read for i ≥ c) → its factor,
 // written to A's lower triangle; false if a pivot is not positive (or NaN).
 template <int B>
-bool factorDiagonalBlock(std::array<std::array<double, kPanel>, B>& block, double* A,
-                         Eigen::Index stride, Eigen::Index k, DiagonalFactor& f) {
+bool factorDiagonalBlock(PanelRows<kPanel, B>& block, double* A, Eigen::Index stride,
+                         Eigen::Index k, DiagonalFactor& f) {
   // Unrolled whole, so that the block stays in registers.
 #pragma GCC unroll 8
   for (int c = 0; c < B; ++c) {
-    const double pivot = block[c][c];
+    const double pivot = block(c, c);
     if (!(pivot > 0.0)) {
       return false;
     }
@@ -93,14 +65,14 @@ bool factorDiagonalBlock(std::array<std::array<double, kPanel>, B>& block, doubl
     std::array<double, B> a{};
 #pragma GCC unroll 8
     for (int j = c + 1; j < B; ++j) {
-      a[j] = block[c][j];
-      block[c][j] = a[j] * inverse;
+      a[j] = block(j, c);
+      block(j, c) = a[j] * inverse;
     }
 #pragma GCC unroll 8
     for (int j = c + 1; j < B; ++j) {
 #pragma GCC unroll 8
       for (int i = j; i < B; ++i) {
-        block[j][i] -= block[c][i] * a[j];
+        block(i, j) -= block(i, c) * a[j];
       }
     }
     f.root[c] = std::sqrt(pivot);
@@ -110,36 +82,29 @@ bool factorDiagonalBlock(std::array<std::array<double, kPanel>, B>& block, doubl
     double* column = A + (k + c) * stride + k;
     column[c] = f.root[c];
     for (int i = c + 1; i < B; ++i) {
-      f.minus_unit[c][i] = -block[c][i];
-      column[i] = block[c][i] * f.root[c];
+      f.minus_unit[c][i] = -block(i, c);
+      column[i] = block(i, c) * f.root[c];
     }
   }
   return true;
 }
 
-// The panel's rows r… (R packets) below its diagonal block: updated, then X ← X L_D⁻ᵀ, i.e.
-// Y L̃ᵀ = X by columns and X = Y S⁻¹, in registers.
-template <int R, int B>
+// The panel's rows r… (Rows of them) below its diagonal block: updated, then X ← X L_D⁻ᵀ,
+// i.e. Y L̃ᵀ = X by columns and X = Y S⁻¹, in registers.
+template <int Rows, int B>
 void solvePanelRows(double* A, Eigen::Index stride, Eigen::Index k, Eigen::Index r,
                     const DiagonalFactor& f) {
-  PanelRows<R, B> x = loadPanelRows<R, B>(A, stride, k, r);
-  subtractLeftColumns<R, B>(A, stride, k, r, x);
+  PanelRows<Rows, B> x = updatedPanelRows<Rows, B>(A, stride, k, r);
 #pragma GCC unroll 8
   for (int c = 1; c < B; ++c) {
 #pragma GCC unroll 8
     for (int m = 0; m < c; ++m) {
-      const Packet factor = internal::pset1<Packet>(f.minus_unit[m][c]);
-      for (Eigen::Index i = 0; i < R; ++i) {
-        x[i].packet[c] = internal::pmadd(x[i].packet[m], factor, x[i].packet[c]);
-      }
+      x.col(c) += f.minus_unit[m][c] * x.col(m);
     }
   }
+  PanelMap<Rows, B> stored(A + k * stride + r, Eigen::OuterStride<>(stride));
   for (int c = 0; c < B; ++c) {
-    const Packet scale = internal::pset1<Packet>(f.inverse_root[c]);
-    for (Eigen::Index i = 0; i < R; ++i) {
-      internal::pstore(A + (k + c) * stride + r + i * kPacketSize,
-                       internal::pmul(x[i].packet[c], scale));
-    }
+    stored.col(c) = f.inverse_root[c] * x.col(c);
   }
 }
 
@@ -147,31 +112,17 @@ void solvePanelRows(double* A, Eigen::Index stride, Eigen::Index k, Eigen::Index
 // Golub & Van Loan 2013, §4.2.9), rows up to `end` (a multiple of kPaddedRows).
 template <int B>
 bool factorPanel(double* A, Eigen::Index stride, Eigen::Index k, Eigen::Index end) {
-  alignas(EIGEN_MAX_ALIGN_BYTES) std::array<std::array<double, kPanel>, B> block;
-  {
-    PanelRows<kDiagonalPackets, B> x = loadPanelRows<kDiagonalPackets, B>(A, stride, k, k);
-    subtractLeftColumns<kDiagonalPackets, B>(A, stride, k, k, x);
-    for (int c = 0; c < B; ++c) {
-      for (Eigen::Index i = 0; i < kDiagonalPackets; ++i) {
-        internal::pstore(&block[c][i * kPacketSize], x[i].packet[c]);
-      }
-    }
-  }
+  PanelRows<kPanel, B> block = updatedPanelRows<kPanel, B>(A, stride, k, k);
   DiagonalFactor f;
   if (!factorDiagonalBlock<B>(block, A, stride, k, f)) {
     return false;
   }
-  constexpr Eigen::Index kPacketRows = kPacketSize;
   Eigen::Index r = k + kPanel;
-  for (; r + 3 * kPacketRows <= end; r += 3 * kPacketRows) {  // three packets of rows at a time
-    solvePanelRows<3, B>(A, stride, k, r, f);
+  for (; r + 3 * kPanel <= end; r += 3 * kPanel) {  // three blocks of rows at a time
+    solvePanelRows<3 * kPanel, B>(A, stride, k, r, f);
   }
-  if (r + 2 * kPacketRows <= end) {
-    solvePanelRows<2, B>(A, stride, k, r, f);
-    r += 2 * kPacketRows;
-  }
-  for (; r < end; r += kPacketRows) {
-    solvePanelRows<1, B>(A, stride, k, r, f);
+  for (; r < end; r += kPanel) {
+    solvePanelRows<kPanel, B>(A, stride, k, r, f);
   }
   return true;
 }
