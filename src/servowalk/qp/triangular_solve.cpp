@@ -4,7 +4,6 @@
 #include <array>
 
 #include "servowalk/qp/padding.hpp"
-#include "servowalk/qp/simd_packet.hpp"
 
 namespace servowalk::qp {
 namespace {
@@ -72,58 +71,43 @@ void solveShortBlock(const double* T, Index stride, Index lo, Index size, const 
   }
 }
 
-// x(a:e) −= T(a:e, lo : lo+size) x(lo : lo+size), e − a a multiple of kPacketSize: two
-// chains of multiply-adds per packet.
+using Chunk = Eigen::Matrix<double, kPaddedRows, 1>;
+using ConstChunkMap = Eigen::Map<const Chunk>;
+
+// x(a:e) −= T(a:e, lo : lo+size) x(lo : lo+size), e − a a multiple of kPaddedRows: each
+// chunk of kPaddedRows rows summed in two chains of multiply-adds.
 void subtractColumns(const double* T, Index stride, Index a, Index e, Index lo, Index size,
                      double* x) {
-  namespace internal = Eigen::internal;
-  for (Index p = a; p < e; p += kPacketSize) {
-    Packet even = internal::ploadu<Packet>(x + p);
-    Packet odd = internal::pset1<Packet>(0.0);
+  for (Index p = a; p < e; p += kPaddedRows) {
+    Chunk even = ConstChunkMap(x + p);
+    Chunk odd = Chunk::Zero();
     Index i = lo;
     for (; i + 1 < lo + size; i += 2) {
-      even = internal::pmadd(internal::pset1<Packet>(-x[i]),
-                             internal::ploadu<Packet>(T + i * stride + p), even);
-      odd = internal::pmadd(internal::pset1<Packet>(-x[i + 1]),
-                            internal::ploadu<Packet>(T + (i + 1) * stride + p), odd);
+      even -= x[i] * ConstChunkMap(T + i * stride + p);
+      odd -= x[i + 1] * ConstChunkMap(T + (i + 1) * stride + p);
     }
     if (i < lo + size) {
-      even = internal::pmadd(internal::pset1<Packet>(-x[i]),
-                             internal::ploadu<Packet>(T + i * stride + p), even);
+      even -= x[i] * ConstChunkMap(T + i * stride + p);
     }
-    internal::pstoreu(x + p, internal::padd(even, odd));
+    Eigen::Map<Chunk>(x + p) = even + odd;
   }
 }
 
-// x(i) −= T(a:e, i)ᵀ x(a:e) for lo ≤ i < lo + size, e − a a multiple of kPacketSize.
+// x(i) −= T(a:e, i)ᵀ x(a:e) for lo ≤ i < lo + size.
 void subtractDots(const double* T, Index stride, Index a, Index e, Index lo, Index size,
                   double* x) {
-  namespace internal = Eigen::internal;
   if (a == e) {
     return;
   }
+  const Eigen::Map<const Eigen::VectorXd> solved(x + a, e - a);
   for (Index i = lo; i < lo + size; ++i) {
-    const double* column = T + i * stride;
-    Packet even = internal::pset1<Packet>(0.0);
-    Packet odd = internal::pset1<Packet>(0.0);
-    Index p = a;
-    for (; p + kPacketSize < e; p += Index{2} * kPacketSize) {
-      even = internal::pmadd(internal::ploadu<Packet>(column + p), internal::ploadu<Packet>(x + p),
-                             even);
-      odd = internal::pmadd(internal::ploadu<Packet>(column + p + kPacketSize),
-                            internal::ploadu<Packet>(x + p + kPacketSize), odd);
-    }
-    if (p < e) {
-      even = internal::pmadd(internal::ploadu<Packet>(column + p), internal::ploadu<Packet>(x + p),
-                             even);
-    }
-    x[i] -= internal::predux(internal::padd(even, odd));
+    x[i] -= Eigen::Map<const Eigen::VectorXd>(T + i * stride + a, e - a).dot(solved);
   }
 }
 
 // The blocks start at multiples of kPaddedRows from the side the rest of the triangle lies
 // on (the top rows for an upper T, the bottom ones for a lower T), so that the rows outside a
-// block that meet it are whole packets: the first block of a lower T is the short one.
+// block that meet it are whole chunks: the first block of a lower T is the short one.
 template <bool kLower, bool kTransposed>
 void substitute(const double* T, Index stride, Index q, const double* d, double* x) {
   constexpr bool kForward = kLower != kTransposed;

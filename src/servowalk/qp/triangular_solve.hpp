@@ -12,10 +12,9 @@ enum class Triangle { kLower, kUpper };
 // kPaddedRows entries (Golub & Van Loan 2013, §3.1): each diagonal block entry by entry, its
 // entries held in registers and multiplied by the reciprocals (a division's latency would
 // sit on the chain of dependent steps), and the rest of z updated with the block's columns,
-// or the block's dots with the entries already solved taken, on whole packets. About twice
-// as fast as Eigen's triangular solve at q = 44, which divides and calls a general
-// matrix-vector product per block (BM_TriangularSolveVector in bench/qp/kernel_bench.cpp).
-// Allocation-free.
+// or the block's dots with the entries already solved taken, in chunks of kPaddedRows. Eigen's
+// triangular solve, which divides and calls a general matrix-vector product per block, is
+// slower at the solver's sizes. Allocation-free.
 void solveTriangularVector(const Eigen::Ref<const Eigen::MatrixXd>& T, Triangle triangle,
                            bool transpose,
                            const Eigen::Ref<const Eigen::VectorXd>& inverse_diagonal,
