@@ -4,8 +4,7 @@ add_library(servowalk_qp
   cholesky.cpp
   dual_active_set_solver.cpp
   hessian_product.cpp
-  nonzero_span.cpp
-  row_scan.cpp
+  nonzero_end.cpp
   problem.cpp
   range_space_solver.cpp
   status.cpp

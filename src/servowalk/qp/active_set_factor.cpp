@@ -49,12 +49,8 @@ const Eigen::VectorXd& ActiveSetFactor::padded(const Eigen::Ref<const Eigen::Vec
   return padded_;
 }
 
-void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
-                                NonzeroSpan span) {
-  const int copied = std::min(span.end, n_) - span.begin;
-  padded_.segment(span.begin, copied) = row.segment(span.begin, copied);
-  multiplyAlignedTranspose(J_, span.begin, 0, span.end - span.begin, &padded_(span.begin), sign,
-                           d_);
+void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
+  multiplyAlignedTranspose(J_, 0, 0, J_.rows(), padded(row).data(), sign, d_);
   has_z_ = false;
   has_r_ = false;
 }

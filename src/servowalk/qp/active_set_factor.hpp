@@ -3,8 +3,6 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "servowalk/qp/nonzero_span.hpp"
-
 namespace servowalk::qp {
 
 // The factors that Goldfarb & Idnani (1983, §3) keep for the active set: with H = L Lᵀ and
@@ -28,9 +26,8 @@ class ActiveSetFactor {
   void reset(const Eigen::MatrixXd& L_inverse_transpose);
   [[nodiscard]] int activeCount() const { return q_; }
 
-  // Makes sign·row the candidate normal n, with d = Jᵀ n (G&I 1983, §4, step 2(a)), row
-  // being zero outside `span` (so that only those rows of J are read).
-  void setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign, NonzeroSpan span);
+  // Makes sign·row the candidate normal n, with d = Jᵀ n (G&I 1983, §4, step 2(a)).
+  void setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign);
   // Makes sign·e_i the candidate normal (a bound on x_i): d = sign·J.row(i)ᵀ in O(n).
   void setUnitNormal(int i, double sign);
   // ‖d₂‖² = nᵀ z, the curvature of the primal step; 0 when n depends on the active normals.

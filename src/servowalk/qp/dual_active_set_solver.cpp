@@ -10,8 +10,8 @@
 
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
+#include "servowalk/qp/nonzero_end.hpp"
 #include "servowalk/qp/padding.hpp"
-#include "servowalk/qp/row_scan.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
 namespace servowalk::qp {
@@ -143,9 +143,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   bound_closed_.setZero(n);
   bound_gap_.setZero(n);
   fixed_.assign(n, 0);
-  equality_order_.assign(dimensions.equalities, 0);
-  equality_span_.assign(dimensions.equalities, {});
-  row_span_.assign(m, {});
+  equality_end_.assign(dimensions.equalities, {});
   normal_order_.clear();
   normal_order_.reserve(n);
   row_norm_.setZero(m);
@@ -171,24 +169,21 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   result_.reused_factorization = false;
   result_.warm_start_verified = false;
   solved_on_active_set_at_ = -1;
-  if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ ||
-      !problem.isValidExceptC() || !std::isfinite(options_.regularisation)) {
+  if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
+      !std::isfinite(options_.regularisation)) {
     return finish(problem, Status::kInvalidInput);
   }
-  // scanRows checks C's entries and leaves the squared norms, whose roots are taken together.
-  const RowScan scan =
-      scanRows(problem.C, has_padded_C_ ? &C_padded_ : nullptr, row_norm_, row_span_);
+  if (has_padded_C_) {
+    C_padded_.leftCols(dimensions_.variables) = problem.C;
+  }
   has_single_C_ = false;
-  if (!scan.finite) {
-    return finish(problem, Status::kInvalidInput);
-  }
   if (!factorHessian(problem.H)) {
     return finish(problem, Status::kNotConvex);
   }
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
   has_finite_bound_ =
       (problem.x_lower.array() > -kInfinity).any() || (problem.x_upper.array() < kInfinity).any();
-  row_norm_ = row_norm_.cwiseSqrt();
+  row_norm_ = problem.C.rowwise().norm();
   row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
   equality_norm_ = problem.A.rowwise().norm();
   std::span<const ActiveConstraint> guess = warm_start;
@@ -336,8 +331,7 @@ void DualActiveSetSolver::orderNormalsByEnd(const Problem& problem) {
     const bool equality = c.kind == ConstraintKind::kEquality;
     const auto row = equality ? problem.A.row(c.index) : problem.C.row(c.index);
     const auto dense = static_cast<int>(dense_size_);
-    const int known_end = equality ? dimensions_.variables : std::max(rowEnd(c.index), dense);
-    const int end = nonzeroEnd(row.head(known_end).transpose(), dense);
+    const int end = nonzeroEnd(row.transpose(), dense);
     normal_order_.emplace_back(end, static_cast<int>(j));
   }
   if (std::is_sorted(normal_order_.begin(), normal_order_.end())) {
@@ -604,17 +598,13 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem, int& steps) {
   }
 }
 
-int DualActiveSetSolver::rowEnd(int i) const {
-  return std::min(row_span_[i].end, dimensions_.variables);
-}
-
 void DualActiveSetSolver::setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
       range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0, dimensions_.variables);
       return;
     case ConstraintKind::kInequality:
-      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c), rowEnd(c.index));
+      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c), dimensions_.variables);
       return;
     case ConstraintKind::kBound:
       range_.setUnitNormal(j, c.index, sign(c));
@@ -637,13 +627,10 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
   // those before it is redundant if it holds already and makes the problem infeasible if not.
   Eigen::VectorXd& x = result_.x;
   for (int i = 0; i < dimensions_.equalities; ++i) {
-    equality_span_[i] = alignedNonzeroSpan(problem.A.row(i));
-    equality_order_[i] = i;
+    equality_end_[i] = {nonzeroEnd(problem.A.row(i).transpose(), 0), i};
   }
-  std::sort(equality_order_.begin(), equality_order_.end(), [&](int a, int b) {
-    return std::pair(equality_span_[a].end, a) < std::pair(equality_span_[b].end, b);
-  });
-  for (const int i : equality_order_) {
+  std::sort(equality_end_.begin(), equality_end_.end());
+  for (const auto& [end, i] : equality_end_) {
     const ActiveConstraint c{ConstraintKind::kEquality, Side::kLower, i};
     setCandidate(problem, c);
     const double s = residual(problem, c, x);
@@ -894,10 +881,10 @@ DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& prob
 void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      factor_.setNormal(problem.A.row(c.index).transpose(), 1.0, equality_span_[c.index]);
+      factor_.setNormal(problem.A.row(c.index).transpose(), 1.0);
       return;
     case ConstraintKind::kInequality:
-      factor_.setNormal(problem.C.row(c.index).transpose(), sign(c), row_span_[c.index]);
+      factor_.setNormal(problem.C.row(c.index).transpose(), sign(c));
       return;
     case ConstraintKind::kBound:
       factor_.setUnitNormal(c.index, sign(c));

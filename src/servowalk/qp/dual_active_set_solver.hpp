@@ -8,7 +8,6 @@
 #include "servowalk/qp/active_constraint.hpp"
 #include "servowalk/qp/active_set_factor.hpp"
 #include "servowalk/qp/aligned_products.hpp"
-#include "servowalk/qp/nonzero_span.hpp"
 #include "servowalk/qp/options.hpp"
 #include "servowalk/qp/problem.hpp"
 #include "servowalk/qp/range_space_solver.hpp"
@@ -89,8 +88,6 @@ class DualActiveSetSolver {
   [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
   // steps: the corrections made (x is as solveGuess left it when 0).
   bool refineOnGuess(const Problem& problem, int& steps);
-  // The end of the span of C's row i, within the n variables: the row is zero from there on.
-  [[nodiscard]] int rowEnd(int i) const;
   void setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j);
   void startUnconstrained(const Problem& problem);
   Status addEqualities(const Problem& problem);
@@ -172,13 +169,10 @@ class DualActiveSetSolver {
   // distance outside its interval, so that the search for the most violated one skips it.
   Eigen::VectorXd row_closed_;
   Eigen::VectorXd bound_closed_;
-  // The equalities in the order G&I add them: by the end of their span, so that those on a
-  // leading block of the variables enter while J keeps its zeros (active_set_factor.hpp).
-  std::vector<int> equality_order_;
-  std::vector<NonzeroSpan> equality_span_;
-  // n_ineq, the spans of C's rows, checked in every solve and kept from solve to solve
-  // while they hold (row_scan.hpp).
-  std::vector<NonzeroSpan> row_span_;
+  // (last nonzero + 1, index) of each equality, sorted: the order G&I add them in, so that
+  // those on a leading block of the variables enter while J keeps its zeros
+  // (active_set_factor.hpp).
+  std::vector<std::pair<int, int>> equality_end_;
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;
 

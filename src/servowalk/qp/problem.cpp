@@ -52,15 +52,11 @@ Dimensions Problem::dimensions() const {
 }
 
 bool Problem::isValid() const {
-  return isValidExceptC() && isFinite(C);
-}
-
-bool Problem::isValidExceptC() const {
   const Eigen::Index n = g.size();
   const bool sizes_match = H.rows() == n && H.cols() == n && A.cols() == n &&
                            b.size() == A.rows() && C.cols() == n && l.size() == C.rows() &&
                            x_lower.size() == n;
-  return sizes_match && isFinite(H) && isFinite(g) && isFinite(A) && isFinite(b) &&
+  return sizes_match && isFinite(H) && isFinite(g) && isFinite(A) && isFinite(b) && isFinite(C) &&
          areValidBounds(l, u) && areValidBounds(x_lower, x_upper);
 }
 

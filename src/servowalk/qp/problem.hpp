@@ -33,9 +33,6 @@ struct Problem {
   // True when every member has the size implied by g, the data is finite (bounds may be
   // infinite but not NaN), l ≤ u, x_lower ≤ x_upper, and no lower bound is +∞ nor upper −∞.
   [[nodiscard]] bool isValid() const;
-  // isValid() but for C's entries being finite, which the solver checks as it copies and
-  // scans C's rows (row_scan.hpp).
-  [[nodiscard]] bool isValidExceptC() const;
 
   Eigen::MatrixXd H;        // n×n Hessian, symmetric positive definite
   Eigen::VectorXd g;        // n linear cost

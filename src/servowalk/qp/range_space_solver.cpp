@@ -8,7 +8,7 @@
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/householder.hpp"
-#include "servowalk/qp/nonzero_span.hpp"
+#include "servowalk/qp/nonzero_end.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_solve.hpp"
 
