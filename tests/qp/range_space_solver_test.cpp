@@ -108,7 +108,7 @@ class Factored {
       setNormal(qp, static_cast<int>(j));
     }
     solver_.setCost(H_full_, dense_, qp.g, qp.x_fixed);
-    EXPECT_TRUE(solver_.factor(static_cast<int>(qp.N.cols()), kTolerance, nullptr));
+    EXPECT_TRUE(solver_.factor(static_cast<int>(qp.N.cols()), kTolerance));
   }
 
   void setNormal(const EqualityQp& qp, int j) {

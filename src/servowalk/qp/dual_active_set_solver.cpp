@@ -380,8 +380,7 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
     }
   }
   range_.setCost(H_full_, dense_size_, problem.g, x_fixed_);
-  return range_.factor(columns, options_.dependency_tolerance,
-                       has_inverse_ ? &L_inverse_transpose_ : nullptr);
+  return range_.factor(columns, options_.dependency_tolerance);
 }
 
 void DualActiveSetSolver::setGuessRightHandSides(const Problem& problem) {

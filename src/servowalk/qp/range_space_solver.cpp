@@ -13,30 +13,6 @@
 #include "servowalk/qp/triangular_solve.hpp"
 
 namespace servowalk::qp {
-namespace {
-
-// X = Uᵀ B for an upper triangular U (strict lower triangle zero) that is diagonal from row
-// `dense` on (U = [A 0; 0 D], the L⁻ᵀ of a factor from choleskyInPlace), by 32 × 32 blocks of
-// X (so that Eigen's packing buffers stay on the stack; a product of 150 rows takes them from
-// the heap): each block of the leading rows is A(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain
-// matrix product; the tail's rows are scaled by D.
-void multiplyByUpperTranspose(const Eigen::MatrixXd& U, Eigen::Index dense,
-                              const Eigen::Ref<const Eigen::MatrixXd>& B,
-                              Eigen::Ref<Eigen::MatrixXd> X) {
-  constexpr Eigen::Index kBlock = 32;
-  const Eigen::Index tail = U.rows() - dense;
-  X.bottomRows(tail) = U.diagonal().tail(tail).asDiagonal() * B.bottomRows(tail);
-  for (Eigen::Index r = 0; r < dense; r += kBlock) {
-    const Eigen::Index b = std::min(kBlock, dense - r);
-    for (Eigen::Index c = 0; c < B.cols(); c += kBlock) {
-      const Eigen::Index w = std::min(kBlock, B.cols() - c);
-      X.block(r, c, b, w).noalias() = U.block(0, r, r + b, b).transpose() * B.block(0, c, r + b, w);
-    }
-  }
-}
-
-}  // namespace
-
 void RangeSpaceSolver::resize(int n, int max_changes) {
   n_ = n;
   nf_ = 0;
@@ -125,8 +101,7 @@ void RangeSpaceSolver::setUnitNormal(int j, int i, double sign) {
   normal_end_[j] = i + 1;
 }
 
-bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
-                              const Eigen::MatrixXd* L_inverse_transpose) {
+bool RangeSpaceSolver::factor(int q, double dependency_tolerance) {
   // Right-looking Householder QR of M in V_: w = τ Tᵀv, T ← T − v wᵀ on the trailing block.
   // c rides along as column q, so that Qᵀc comes out of the trailing updates (8 columns per
   // product) instead of a pass of Q on one vector. L⁻¹c itself is a substitution: through the
@@ -137,19 +112,11 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
   if (q > nf_) {
     return false;
   }
-  const bool by_inverse = L_inverse_transpose != nullptr && nf_ == n_;
-  if (!by_inverse) {
-    // The normals' storage becomes V_ (a swap of buffers, in place of a copy); M_ takes the
-    // old reflections' as scratch for the appends.
-    V_.swap(M_);
-  }
+  // The normals' storage becomes V_ (a swap of buffers, in place of a copy); M_ takes the old
+  // reflections' as scratch for the appends.
+  V_.swap(M_);
   V_.block(nf_, 0, padded_free_ - nf_, q + 1).setZero();
-  if (by_inverse) {
-    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.topLeftCorner(n_, q),
-                             V_.topLeftCorner(n_, q));
-  } else {
-    solveLowerInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), V_, q, panel_);
-  }
+  solveLowerInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), V_, q, panel_);
   auto c = V_.col(q).head(nf_);
   c = c_.head(nf_);
   solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, c);

@@ -35,10 +35,8 @@ class RangeSpaceSolver {
   // Writes sign·e_i as the j-th normal; only when no variable is fixed.
   void setUnitNormal(int j, int i, double sign);
   // Factors the q normals set; false if one of them has a part outside the span of those
-  // before it below `dependency_tolerance`·‖L⁻¹nⱼ‖ (as G&I judge it). L_inverse_transpose,
-  // when not null, is H's L⁻ᵀ (with a zero strict lower triangle), used if no variable is
-  // fixed.
-  bool factor(int q, double dependency_tolerance, const Eigen::MatrixXd* L_inverse_transpose);
+  // before it below `dependency_tolerance`·‖L⁻¹nⱼ‖ (as G&I judge it).
+  bool factor(int q, double dependency_tolerance);
   // Appends the normal set at activeCount(); false, and the set unchanged, if it is dependent
   // on the others (as factor() judges it) or |F| normals are in.
   bool append(double dependency_tolerance);
@@ -113,7 +111,7 @@ class RangeSpaceSolver {
   // L_, or the caller's L_H: set by every factorHessian(), before the factor is used.
   const Eigen::MatrixXd* factor_ = nullptr;
   // p×(n+1) storage, as V_'s, of the normals N_F set for factor() and append(); append() turns
-  // its column into L⁻¹n, and factor() swaps it with V_ unless it multiplies by L⁻ᵀ.
+  // its column into L⁻¹n, and factor() swaps it with V_.
   Eigen::MatrixXd M_;
   Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
   Eigen::VectorXd R_inverse_diagonal_;  // n, 1/R(j, j) for j < q
