@@ -18,10 +18,7 @@ void ActiveSetFactor::resize(int n) {
   J_.setZero(p, n);
   J_.topRows(n).setIdentity();
   R_.setZero(p, n);
-  R_inverse_.setZero(p, n);
   R_inverse_diagonal_.setZero(n);
-  r_.setZero(p);
-  has_r_ = false;
   d_.setZero(n);
   z_.setZero(p);
   w_.setZero(p);
@@ -41,7 +38,6 @@ void ActiveSetFactor::reset(const Eigen::MatrixXd& L_inverse_transpose) {
   }
   q_ = 0;
   has_z_ = false;
-  has_r_ = false;
 }
 
 const Eigen::VectorXd& ActiveSetFactor::padded(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -52,13 +48,11 @@ const Eigen::VectorXd& ActiveSetFactor::padded(const Eigen::Ref<const Eigen::Vec
 void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
   multiplyAlignedTranspose(J_, 0, 0, J_.rows(), padded(row).data(), sign, d_);
   has_z_ = false;
-  has_r_ = false;
 }
 
 void ActiveSetFactor::setUnitNormal(int i, double sign) {
   d_ = sign * J_.row(i).transpose();
   has_z_ = false;
-  has_r_ = false;
 }
 
 double ActiveSetFactor::nullSpaceSquaredNorm() const {
@@ -81,16 +75,10 @@ Eigen::VectorBlock<const Eigen::VectorXd> ActiveSetFactor::primalDirection() {
   return std::as_const(z_).head(n_);
 }
 
-void ActiveSetFactor::formDualDirection() {
-  if (!has_r_) {
-    multiplyAligned(R_inverse_, 0, 0, paddedSize(q_), d_.head(q_), r_.data());
-    has_r_ = true;
-  }
-}
-
-void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) {
-  formDualDirection();
-  r = r_.head(q_);
+void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) const {
+  r = d_.head(q_);
+  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, false,
+                        R_inverse_diagonal_.head(q_), r);
 }
 
 void ActiveSetFactor::append() {
@@ -120,14 +108,7 @@ void ActiveSetFactor::append() {
   R_.col(q_).head(q_) = d_.head(q_);
   R_(q_, q_) = beta;
   R_inverse_diagonal_(q_) = 1.0 / beta;
-  // [R d₁; 0 β]⁻¹ = [R⁻¹ −R⁻¹d₁/β; 0 1/β].
-  formDualDirection();
-  auto inverse_column = R_inverse_.col(q_);
-  inverse_column.head(q_) = (-1.0 / beta) * r_.head(q_);
-  inverse_column(q_) = 1.0 / beta;
-  inverse_column.tail(inverse_column.size() - q_ - 1).setZero();
   ++q_;
-  has_r_ = false;
   has_z_ = false;
 }
 
@@ -142,22 +123,13 @@ void ActiveSetFactor::remove(int k) {
     G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
     R_(j + 1, j) = 0.0;
     R_inverse_diagonal_(j) = 1.0 / R_(j, j);
-    R_inverse_.topLeftCorner(q_, q_).applyOnTheRight(j, j + 1, G);
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
     J_.applyOnTheRight(j, j + 1, G);
     d_.applyOnTheLeft(j, j + 1, G.adjoint());
     bottom_[j] = bottom_[j + 1];
   }
-  // With R' = R without column k, R' = G [R_new; 0] gives R_new⁻¹ = R⁻¹G without row k (and
-  // its last column): the rows below k move up by one, and below the diagonal is zero.
-  for (int c = k; c < q_ - 1; ++c) {
-    double* column = &R_inverse_(0, c);
-    std::copy(column + k + 1, column + c + 2, column + k);
-    std::fill(column + c + 1, column + q_, 0.0);
-  }
   --q_;
   has_z_ = false;
-  has_r_ = false;
 }
 
 void ActiveSetFactor::solveOnActiveSet(const Eigen::VectorXd& g,

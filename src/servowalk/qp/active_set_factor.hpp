@@ -36,9 +36,8 @@ class ActiveSetFactor {
   [[nodiscard]] double squaredNorm() const { return d_.squaredNorm(); }
   // z = J₂ d₂, the primal step direction (G&I 1983, §4, step 2(a)); kept for append().
   Eigen::VectorBlock<const Eigen::VectorXd> primalDirection();
-  // r = R⁻¹ d₁, minus the dual step direction of the active multipliers (same step); kept
-  // for append(), which needs it for R⁻¹'s new column.
-  void dualDirection(Eigen::Ref<Eigen::VectorXd> r);
+  // r = R⁻¹ d₁, minus the dual step direction of the active multipliers (same step).
+  void dualDirection(Eigen::Ref<Eigen::VectorXd> r) const;
   // Appends the candidate normal to the active set; requires nullSpaceSquaredNorm() > 0.
   void append();
   // Removes the k-th active constraint (0-based, in order of entry). The candidate stays:
@@ -54,19 +53,11 @@ class ActiveSetFactor {
   // rank-one and Givens updates.
   // Copies v into the head of padded_ (its tail stays zero) and returns all of it.
   const Eigen::VectorXd& padded(const Eigen::Ref<const Eigen::VectorXd>& v);
-  // r_ = R⁻¹d₁ of the candidate, unless it is formed already.
-  void formDualDirection();
 
   Eigen::MatrixXd J_;  // p×n (p = n padded), L⁻ᵀ Q in its top n rows
   Eigen::MatrixXd R_;  // p×n storage of R, its top-left q×q upper triangle in use
-  // p×n storage of R⁻¹, upper triangular with zeros below its diagonal in its first q
-  // columns: the dual direction is then one product (aligned_products.hpp) rather than a back
-  // substitution, whose chain of q dependent steps is slower at these sizes.
-  Eigen::MatrixXd R_inverse_;
   Eigen::VectorXd R_inverse_diagonal_;  // n, 1/R(j, j) for j < q, for the solves with R
-  Eigen::VectorXd r_;                   // p, R⁻¹d₁ of the candidate, valid when has_r_
-  bool has_r_ = false;
-  Eigen::VectorXd d_;       // n, Jᵀ n of the candidate normal n
+  Eigen::VectorXd d_;                   // n, Jᵀ n of the candidate normal n
   Eigen::VectorXd z_;       // p, J₂ d₂ of the candidate, valid when has_z_ (0 past n)
   Eigen::VectorXd w_;       // p, scratch: J₂ v in append(), Jᵀ g in solveOnActiveSet()
   Eigen::VectorXd x_;       // p, scratch: x in solveOnActiveSet()
