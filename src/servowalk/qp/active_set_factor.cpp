@@ -24,18 +24,11 @@ void ActiveSetFactor::resize(int n) {
   w_.setZero(p);
   x_.setZero(p);
   padded_.setZero(p);
-  bottom_.resize(n);
-  for (int j = 0; j < n; ++j) {
-    bottom_[j] = j + 1;
-  }
   has_z_ = false;
 }
 
 void ActiveSetFactor::reset(const Eigen::MatrixXd& L_inverse_transpose) {
   J_.topRows(n_) = L_inverse_transpose;
-  for (int j = 0; j < n_; ++j) {
-    bottom_[j] = j + 1;  // L⁻ᵀ is upper triangular
-  }
   q_ = 0;
   has_z_ = false;
 }
@@ -61,15 +54,7 @@ double ActiveSetFactor::nullSpaceSquaredNorm() const {
 
 Eigen::VectorBlock<const Eigen::VectorXd> ActiveSetFactor::primalDirection() {
   if (!has_z_) {
-    // The columns past d₂'s last nonzero take no part, and the others reach row z_bottom_.
-    z_columns_ = n_;
-    while (z_columns_ > q_ && d_(z_columns_ - 1) == 0.0) {
-      --z_columns_;
-    }
-    z_bottom_ = z_columns_ > q_ ? bottom_[z_columns_ - 1] : 0;
-    const int rows = paddedSize(z_bottom_);
-    multiplyAligned(J_, 0, q_, rows, d_.segment(q_, z_columns_ - q_), z_.data());
-    z_.tail(z_.size() - rows).setZero();
+    multiplyAligned(J_, 0, q_, J_.rows(), d_.tail(n_ - q_), z_.data());
     has_z_ = true;
   }
   return std::as_const(z_).head(n_);
@@ -91,19 +76,11 @@ void ActiveSetFactor::append() {
   auto d2 = d_.tail(m);
   auto J2 = J_.rightCols(m);
   const double d2_head = d2(0);
-  // d₂ is zero from column z_columns_ on, so is v.
-  const int nonzero = std::max(z_columns_ - q_, 1);
-  auto d2_nonzero = d2.head(nonzero);
   double tau = 0.0;
-  const double beta = makeReflection(d2_nonzero, tau);
+  const double beta = makeReflection(d2, tau);
   if (tau != 0.0) {
-    // v is zero from column z_columns_ on, and J₂v (so the update) from row z_bottom_ on.
-    const int rows = paddedSize(z_bottom_);
-    w_.head(rows) = (tau / (d2_head - beta)) * (z_.head(rows) - beta * J2.col(0).head(rows));
-    subtractAlignedOuterProduct(w_, d2.head(z_columns_ - q_), J_, 0, q_, rows);
-    if (bottom_[q_] != z_bottom_) {  // else all of them are z_bottom_ already
-      std::fill(bottom_.begin() + q_, bottom_.begin() + z_columns_, z_bottom_);
-    }
+    w_ = (tau / (d2_head - beta)) * (z_ - beta * J2.col(0));
+    subtractAlignedOuterProduct(w_, d2, J_, 0, q_, J_.rows());
   }
   R_.col(q_).head(q_) = d_.head(q_);
   R_(q_, q_) = beta;
@@ -126,7 +103,6 @@ void ActiveSetFactor::remove(int k) {
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
     J_.applyOnTheRight(j, j + 1, G);
     d_.applyOnTheLeft(j, j + 1, G.adjoint());
-    bottom_[j] = bottom_[j + 1];
   }
   --q_;
   has_z_ = false;

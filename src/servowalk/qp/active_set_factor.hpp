@@ -1,7 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <vector>
 
 namespace servowalk::qp {
 
@@ -10,12 +9,6 @@ namespace servowalk::qp {
 // triangular q×q) and J = L⁻ᵀ Q = [J₁ J₂] (J₁ n×q). Adding a constraint is one Householder
 // reflection of J₂ and dropping one is a sweep of Givens rotations, O(n²) each: the factors
 // are updated, never recomputed.
-//
-// J keeps the zeros it starts with where it can: L⁻ᵀ is upper triangular (and diagonal past
-// H's dense block), and a normal that is zero outside a leading block of the variables (a
-// constraint on the accelerations only, say) leaves the later columns of J₂ out of its
-// reflection. Each column's last possibly nonzero row is tracked, and the products and
-// updates read only the rows and columns that can be nonzero.
 class ActiveSetFactor {
  public:
   ActiveSetFactor() = default;
@@ -62,14 +55,6 @@ class ActiveSetFactor {
   Eigen::VectorXd w_;       // p, scratch: J₂ v in append(), Jᵀ g in solveOnActiveSet()
   Eigen::VectorXd x_;       // p, scratch: x in solveOnActiveSet()
   Eigen::VectorXd padded_;  // p, a vector of length n followed by zeros
-  // bottom_[j]: the rows of column j of J from bottom_[j] on are zero. Non-decreasing in j
-  // (as in L⁻ᵀ), which every update keeps: a reflection gives its columns the last one's
-  // bottom, a rotation gives both columns the second one's.
-  std::vector<int> bottom_;
-  // With has_z_: d₂ is zero from column z_columns_ on, and the columns of J₂ before it (so
-  // z too) are zero from row z_bottom_ on.
-  int z_columns_ = 0;
-  int z_bottom_ = 0;
   int n_ = 0;
   int q_ = 0;
   bool has_z_ = false;

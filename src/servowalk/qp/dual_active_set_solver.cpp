@@ -143,7 +143,6 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   bound_closed_.setZero(n);
   bound_gap_.setZero(n);
   fixed_.assign(n, 0);
-  equality_end_.assign(dimensions.equalities, {});
   normal_order_.clear();
   normal_order_.reserve(n);
   row_norm_.setZero(m);
@@ -626,10 +625,6 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
   // those before it is redundant if it holds already and makes the problem infeasible if not.
   Eigen::VectorXd& x = result_.x;
   for (int i = 0; i < dimensions_.equalities; ++i) {
-    equality_end_[i] = {nonzeroEnd(problem.A.row(i).transpose(), 0), i};
-  }
-  std::sort(equality_end_.begin(), equality_end_.end());
-  for (const auto& [end, i] : equality_end_) {
     const ActiveConstraint c{ConstraintKind::kEquality, Side::kLower, i};
     setCandidate(problem, c);
     const double s = residual(problem, c, x);

@@ -169,10 +169,6 @@ class DualActiveSetSolver {
   // distance outside its interval, so that the search for the most violated one skips it.
   Eigen::VectorXd row_closed_;
   Eigen::VectorXd bound_closed_;
-  // (last nonzero + 1, index) of each equality, sorted: the order G&I add them in, so that
-  // those on a leading block of the variables enter while J keeps its zeros
-  // (active_set_factor.hpp).
-  std::vector<std::pair<int, int>> equality_end_;
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;
 
