@@ -6,7 +6,6 @@ servowalk_add_test(servowalk_qp_tests
     structure_test.cpp
     cholesky_test.cpp
     aligned_products_test.cpp
-    nonzero_end_test.cpp
     hessian_product_test.cpp
     triangular_inverse_test.cpp
     triangular_solve_test.cpp

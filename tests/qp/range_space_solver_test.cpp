@@ -111,9 +111,7 @@ class Factored {
     EXPECT_TRUE(solver_.factor(static_cast<int>(qp.N.cols()), kTolerance));
   }
 
-  void setNormal(const EqualityQp& qp, int j) {
-    solver_.setNormal(j, qp.N.col(j), 1.0, static_cast<int>(qp.N.rows()));
-  }
+  void setNormal(const EqualityQp& qp, int j) { solver_.setNormal(j, qp.N.col(j), 1.0); }
 
   RangeSpaceSolver& solver() { return solver_; }
 

@@ -4,7 +4,6 @@ add_library(servowalk_qp
   cholesky.cpp
   dual_active_set_solver.cpp
   hessian_product.cpp
-  nonzero_end.cpp
   problem.cpp
   range_space_solver.cpp
   status.cpp

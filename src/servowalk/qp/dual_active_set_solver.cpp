@@ -10,7 +10,6 @@
 
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
-#include "servowalk/qp/nonzero_end.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
@@ -143,8 +142,6 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   bound_closed_.setZero(n);
   bound_gap_.setZero(n);
   fixed_.assign(n, 0);
-  normal_order_.clear();
-  normal_order_.reserve(n);
   row_norm_.setZero(m);
   row_inverse_norm_.setZero(m);
   equality_norm_.setZero(dimensions.equalities);
@@ -260,8 +257,8 @@ bool DualActiveSetSolver::isInRange(std::span<const ActiveConstraint> warm_start
 
 bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
                                        std::span<const ActiveConstraint> warm_start) {
-  // The equalities and the guessed rows (by the last nonzero of their rows), then the guessed
-  // bounds: active_ holds the range-space solver's normals first.
+  // The equalities and the guessed rows, then the guessed bounds: active_ holds the
+  // range-space solver's normals first.
   clearActiveSet();
   const auto n = static_cast<std::size_t>(dimensions_.variables);
   const auto take = [&](const ActiveConstraint& c) {
@@ -283,9 +280,6 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
     }
   }
   for (const bool bounds : {false, true}) {
-    if (bounds) {
-      orderNormalsByEnd(problem);
-    }
     for (const ActiveConstraint& c : warm_start) {
       if ((c.kind == ConstraintKind::kBound) == bounds && isUsable(problem, c) && !take(c)) {
         return fail();
@@ -318,29 +312,6 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
   }
   guess_.assign(active_.begin(), active_.end());
   return isVerifiedOptimal(problem);
-}
-
-void DualActiveSetSolver::orderNormalsByEnd(const Problem& problem) {
-  // So that the QR of L⁻¹N keeps the zeros below them (range_space_solver.hpp): L⁻¹ fills H's
-  // dense block, so a normal's end counts only past it. Normals with the same end keep their
-  // order.
-  normal_order_.clear();
-  for (std::size_t j = 0; j < active_.size(); ++j) {
-    const ActiveConstraint& c = active_[j];
-    const bool equality = c.kind == ConstraintKind::kEquality;
-    const auto row = equality ? problem.A.row(c.index) : problem.C.row(c.index);
-    const auto dense = static_cast<int>(dense_size_);
-    const int end = nonzeroEnd(row.transpose(), dense);
-    normal_order_.emplace_back(end, static_cast<int>(j));
-  }
-  if (std::is_sorted(normal_order_.begin(), normal_order_.end())) {
-    return;
-  }
-  std::sort(normal_order_.begin(), normal_order_.end());
-  guess_.assign(active_.begin(), active_.end());
-  for (std::size_t j = 0; j < active_.size(); ++j) {
-    active_[j] = guess_[normal_order_[j].second];
-  }
 }
 
 bool DualActiveSetSolver::factorGuess(const Problem& problem) {
@@ -599,10 +570,10 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem, int& steps) {
 void DualActiveSetSolver::setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0, dimensions_.variables);
+      range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0);
       return;
     case ConstraintKind::kInequality:
-      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c), dimensions_.variables);
+      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c));
       return;
     case ConstraintKind::kBound:
       range_.setUnitNormal(j, c.index, sign(c));

@@ -58,7 +58,6 @@ class DualActiveSetSolver {
   void clearActiveSet();
   [[nodiscard]] bool isInRange(std::span<const ActiveConstraint> warm_start) const;
   bool solveOnGuess(const Problem& problem, std::span<const ActiveConstraint> warm_start);
-  void orderNormalsByEnd(const Problem& problem);
   bool factorGuess(const Problem& problem);
   // b_active_ ← the right-hand sides b̂ of the guess's normals.
   void setGuessRightHandSides(const Problem& problem);
@@ -155,7 +154,6 @@ class DualActiveSetSolver {
   // as it was changed.
   RangeSpaceSolver range_;
   std::vector<ActiveConstraint> guess_;
-  std::vector<std::pair<int, int>> normal_order_;  // (last nonzero + 1, position) of a normal
   // Whether the guess's bounds are eliminated (fixed_[i] = 1 on them) or are normals.
   bool eliminating_bounds_ = false;
   std::vector<int> fixed_;

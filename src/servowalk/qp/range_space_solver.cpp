@@ -8,7 +8,6 @@
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/householder.hpp"
-#include "servowalk/qp/nonzero_end.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_solve.hpp"
 
@@ -19,7 +18,6 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   q_ = 0;
   free_.clear();
   free_.reserve(n);
-  normal_end_.assign(n, 0);
   const int p = paddedSize(n);
   L_.setZero(p, n);      // padded for choleskyInPlace
   M_.setZero(p, n + 1);  // as V_, whose storage it takes in factor()
@@ -81,24 +79,19 @@ Eigen::Block<const Eigen::MatrixXd> RangeSpaceSolver::choleskyFactor() const {
   return factor_->topLeftCorner(nf_, nf_);
 }
 
-void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
-                                 int end) {
+void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
   if (nf_ == n_) {
-    M_.col(j).head(end) = sign * row.head(end);
-    M_.col(j).segment(end, n_ - end).setZero();
-    normal_end_[j] = nonzeroEnd(M_.col(j).head(end), 0);
+    M_.col(j).head(n_) = sign * row;
     return;
   }
   for (int k = 0; k < nf_; ++k) {
     M_(k, j) = sign * row(free_[k]);
   }
-  normal_end_[j] = nonzeroEnd(M_.col(j).head(nf_), 0);
 }
 
 void RangeSpaceSolver::setUnitNormal(int j, int i, double sign) {
   M_.col(j).head(nf_).setZero();
   M_(i, j) = sign;
-  normal_end_[j] = i + 1;
 }
 
 bool RangeSpaceSolver::factor(int q, double dependency_tolerance) {
@@ -121,31 +114,20 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance) {
   c = c_.head(nf_);
   solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, c);
   const double tolerance = dependency_tolerance * dependency_tolerance;
-  // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
-  // `end` on: L⁻¹ keeps a normal's zeros past H's dense block, and may fill the block.
-  int end = 0;
   for (int j = 0; j < q; ++j) {
-    const int normal_end = normal_end_[j];
-    if (normal_end > 0) {
-      end = std::max({end, normal_end, static_cast<int>(dense_)});
-    }
-    if (end <= j) {
-      return false;  // no entry left to reflect: nⱼ is in the span of those before it
-    }
     auto column = V_.col(j);
-    const double below = column.segment(j + 1, end - j - 1).squaredNorm();
+    const double below = column.segment(j + 1, nf_ - j - 1).squaredNorm();
     const double along = column(j) * column(j) + below;
     // The reflections so far are orthogonal: column j keeps the norm of L⁻¹nⱼ.
     if (!(along > tolerance * (column.head(j).squaredNorm() + along))) {
       return false;
     }
     R_.col(j).head(j) = column.head(j);
-    setDiagonalOfR(j, makeReflection(column.segment(j, end - j), tau_(j)));
+    setDiagonalOfR(j, makeReflection(column.segment(j, nf_ - j), tau_(j)));
     clearOutsideReflection(j, j);
-    // From the aligned start on: v is zero above j, so R's rows there are left as they are;
-    // and zero from `end` on, where the trailing block is zero too.
+    // From the aligned start on: v is zero above j, so R's rows there are left as they are.
     const int a = alignedStart(j);
-    const int rows = paddedSize(end) - a;
+    const int rows = padded_free_ - a;
     auto w = w_.head(q - j);
     multiplyAlignedTranspose(V_, a, j + 1, rows, &V_(a, j), tau_(j), w);
     subtractAlignedOuterProduct(V_.col(j).segment(a, rows), w, V_, a, j + 1, rows);

@@ -29,9 +29,8 @@ class RangeSpaceSolver {
                      const Eigen::MatrixXd& L_H, Eigen::Index L_H_dense);
   [[nodiscard]] int freeCount() const { return nf_; }
   // Writes sign·row restricted to the free variables as the j-th normal, before factor()
-  // (j < q) or append() (j = activeCount()); row is zero from entry `end` on (its size if
-  // nothing is known).
-  void setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign, int end);
+  // (j < q) or append() (j = activeCount()).
+  void setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign);
   // Writes sign·e_i as the j-th normal; only when no variable is fixed.
   void setUnitNormal(int j, int i, double sign);
   // Factors the q normals set; false if one of them has a part outside the span of those
@@ -101,11 +100,6 @@ class RangeSpaceSolver {
   void setDiagonalOfR(int j, double value);
 
   std::vector<int> free_;  // the free variables F in increasing order, |F| = nf_ of them
-  // normal_end_[j]: normal j is zero from entry normal_end_[j] on (over F), so that the QR
-  // of M keeps the zeros below the normals: with the normals in increasing order of it (as
-  // the caller gives them), reflection j acts on entries j to the largest end of
-  // M's columns up to j only.
-  std::vector<int> normal_end_;
   // n×n storage, its columns padded, of the lower Cholesky factor of H_FF when F is not a prefix
   Eigen::MatrixXd L_;
   // L_, or the caller's L_H: set by every factorHessian(), before the factor is used.
