@@ -1,5 +1,5 @@
-// The product with H stored in full and a diagonal tail, against Eigen's product with the
-// selfadjoint view of H's lower triangle.
+// The product with H's dense block and diagonal tail, against Eigen's product with the
+// selfadjoint view of all of H's lower triangle.
 #include "servowalk/qp/hessian_product.hpp"
 
 #include <gtest/gtest.h>
@@ -25,11 +25,8 @@ TEST(HessianProductTest, MatchesTheSelfadjointProductOnEverySizeUpTo150) {
     // The strict upper triangle is never read.
     H.triangularView<Eigen::StrictlyUpper>().setConstant(std::nan(""));
     const Eigen::VectorXd x = testing::gaussian(rng, n, 1);
-    // Nor is what symmetrizeFromLower leaves of H_full.
-    Eigen::MatrixXd H_full = Eigen::MatrixXd::Constant(n, n, std::nan(""));
-    symmetrizeFromLower(H, dense, H_full);
     Eigen::VectorXd y(n);
-    multiplyHessian(H_full, dense, x, y);
+    multiplyHessian(H, dense, x, y);
     const Eigen::VectorXd expected = H.selfadjointView<Eigen::Lower>() * x;
     const Eigen::MatrixXd H_lower = H.triangularView<Eigen::Lower>();
     EXPECT_LT((y - expected).norm(), 1e-13 * H_lower.norm() * x.norm()) << n << " " << dense;

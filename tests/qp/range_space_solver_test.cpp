@@ -100,14 +100,12 @@ class Factored {
   explicit Factored(const EqualityQp& qp) : L_H_(testing::paddedCopy(qp.H)) {
     const auto n = static_cast<int>(qp.H.rows());
     dense_ = choleskyInPlace(L_H_, n);
-    H_full_.setZero(n, n);
-    symmetrizeFromLower(qp.H, dense_, H_full_);
     solver_.resize(n, n);
     EXPECT_TRUE(solver_.factorHessian(qp.H, 0.0, qp.fixed, L_H_, dense_));
     for (Eigen::Index j = 0; j < qp.N.cols(); ++j) {
       setNormal(qp, static_cast<int>(j));
     }
-    solver_.setCost(H_full_, dense_, qp.g, qp.x_fixed);
+    solver_.setCost(qp.H, dense_, qp.g, qp.x_fixed);
     EXPECT_TRUE(solver_.factor(static_cast<int>(qp.N.cols()), kTolerance));
   }
 
@@ -118,7 +116,6 @@ class Factored {
  private:
   Eigen::MatrixXd L_H_;
   Eigen::Index dense_ = 0;
-  Eigen::MatrixXd H_full_;
   RangeSpaceSolver solver_;
 };
 

@@ -3,7 +3,6 @@ add_library(servowalk_qp
   aligned_products.cpp
   cholesky.cpp
   dual_active_set_solver.cpp
-  hessian_product.cpp
   problem.cpp
   range_space_solver.cpp
   status.cpp

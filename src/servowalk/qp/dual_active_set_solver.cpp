@@ -29,15 +29,15 @@ bool isEliminationCheaper(double n, double bounds, double rows) {
 }
 // Whether the lower triangle of H is bitwise that of the H whose factor is kept, of leading
 // dense size `dense` (cholesky.hpp): its dense block's lower triangle and the diagonal after
-// it as H_full holds them (hessian_product.hpp), and no entry left of the diagonal past the
+// it as H_factored holds them, and no entry left of the diagonal past the
 // block. One memcmp per column (Eigen's == would compare entry by entry and take −0 for +0);
 // a column's first difference ends the comparison.
-bool isFactoredHessian(const Eigen::MatrixXd& H, const Eigen::MatrixXd& H_full,
+bool isFactoredHessian(const Eigen::MatrixXd& H, const Eigen::MatrixXd& H_factored,
                        Eigen::Index dense) {
   const Eigen::Index n = H.rows();
   const auto equal = [&](Eigen::Index i, Eigen::Index j, Eigen::Index count) {
-    return std::memcmp(&H(i, j), &H_full(i, j), static_cast<std::size_t>(count) * sizeof(double)) ==
-           0;
+    return std::memcmp(&H(i, j), &H_factored(i, j),
+                       static_cast<std::size_t>(count) * sizeof(double)) == 0;
   };
   for (Eigen::Index j = 0; j < dense; ++j) {
     if (!equal(j, j, dense - j)) {
@@ -130,7 +130,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   range_.resize(n, n);  // at most n changes of a guess
   guess_.clear();
   guess_.reserve(n);
-  H_full_.setZero(n, n);
+  H_factored_.setZero(n, n);
   L_.setZero(paddedSize(n), n);  // padded for choleskyInPlace
   L_inverse_transpose_.setZero(n, n);
   has_factor_ = false;
@@ -206,7 +206,7 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
 
 bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   if (has_factor_ && regularisation_factored_ == options_.regularisation &&
-      isFactoredHessian(H, H_full_, dense_size_)) {
+      isFactoredHessian(H, H_factored_, dense_size_)) {
     result_.reused_factorization = true;
     return true;
   }
@@ -216,17 +216,20 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   // Only what the factor reads: the dense block's lower triangle and the diagonal after it.
   dense_size_ = denseLeadingSize(H);
   const Eigen::Index n = H.rows();
-  for (Eigen::Index j = 0; j < dense_size_; ++j) {
-    L_.col(j).segment(j, dense_size_ - j) = H.col(j).segment(j, dense_size_ - j);
-  }
-  L_.diagonal().tail(n - dense_size_) = H.diagonal().tail(n - dense_size_);
+  const auto copyReadPart = [&](Eigen::MatrixXd& to) {
+    for (Eigen::Index j = 0; j < dense_size_; ++j) {
+      to.col(j).segment(j, dense_size_ - j) = H.col(j).segment(j, dense_size_ - j);
+    }
+    to.diagonal().tail(n - dense_size_) = H.diagonal().tail(n - dense_size_);
+  };
+  copyReadPart(L_);
   L_.diagonal().array() += options_.regularisation;
   const double max_diagonal = L_.diagonal().cwiseAbs().maxCoeff();
   if (!choleskyInPlace(L_, n, dense_size_) ||
       L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
     return false;
   }
-  symmetrizeFromLower(H, dense_size_, H_full_);
+  copyReadPart(H_factored_);
   has_factor_ = true;
   return true;
 }
@@ -349,7 +352,7 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
       setGuessNormal(problem, c, columns++);
     }
   }
-  range_.setCost(H_full_, dense_size_, problem.g, x_fixed_);
+  range_.setCost(problem.H, dense_size_, problem.g, x_fixed_);
   return range_.factor(columns, options_.dependency_tolerance);
 }
 
@@ -407,7 +410,7 @@ void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {
   if (static_cast<std::size_t>(rows) == active_.size()) {
     return;
   }
-  multiplyHessian(H_full_, dense_size_, result_.x, r_);
+  multiplyHessian(problem.H, dense_size_, result_.x, r_);
   r_ += problem.g + options_.regularisation * result_.x;
   for (int j = 0; j < rows; ++j) {
     const ActiveConstraint& c = active_[j];
@@ -964,7 +967,7 @@ const Result& DualActiveSetSolver::finish(const Problem& problem, Status status)
       result.active_set.push_back(c);
     }
     const Eigen::VectorXd& x = result.x;
-    multiplyHessian(H_full_, dense_size_, x, z_);
+    multiplyHessian(problem.H, dense_size_, x, z_);
     result.objective = 0.5 * x.dot(z_) + problem.g.dot(x);
   } else {
     result.x.setZero();

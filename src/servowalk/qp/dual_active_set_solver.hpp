@@ -135,10 +135,10 @@ class DualActiveSetSolver {
   Options options_;
   Result result_;
 
-  // Factorisation of H (+ regularisation·I), and the H it was computed from: its lower
-  // triangle mirrored where multiplyHessian reads it (hessian_product.hpp), the dense block
-  // and the diagonal after it (that H being zero left of the diagonal past the block).
-  Eigen::MatrixXd H_full_;
+  // Factorisation of H (+ regularisation·I), and what it read of that H, for the reuse test:
+  // the dense block's lower triangle and the diagonal after it (that H being zero left of the
+  // diagonal past the block).
+  Eigen::MatrixXd H_factored_;
   // n×n lower Cholesky factor, H = L Lᵀ, its columns padded (paddedSize(n)×n storage,
   // cholesky.hpp): only the leading dense_size_ block's lower triangle and the diagonal after it
   // are written and read.

@@ -221,12 +221,12 @@ void RangeSpaceSolver::applyQ(Eigen::VectorXd& v) const {
   applyOperations(v, 0, operations_.size(), false);
 }
 
-void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_dense,
+void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H, Eigen::Index H_dense,
                                const Eigen::VectorXd& g, const Eigen::VectorXd& x_fixed) {
   if (nf_ == n_) {
     c_ = g;
   } else {
-    multiplyHessian(H_full, H_dense, x_fixed, y_.head(n_));
+    multiplyHessian(H, H_dense, x_fixed, y_.head(n_));
     for (int k = 0; k < nf_; ++k) {
       c_(k) = g(free_[k]) + y_(free_[k]);
     }

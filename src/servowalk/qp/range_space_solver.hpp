@@ -43,9 +43,9 @@ class RangeSpaceSolver {
   // once max_changes changes have been made since factor().
   bool remove(int k);
   // Stores g_F + H_FB x̄_B for solve(), from x_fixed: x̄_B on B and 0 on F; before every
-  // factor(), which takes it to c. H_full is H in full storage, diagonal from row H_dense on
-  // (hessian_product.hpp).
-  void setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_dense, const Eigen::VectorXd& g,
+  // factor(), which takes it to c. H's lower triangle is read; it is diagonal from row H_dense
+  // on (hessian_product.hpp).
+  void setCost(const Eigen::MatrixXd& H, Eigen::Index H_dense, const Eigen::VectorXd& g,
                const Eigen::VectorXd& x_fixed);
   // Writes x_F into x (x_B untouched) and u for the right-hand sides b̂ of the normals.
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
