@@ -10,7 +10,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(SERVOWALK_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+option(SERVOWALK_NATIVE "Compile for this machine's CPU (-march=native) instead of the compiler's default target" OFF)
 option(SERVOWALK_BUILD_TESTS "Build the tests" ON)
 option(SERVOWALK_BUILD_BENCH "Build the benchmarks" ON)
 
