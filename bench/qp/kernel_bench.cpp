@@ -1,10 +1,9 @@
-// The qp layer's dense kernels against the Eigen routines they replace, at the sizes of the
-// benchmarks' QPs (38: the controller's accelerations, 45: the real controller's free
+// The qp layer's hand-written kernels against the Eigen routines they replace, at the sizes of
+// the benchmarks' QPs (38: the controller's accelerations, 45: the real controller's free
 // variables, 70: a dense controller-sized H; 44 and 40: the normals of their warm starts).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
-#include <algorithm>
 #include <random>
 
 #include "random_problems.hpp"
@@ -46,46 +45,21 @@ void BM_CholeskyInPlace(benchmark::State& state) {
   }
 }
 
-// L⁻ᵀ as the solver formed it before: recursive on 2×2 blocks, [A 0; B C]⁻ᵀ =
-// [A⁻ᵀ −A⁻ᵀBᵀC⁻ᵀ; 0 C⁻ᵀ], through Eigen's triangular products, columns solved below 16.
-void invertRecursively(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Ref<Eigen::MatrixXd> U,
-                       Eigen::Ref<Eigen::MatrixXd> workspace) {
-  const Eigen::Index n = L.rows();
-  if (n <= 16) {
-    U.setZero();
-    for (Eigen::Index j = 0; j < n; ++j) {
-      auto column = U.col(j).head(j + 1);
-      column(j) = 1.0;
-      L.topLeftCorner(j + 1, j + 1).triangularView<Eigen::Lower>().transpose().solveInPlace(column);
-    }
-    return;
-  }
-  const Eigen::Index h = n / 2;
-  const Eigen::Index k = n - h;
-  invertRecursively(L.topLeftCorner(h, h), U.topLeftCorner(h, h), workspace);
-  invertRecursively(L.bottomRightCorner(k, k), U.bottomRightCorner(k, k), workspace);
-  U.bottomLeftCorner(k, h).setZero();
-  auto product = workspace.topLeftCorner(h, k);
-  product.noalias() = L.bottomLeftCorner(k, h).transpose() *
-                      U.bottomRightCorner(k, k).triangularView<Eigen::Upper>();
-  auto corner = U.topRightCorner(h, k);
-  corner.noalias() = U.topLeftCorner(h, h).triangularView<Eigen::Upper>() * product;
-  corner = -corner;
-}
-
 Eigen::MatrixXd factorOf(int n) {
   Eigen::MatrixXd L = testing::paddedCopy(randomPositiveDefinite(n));
   benchmark::DoNotOptimize(choleskyInPlace(L, n));
   return L.topRows(n);
 }
 
-void BM_InverseRecursive(benchmark::State& state) {
+// L⁻ᵀ: Eigen's triangular solve of Lᵀ U = I against the product by columns
+// (triangular_inverse.hpp).
+void BM_InverseEigen(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Eigen::MatrixXd L = factorOf(n);
   Eigen::MatrixXd U(n, n);
-  Eigen::MatrixXd workspace((n + 1) / 2, (n + 1) / 2);
   for (auto _ : state) {
-    invertRecursively(L, U, workspace);
+    U.setIdentity();
+    L.triangularView<Eigen::Lower>().transpose().solveInPlace(U);
     benchmark::DoNotOptimize(U.data());
   }
 }
@@ -101,8 +75,8 @@ void BM_InverseByColumns(benchmark::State& state) {
 }
 
 // L⁻¹N for q normals over n = 70 variables with H dense on its first `dense` (the range-space
-// factor of a warm start, range_space_solver.hpp): Eigen's triangular solve, by blocks of 32
-// rows as the solver called it before, against the blocked solve on padded columns.
+// factor of a warm start, range_space_solver.hpp): Eigen's triangular solve on the dense block
+// against the blocked solve on padded columns.
 struct TriangularSolveCase {
   Eigen::MatrixXd L;
   Eigen::Index dense;
@@ -120,16 +94,12 @@ TriangularSolveCase triangularSolveCase(const benchmark::State& state) {
 
 void BM_TriangularSolveEigen(benchmark::State& state) {
   const TriangularSolveCase c = triangularSolveCase(state);
-  constexpr Eigen::Index kBlock = 32;
   Eigen::MatrixXd X = c.N;
   for (auto _ : state) {
     X = c.N;
-    for (Eigen::Index k = 0; k < c.dense; k += kBlock) {
-      const Eigen::Index b = std::min(kBlock, c.dense - k);
-      c.L.block(k, k, b, b).triangularView<Eigen::Lower>().solveInPlace(X.middleRows(k, b));
-      const Eigen::Index rest = c.dense - k - b;
-      X.middleRows(k + b, rest).noalias() -= c.L.block(k + b, k, rest, b) * X.middleRows(k, b);
-    }
+    c.L.topLeftCorner(c.dense, c.dense)
+        .triangularView<Eigen::Lower>()
+        .solveInPlace(X.topRows(c.dense));
     const Eigen::Index tail = c.L.rows() - c.dense;
     X.bottomRows(tail).array().colwise() /= c.L.diagonal().tail(tail).array();
     benchmark::DoNotOptimize(X.data());
@@ -193,18 +163,18 @@ void BM_TriangularSolveVector(benchmark::State& state) {
   }
 }
 
-// A G&I step's products stream J (72 × 70 doubles, 40 KB) and C's rows: bytes read per second
-// beside a plain sum's. They read about as fast as the sum, yet reading J₂ once less per step
-// did not make a step faster (docs/qp.md, sessions 10 and 11).
-void BM_ReadBandwidth(benchmark::State& state) {
-  const Eigen::VectorXd v = Eigen::VectorXd::Random(state.range(0));
+// d = Jᵀn over all of J (70 columns of 72 padded rows): Eigen's product against the
+// fixed-length dots (aligned_products.hpp).
+void BM_ColumnDotsEigen(benchmark::State& state) {
+  const Eigen::MatrixXd J = Eigen::MatrixXd::Random(72, 70);
+  const Eigen::VectorXd n = Eigen::VectorXd::Random(72);
+  Eigen::VectorXd d(70);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(v.sum());
+    d.noalias() = J.transpose() * n;
+    benchmark::DoNotOptimize(d.data());
   }
-  state.SetBytesProcessed(state.iterations() * state.range(0) * 8);
 }
 
-// d = Jᵀn over all of J: 70 columns of 72 rows.
 void BM_ColumnDots(benchmark::State& state) {
   const Eigen::MatrixXd J = Eigen::MatrixXd::Random(72, 70);
   const Eigen::VectorXd n = Eigen::VectorXd::Random(72);
@@ -213,34 +183,41 @@ void BM_ColumnDots(benchmark::State& state) {
     multiplyAlignedTranspose(J, 0, 0, 72, n.data(), 1.0, d);
     benchmark::DoNotOptimize(d.data());
   }
-  state.SetBytesProcessed(state.iterations() * J.size() * 8);
 }
 
-// C x for `rows` padded rows of `h` entries (the controller-shaped C: 32 rows over all 72
-// variables, 118 over the first 40; 150 × 72 does not fit the L1 cache).
-void BM_RowDots(benchmark::State& state) {
-  const auto rows = state.range(0);
-  const auto h = state.range(1);
-  const RowMajorMatrix C = RowMajorMatrix::Random(rows, 72);
+// C x for `rows` padded rows of 72 entries (the real controller's 48 rows; the controller-shaped
+// C's 150, which do not fit the L1 cache): Eigen's product against the fixed-length dots.
+void BM_RowDotsEigen(benchmark::State& state) {
+  const RowMajorMatrix C = RowMajorMatrix::Random(state.range(0), 72);
   const Eigen::VectorXd x = Eigen::VectorXd::Random(72);
-  Eigen::VectorXd y(rows);
+  Eigen::VectorXd y(C.rows());
   for (auto _ : state) {
-    multiplyAlignedRows(C, 0, 0, h, x.data(), y);
+    y.noalias() = C * x;
     benchmark::DoNotOptimize(y.data());
   }
-  state.SetBytesProcessed(state.iterations() * rows * h * 8);
 }
 
-BENCHMARK(BM_ReadBandwidth)->Arg(5040)->Arg(10800)->Arg(1048576);  // J, C, 8 MB
+void BM_RowDots(benchmark::State& state) {
+  const RowMajorMatrix C = RowMajorMatrix::Random(state.range(0), 72);
+  const Eigen::VectorXd x = Eigen::VectorXd::Random(72);
+  Eigen::VectorXd y(C.rows());
+  for (auto _ : state) {
+    multiplyAlignedRows(C, 0, 0, 72, x.data(), y);
+    benchmark::DoNotOptimize(y.data());
+  }
+}
+
+BENCHMARK(BM_ColumnDotsEigen);
 BENCHMARK(BM_ColumnDots);
-BENCHMARK(BM_RowDots)->Args({32, 72})->Args({118, 40})->Args({150, 72});
+BENCHMARK(BM_RowDotsEigen)->Arg(48)->Arg(150);
+BENCHMARK(BM_RowDots)->Arg(48)->Arg(150);
 BENCHMARK(BM_TriangularSolveEigen)->Args({38, 44})->Args({45, 40})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TriangularSolvePadded)->Args({38, 44})->Args({45, 40})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_TriangularSolveVectorEigen)->ArgsProduct({{38, 44}, {0, 1}});
 BENCHMARK(BM_TriangularSolveVector)->ArgsProduct({{38, 44}, {0, 1}});
 BENCHMARK(BM_CholeskyEigenLlt)->Arg(38)->Arg(45)->Arg(70)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CholeskyInPlace)->Arg(38)->Arg(45)->Arg(70)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_InverseRecursive)->Arg(36)->Arg(40)->Arg(70)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_InverseEigen)->Arg(36)->Arg(40)->Arg(70)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_InverseByColumns)->Arg(36)->Arg(40)->Arg(70)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
