@@ -69,8 +69,8 @@ TEST(DualActiveSetSolver, SatisfiesKktOnBoundsOnlyProblems) {
   });
 }
 
-// The solver skips the zeros that sparse rows and a block-diagonal H leave in its factors
-// (active_set_factor.hpp): a zero assumed where there is none would show here.
+// The solver factors H's dense block apart from its diagonal tail (cholesky.hpp), and sparse
+// rows meet that structure: a zero assumed where there is none would show here.
 TEST(DualActiveSetSolver, SatisfiesKktOnProblemsWithSparseRowsAndABlockDiagonalHessian) {
   expectKktOnRandomProblems(2000, [](std::mt19937& rng, int n) {
     testing::RandomProblemShape shape;

@@ -14,8 +14,8 @@
 namespace servowalk::qp {
 namespace {
 
-// Warm and reuse paths are compared with a cold solve by a fresh solver (design.md §8: a
-// widely used solver's fast path returns wrong answers labelled optimal). The optimum of a
+// Warm and reuse paths are compared with a cold solve by a fresh solver, so that a fast path
+// cannot return a wrong answer labelled optimal unseen. The optimum of a
 // strictly convex QP is unique, so both must give the same x up to round-off; 1e-8 relative
 // leaves room for the different order of operations.
 constexpr double kAgreement = 1e-8;
@@ -145,9 +145,9 @@ TEST(WarmStart, FromItsOwnActiveSetIsVerifiedAndEqualsTheColdSolveTo1e9) {
   EXPECT_GE(fast, 280);
 }
 
-// The fast path orders the normals and skips the zeros below them in its QR
-// (range_space_solver.hpp): on problems with a controller's structure its own set must still
-// be verified and agree with the cold solve, and the next tick's warm solve too. Narrow spans
+// On problems with a controller's structure (H dense on a leading block, diagonal after it,
+// which the factors exploit) the fast path's own set must be verified and agree with the cold
+// solve, and the next tick's warm solve too. Narrow spans
 // shared by runs of rows make some equalities redundant; G&I leave those out of their set,
 // while the fast path takes every equality and so falls back to G&I (as it must for a
 // dependent set): the count of verified sets is over the problems without them.

@@ -139,10 +139,10 @@ bool factorPanelOfWidth(int width, double* A, Eigen::Index stride, Eigen::Index 
 }
 
 // A = L Lᵀ in place on the lower triangle of L's leading dense×dense block, by panels of
-// kPanel columns on whole packets of rows (L's storage is padded: padding.hpp). At a block of
-// 38 (bench/qp/kernel_bench.cpp, 3 rounds): 0.97 µs, against 1.61 for the left-looking gaxpy
-// Cholesky it replaced and 3.44 for Eigen's blocked LLT. False if a pivot is not positive (or
-// NaN).
+// kPanel columns on whole blocks of rows (L's storage is padded: padding.hpp). Eigen's LLT and
+// a left-looking column Cholesky are slower at the solver's sizes, whose factorisation is a
+// chain of dependent pivots (BM_Cholesky* in bench/qp/kernel_bench.cpp). False if a pivot is
+// not positive (or NaN).
 bool factorDenseInPlace(Eigen::MatrixXd& L, Eigen::Index dense) {
   const auto end = static_cast<Eigen::Index>(paddedSize(static_cast<int>(dense)));
   for (Eigen::Index k = 0; k < dense; k += kPanel) {

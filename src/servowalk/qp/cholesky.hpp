@@ -26,9 +26,9 @@ namespace servowalk::qp {
 // X(0:n, 0:q) ← L⁻¹X(0:n, 0:q) for an n×n Cholesky factor from choleskyInPlace whose rows
 // from `dense` on are diagonal, with X's columns padded (padding.hpp: X has at least
 // paddedSize(n) rows, which are left as they are past row n, and its column stride is a
-// multiple of kPaddedRows), so that the updates run on whole packets, by blocks of
-// kPaddedRows rows of L and kPaddedRows columns of X at once; about twice as fast as Eigen's
-// triangular solve for 44 normals and a dense block of 38 (bench/qp/kernel_bench.cpp). panel
+// multiple of kPaddedRows), so that the updates run on whole blocks, kPaddedRows rows of L
+// and kPaddedRows columns of X at once: Eigen's triangular solve is slower at these sizes
+// (BM_TriangularSolve* in bench/qp/kernel_bench.cpp). panel
 // (at least paddedSize(dense) × kPaddedRows) is scratch; inverse_diagonal(i) = 1/L(i, i), by
 // which the diagonal blocks' substitutions and the tail multiply. Allocation-free.
 void solveLowerInPlace(const Eigen::Ref<const Eigen::MatrixXd>& L, Eigen::Index dense,

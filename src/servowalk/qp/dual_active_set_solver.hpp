@@ -135,9 +135,9 @@ class DualActiveSetSolver {
   Options options_;
   Result result_;
 
-  // Factorisation of H (+ regularisation·I), and what it read of that H, for the reuse test:
-  // the dense block's lower triangle and the diagonal after it (that H being zero left of the
-  // diagonal past the block).
+  // What the factor below read of the H it factored, for the reuse test: the dense block's
+  // lower triangle and the diagonal after it (that H being zero left of the diagonal past the
+  // block).
   Eigen::MatrixXd H_factored_;
   // n×n lower Cholesky factor, H = L Lᵀ, its columns padded (paddedSize(n)×n storage,
   // cholesky.hpp): only the leading dense_size_ block's lower triangle and the diagonal after it
@@ -181,7 +181,7 @@ class DualActiveSetSolver {
   bool guess_violated_ = false;
   Eigen::VectorXd Cx_;  // n_ineq, C x at the current iterate
   // C with its rows padded by zeros (padding.hpp), and x likewise, so that the products C x
-  // (G&I's, and the warm fast path's, one per round) run on whole packets
+  // (G&I's, and the warm fast path's, one per round) have a fixed length
   // (aligned_products.hpp); C is copied in every solve when n is not a multiple of
   // kPaddedRows.
   RowMajorMatrix C_padded_;

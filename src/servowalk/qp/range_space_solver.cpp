@@ -96,9 +96,8 @@ void RangeSpaceSolver::setUnitNormal(int j, int i, double sign) {
 
 bool RangeSpaceSolver::factor(int q, double dependency_tolerance) {
   // Right-looking Householder QR of M in V_: w = τ Tᵀv, T ← T − v wᵀ on the trailing block.
-  // c rides along as column q, so that Qᵀc comes out of the trailing updates (8 columns per
-  // product) instead of a pass of Q on one vector. L⁻¹c itself is a substitution: through the
-  // blocked solve's 8 × 8 inverses it was no faster.
+  // c rides along as column q, so that Qᵀc comes out of the trailing updates instead of a
+  // pass of Q on one vector.
   q_ = 0;
   operations_.clear();
   reflections_ = 0;

@@ -74,8 +74,8 @@ class RangeSpaceSolver {
   [[nodiscard]] Eigen::Block<const Eigen::MatrixXd> choleskyFactor() const;
 
   // V_ holds its columns padded (padding.hpp), and a reflection's vector is zero outside the
-  // entries it acts on, so that the QR's updates and the reflections' products run on whole
-  // packets, the latter on the whole column.
+  // entries it acts on, so that the QR's updates run on whole blocks of rows and a reflection
+  // applies as its whole column.
   // Zeroes column j of V_ above start, and from |F| to the padding.
   void clearOutsideReflection(int j, int start);
 
