@@ -1,5 +1,5 @@
-// The products on aligned column and row blocks against Eigen's own, at every packet count
-// up to 160 entries (past the 20 packets with a compile-time length too).
+// The products on aligned column and row blocks against Eigen's own, at every length (a
+// multiple of 8) up to 176 entries: those up to 160 have a compile-time length, the others not.
 #include "servowalk/qp/aligned_products.hpp"
 
 #include <gtest/gtest.h>

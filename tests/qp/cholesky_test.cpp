@@ -113,9 +113,10 @@ TEST(CholeskyTest, ReportsANanPivot) {
   }
 }
 
-// The panels work on whole packets of rows: on every size 1…40 and every dense block, with
-// storage one packet deeper than padded and 7 everywhere outside H's lower triangle, only the
-// factor is written, and the dense block's padding rows past n (scratch); the rest keeps its 7s.
+// The panels work on whole blocks of kPaddedRows rows: on every size 1…40 and every dense
+// block, with storage one block deeper than padded and 7 everywhere outside H's lower triangle,
+// only the factor is written, and the dense block's padding rows past n (scratch); the rest keeps
+// its 7s.
 TEST(CholeskyTest, WritesOnlyTheFactorAndTheDenseBlocksPaddingRows) {
   std::mt19937 rng(10);
   for (int n = 1; n <= 40; ++n) {
