@@ -3,13 +3,10 @@ servowalk_add_test(servowalk_qp_tests
     random_problems.cpp
     shaped_problems.cpp
     kkt_random_test.cpp
-    active_set_factor_test.cpp
     structure_test.cpp
     cholesky_test.cpp
     aligned_products_test.cpp
-    nonzero_span_test.cpp
     hessian_product_test.cpp
-    householder_test.cpp
     triangular_inverse_test.cpp
     triangular_solve_test.cpp
     warm_start_test.cpp

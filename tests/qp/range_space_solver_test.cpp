@@ -100,27 +100,22 @@ class Factored {
   explicit Factored(const EqualityQp& qp) : L_H_(testing::paddedCopy(qp.H)) {
     const auto n = static_cast<int>(qp.H.rows());
     dense_ = choleskyInPlace(L_H_, n);
-    H_full_.setZero(n, n);
-    symmetrizeFromLower(qp.H, dense_, H_full_);
     solver_.resize(n, n);
     EXPECT_TRUE(solver_.factorHessian(qp.H, 0.0, qp.fixed, L_H_, dense_));
     for (Eigen::Index j = 0; j < qp.N.cols(); ++j) {
       setNormal(qp, static_cast<int>(j));
     }
-    solver_.setCost(H_full_, dense_, qp.g, qp.x_fixed);
-    EXPECT_TRUE(solver_.factor(static_cast<int>(qp.N.cols()), kTolerance, nullptr));
+    solver_.setCost(qp.H, dense_, qp.g, qp.x_fixed);
+    EXPECT_TRUE(solver_.factor(static_cast<int>(qp.N.cols()), kTolerance));
   }
 
-  void setNormal(const EqualityQp& qp, int j) {
-    solver_.setNormal(j, qp.N.col(j), 1.0, static_cast<int>(qp.N.rows()));
-  }
+  void setNormal(const EqualityQp& qp, int j) { solver_.setNormal(j, qp.N.col(j), 1.0); }
 
   RangeSpaceSolver& solver() { return solver_; }
 
  private:
   Eigen::MatrixXd L_H_;
   Eigen::Index dense_ = 0;
-  Eigen::MatrixXd H_full_;
   RangeSpaceSolver solver_;
 };
 
@@ -196,55 +191,6 @@ TEST(RangeSpaceSolver, SolvesTheKktSystemAfterAppendsAndRemovals) {
     for (int j = 0; j < s.q - 1; ++j) {
       EXPECT_EQ(u_alone(j), u(j)) << "n " << s.n << " q " << s.q << " j " << j;
     }
-  }
-}
-
-// appendAll against append() one normal after another, after a removal (so that Q holds
-// rotations too): the same normals enter (a copy of one already in is left out, and so is a
-// normal past |F| on a shape whose normals fill F), and the next solve is the same to a few eps
-// (the compiler may fuse a product and a sum in one kernel's code and not in another's).
-TEST(RangeSpaceSolver, AppendsTogetherAsOneAfterAnother) {
-  std::mt19937 rng(44);
-  std::vector<Shape> shapes = kShapes;
-  shapes.push_back({6, 6, 6, 0});
-  for (const Shape& s : shapes) {
-    if (s.q < 4) {
-      continue;
-    }
-    const EqualityQp qp = randomQp(rng, s.n, s.dense, s.q, s.fixed);
-    EqualityQp first = qp;
-    first.N = qp.N.leftCols(s.q - 3);
-    first.b = qp.b.head(s.q - 3);
-    Factored together(first);
-    Factored in_turn(first);
-    ASSERT_TRUE(together.solver().remove(1));
-    ASSERT_TRUE(in_turn.solver().remove(1));
-    const int rows = together.solver().activeCount();
-    const std::vector<int> columns = {s.q - 3, 0, s.q - 2, s.q - 1};
-    std::vector<char> expected;
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      const auto n = static_cast<int>(s.n);
-      together.solver().setNormal(rows + static_cast<int>(i), qp.N.col(columns[i]), 1.0, n);
-      in_turn.solver().setNormal(in_turn.solver().activeCount(), qp.N.col(columns[i]), 1.0, n);
-      const bool room = in_turn.solver().activeCount() < in_turn.solver().freeCount();
-      expected.push_back(room && in_turn.solver().append(kTolerance) ? 1 : 0);
-    }
-    std::vector<char> accepted(s.n, 2);
-    together.solver().appendAll(static_cast<int>(columns.size()), kTolerance, accepted);
-    const std::string where = "n " + std::to_string(s.n) + " q " + std::to_string(s.q);
-    EXPECT_EQ(std::vector<char>(accepted.begin(), accepted.begin() + 4), expected) << where;
-    EXPECT_EQ(expected[1], 0) << where;  // normal 0 is in the set already
-    const int q = together.solver().activeCount();
-    ASSERT_EQ(q, in_turn.solver().activeCount()) << where;
-    const Eigen::VectorXd b_hat = Eigen::VectorXd::LinSpaced(q, 1.0, 2.0);
-    Eigen::VectorXd x_together = qp.x_fixed;
-    Eigen::VectorXd x_in_turn = qp.x_fixed;
-    Eigen::VectorXd u_together(q);
-    Eigen::VectorXd u_in_turn(q);
-    together.solver().solve(b_hat, x_together, u_together);
-    in_turn.solver().solve(b_hat, x_in_turn, u_in_turn);
-    EXPECT_LE((x_together - x_in_turn).norm(), 1e-13 * x_in_turn.norm()) << where;
-    EXPECT_LE((u_together - u_in_turn).norm(), 1e-13 * u_in_turn.norm()) << where;
   }
 }
 

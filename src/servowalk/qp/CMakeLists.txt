@@ -3,12 +3,6 @@ add_library(servowalk_qp
   aligned_products.cpp
   cholesky.cpp
   dual_active_set_solver.cpp
-  hessian_product.cpp
-  householder.cpp
-  nonzero_span.cpp
-  row_blocks.cpp
-  row_scan.cpp
-  single_precision_rows.cpp
   problem.cpp
   range_space_solver.cpp
   status.cpp

@@ -18,32 +18,19 @@ void ActiveSetFactor::resize(int n) {
   J_.setZero(p, n);
   J_.topRows(n).setIdentity();
   R_.setZero(p, n);
-  R_inverse_.setZero(p, n);
   R_inverse_diagonal_.setZero(n);
-  r_.setZero(p);
-  has_r_ = false;
   d_.setZero(n);
   z_.setZero(p);
   w_.setZero(p);
   x_.setZero(p);
   padded_.setZero(p);
-  next_.setZero(p);
-  next_d_.setZero(n);
-  bottom_.resize(n);
-  for (int j = 0; j < n; ++j) {
-    bottom_[j] = j + 1;
-  }
   has_z_ = false;
 }
 
 void ActiveSetFactor::reset(const Eigen::MatrixXd& L_inverse_transpose) {
   J_.topRows(n_) = L_inverse_transpose;
-  for (int j = 0; j < n_; ++j) {
-    bottom_[j] = j + 1;  // L⁻ᵀ is upper triangular
-  }
   q_ = 0;
   has_z_ = false;
-  has_r_ = false;
 }
 
 const Eigen::VectorXd& ActiveSetFactor::padded(const Eigen::Ref<const Eigen::VectorXd>& v) {
@@ -51,20 +38,14 @@ const Eigen::VectorXd& ActiveSetFactor::padded(const Eigen::Ref<const Eigen::Vec
   return padded_;
 }
 
-void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
-                                NonzeroSpan span) {
-  const int copied = std::min(span.end, n_) - span.begin;
-  padded_.segment(span.begin, copied) = row.segment(span.begin, copied);
-  multiplyAlignedTranspose(J_, span.begin, 0, span.end - span.begin, &padded_(span.begin), sign,
-                           d_);
+void ActiveSetFactor::setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
+  multiplyAlignedTranspose(J_, 0, 0, J_.rows(), padded(row).data(), sign, d_);
   has_z_ = false;
-  has_r_ = false;
 }
 
 void ActiveSetFactor::setUnitNormal(int i, double sign) {
   d_ = sign * J_.row(i).transpose();
   has_z_ = false;
-  has_r_ = false;
 }
 
 double ActiveSetFactor::nullSpaceSquaredNorm() const {
@@ -73,53 +54,19 @@ double ActiveSetFactor::nullSpaceSquaredNorm() const {
 
 Eigen::VectorBlock<const Eigen::VectorXd> ActiveSetFactor::primalDirection() {
   if (!has_z_) {
-    // The columns past d₂'s last nonzero take no part, and the others reach row z_bottom_.
-    z_columns_ = n_;
-    while (z_columns_ > q_ && d_(z_columns_ - 1) == 0.0) {
-      --z_columns_;
-    }
-    z_bottom_ = z_columns_ > q_ ? bottom_[z_columns_ - 1] : 0;
-    const int rows = paddedSize(z_bottom_);
-    multiplyAligned(J_, 0, q_, rows, d_.segment(q_, z_columns_ - q_), z_.data());
-    z_.tail(z_.size() - rows).setZero();
+    multiplyAligned(J_, 0, q_, J_.rows(), d_.tail(n_ - q_), z_.data());
     has_z_ = true;
   }
   return std::as_const(z_).head(n_);
 }
 
-void ActiveSetFactor::formDualDirection() {
-  if (!has_r_) {
-    multiplyAligned(R_inverse_, 0, 0, paddedSize(q_), d_.head(q_), r_.data());
-    has_r_ = true;
-  }
-}
-
-void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) {
-  formDualDirection();
-  r = r_.head(q_);
+void ActiveSetFactor::dualDirection(Eigen::Ref<Eigen::VectorXd> r) const {
+  r = d_.head(q_);
+  solveTriangularVector(R_.topLeftCorner(q_, q_), Triangle::kUpper, false,
+                        R_inverse_diagonal_.head(q_), r);
 }
 
 void ActiveSetFactor::append() {
-  appendReflecting(std::nullopt);
-}
-
-void ActiveSetFactor::appendThenSetNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
-                                          NonzeroSpan span) {
-  const int copied = std::min(span.end, n_) - span.begin;
-  next_.setZero();
-  next_.segment(span.begin, copied) = row.segment(span.begin, copied);
-  const Updated updated = appendReflecting(sign);
-  // The columns the reflection left, before and after those it changed.
-  const auto multiply = [&](int begin, int end) {
-    multiplyAlignedTranspose(J_, span.begin, begin, span.end - span.begin, &next_(span.begin), sign,
-                             next_d_.segment(begin, end - begin));
-  };
-  multiply(0, updated.begin);
-  multiply(updated.end, n_);
-  d_.swap(next_d_);
-}
-
-ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(std::optional<double> next_sign) {
   // A reflection P with P d₂ = β e₁ turns J₂ into J₂ P, so that Jᵀ n = [d₁; β; 0]
   // (G&I 1983, §4, adding a constraint; a Householder form of their Givens sweep).
   // With v = (d₂ − β e₁)/(d₂(0) − β), J₂ v = (z − β J₂ e₁)/(d₂(0) − β) reuses z = J₂ d₂, so
@@ -129,42 +76,17 @@ ActiveSetFactor::Updated ActiveSetFactor::appendReflecting(std::optional<double>
   auto d2 = d_.tail(m);
   auto J2 = J_.rightCols(m);
   const double d2_head = d2(0);
-  // d₂ is zero from column z_columns_ on, so is v.
-  const int nonzero = std::max(z_columns_ - q_, 1);
-  auto d2_nonzero = d2.head(nonzero);
   double tau = 0.0;
-  const double beta = makeReflection(d2_nonzero, d2_nonzero.tail(nonzero - 1).squaredNorm(), tau);
-  Updated updated{q_, q_};
+  const double beta = makeReflection(d2, tau);
   if (tau != 0.0) {
-    // v is zero from column z_columns_ on, and J₂v (so the update) from row z_bottom_ on.
-    const int rows = paddedSize(z_bottom_);
-    w_.head(rows) = (tau / (d2_head - beta)) * (z_.head(rows) - beta * J2.col(0).head(rows));
-    const auto v = d2.head(z_columns_ - q_);
-    if (!next_sign) {
-      subtractAlignedOuterProduct(w_, v, J_, 0, q_, rows);
-    } else {
-      // The changed columns are zero from row `rows` on, as next_ is outside its span.
-      subtractAlignedOuterProductThenMultiply(w_, v, J_, q_, rows, next_.data(), *next_sign,
-                                              &next_d_(q_));
-      updated.end = z_columns_;
-    }
-    if (bottom_[q_] != z_bottom_) {  // else all of them are z_bottom_ already
-      std::fill(bottom_.begin() + q_, bottom_.begin() + z_columns_, z_bottom_);
-    }
+    w_ = (tau / (d2_head - beta)) * (z_ - beta * J2.col(0));
+    subtractAlignedOuterProduct(w_, d2, J_, 0, q_, J_.rows());
   }
   R_.col(q_).head(q_) = d_.head(q_);
   R_(q_, q_) = beta;
   R_inverse_diagonal_(q_) = 1.0 / beta;
-  // [R d₁; 0 β]⁻¹ = [R⁻¹ −R⁻¹d₁/β; 0 1/β].
-  formDualDirection();
-  auto inverse_column = R_inverse_.col(q_);
-  inverse_column.head(q_) = (-1.0 / beta) * r_.head(q_);
-  inverse_column(q_) = 1.0 / beta;
-  inverse_column.tail(inverse_column.size() - q_ - 1).setZero();
   ++q_;
-  has_r_ = false;
   has_z_ = false;
-  return updated;
 }
 
 void ActiveSetFactor::remove(int k) {
@@ -178,22 +100,12 @@ void ActiveSetFactor::remove(int k) {
     G.makeGivens(R_(j, j), R_(j + 1, j), &R_(j, j));
     R_(j + 1, j) = 0.0;
     R_inverse_diagonal_(j) = 1.0 / R_(j, j);
-    R_inverse_.topLeftCorner(q_, q_).applyOnTheRight(j, j + 1, G);
     R_.middleCols(j + 1, q_ - 2 - j).applyOnTheLeft(j, j + 1, G.adjoint());
     J_.applyOnTheRight(j, j + 1, G);
     d_.applyOnTheLeft(j, j + 1, G.adjoint());
-    bottom_[j] = bottom_[j + 1];
-  }
-  // With R' = R without column k, R' = G [R_new; 0] gives R_new⁻¹ = R⁻¹G without row k (and
-  // its last column): the rows below k move up by one, and below the diagonal is zero.
-  for (int c = k; c < q_ - 1; ++c) {
-    double* column = &R_inverse_(0, c);
-    std::copy(column + k + 1, column + c + 2, column + k);
-    std::fill(column + c + 1, column + q_, 0.0);
   }
   --q_;
   has_z_ = false;
-  has_r_ = false;
 }
 
 void ActiveSetFactor::solveOnActiveSet(const Eigen::VectorXd& g,

@@ -1,10 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <optional>
-#include <vector>
-
-#include "servowalk/qp/nonzero_span.hpp"
 
 namespace servowalk::qp {
 
@@ -13,12 +9,6 @@ namespace servowalk::qp {
 // triangular q×q) and J = L⁻ᵀ Q = [J₁ J₂] (J₁ n×q). Adding a constraint is one Householder
 // reflection of J₂ and dropping one is a sweep of Givens rotations, O(n²) each: the factors
 // are updated, never recomputed.
-//
-// J keeps the zeros it starts with where it can: L⁻ᵀ is upper triangular (and diagonal past
-// H's dense block), and a normal that is zero outside a leading block of the variables (a
-// constraint on the accelerations only, say) leaves the later columns of J₂ out of its
-// reflection. Each column's last possibly nonzero row is tracked, and the products and
-// updates read only the rows and columns that can be nonzero.
 class ActiveSetFactor {
  public:
   ActiveSetFactor() = default;
@@ -29,9 +19,8 @@ class ActiveSetFactor {
   void reset(const Eigen::MatrixXd& L_inverse_transpose);
   [[nodiscard]] int activeCount() const { return q_; }
 
-  // Makes sign·row the candidate normal n, with d = Jᵀ n (G&I 1983, §4, step 2(a)), row
-  // being zero outside `span` (so that only those rows of J are read).
-  void setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign, NonzeroSpan span);
+  // Makes sign·row the candidate normal n, with d = Jᵀ n (G&I 1983, §4, step 2(a)).
+  void setNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign);
   // Makes sign·e_i the candidate normal (a bound on x_i): d = sign·J.row(i)ᵀ in O(n).
   void setUnitNormal(int i, double sign);
   // ‖d₂‖² = nᵀ z, the curvature of the primal step; 0 when n depends on the active normals.
@@ -40,15 +29,10 @@ class ActiveSetFactor {
   [[nodiscard]] double squaredNorm() const { return d_.squaredNorm(); }
   // z = J₂ d₂, the primal step direction (G&I 1983, §4, step 2(a)); kept for append().
   Eigen::VectorBlock<const Eigen::VectorXd> primalDirection();
-  // r = R⁻¹ d₁, minus the dual step direction of the active multipliers (same step); kept
-  // for append(), which needs it for R⁻¹'s new column.
-  void dualDirection(Eigen::Ref<Eigen::VectorXd> r);
+  // r = R⁻¹ d₁, minus the dual step direction of the active multipliers (same step).
+  void dualDirection(Eigen::Ref<Eigen::VectorXd> r) const;
   // Appends the candidate normal to the active set; requires nullSpaceSquaredNorm() > 0.
   void append();
-  // append(), then setNormal(row, sign, span): the reflection's pass over J₂ takes the new
-  // normal's products with the columns it changes, which setNormal would read again.
-  void appendThenSetNormal(const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
-                           NonzeroSpan span);
   // Removes the k-th active constraint (0-based, in order of entry). The candidate stays:
   // J ← J G turns d into Gᵀd, so n is not multiplied again.
   void remove(int k);
@@ -62,40 +46,15 @@ class ActiveSetFactor {
   // rank-one and Givens updates.
   // Copies v into the head of padded_ (its tail stays zero) and returns all of it.
   const Eigen::VectorXd& padded(const Eigen::Ref<const Eigen::VectorXd>& v);
-  // r_ = R⁻¹d₁ of the candidate, unless it is formed already.
-  void formDualDirection();
-  // append(), and with `next_sign` the products d of next_sign·next_ with the columns that the
-  // reflection changes, into next_d_: the columns [q, end) as it returns.
-  struct Updated {
-    int begin = 0;
-    int end = 0;
-  };
-  Updated appendReflecting(std::optional<double> next_sign);
 
   Eigen::MatrixXd J_;  // p×n (p = n padded), L⁻ᵀ Q in its top n rows
   Eigen::MatrixXd R_;  // p×n storage of R, its top-left q×q upper triangle in use
-  // p×n storage of R⁻¹, upper triangular with zeros below its diagonal in its first q
-  // columns: the dual direction is then one product (aligned_products.hpp) rather than a back
-  // substitution, whose chain of q dependent steps is slower at these sizes.
-  Eigen::MatrixXd R_inverse_;
   Eigen::VectorXd R_inverse_diagonal_;  // n, 1/R(j, j) for j < q, for the solves with R
-  Eigen::VectorXd r_;                   // p, R⁻¹d₁ of the candidate, valid when has_r_
-  bool has_r_ = false;
-  Eigen::VectorXd d_;       // n, Jᵀ n of the candidate normal n
+  Eigen::VectorXd d_;                   // n, Jᵀ n of the candidate normal n
   Eigen::VectorXd z_;       // p, J₂ d₂ of the candidate, valid when has_z_ (0 past n)
   Eigen::VectorXd w_;       // p, scratch: J₂ v in append(), Jᵀ g in solveOnActiveSet()
   Eigen::VectorXd x_;       // p, scratch: x in solveOnActiveSet()
   Eigen::VectorXd padded_;  // p, a vector of length n followed by zeros
-  Eigen::VectorXd next_;    // p, appendThenSetNormal's row, zero outside its span
-  Eigen::VectorXd next_d_;  // n, Jᵀ n of that row, made while d_ is still the candidate's
-  // bottom_[j]: the rows of column j of J from bottom_[j] on are zero. Non-decreasing in j
-  // (as in L⁻ᵀ), which every update keeps: a reflection gives its columns the last one's
-  // bottom, a rotation gives both columns the second one's.
-  std::vector<int> bottom_;
-  // With has_z_: d₂ is zero from column z_columns_ on, and the columns of J₂ before it (so
-  // z too) are zero from row z_bottom_ on.
-  int z_columns_ = 0;
-  int z_bottom_ = 0;
   int n_ = 0;
   int q_ = 0;
   bool has_z_ = false;

@@ -11,7 +11,6 @@
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/padding.hpp"
-#include "servowalk/qp/row_scan.hpp"
 #include "servowalk/qp/triangular_inverse.hpp"
 
 namespace servowalk::qp {
@@ -30,15 +29,15 @@ bool isEliminationCheaper(double n, double bounds, double rows) {
 }
 // Whether the lower triangle of H is bitwise that of the H whose factor is kept, of leading
 // dense size `dense` (cholesky.hpp): its dense block's lower triangle and the diagonal after
-// it as H_full holds them (hessian_product.hpp), and no entry left of the diagonal past the
+// it as H_factored holds them, and no entry left of the diagonal past the
 // block. One memcmp per column (Eigen's == would compare entry by entry and take −0 for +0);
 // a column's first difference ends the comparison.
-bool isFactoredHessian(const Eigen::MatrixXd& H, const Eigen::MatrixXd& H_full,
+bool isFactoredHessian(const Eigen::MatrixXd& H, const Eigen::MatrixXd& H_factored,
                        Eigen::Index dense) {
   const Eigen::Index n = H.rows();
   const auto equal = [&](Eigen::Index i, Eigen::Index j, Eigen::Index count) {
-    return std::memcmp(&H(i, j), &H_full(i, j), static_cast<std::size_t>(count) * sizeof(double)) ==
-           0;
+    return std::memcmp(&H(i, j), &H_factored(i, j),
+                       static_cast<std::size_t>(count) * sizeof(double)) == 0;
   };
   for (Eigen::Index j = 0; j < dense; ++j) {
     if (!equal(j, j, dense - j)) {
@@ -131,10 +130,7 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   range_.resize(n, n);  // at most n changes of a guess
   guess_.clear();
   guess_.reserve(n);
-  pending_.clear();
-  pending_.reserve(n);
-  accepted_.assign(n, 0);
-  H_full_.setZero(n, n);
+  H_factored_.setZero(n, n);
   L_.setZero(paddedSize(n), n);  // padded for choleskyInPlace
   L_inverse_transpose_.setZero(n, n);
   has_factor_ = false;
@@ -146,13 +142,6 @@ void DualActiveSetSolver::resize(const Dimensions& dimensions) {
   bound_closed_.setZero(n);
   bound_gap_.setZero(n);
   fixed_.assign(n, 0);
-  equality_order_.assign(dimensions.equalities, 0);
-  equality_span_.assign(dimensions.equalities, {});
-  row_span_.assign(m, {});
-  row_blocks_.resize(m);
-  row_blocks_.partition(row_span_);
-  normal_order_.clear();
-  normal_order_.reserve(n);
   row_norm_.setZero(m);
   row_inverse_norm_.setZero(m);
   equality_norm_.setZero(dimensions.equalities);
@@ -176,27 +165,21 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
   result_.reused_factorization = false;
   result_.warm_start_verified = false;
   solved_on_active_set_at_ = -1;
-  if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ ||
-      !problem.isValidExceptC() || !std::isfinite(options_.regularisation)) {
+  if (dimensions_.variables == 0 || problem.dimensions() != dimensions_ || !problem.isValid() ||
+      !std::isfinite(options_.regularisation)) {
     return finish(problem, Status::kInvalidInput);
   }
-  // scanRows checks C's entries and leaves the squared norms, whose roots are taken together.
-  const RowScan scan =
-      scanRows(problem.C, has_padded_C_ ? &C_padded_ : nullptr, row_norm_, row_span_);
-  if (scan.spans_changed) {
-    row_blocks_.partition(row_span_);
+  if (has_padded_C_) {
+    C_padded_.leftCols(dimensions_.variables) = problem.C;
   }
   has_single_C_ = false;
-  if (!scan.finite) {
-    return finish(problem, Status::kInvalidInput);
-  }
   if (!factorHessian(problem.H)) {
     return finish(problem, Status::kNotConvex);
   }
   constexpr double kTinyNorm = std::numeric_limits<double>::min();
   has_finite_bound_ =
       (problem.x_lower.array() > -kInfinity).any() || (problem.x_upper.array() < kInfinity).any();
-  row_norm_ = row_norm_.cwiseSqrt();
+  row_norm_ = problem.C.rowwise().norm();
   row_inverse_norm_ = row_norm_.cwiseMax(kTinyNorm).cwiseInverse();
   equality_norm_ = problem.A.rowwise().norm();
   std::span<const ActiveConstraint> guess = warm_start;
@@ -223,7 +206,7 @@ const Result& DualActiveSetSolver::solve(const Problem& problem,
 
 bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   if (has_factor_ && regularisation_factored_ == options_.regularisation &&
-      isFactoredHessian(H, H_full_, dense_size_)) {
+      isFactoredHessian(H, H_factored_, dense_size_)) {
     result_.reused_factorization = true;
     return true;
   }
@@ -233,17 +216,20 @@ bool DualActiveSetSolver::factorHessian(const Eigen::MatrixXd& H) {
   // Only what the factor reads: the dense block's lower triangle and the diagonal after it.
   dense_size_ = denseLeadingSize(H);
   const Eigen::Index n = H.rows();
-  for (Eigen::Index j = 0; j < dense_size_; ++j) {
-    L_.col(j).segment(j, dense_size_ - j) = H.col(j).segment(j, dense_size_ - j);
-  }
-  L_.diagonal().tail(n - dense_size_) = H.diagonal().tail(n - dense_size_);
+  const auto copyReadPart = [&](Eigen::MatrixXd& to) {
+    for (Eigen::Index j = 0; j < dense_size_; ++j) {
+      to.col(j).segment(j, dense_size_ - j) = H.col(j).segment(j, dense_size_ - j);
+    }
+    to.diagonal().tail(n - dense_size_) = H.diagonal().tail(n - dense_size_);
+  };
+  copyReadPart(L_);
   L_.diagonal().array() += options_.regularisation;
   const double max_diagonal = L_.diagonal().cwiseAbs().maxCoeff();
   if (!choleskyInPlace(L_, n, dense_size_) ||
       L_.diagonal().cwiseAbs2().minCoeff() <= options_.min_relative_pivot * max_diagonal) {
     return false;
   }
-  symmetrizeFromLower(H, dense_size_, H_full_);
+  copyReadPart(H_factored_);
   has_factor_ = true;
   return true;
 }
@@ -274,8 +260,8 @@ bool DualActiveSetSolver::isInRange(std::span<const ActiveConstraint> warm_start
 
 bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
                                        std::span<const ActiveConstraint> warm_start) {
-  // The equalities and the guessed rows (by the last nonzero of their rows), then the guessed
-  // bounds: active_ holds the range-space solver's normals first.
+  // The equalities and the guessed rows, then the guessed bounds: active_ holds the
+  // range-space solver's normals first.
   clearActiveSet();
   const auto n = static_cast<std::size_t>(dimensions_.variables);
   const auto take = [&](const ActiveConstraint& c) {
@@ -297,9 +283,6 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
     }
   }
   for (const bool bounds : {false, true}) {
-    if (bounds) {
-      orderNormalsByEnd(problem);
-    }
     for (const ActiveConstraint& c : warm_start) {
       if ((c.kind == ConstraintKind::kBound) == bounds && isUsable(problem, c) && !take(c)) {
         return fail();
@@ -332,30 +315,6 @@ bool DualActiveSetSolver::solveOnGuess(const Problem& problem,
   }
   guess_.assign(active_.begin(), active_.end());
   return isVerifiedOptimal(problem);
-}
-
-void DualActiveSetSolver::orderNormalsByEnd(const Problem& problem) {
-  // So that the QR of L⁻¹N keeps the zeros below them (range_space_solver.hpp): L⁻¹ fills H's
-  // dense block, so a normal's end counts only past it. Normals with the same end keep their
-  // order.
-  normal_order_.clear();
-  for (std::size_t j = 0; j < active_.size(); ++j) {
-    const ActiveConstraint& c = active_[j];
-    const bool equality = c.kind == ConstraintKind::kEquality;
-    const auto row = equality ? problem.A.row(c.index) : problem.C.row(c.index);
-    const auto dense = static_cast<int>(dense_size_);
-    const int known_end = equality ? dimensions_.variables : std::max(rowEnd(c.index), dense);
-    const int end = nonzeroEnd(row.head(known_end).transpose(), dense);
-    normal_order_.emplace_back(end, static_cast<int>(j));
-  }
-  if (std::is_sorted(normal_order_.begin(), normal_order_.end())) {
-    return;
-  }
-  std::sort(normal_order_.begin(), normal_order_.end());
-  guess_.assign(active_.begin(), active_.end());
-  for (std::size_t j = 0; j < active_.size(); ++j) {
-    active_[j] = guess_[normal_order_[j].second];
-  }
 }
 
 bool DualActiveSetSolver::factorGuess(const Problem& problem) {
@@ -393,9 +352,8 @@ bool DualActiveSetSolver::factorGuess(const Problem& problem) {
       setGuessNormal(problem, c, columns++);
     }
   }
-  range_.setCost(H_full_, dense_size_, problem.g, x_fixed_);
-  return range_.factor(columns, options_.dependency_tolerance,
-                       has_inverse_ ? &L_inverse_transpose_ : nullptr);
+  range_.setCost(problem.H, dense_size_, problem.g, x_fixed_);
+  return range_.factor(columns, options_.dependency_tolerance);
 }
 
 void DualActiveSetSolver::setGuessRightHandSides(const Problem& problem) {
@@ -452,7 +410,7 @@ void DualActiveSetSolver::solveBoundMultipliers(const Problem& problem) {
   if (static_cast<std::size_t>(rows) == active_.size()) {
     return;
   }
-  multiplyHessian(H_full_, dense_size_, result_.x, r_);
+  multiplyHessian(problem.H, dense_size_, result_.x, r_);
   r_ += problem.g + options_.regularisation * result_.x;
   for (int j = 0; j < rows; ++j) {
     const ActiveConstraint& c = active_[j];
@@ -495,20 +453,11 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
   if (!has_violated) {
     return change;
   }
-  // findMostViolated left every constraint's violation in row_gap_ and bound_gap_. Those that
-  // keep the factors enter together, in the same order, unless one that does not comes
-  // between them.
-  const auto addQueued = [&] {
-    for (int entered = addQueuedToGuess(problem); entered > 0; --entered) {
-      count(GuessChange::kFactorKept);
-    }
-  };
+  // findMostViolated left every constraint's violation in row_gap_ and bound_gap_.
   const auto add = [&](const ActiveConstraint& c) {
-    if (isActive(c) || queueForGuess(c, change != GuessChange::kRefactor)) {
-      return;
+    if (!isActive(c)) {
+      count(addToGuess(problem, c, change != GuessChange::kRefactor));
     }
-    addQueued();
-    count(addToGuess(problem, c, change != GuessChange::kRefactor));
   };
   add(violated);
   const double tolerance = options_.primal_tolerance;
@@ -522,7 +471,6 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::changeGuess(const Problem&
       add(violatedBound(problem, i));
     }
   }
-  addQueued();
   return change;
 }
 
@@ -582,41 +530,6 @@ DualActiveSetSolver::GuessChange DualActiveSetSolver::addToGuess(const Problem& 
   return GuessChange::kFactorKept;
 }
 
-bool DualActiveSetSolver::queueForGuess(const ActiveConstraint& c, bool factored) {
-  const auto n = static_cast<std::size_t>(dimensions_.variables);
-  if (!factored || (eliminating_bounds_ && c.kind == ConstraintKind::kBound) ||
-      active_.size() + pending_.size() == n) {
-    return false;
-  }
-  pending_.push_back(c);
-  setActive(c, true);
-  return true;
-}
-
-int DualActiveSetSolver::addQueuedToGuess(const Problem& problem) {
-  if (pending_.empty()) {
-    return 0;
-  }
-  const int rows = range_.activeCount();
-  const auto count = static_cast<int>(
-      std::min<std::size_t>(pending_.size(), static_cast<std::size_t>(range_.freeCount() - rows)));
-  for (int i = 0; i < count; ++i) {
-    setGuessNormal(problem, pending_[i], rows + i);
-  }
-  range_.appendAll(count, options_.dependency_tolerance, accepted_);
-  int entered = 0;
-  for (std::size_t i = 0; i < pending_.size(); ++i) {
-    if (static_cast<int>(i) < count && accepted_[i] != 0) {
-      active_.insert(active_.begin() + rows + entered, pending_[i]);
-      ++entered;
-    } else {
-      setActive(pending_[i], false);
-    }
-  }
-  pending_.clear();
-  return entered;
-}
-
 bool DualActiveSetSolver::isVerifiedOptimal(const Problem& problem) {
   // KKT at the guess: H x + g = N u holds by construction; after iterative refinement every
   // active constraint must hold to the primal tolerance, no other be violated, and no
@@ -657,17 +570,13 @@ bool DualActiveSetSolver::refineOnGuess(const Problem& problem, int& steps) {
   }
 }
 
-int DualActiveSetSolver::rowEnd(int i) const {
-  return std::min(row_span_[i].end, dimensions_.variables);
-}
-
 void DualActiveSetSolver::setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0, dimensions_.variables);
+      range_.setNormal(j, problem.A.row(c.index).transpose(), 1.0);
       return;
     case ConstraintKind::kInequality:
-      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c), rowEnd(c.index));
+      range_.setNormal(j, problem.C.row(c.index).transpose(), sign(c));
       return;
     case ConstraintKind::kBound:
       range_.setUnitNormal(j, c.index, sign(c));
@@ -690,24 +599,8 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
   // those before it is redundant if it holds already and makes the problem infeasible if not.
   Eigen::VectorXd& x = result_.x;
   for (int i = 0; i < dimensions_.equalities; ++i) {
-    equality_span_[i] = alignedNonzeroSpan(problem.A.row(i));
-    equality_order_[i] = i;
-  }
-  std::sort(equality_order_.begin(), equality_order_.end(), [&](int a, int b) {
-    return std::pair(equality_span_[a].end, a) < std::pair(equality_span_[b].end, b);
-  });
-  // Each one entered makes the next the candidate in the same pass (activate).
-  const auto equality = [&](std::size_t k) {
-    return ActiveConstraint{ConstraintKind::kEquality, Side::kLower, equality_order_[k]};
-  };
-  bool is_candidate = false;
-  for (std::size_t k = 0; k < equality_order_.size(); ++k) {
-    const ActiveConstraint c = equality(k);
-    const int i = c.index;
-    if (!is_candidate) {
-      setCandidate(problem, c);
-    }
-    is_candidate = false;
+    const ActiveConstraint c{ConstraintKind::kEquality, Side::kLower, i};
+    setCandidate(problem, c);
     const double s = residual(problem, c, x);
     if (isDependent()) {
       if (std::abs(s) > options_.primal_tolerance * problem.A.row(i).norm()) {
@@ -723,9 +616,7 @@ Status DualActiveSetSolver::addEqualities(const Problem& problem) {
     factor_.dualDirection(r_.head(q));
     x += t * factor_.primalDirection();
     u_.head(q) -= t * r_.head(q);
-    is_candidate = k + 1 < equality_order_.size();
-    const ActiveConstraint next = is_candidate ? equality(k + 1) : c;
-    activate(problem, c, t, is_candidate ? &next : nullptr);
+    activate(c, t);
     ++result_.iterations;
   }
   return Status::kOptimal;
@@ -742,7 +633,7 @@ Status DualActiveSetSolver::warmStart(const Problem& problem,
     }
     setCandidate(problem, c);
     if (!isDependent()) {
-      activate(problem, c, 0.0);
+      activate(c, 0.0);
     }
   }
   solveOnActiveSet(problem);
@@ -813,19 +704,6 @@ DualActiveSetSolver::Step DualActiveSetSolver::setNextCandidate(const Problem& p
   return Step::kNext;
 }
 
-DualActiveSetSolver::Step DualActiveSetSolver::enter(const Problem& problem,
-                                                     ActiveConstraint& constraint,
-                                                     double multiplier) {
-  // x has its step: the next constraint is found (with this one closed to the search, by
-  // enlist) before the factors take this one.
-  enlist(constraint, multiplier);
-  ActiveConstraint next;
-  const bool found = findViolated(problem, next);
-  appendCandidate(problem, found ? &next : nullptr);
-  constraint = next;
-  return found ? Step::kNext : Step::kNoneLeft;
-}
-
 Status DualActiveSetSolver::refine(const Problem& problem) {
   // The iterates accumulate steps x += t z; recomputing x and u on the final active set
   // removes that drift (1e-8 with cond(H) = 1e8). Should this reveal a violated constraint or
@@ -849,12 +727,9 @@ Status DualActiveSetSolver::refine(const Problem& problem) {
 bool DualActiveSetSolver::findMostViolated(const Problem& problem, ActiveConstraint& violated) {
   // Violations are measured as distances to the constraint's hyperplane, so that the
   // choice and the tolerance do not depend on how a row is scaled.
-  if (has_padded_C_) {
-    x_padded_.head(dimensions_.variables) = result_.x;
-    row_blocks_.multiply(C_padded_, x_padded_, Cx_);
-  } else {
-    row_blocks_.multiply(problem.C, result_.x, Cx_);
-  }
+  const RowMajorMatrix& C = has_padded_C_ ? C_padded_ : problem.C;
+  x_padded_.head(dimensions_.variables) = result_.x;
+  multiplyAlignedRows(C, 0, 0, C.cols(), x_padded_.data(), Cx_);
   return selectMostViolated(problem, violated);
 }
 
@@ -874,11 +749,11 @@ bool DualActiveSetSolver::findViolated(const Problem& problem, ActiveConstraint&
 
 void DualActiveSetSolver::multiplyInSingle(const Problem& problem) {
   if (!has_single_C_) {
-    row_blocks_.round(has_padded_C_ ? C_padded_ : problem.C, C_single_);
+    C_single_.leftCols(dimensions_.variables) = problem.C.cast<float>();
     has_single_C_ = true;
   }
   x_single_.head(dimensions_.variables) = result_.x.cast<float>();
-  row_blocks_.multiply(C_single_, x_single_, Cx_single_);
+  multiplyAlignedRows(C_single_, 0, 0, C_single_.cols(), x_single_.data(), Cx_single_);
   Cx_ = Cx_single_.cast<double>();
 }
 
@@ -964,55 +839,32 @@ DualActiveSetSolver::Step DualActiveSetSolver::addConstraint(const Problem& prob
     multiplier += t;
     ++result_.iterations;
     if (t2 <= t1) {
-      return enter(problem, constraint, multiplier);
+      activate(constraint, multiplier);
+      return setNextCandidate(problem, constraint);
     }
     deactivate(blocking);
   }
 }
 
-void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c,
-                                       bool append_first) {
-  const auto set = [&](const auto& row, double sign_of_row, NonzeroSpan span) {
-    if (append_first) {
-      factor_.appendThenSetNormal(row, sign_of_row, span);
-    } else {
-      factor_.setNormal(row, sign_of_row, span);
-    }
-  };
+void DualActiveSetSolver::setCandidate(const Problem& problem, const ActiveConstraint& c) {
   switch (c.kind) {
     case ConstraintKind::kEquality:
-      set(problem.A.row(c.index).transpose(), 1.0, equality_span_[c.index]);
+      factor_.setNormal(problem.A.row(c.index).transpose(), 1.0);
       return;
     case ConstraintKind::kInequality:
-      set(problem.C.row(c.index).transpose(), sign(c), row_span_[c.index]);
+      factor_.setNormal(problem.C.row(c.index).transpose(), sign(c));
       return;
     case ConstraintKind::kBound:
-      if (append_first) {
-        factor_.append();
-      }
       factor_.setUnitNormal(c.index, sign(c));
       return;
   }
 }
 
-void DualActiveSetSolver::activate(const Problem& problem, const ActiveConstraint& constraint,
-                                   double multiplier, const ActiveConstraint* next) {
-  enlist(constraint, multiplier);
-  appendCandidate(problem, next);
-}
-
-void DualActiveSetSolver::enlist(const ActiveConstraint& constraint, double multiplier) {
+void DualActiveSetSolver::activate(const ActiveConstraint& constraint, double multiplier) {
   u_(factor_.activeCount()) = multiplier;
   active_.push_back(constraint);
   setActive(constraint, true);
-}
-
-void DualActiveSetSolver::appendCandidate(const Problem& problem, const ActiveConstraint* next) {
-  if (next == nullptr) {
-    factor_.append();
-  } else {
-    setCandidate(problem, *next, true);
-  }
+  factor_.append();
 }
 
 void DualActiveSetSolver::deactivate(int k) {
@@ -1115,7 +967,7 @@ const Result& DualActiveSetSolver::finish(const Problem& problem, Status status)
       result.active_set.push_back(c);
     }
     const Eigen::VectorXd& x = result.x;
-    multiplyHessian(H_full_, dense_size_, x, z_);
+    multiplyHessian(problem.H, dense_size_, x, z_);
     result.objective = 0.5 * x.dot(z_) + problem.g.dot(x);
   } else {
     result.x.setZero();

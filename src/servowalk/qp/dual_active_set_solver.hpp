@@ -7,12 +7,11 @@
 
 #include "servowalk/qp/active_constraint.hpp"
 #include "servowalk/qp/active_set_factor.hpp"
-#include "servowalk/qp/nonzero_span.hpp"
+#include "servowalk/qp/aligned_products.hpp"
 #include "servowalk/qp/options.hpp"
 #include "servowalk/qp/problem.hpp"
 #include "servowalk/qp/range_space_solver.hpp"
 #include "servowalk/qp/result.hpp"
-#include "servowalk/qp/row_blocks.hpp"
 #include "servowalk/qp/status.hpp"
 
 namespace servowalk::qp {
@@ -59,7 +58,6 @@ class DualActiveSetSolver {
   void clearActiveSet();
   [[nodiscard]] bool isInRange(std::span<const ActiveConstraint> warm_start) const;
   bool solveOnGuess(const Problem& problem, std::span<const ActiveConstraint> warm_start);
-  void orderNormalsByEnd(const Problem& problem);
   bool factorGuess(const Problem& problem);
   // b_active_ ← the right-hand sides b̂ of the guess's normals.
   void setGuessRightHandSides(const Problem& problem);
@@ -86,17 +84,9 @@ class DualActiveSetSolver {
   // Adds c to the guess, to the range-space factors too if `factored`: kNone if it is
   // dependent on the guess or the guess is full.
   GuessChange addToGuess(const Problem& problem, const ActiveConstraint& c, bool factored);
-  // Whether c would enter the guess with the range-space factors kept (`factored`: they are
-  // still usable), and then queues it in pending_ (marked active) instead.
-  bool queueForGuess(const ActiveConstraint& c, bool factored);
-  // Adds the queued constraints to the guess and the factors together, as addToGuess would
-  // one after another (range_.appendAll): how many entered.
-  int addQueuedToGuess(const Problem& problem);
   [[nodiscard]] bool isVerifiedOptimal(const Problem& problem);
   // steps: the corrections made (x is as solveGuess left it when 0).
   bool refineOnGuess(const Problem& problem, int& steps);
-  // The end of the span of C's row i, within the n variables: the row is zero from there on.
-  [[nodiscard]] int rowEnd(int i) const;
   void setGuessNormal(const Problem& problem, const ActiveConstraint& c, int j);
   void startUnconstrained(const Problem& problem);
   Status addEqualities(const Problem& problem);
@@ -120,27 +110,16 @@ class DualActiveSetSolver {
   Step addConstraint(const Problem& problem, ActiveConstraint& constraint, Status& status);
   // The next candidate, if some constraint is violated: findViolated, then setCandidate.
   Step setNextCandidate(const Problem& problem, ActiveConstraint& constraint);
-  // Activates the candidate `constraint`, then as setNextCandidate, the factors taking the
-  // next normal's products in the same pass (appendThenSetNormal).
-  Step enter(const Problem& problem, ActiveConstraint& constraint, double multiplier);
   void solveOnActiveSet(const Problem& problem);
   void fillActiveRightHandSide(const Problem& problem);
   [[nodiscard]] int mostNegativeMultiplier(const Problem& problem) const;
   void dropNegativeMultipliers(const Problem& problem);
   const Result& finish(const Problem& problem, Status status);
 
-  // Makes the constraint's normal the candidate; with `append_first`, after the present
-  // candidate is appended, in the same pass over J (appendThenSetNormal).
-  void setCandidate(const Problem& problem, const ActiveConstraint& constraint,
-                    bool append_first = false);
-  // Appends the candidate `constraint` with its multiplier; with `next`, makes that the
-  // candidate, its normal's products taken in the same pass over J (appendThenSetNormal).
-  void activate(const Problem& problem, const ActiveConstraint& constraint, double multiplier,
-                const ActiveConstraint* next = nullptr);
-  // activate's two halves: the constraint and its multiplier in the active set (closed to the
-  // search), then the factors' append, with `next` made the candidate in the same pass.
-  void enlist(const ActiveConstraint& constraint, double multiplier);
-  void appendCandidate(const Problem& problem, const ActiveConstraint* next);
+  // Makes the constraint's normal the candidate.
+  void setCandidate(const Problem& problem, const ActiveConstraint& constraint);
+  // Appends the candidate `constraint` with its multiplier to the active set and the factors.
+  void activate(const ActiveConstraint& constraint, double multiplier);
   void deactivate(int k);
   [[nodiscard]] bool isUsable(const Problem& problem, const ActiveConstraint& constraint) const;
   // Distance by which x violates the constraint's hyperplane, ≤ 0 when it holds.
@@ -156,10 +135,10 @@ class DualActiveSetSolver {
   Options options_;
   Result result_;
 
-  // Factorisation of H (+ regularisation·I), and the H it was computed from: its lower
-  // triangle mirrored where multiplyHessian reads it (hessian_product.hpp), the dense block
-  // and the diagonal after it (that H being zero left of the diagonal past the block).
-  Eigen::MatrixXd H_full_;
+  // What the factor below read of the H it factored, for the reuse test: the dense block's
+  // lower triangle and the diagonal after it (that H being zero left of the diagonal past the
+  // block).
+  Eigen::MatrixXd H_factored_;
   // n×n lower Cholesky factor, H = L Lᵀ, its columns padded (paddedSize(n)×n storage,
   // cholesky.hpp): only the leading dense_size_ block's lower triangle and the diagonal after it
   // are written and read.
@@ -175,9 +154,6 @@ class DualActiveSetSolver {
   // as it was changed.
   RangeSpaceSolver range_;
   std::vector<ActiveConstraint> guess_;
-  std::vector<ActiveConstraint> pending_;          // queueForGuess's constraints, n at most
-  std::vector<char> accepted_;                     // n, range_.appendAll's answer for each
-  std::vector<std::pair<int, int>> normal_order_;  // (last nonzero + 1, position) of a normal
   // Whether the guess's bounds are eliminated (fixed_[i] = 1 on them) or are normals.
   bool eliminating_bounds_ = false;
   std::vector<int> fixed_;
@@ -191,13 +167,6 @@ class DualActiveSetSolver {
   // distance outside its interval, so that the search for the most violated one skips it.
   Eigen::VectorXd row_closed_;
   Eigen::VectorXd bound_closed_;
-  // The equalities in the order G&I add them: by the end of their span, so that those on a
-  // leading block of the variables enter while J keeps its zeros (active_set_factor.hpp).
-  std::vector<int> equality_order_;
-  std::vector<NonzeroSpan> equality_span_;
-  // n_ineq, the spans of C's rows, checked in every solve and kept from solve to solve
-  // while they hold (row_scan.hpp).
-  std::vector<NonzeroSpan> row_span_;
   // Iteration count when x and u were last recomputed on the active set (-1: not yet).
   int solved_on_active_set_at_ = -1;
 
@@ -212,14 +181,13 @@ class DualActiveSetSolver {
   bool guess_violated_ = false;
   Eigen::VectorXd Cx_;  // n_ineq, C x at the current iterate
   // C with its rows padded by zeros (padding.hpp), and x likewise, so that the products C x
-  // (G&I's, and the warm fast path's, one per round) run on whole packets; copied in every
-  // solve when n is not a multiple of kPaddedRows.
+  // (G&I's, and the warm fast path's, one per round) have a fixed length
+  // (aligned_products.hpp); C is copied in every solve when n is not a multiple of
+  // kPaddedRows.
   RowMajorMatrix C_padded_;
   Eigen::VectorXd x_padded_;
   bool has_padded_C_ = false;
-  // C's rows in blocks by their spans, for the products C x.
-  RowBlocks row_blocks_;
-  // C (C_padded_ when it is used) and x rounded to single precision, and their product, for
+  // C and x rounded to single precision (their rows padded likewise), and their product, for
   // findViolated. C is rounded when a solve first needs it (has_single_C_).
   SingleRowMajorMatrix C_single_;
   Eigen::VectorXf x_single_;

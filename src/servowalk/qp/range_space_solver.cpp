@@ -8,42 +8,16 @@
 #include "servowalk/qp/cholesky.hpp"
 #include "servowalk/qp/hessian_product.hpp"
 #include "servowalk/qp/householder.hpp"
-#include "servowalk/qp/nonzero_span.hpp"
 #include "servowalk/qp/padding.hpp"
 #include "servowalk/qp/triangular_solve.hpp"
 
 namespace servowalk::qp {
-namespace {
-
-// X = Uᵀ B for an upper triangular U (strict lower triangle zero) that is diagonal from row
-// `dense` on (U = [A 0; 0 D], the L⁻ᵀ of a factor from choleskyInPlace), by 32 × 32 blocks of
-// X (so that Eigen's packing buffers stay on the stack; a product of 150 rows takes them from
-// the heap): each block of the leading rows is A(0:r+b, r:r+b)ᵀ B(0:r+b, c:c+b'), a plain
-// matrix product; the tail's rows are scaled by D.
-void multiplyByUpperTranspose(const Eigen::MatrixXd& U, Eigen::Index dense,
-                              const Eigen::Ref<const Eigen::MatrixXd>& B,
-                              Eigen::Ref<Eigen::MatrixXd> X) {
-  constexpr Eigen::Index kBlock = 32;
-  const Eigen::Index tail = U.rows() - dense;
-  X.bottomRows(tail) = U.diagonal().tail(tail).asDiagonal() * B.bottomRows(tail);
-  for (Eigen::Index r = 0; r < dense; r += kBlock) {
-    const Eigen::Index b = std::min(kBlock, dense - r);
-    for (Eigen::Index c = 0; c < B.cols(); c += kBlock) {
-      const Eigen::Index w = std::min(kBlock, B.cols() - c);
-      X.block(r, c, b, w).noalias() = U.block(0, r, r + b, b).transpose() * B.block(0, c, r + b, w);
-    }
-  }
-}
-
-}  // namespace
-
 void RangeSpaceSolver::resize(int n, int max_changes) {
   n_ = n;
   nf_ = 0;
   q_ = 0;
   free_.clear();
   free_.reserve(n);
-  normal_end_.assign(n, 0);
   const int p = paddedSize(n);
   L_.setZero(p, n);      // padded for choleskyInPlace
   M_.setZero(p, n + 1);  // as V_, whose storage it takes in factor()
@@ -52,7 +26,6 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   L_inverse_diagonal_.setZero(n);
   V_.setZero(p, n + 1);  // one column more than the normals', for c (factor())
   tau_.setZero(n);
-  pair_dot_.setZero(n);
   // n reflections when factored, then at most n rotations or one reflection per change.
   max_operations_ = n * (1 + max_changes);
   operations_.clear();
@@ -62,8 +35,6 @@ void RangeSpaceSolver::resize(int n, int max_changes) {
   qc_.setZero(p);
   applied_ = 0;
   w_.setZero(p);
-  W_.setZero(p, n);
-  W_norm_.setZero(n);
   y_.setZero(p);
   panel_.setZero(p, kPaddedRows);
 }
@@ -108,89 +79,60 @@ Eigen::Block<const Eigen::MatrixXd> RangeSpaceSolver::choleskyFactor() const {
   return factor_->topLeftCorner(nf_, nf_);
 }
 
-void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign,
-                                 int end) {
+void RangeSpaceSolver::setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign) {
   if (nf_ == n_) {
-    M_.col(j).head(end) = sign * row.head(end);
-    M_.col(j).segment(end, n_ - end).setZero();
-    normal_end_[j] = nonzeroEnd(M_.col(j).head(end), 0);
+    M_.col(j).head(n_) = sign * row;
     return;
   }
   for (int k = 0; k < nf_; ++k) {
     M_(k, j) = sign * row(free_[k]);
   }
-  normal_end_[j] = nonzeroEnd(M_.col(j).head(nf_), 0);
 }
 
 void RangeSpaceSolver::setUnitNormal(int j, int i, double sign) {
   M_.col(j).head(nf_).setZero();
   M_(i, j) = sign;
-  normal_end_[j] = i + 1;
 }
 
-bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
-                              const Eigen::MatrixXd* L_inverse_transpose) {
+bool RangeSpaceSolver::factor(int q, double dependency_tolerance) {
   // Right-looking Householder QR of M in V_: w = τ Tᵀv, T ← T − v wᵀ on the trailing block.
-  // c rides along as column q, so that Qᵀc comes out of the trailing updates (8 columns per
-  // product) instead of a pass of Q on one vector. L⁻¹c itself is a substitution: through the
-  // blocked solve's 8 × 8 inverses it was no faster.
+  // c rides along as column q, so that Qᵀc comes out of the trailing updates instead of a
+  // pass of Q on one vector.
   q_ = 0;
   operations_.clear();
   reflections_ = 0;
   if (q > nf_) {
     return false;
   }
-  const bool by_inverse = L_inverse_transpose != nullptr && nf_ == n_;
-  if (!by_inverse) {
-    // The normals' storage becomes V_ (a swap of buffers, in place of a copy); M_ takes the
-    // old reflections' as scratch for the appends.
-    V_.swap(M_);
-  }
+  // The normals' storage becomes V_ (a swap of buffers, in place of a copy); M_ takes the old
+  // reflections' as scratch for the appends.
+  V_.swap(M_);
   V_.block(nf_, 0, padded_free_ - nf_, q + 1).setZero();
-  if (by_inverse) {
-    multiplyByUpperTranspose(*L_inverse_transpose, dense_, M_.topLeftCorner(n_, q),
-                             V_.topLeftCorner(n_, q));
-  } else {
-    solveLowerInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), V_, q, panel_);
-  }
+  solveLowerInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), V_, q, panel_);
   auto c = V_.col(q).head(nf_);
   c = c_.head(nf_);
   solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, c);
   const double tolerance = dependency_tolerance * dependency_tolerance;
-  // Columns 0..j of M, and so of the trailing block after j reflections, are zero from entry
-  // `end` on: L⁻¹ keeps a normal's zeros past H's dense block, and may fill the block.
-  int end = 0;
   for (int j = 0; j < q; ++j) {
-    const int normal_end = normal_end_[j];
-    if (normal_end > 0) {
-      end = std::max({end, normal_end, static_cast<int>(dense_)});
-    }
-    if (end <= j) {
-      return false;  // no entry left to reflect: nⱼ is in the span of those before it
-    }
     auto column = V_.col(j);
-    const double below = column.segment(j + 1, end - j - 1).squaredNorm();
+    const double below = column.segment(j + 1, nf_ - j - 1).squaredNorm();
     const double along = column(j) * column(j) + below;
     // The reflections so far are orthogonal: column j keeps the norm of L⁻¹nⱼ.
     if (!(along > tolerance * (column.head(j).squaredNorm() + along))) {
       return false;
     }
     R_.col(j).head(j) = column.head(j);
-    setDiagonalOfR(j, makeReflection(column.segment(j, end - j), below, tau_(j)));
+    setDiagonalOfR(j, makeReflection(column.segment(j, nf_ - j), tau_(j)));
     clearOutsideReflection(j, j);
-    // From the aligned start on: v is zero above j, so R's rows there are left as they are;
-    // and zero from `end` on, where the trailing block is zero too.
+    // From the aligned start on: v is zero above j, so R's rows there are left as they are.
     const int a = alignedStart(j);
-    const int rows = paddedSize(end) - a;
+    const int rows = padded_free_ - a;
     auto w = w_.head(q - j);
     multiplyAlignedTranspose(V_, a, j + 1, rows, &V_(a, j), tau_(j), w);
     subtractAlignedOuterProduct(V_.col(j).segment(a, rows), w, V_, a, j + 1, rows);
     operations_.push_back({true, j});
   }
   reflections_ = q;
-  if (q > 1) {
-    multiplyConsecutiveColumns(V_, 0, q - 1, padded_free_, pair_dot_.data());
-  }
   q_ = q;
   qc_.head(nf_) = V_.col(q).head(nf_);
   applied_ = operations_.size();
@@ -198,40 +140,22 @@ bool RangeSpaceSolver::factor(int q, double dependency_tolerance,
 }
 
 bool RangeSpaceSolver::append(double dependency_tolerance) {
-  std::array<char, 1> accepted{};
-  appendAll(1, dependency_tolerance, accepted);
-  return accepted[0] != 0;
-}
-
-void RangeSpaceSolver::appendAll(int count, double dependency_tolerance, std::span<char> accepted) {
-  const int first = q_;
-  for (int i = 0; i < count; ++i) {
-    auto m = M_.col(first + i).head(nf_);
-    solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, m);
-    W_norm_(i) = m.squaredNorm();
-    W_.col(i).head(nf_) = m;
-    W_.col(i).tail(W_.rows() - nf_).setZero();
+  if (q_ == nf_ || reflections_ == n_ || static_cast<int>(operations_.size()) >= max_operations_) {
+    return false;
   }
-  applyOperations(W_.data(), count, W_.outerStride(), 0, operations_.size(), true);
-  const std::size_t made_here = operations_.size();
-  const double tolerance = dependency_tolerance * dependency_tolerance;
-  for (int i = 0; i < count; ++i) {
-    accepted[i] = 0;
-    if (q_ == nf_ || reflections_ == n_ ||
-        static_cast<int>(operations_.size()) >= max_operations_) {
-      continue;
-    }
-    w_ = W_.col(i);
-    applyOperations(w_, made_here, operations_.size(), true);
-    const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
-    if (!(outside > tolerance * W_norm_(i))) {
-      continue;
-    }
-    R_.col(q_).head(q_) = w_.head(q_);
-    setDiagonalOfR(q_, reflectTail(w_, q_));
-    ++q_;
-    accepted[i] = 1;
+  auto m = M_.col(q_).head(nf_);
+  solveLowerVectorInPlace(choleskyFactor(), dense_, L_inverse_diagonal_.head(nf_), false, m);
+  w_.head(nf_) = m;
+  w_.tail(w_.size() - nf_).setZero();
+  applyOperations(w_, 0, operations_.size(), true);
+  const double outside = w_.segment(q_, nf_ - q_).squaredNorm();
+  if (!(outside > dependency_tolerance * dependency_tolerance * m.squaredNorm())) {
+    return false;
   }
+  R_.col(q_).head(q_) = w_.head(q_);
+  setDiagonalOfR(q_, reflectTail(w_, q_));
+  ++q_;
+  return true;
 }
 
 void RangeSpaceSolver::setDiagonalOfR(int j, double value) {
@@ -242,12 +166,8 @@ void RangeSpaceSolver::setDiagonalOfR(int j, double value) {
 double RangeSpaceSolver::reflectTail(Eigen::VectorXd& v, int start) {
   auto column = V_.col(reflections_).segment(start, nf_ - start);
   column = v.segment(start, nf_ - start);
-  const double beta =
-      makeReflection(column, column.tail(column.size() - 1).squaredNorm(), tau_(reflections_));
+  const double beta = makeReflection(column, tau_(reflections_));
   clearOutsideReflection(reflections_, start);
-  if (reflections_ > 0) {
-    multiplyConsecutiveColumns(V_, reflections_ - 1, 1, padded_free_, &pair_dot_(reflections_ - 1));
-  }
   operations_.push_back({true, reflections_});
   ++reflections_;
   return beta;
@@ -280,44 +200,19 @@ bool RangeSpaceSolver::remove(int k) {
   return true;
 }
 
-void RangeSpaceSolver::applyOperations(double* v, Eigen::Index vectors, Eigen::Index stride,
-                                       std::size_t first, std::size_t last, bool transpose) const {
+void RangeSpaceSolver::applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
+                                       bool transpose) const {
   // Qᵀ = ⋯ O₂ᵀ O₁ᵀ applies O₁ first; Q applies the last first.
-  const auto isReflection = [&](std::size_t i) { return operations_[i].is_reflection; };
-  if (transpose) {
-    for (std::size_t begin = first; begin < last;) {
-      std::size_t end = begin + 1;
-      while (isReflection(begin) && end < last && isReflection(end)) {
-        ++end;
-      }
-      applyRun(v, vectors, stride, begin, end, transpose);
-      begin = end;
+  auto x = v.head(padded_free_);
+  for (std::size_t k = 0; k < last - first; ++k) {
+    const Operation& o = operations_[transpose ? first + k : last - 1 - k];
+    if (o.is_reflection) {
+      const auto m = V_.col(o.index).head(padded_free_);
+      x -= (tau_(o.index) * m.dot(x)) * m;
+    } else {
+      const Eigen::JacobiRotation<double> G(o.c, o.s);
+      x.applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
     }
-    return;
-  }
-  for (std::size_t end = last; end > first;) {
-    std::size_t begin = end - 1;
-    while (isReflection(end - 1) && begin > first && isReflection(begin - 1)) {
-      --begin;
-    }
-    applyRun(v, vectors, stride, begin, end, transpose);
-    end = begin;
-  }
-}
-
-void RangeSpaceSolver::applyRun(double* v, Eigen::Index vectors, Eigen::Index stride,
-                                std::size_t begin, std::size_t end, bool transpose) const {
-  const Operation& o = operations_[begin];
-  if (o.is_reflection) {
-    // Reflections made one after another have consecutive columns: one call for the run.
-    applyAlignedReflections(V_, o.index, static_cast<Eigen::Index>(end - begin), padded_free_,
-                            &tau_(o.index), !transpose, v, vectors, stride, &pair_dot_(o.index));
-    return;
-  }
-  const Eigen::JacobiRotation<double> G(o.c, o.s);
-  for (Eigen::Index i = 0; i < vectors; ++i) {
-    Eigen::Map<Eigen::VectorXd>(v + i * stride, padded_free_)
-        .applyOnTheLeft(o.index, o.index + 1, transpose ? G.adjoint() : G);
   }
 }
 
@@ -325,12 +220,12 @@ void RangeSpaceSolver::applyQ(Eigen::VectorXd& v) const {
   applyOperations(v, 0, operations_.size(), false);
 }
 
-void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_dense,
+void RangeSpaceSolver::setCost(const Eigen::MatrixXd& H, Eigen::Index H_dense,
                                const Eigen::VectorXd& g, const Eigen::VectorXd& x_fixed) {
   if (nf_ == n_) {
     c_ = g;
   } else {
-    multiplyHessian(H_full, H_dense, x_fixed, y_.head(n_));
+    multiplyHessian(H, H_dense, x_fixed, y_.head(n_));
     for (int k = 0; k < nf_; ++k) {
       c_(k) = g(free_[k]) + y_(free_[k]);
     }

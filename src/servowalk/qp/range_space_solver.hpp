@@ -1,7 +1,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <span>
 #include <vector>
 
 namespace servowalk::qp {
@@ -30,31 +29,23 @@ class RangeSpaceSolver {
                      const Eigen::MatrixXd& L_H, Eigen::Index L_H_dense);
   [[nodiscard]] int freeCount() const { return nf_; }
   // Writes sign·row restricted to the free variables as the j-th normal, before factor()
-  // (j < q) or append() (j = activeCount()); row is zero from entry `end` on (its size if
-  // nothing is known).
-  void setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign, int end);
+  // (j < q) or append() (j = activeCount()).
+  void setNormal(int j, const Eigen::Ref<const Eigen::VectorXd>& row, double sign);
   // Writes sign·e_i as the j-th normal; only when no variable is fixed.
   void setUnitNormal(int j, int i, double sign);
   // Factors the q normals set; false if one of them has a part outside the span of those
-  // before it below `dependency_tolerance`·‖L⁻¹nⱼ‖ (as G&I judge it). L_inverse_transpose,
-  // when not null, is H's L⁻ᵀ (with a zero strict lower triangle), used if no variable is
-  // fixed.
-  bool factor(int q, double dependency_tolerance, const Eigen::MatrixXd* L_inverse_transpose);
+  // before it below `dependency_tolerance`·‖L⁻¹nⱼ‖ (as G&I judge it).
+  bool factor(int q, double dependency_tolerance);
   // Appends the normal set at activeCount(); false, and the set unchanged, if it is dependent
-  // on the others or |F| normals are in: appendAll() of one.
+  // on the others (as factor() judges it) or |F| normals are in.
   bool append(double dependency_tolerance);
-  // append() for the `count` normals set at activeCount() … activeCount() + count − 1, in this
-  // order, with the same result to rounding: accepted[i] says whether normal i entered (a
-  // dependent one, or one past |F| normals, is left out). Their passes through the Q of the
-  // normals before them are made together (aligned_products.hpp).
-  void appendAll(int count, double dependency_tolerance, std::span<char> accepted);
   // Removes the k-th normal (0-based, in order of entry); false, and the factors unusable,
   // once max_changes changes have been made since factor().
   bool remove(int k);
   // Stores g_F + H_FB x̄_B for solve(), from x_fixed: x̄_B on B and 0 on F; before every
-  // factor(), which takes it to c. H_full is H in full storage, diagonal from row H_dense on
-  // (hessian_product.hpp).
-  void setCost(const Eigen::MatrixXd& H_full, Eigen::Index H_dense, const Eigen::VectorXd& g,
+  // factor(), which takes it to c. H's lower triangle is read; it is diagonal from row H_dense
+  // on (hessian_product.hpp).
+  void setCost(const Eigen::MatrixXd& H, Eigen::Index H_dense, const Eigen::VectorXd& g,
                const Eigen::VectorXd& x_fixed);
   // Writes x_F into x (x_B untouched) and u for the right-hand sides b̂ of the normals.
   void solve(const Eigen::Ref<const Eigen::VectorXd>& b_hat, Eigen::VectorXd& x,
@@ -83,25 +74,17 @@ class RangeSpaceSolver {
   [[nodiscard]] Eigen::Block<const Eigen::MatrixXd> choleskyFactor() const;
 
   // V_ holds its columns padded (padding.hpp), and a reflection's vector is zero outside the
-  // entries it acts on, so that the QR's updates and the reflections' products run on whole
-  // packets, the latter on the whole column.
+  // entries it acts on, so that the QR's updates run on whole blocks of rows and a reflection
+  // applies as its whole column.
   // Zeroes column j of V_ above start, and from |F| to the padding.
   void clearOutsideReflection(int j, int start);
 
   // Makes the reflection that zeroes v below entry start (v(start) becomes β) and records it.
   double reflectTail(Eigen::VectorXd& v, int start);
   // v ← O_first+1 ⋯ O_last v (or its transpose), on the first |F| entries of v (padded, zero
-  // past |F|), for the `vectors` vectors v + i·stride.
-  void applyOperations(double* v, Eigen::Index vectors, Eigen::Index stride, std::size_t first,
-                       std::size_t last, bool transpose) const;
+  // past |F|).
   void applyOperations(Eigen::VectorXd& v, std::size_t first, std::size_t last,
-                       bool transpose) const {
-    applyOperations(v.data(), 1, 0, first, last, transpose);
-  }
-  // Operations begin…end−1 on the vectors: a run of reflections, or one rotation (end =
-  // begin + 1).
-  void applyRun(double* v, Eigen::Index vectors, Eigen::Index stride, std::size_t begin,
-                std::size_t end, bool transpose) const;
+                       bool transpose) const;
   void applyQ(Eigen::VectorXd& v) const;
   // qc_ ← Qᵀc: the operations made since it was last brought up to date applied to it.
   void updateQc();
@@ -117,17 +100,12 @@ class RangeSpaceSolver {
   void setDiagonalOfR(int j, double value);
 
   std::vector<int> free_;  // the free variables F in increasing order, |F| = nf_ of them
-  // normal_end_[j]: normal j is zero from entry normal_end_[j] on (over F), so that the QR
-  // of M keeps the zeros below the normals: with the normals in increasing order of it (as
-  // the caller gives them), reflection j acts on entries j to the largest end of
-  // M's columns up to j only.
-  std::vector<int> normal_end_;
   // n×n storage, its columns padded, of the lower Cholesky factor of H_FF when F is not a prefix
   Eigen::MatrixXd L_;
   // L_, or the caller's L_H: set by every factorHessian(), before the factor is used.
   const Eigen::MatrixXd* factor_ = nullptr;
   // p×(n+1) storage, as V_'s, of the normals N_F set for factor() and append(); append() turns
-  // its column into L⁻¹n, and factor() swaps it with V_ unless it multiplies by L⁻ᵀ.
+  // its column into L⁻¹n, and factor() swaps it with V_.
   Eigen::MatrixXd M_;
   Eigen::MatrixXd R_;  // n×n storage of R, its top-left q×q upper triangle in use
   Eigen::VectorXd R_inverse_diagonal_;  // n, 1/R(j, j) for j < q
@@ -137,18 +115,13 @@ class RangeSpaceSolver {
   Eigen::MatrixXd V_;
   std::vector<Operation> operations_;  // Q = O₁ O₂ ⋯ in this order
   Eigen::VectorXd tau_;                // n, τ of the reflection in each column of V_
-  // n, pair_dot_(j) = V_(:, j)ᵀV_(:, j+1) for j + 1 < reflections_, so that one vector meets
-  // the reflections two at a time (applyAlignedReflections)
-  Eigen::VectorXd pair_dot_;
-  int reflections_ = 0;  // columns of V_ in use
-  Eigen::VectorXd c_;    // n, g_F + H_FB x̄_B (first nf_ entries)
-  Eigen::VectorXd qc_;   // p, Qᵀc for the first applied_ operations
+  int reflections_ = 0;                // columns of V_ in use
+  Eigen::VectorXd c_;                  // n, g_F + H_FB x̄_B (first nf_ entries)
+  Eigen::VectorXd qc_;                 // p, Qᵀc for the first applied_ operations
   std::size_t applied_ = 0;
-  Eigen::VectorXd w_;       // p, scratch
-  Eigen::MatrixXd W_;       // p×n, appendAll's normals: L⁻¹m, then Qᵀ L⁻¹m
-  Eigen::VectorXd W_norm_;  // n, appendAll's ‖L⁻¹m‖²
-  Eigen::VectorXd y_;       // p, scratch
-  Eigen::MatrixXd panel_;   // p×kPaddedRows, scratch for L⁻¹N (cholesky.hpp)
+  Eigen::VectorXd w_;      // p, scratch
+  Eigen::VectorXd y_;      // p, scratch
+  Eigen::MatrixXd panel_;  // p×kPaddedRows, scratch for L⁻¹N (cholesky.hpp)
   int max_operations_ = 0;
   int n_ = 0;
   int nf_ = 0;
