@@ -27,5 +27,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs=$(nproc)
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+# For this machine's CPU: the scripts build and run here (a package for other machines is
+# built without SERVOWALK_NATIVE, the default).
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DSERVOWALK_NATIVE=ON "$@" >/dev/null
 cmake --build "$root/build" -j "$jobs"

@@ -24,3 +24,7 @@ servowalk_add_test(servowalk_qp_alglib_test
     alglib_agreement_test.cpp
   LIBS servowalk_qp ${ALGLIB_LIB})
 target_include_directories(servowalk_qp_alglib_test PRIVATE ${ALGLIB_INCLUDE_DIRS})
+
+add_test(NAME qp_portable_build
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/portable_build_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(qp_portable_build PROPERTIES TIMEOUT 900)
