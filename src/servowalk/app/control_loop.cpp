@@ -208,10 +208,10 @@ void ControlLoop::addColumns() {
   // The soles' tilt from the floor (rad): the z axis's x and y components.
   columns_.add({"left_sole_tilt_x", "left_sole_tilt_y", "right_sole_tilt_x", "right_sole_tilt_y"},
                [this](std::span<double> out) {
-                 for (int side = 0; side < 2; ++side) {
-                   const int frame = side == 0 ? module_.left_foot.frame : module_.right_foot.frame;
+                 const std::array<int, 2> soles{module_.left_foot.frame, module_.right_foot.frame};
+                 for (std::size_t side = 0; side < 2; ++side) {
                    const Eigen::Vector3d z =
-                       model::framePlacement(module_.model, data_, frame).R.col(2);
+                       model::framePlacement(module_.model, data_, soles[side]).R.col(2);
                    out[2 * side] = z.x();
                    out[2 * side + 1] = z.y();
                  }
