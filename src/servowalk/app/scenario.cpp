@@ -210,6 +210,8 @@ Walk readWalkScript(const config::YamlReader& walk) {
 control::WalkingSettings readWalking(const config::YamlReader& walk) {
   control::WalkingSettings out;
   out.step_height = walk.numberOr("step_height", out.step_height, 0.0, 0.3);
+  out.landing_height = walk.numberOr("landing_height", out.landing_height, 0.0, 0.05);
+  out.landing_speed = walk.numberOr("landing_speed", out.landing_speed, 1e-4, 1.0);
   out.stop_steps = walk.has("stop_steps") ? walk.integer("stop_steps", 1, 20) : out.stop_steps;
   out.max_relative_yaw = walk.numberOr("max_relative_yaw", out.max_relative_yaw, 0.0, 1.5);
   out.ending_time = walk.numberOr("ending_time", out.ending_time, 0.05, 60.0);
@@ -220,6 +222,9 @@ control::WalkingSettings readWalking(const config::YamlReader& walk) {
     walk.fail("step_time", "must be a whole multiple (at least 2) of mpc_period");
   }
   out.horizon = walk.has("horizon") ? walk.integer("horizon", 2, 100) : out.horizon;
+  if (out.landing_height / out.landing_speed >= 0.5 * (out.step_time - out.mpc_period)) {
+    walk.fail("landing_height", "landing_height / landing_speed must be under half the swing");
+  }
   if (out.horizon < 2 * std::lround(out.step_time / out.mpc_period)) {
     walk.fail("horizon", "must cover two steps (2 step_time / mpc_period samples)");
   }

@@ -76,6 +76,8 @@ void WalkingBridge::start(wbc::WholeBodyController& controller) {
     vertex.y() += shift;
   }
   pattern_.step_height = settings_.step_height;
+  pattern_.landing_height = settings_.landing_height;
+  pattern_.landing_speed = settings_.landing_speed;
   pattern_.stop_steps = settings_.stop_steps;
   pattern_.max_relative_yaw = settings_.max_relative_yaw;
   pattern_.ending_time = settings_.ending_time;

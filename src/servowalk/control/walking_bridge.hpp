@@ -22,6 +22,9 @@ enum class ComFeedback {
 // bridge's feedback (docs/scenario.md, tasks.walk, names each key).
 struct WalkingSettings {
   double step_height = 0.05;  // m, swing apex
+  // m and m/s: the swing's last landing_height descended at landing_speed (0: none).
+  double landing_height = walking::PatternSettings{}.landing_height;
+  double landing_speed = walking::PatternSettings{}.landing_speed;
   int stop_steps = walking::PatternSettings{}.stop_steps;
   double max_relative_yaw = walking::PatternSettings{}.max_relative_yaw;  // rad between feet
   double ending_time = walking::PatternSettings{}.ending_time;            // s, CoM centring

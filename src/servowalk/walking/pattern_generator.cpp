@@ -32,6 +32,8 @@ WalkingPatternGenerator::WalkingPatternGenerator(const PatternSettings& settings
       com_y_(p_world_com.y(), 0.0, 0.0),
       com_height_(p_world_com.z()),
       heading_(0.5 * (left.yaw + right.yaw)) {
+  swing_height_ = SwingHeight(settings.step_height, swingDuration(), settings.landing_height,
+                              settings.landing_speed);
   updateCom();
   updateFeet();
 }
@@ -228,13 +230,11 @@ void WalkingPatternGenerator::updateCom() {
 
 void WalkingPatternGenerator::updateSwingFoot(FootReference& foot) const {
   const double t = stepTime() - swing_plan_time_;
-  const double T = swingDuration();
-  const double s = stepTime() / T;
-  const double h = settings_.step_height;
-  foot.position << swing_[0].position(t), swing_[1].position(t), swingHeight(s, h);
-  foot.velocity << swing_[0].velocity(t), swing_[1].velocity(t), swingHeightRate(s, h) / T;
+  const double elapsed = stepTime();
+  foot.position << swing_[0].position(t), swing_[1].position(t), swing_height_.position(elapsed);
+  foot.velocity << swing_[0].velocity(t), swing_[1].velocity(t), swing_height_.velocity(elapsed);
   foot.acceleration << swing_[0].acceleration(t), swing_[1].acceleration(t),
-      swingHeightSecondRate(s, h) / (T * T);
+      swing_height_.acceleration(elapsed);
   foot.yaw = swing_[2].position(t);
   foot.yaw_rate = swing_[2].velocity(t);
   foot.yaw_acceleration = swing_[2].acceleration(t);

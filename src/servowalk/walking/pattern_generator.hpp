@@ -3,6 +3,7 @@
 #include <array>
 
 #include "servowalk/walking/quintic.hpp"
+#include "servowalk/walking/swing_height.hpp"
 #include "servowalk/walking/walking_mpc.hpp"
 
 namespace servowalk::walking {
@@ -15,6 +16,10 @@ struct PatternSettings {
   double max_relative_yaw = 0.4;  // rad between consecutive feet
   double zero_velocity = 1e-3;    // a reference below this (m/s, rad/s) counts as zero
   double ending_time = 1.0;       // s to centre the CoM between the feet when stopping
+  // The swing's last landing_height (m) descended at landing_speed (m/s) (SwingHeight); 0: the
+  // sole comes to rest at the floor.
+  double landing_height = 0.0;
+  double landing_speed = 0.005;
 };
 
 // The reference of one foot's sole frame: position (m, world; z above the ground), yaw (rad),
@@ -100,7 +105,8 @@ class WalkingPatternGenerator {
   int samples_in_step_ = 0;
   int steps_ = 0;
   int zero_steps_ = 0;
-  double tau_ = 0.0;               // s since the last sample
+  double tau_ = 0.0;  // s since the last sample
+  SwingHeight swing_height_;
   std::array<Quintic, 3> swing_;   // x, y, yaw of the swing foot, from swing_plan_time_ on
   double swing_plan_time_ = 0.0;   // s into the step when swing_ was planned
   std::array<Quintic, 2> ending_;  // CoM x, y towards the centre when ending

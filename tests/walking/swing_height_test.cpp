@@ -1,0 +1,54 @@
+// The swing sole's height profile: without a landing phase the classic 64 h s³ (1 − s)³; with
+// one, at rest at lift-off, at the apex at mid-phase, continuous in height, velocity and
+// acceleration into a landing at constant speed that reaches the floor at the swing's end.
+#include "servowalk/walking/swing_height.hpp"
+
+#include <gtest/gtest.h>
+
+#include "servowalk/walking/quintic.hpp"
+
+namespace servowalk::walking {
+namespace {
+
+constexpr double kApex = 0.05;
+constexpr double kDuration = 0.7;
+
+TEST(SwingHeight, WithoutALandingPhaseItIsTheClassicProfile) {
+  const SwingHeight profile(kApex, kDuration, 0.0, 0.005);
+  for (double t = 0.0; t <= kDuration; t += 0.01) {
+    EXPECT_EQ(profile.position(t), swingHeight(t / kDuration, kApex));
+    EXPECT_EQ(profile.velocity(t), swingHeightRate(t / kDuration, kApex) / kDuration);
+  }
+}
+
+TEST(SwingHeight, LandsAtConstantSpeedAfterASmoothArc) {
+  constexpr double kLanding = 0.0005;  // m
+  constexpr double kSpeed = 0.005;     // m/s: 0.1 s of landing
+  const SwingHeight profile(kApex, kDuration, kLanding, kSpeed);
+  const double t_l = kDuration - kLanding / kSpeed;
+  EXPECT_EQ(profile.position(0.0), 0.0);
+  EXPECT_EQ(profile.velocity(0.0), 0.0);
+  EXPECT_EQ(profile.acceleration(0.0), 0.0);
+  EXPECT_NEAR(profile.position(t_l / 2), kApex, 1e-15);
+  EXPECT_NEAR(profile.position(kDuration), 0.0, 1e-15);
+  EXPECT_EQ(profile.velocity(kDuration), -kSpeed);
+  // Continuous at the landing's start.
+  constexpr double kEps = 1e-9;
+  EXPECT_NEAR(profile.position(t_l - kEps), profile.position(t_l + kEps), 1e-9);
+  EXPECT_NEAR(profile.velocity(t_l - kEps), profile.velocity(t_l + kEps), 1e-6);
+  EXPECT_NEAR(profile.acceleration(t_l - kEps), profile.acceleration(t_l + kEps), 1e-4);
+  // Derivatives by central differences, and never below the floor before the end.
+  constexpr double h = 1e-6;
+  for (double t = h; t < kDuration - h; t += 0.005) {
+    EXPECT_NEAR(profile.velocity(t), (profile.position(t + h) - profile.position(t - h)) / (2 * h),
+                1e-7)
+        << "t = " << t;
+    EXPECT_NEAR(profile.acceleration(t),
+                (profile.velocity(t + h) - profile.velocity(t - h)) / (2 * h), 1e-4)
+        << "t = " << t;
+    EXPECT_GT(profile.position(t), 0.0) << "t = " << t;
+  }
+}
+
+}  // namespace
+}  // namespace servowalk::walking
