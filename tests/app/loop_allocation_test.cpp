@@ -60,6 +60,13 @@ TEST(ControlLoop, AllocatesNothingReadingTheSensors) {
             0U);
 }
 
+// The same with the walking stabiliser (its wrench distribution QP and leg offsets).
+TEST(ControlLoop, AllocatesNothingWithTheStabilizer) {
+  EXPECT_EQ(missionLoopAllocations({"perception.backend=ground_truth", "state_source=sensors",
+                                    "tasks.walk.stabilizer={}"}),
+            0U);
+}
+
 // With the mission's own image perception: the render's GL drawing and AprilTag run on the
 // perception worker's thread, the scene update, the ground truth and the CSV log on the loop's.
 TEST(ControlLoop, AllocatesNothingWithImagePerception) {
