@@ -1,4 +1,4 @@
-// The whole control loop of a run allocates nothing once warmed up: the mission with
+// The whole control loop of a run allocates nothing once warmed up: a reach, and the mission with
 // ground-truth perception (perception, tracker, coupling, walking pattern generator and MPC,
 // controller, physics, contact sensing, metrics and the log's row), counted on the loop's
 // thread between two instants of the run through its progress callback; with ground-truth
@@ -20,14 +20,15 @@
 namespace servowalk::app {
 namespace {
 
-// The mission's allocations on the loop's thread from 1 s to its last tick, with `sets`.
-std::size_t missionLoopAllocations(const std::vector<std::string>& sets) {
+// A scenario's allocations on the loop's thread from 1 s to its last tick, with `sets`.
+std::size_t loopAllocations(const std::string& name, const std::vector<std::string>& sets,
+                            bool walks = true) {
   const servowalk::testing::ScratchDirectory scratch("servowalk_loop_allocation", "mission");
   std::vector<std::string> all{"outputs.progress=false", "outputs.video=false",
                                "outputs.screenshots=false"};
   all.insert(all.end(), sets.begin(), sets.end());
   Scenario scenario =
-      loadScenario(std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/mission.yaml", all);
+      loadScenario(std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/" + name + ".yaml", all);
   scenario.outputs.dir = scratch.path().string();
   ScenarioRunner runner(scenario);
   RunLog log((scratch.path() / "log.csv").string(), runner.module().model, runner.logColumns());
@@ -46,8 +47,19 @@ std::size_t missionLoopAllocations(const std::vector<std::string>& sets) {
     }
   });
   EXPECT_TRUE(summary.success);
-  EXPECT_GT(summary.walk->steps, 10);  // it walked in the counted window
+  if (walks) {
+    EXPECT_GT(summary.walk->steps, 10);  // it walked in the counted window
+  }
   return allocations;
+}
+
+std::size_t missionLoopAllocations(const std::vector<std::string>& sets) {
+  return loopAllocations("mission", sets);
+}
+
+// Reaching five points: the grader records each target's error as its window ends.
+TEST(ControlLoop, AllocatesNothingWhileReaching) {
+  EXPECT_EQ(loopAllocations("reach_points", {}, false), 0U);
 }
 
 TEST(ControlLoop, AllocatesNothingWhileTheMissionWalksAndReaches) {

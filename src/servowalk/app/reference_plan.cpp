@@ -76,6 +76,7 @@ void ReferencePlan::start(wbc::WholeBodyController& controller, double hand_weig
     X_world_hand0_ = hand.reference();
     controller.gains(hand).weights.setConstant(hand_weight);
     double t = reach->start;
+    checkpoints_.clear();
     for (const ReachTarget& target : reach->targets) {
       t += target.duration;
       checkpoints_.push_back(

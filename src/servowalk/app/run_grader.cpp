@@ -114,7 +114,8 @@ RunGrader::RunGrader(const Scenario& scenario, const model::RobotModule& module,
   const double weight = module.model.totalMass() * module.model.gravity.norm();
   const wbc::ControllerSettings& whole_body = scenario.controller.whole_body;
   contact_ramp_step_ = 1.5 * weight * whole_body.dt / whole_body.contact_ramp_time;
-  reach_errors_.reserve(plan.reachCheckpoints().size());
+  // One per reach target (the plan's checkpoints are built when it starts, after this).
+  reach_errors_.reserve(scenario.tasks.reach ? scenario.tasks.reach->targets.size() : 0);
 }
 
 void RunGrader::measure(int tick, double t, const wbc::RobotState& state, const model::Data& data,
