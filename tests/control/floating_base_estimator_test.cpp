@@ -25,7 +25,7 @@ TEST(FloatingBaseEstimator, GivesBackTheBaseOfAWalkFromJointsImuAndContacts) {
   VisualWalkingController& controller = loop.controller();
   controller.walking()->setVelocity(Eigen::Vector3d(0.2, 0.05, 0.2));
   FloatingBaseEstimator estimator(hrp4like(), {});
-  estimator.reset(loop.state());
+  estimator.reset(loop.state(), 0.0);
   double position_error = 0.0;
   double velocity_error = 0.0;
   double orientation_error = 0.0;

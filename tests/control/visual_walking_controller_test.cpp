@@ -114,5 +114,22 @@ TEST(VisualWalkingController, ResetForgetsTheTargetAndTheWalk) {
   EXPECT_EQ(controller.coupling()->commanded(), Eigen::Vector3d::Zero());
 }
 
+// The controller's clock need not start at 0: reset at t0, the first tick's velocity reference
+// is still rate-limited (a search starting) and the walk's generator advances from t0.
+TEST(VisualWalkingController, ResetAtAnyTimeKeepsTheRateLimits) {
+  const VisualWalkingSettings settings = missionSettings();
+  VisualWalkingController controller(hrp4like(), settings);
+  const wbc::RobotState state{model::halfSittingOnFloor(hrp4like()),
+                              Eigen::VectorXd::Zero(hrp4like().model.nv)};
+  constexpr double kT0 = 1000.0;
+  controller.reset(state, kT0);
+  const double dt = settings.whole_body.dt;
+  controller.tick(state, kT0 + dt);
+  EXPECT_TRUE(controller.coupling()->searching());
+  EXPECT_NEAR(controller.coupling()->commanded().z(), settings.coupling->max_yaw_acceleration * dt,
+              1e-12);
+  EXPECT_NEAR(controller.coupling()->walkingTime(), dt, 1e-9);
+}
+
 }  // namespace
 }  // namespace servowalk::control

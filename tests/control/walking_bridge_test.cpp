@@ -33,7 +33,7 @@ walking::PatternSettings startedSettings(const WalkingSettings& settings,
   controller.reset({model::halfSittingOnFloor(module), Eigen::VectorXd::Zero(module.model.nv)},
                    0.0);
   WalkingBridge bridge(settings, 0.005);
-  bridge.start(controller);
+  bridge.start(controller, 0.0);
   return bridge.patternSettings();
 }
 

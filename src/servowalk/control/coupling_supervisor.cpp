@@ -11,6 +11,19 @@ CouplingSupervisor::CouplingSupervisor(const CouplingSupervisorSettings& setting
   unbounded_law_.t_x_limit = unbounded_law_.theta_limit = std::numeric_limits<double>::infinity();
 }
 
+void CouplingSupervisor::reset(double t) {
+  decision_ = coupling::WalkDecision(settings_.law);
+  errors_ = {};
+  unbounded_ = {};
+  requested_ = {};
+  commanded_.setZero();
+  walking_ = false;
+  searching_ = false;
+  last_t_ = t;
+  walking_time_ = 0.0;
+  search_turn_ = 0.0;
+}
+
 void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& walk) {
   const std::optional<model::SE3> desired = servo.desiredHandPose(t);
   errors_ = {};

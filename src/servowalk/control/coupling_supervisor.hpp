@@ -41,6 +41,9 @@ class CouplingSupervisor {
  public:
   explicit CouplingSupervisor(const CouplingSupervisorSettings& settings);
 
+  // Starts anew at time t (s): not walking, nothing asked, no search done.
+  void reset(double t);
+
   // At time t (s): the walk's velocity reference and the hand's gate.
   void update(double t, VisualServo& servo, WalkingBridge& walk);
 

@@ -23,7 +23,7 @@ FloatingBaseEstimator::FloatingBaseEstimator(const model::RobotModule& robot,
       state_{model::neutralConfiguration(robot.model), Eigen::VectorXd::Zero(robot.model.nv)},
       anchors_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()} {}
 
-void FloatingBaseEstimator::reset(const wbc::RobotState& state) {
+void FloatingBaseEstimator::reset(const wbc::RobotState& state, double t) {
   state_ = state;
   model::Data data(robot_.model);
   model::forwardKinematics(robot_.model, data, state.q, state.v);
@@ -31,7 +31,7 @@ void FloatingBaseEstimator::reset(const wbc::RobotState& state) {
     anchors_[side] = model::framePlacement(robot_.model, data, soles_[side]).p;
   }
   was_in_contact_ = {true, true};
-  last_stamp_ = 0.0;
+  last_stamp_ = t;
   const Eigen::Quaterniond quat(state.q.segment<4>(3));
   v_world_base_ = quat * Eigen::Vector3d(state.v.head<3>());
 }

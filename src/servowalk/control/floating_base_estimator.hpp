@@ -28,8 +28,9 @@ class FloatingBaseEstimator {
 
   FloatingBaseEstimator(const model::RobotModule& robot, const Settings& settings);
 
-  // Starts from a known state with both feet on the floor: the anchors are their soles there.
-  void reset(const wbc::RobotState& state);
+  // Starts at time t (s) from a known state with both feet on the floor: the anchors are their
+  // soles there.
+  void reset(const wbc::RobotState& state, double t);
   // One estimate from the readings, the feet on the floor found by their sensors.
   const wbc::RobotState& update(const wbc::SensorReadings& readings);
   // The same with the feet on the floor and the floor's normal force on each (N, the blend's

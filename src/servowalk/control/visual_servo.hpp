@@ -17,7 +17,7 @@ namespace servowalk::control {
 
 // The IBVS gaze: the target centre driven to a point of the head camera's image.
 struct GazeSettings {
-  double start = 0.5;                      // s
+  double start = 0.5;                      // s, on the clock of the controller's tick(t)
   std::optional<Eigen::Vector2d> desired;  // px of the module's camera; default: the centre
   wbc::TaskSetting gains{2.0, 500.0};      // stiffness 1/s², weight
 };
@@ -25,7 +25,7 @@ struct GazeSettings {
 // The PBVS hand task: a hand frame driven to the target pose composed with a grasp offset.
 struct HandServoSettings {
   wbc::Foot hand = wbc::Foot::kRight;  // which hand (the feet's indexing)
-  double start = 0.5;                  // s
+  double start = 0.5;                  // s, on the clock of the controller's tick(t)
   model::SE3 X_target_desired;         // the desired hand pose in the target's frame
   wbc::TaskSetting gains{2.0, 500.0};
 };

@@ -53,15 +53,15 @@ VisualWalkingController::VisualWalkingController(const model::RobotModule& robot
 
 void VisualWalkingController::reset(const wbc::RobotState& measured, double t) {
   whole_body_.reset(measured, t);
-  estimator_.reset(measured);
+  estimator_.reset(measured, t);
   if (visual_) {
     visual_->reset();
   }
   if (walking_) {
-    walking_->start(whole_body_);
+    walking_->start(whole_body_, t);
   }
   if (coupling_) {
-    coupling_.emplace(*settings_.coupling);
+    coupling_->reset(t);
   }
   if (stabilizer_) {
     stabilizer_->reset();

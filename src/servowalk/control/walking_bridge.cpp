@@ -21,7 +21,8 @@ Eigen::Matrix3d rotZ(double yaw) {
 WalkingBridge::WalkingBridge(const WalkingSettings& settings, double control_period)
     : settings_(settings), dt_(control_period) {}
 
-void WalkingBridge::start(wbc::WholeBodyController& controller) {
+void WalkingBridge::start(wbc::WholeBodyController& controller, double t) {
+  start_time_ = t;
   if (reanchoring_) {
     controller.setBaseCorrection(base_correction_);
   }
@@ -99,7 +100,7 @@ bool WalkingBridge::apply(wbc::WholeBodyController& controller, double t,
   walking::WalkingPatternGenerator& generator = *generator_;
   reanchor(controller, measured, solved);
   bool ok = true;
-  if (t > 0.0) {
+  if (t > start_time_) {
     switch (settings_.com_feedback) {
       case ComFeedback::kModel:
         // The state this tick solves at; controller.data() is a tick older, and feeding its

@@ -68,7 +68,8 @@ class WalkingBridge {
   // the MPC's CoM height is the CoM's height above the soles unless set, the nearest lateral
   // footstep distance the initial stance's unless set, and its sole the controller's contact
   // surfaces (the smaller of the two where they differ).
-  void start(wbc::WholeBodyController& controller);
+  // `t` (s): the time of the controller's reset; the generator advances from the next tick.
+  void start(wbc::WholeBodyController& controller, double t);
 
   // The velocity reference from now on: walking frame, (vx, vy) m/s and yaw rate rad/s.
   void setVelocity(const Eigen::Vector3d& velocity) { velocity_ = velocity; }
@@ -113,6 +114,7 @@ class WalkingBridge {
   std::array<bool, 2> in_contact_{true, true};
   std::array<bool, 2> releasing_{false, false};
   int mpc_failures_ = 0;
+  double start_time_ = 0.0;       // s
   double omega_ = 1.0;            // 1/s, √(g/h) of the MPC's LIPM
   double floor_z_ = 0.0;          // m
   double base_correction_ = 0.0;  // the controller's own base_correction, restored after
