@@ -37,7 +37,9 @@ TEST(CouplingSupervisor, WalksOutOfTheStartZoneAndStopsInsideTheStopZone) {
   bool was_walking = false;
   int starts = 0;
   int stops = 0;
+  double walked = 0.0;  // s of ticks that asked to walk
   loop.runUntil(25.0, kMissionTarget, kNeverHidden, [&](double t) {
+    walked += t > 0.0 && coupling.walking() ? loop.dt() : 0.0;
     const coupling::VisualErrors& e = coupling.errors();
     if (coupling.walking() && !was_walking) {
       ++starts;
@@ -64,7 +66,8 @@ TEST(CouplingSupervisor, WalksOutOfTheStartZoneAndStopsInsideTheStopZone) {
   EXPECT_GE(loop.controller().walking()->generator().steps(), 8);  // 2 m in steps of < 0.2 m
   EXPECT_TRUE(loop.controller().visualServo()->handEnabled());
   EXPECT_LT(handError(loop.controller()), 0.01);
-  EXPECT_LT(coupling.walkingTime(), 25.0);
+  EXPECT_NEAR(coupling.walkingTime(), walked, 1e-9);
+  EXPECT_GT(walked, 5.0);
   EXPECT_DOUBLE_EQ(coupling.searchTurn(), 0.0);
 }
 

@@ -38,6 +38,8 @@ TEST(FloatingBaseEstimator, GivesBackTheBaseOfAWalkFromJointsImuAndContacts) {
   std::array<double, 2> stance_creep{0.0, 0.0};
   std::array<bool, 2> down{true, true};
   double creep = 0.0;
+  double stance_speed = 0.0;  // the fastest a sole on the floor moved: it bounds the velocity's
+                              // error as the creep bounds the position's
   model::forwardKinematics(hrp4like().model, data, loop.state().q, loop.state().v);
   for (int side = 0; side < 2; ++side) {
     touchdown[side] = model::framePlacement(hrp4like().model, data, soles[side]).p;
@@ -60,6 +62,11 @@ TEST(FloatingBaseEstimator, GivesBackTheBaseOfAWalkFromJointsImuAndContacts) {
       }
       if (contact[side]) {
         stance_creep[side] = std::max(stance_creep[side], (p - touchdown[side]).norm());
+        stance_speed =
+            std::max(stance_speed, model::frameVelocity(hrp4like().model, data, soles[side],
+                                                        model::Reference::kLocalWorldAligned)
+                                       .head<3>()
+                                       .norm());
       }
       down[side] = contact[side];
     }
@@ -75,9 +82,41 @@ TEST(FloatingBaseEstimator, GivesBackTheBaseOfAWalkFromJointsImuAndContacts) {
   EXPECT_GE(controller.walking()->generator().steps(), 6);
   EXPECT_LT(orientation_error, 1e-9);
   creep += stance_creep[0] + stance_creep[1];
-  EXPECT_GT(position_error, 0.0);
+  EXPECT_GT(creep, 0.0);  // the bounds below are not vacuous
   EXPECT_LE(position_error, creep + 1e-9) << "creep " << creep;
-  EXPECT_LT(velocity_error, 1e-2);
+  EXPECT_LE(velocity_error, stance_speed + 1e-9) << "stance speed " << stance_speed;
+}
+
+// A real IMU's filter has its own world, turned about the vertical from the controller's: the
+// estimator turns it onto the controller's at its first update, from the state it was reset at.
+TEST(FloatingBaseEstimator, TurnsTheImusWorldOntoTheControllers) {
+  VisualWalkingSettings settings;
+  settings.whole_body.posture = {1.0, 0.1};
+  settings.walking.emplace().zmp_margin_x = 0.04;
+  ClosedLoop loop(hrp4like(), settings);
+  loop.controller().walking()->setVelocity(Eigen::Vector3d(0.1, 0.0, 0.2));
+  FloatingBaseEstimator estimator(hrp4like(), {});
+  estimator.reset(loop.state(), 0.0);
+  const Eigen::Quaterniond imu_world_from_world(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+  double orientation_error = 0.0;
+  double position_error = 0.0;
+  loop.runUntil(3.0, [&](double t) {
+    const WalkingBridge& walk = *loop.controller().walking();
+    wbc::SensorReadings readings = testing::idealReadings(hrp4like(), loop.state(), t);
+    readings.imu.orientation = imu_world_from_world * readings.imu.orientation;
+    const wbc::RobotState& estimate =
+        estimator.update(readings, {walk.plannedContact(0), walk.plannedContact(1)},
+                         {loop.controller().wholeBody().qp().contactWrench(0)[2],
+                          loop.controller().wholeBody().qp().contactWrench(1)[2]});
+    orientation_error = std::max(
+        orientation_error, Eigen::Quaterniond(estimate.q.segment<4>(3))
+                               .angularDistance(Eigen::Quaterniond(loop.state().q.segment<4>(3))));
+    position_error =
+        std::max(position_error, (estimate.q.head<3>() - loop.state().q.head<3>()).norm());
+  });
+  ASSERT_TRUE(loop.healthy());
+  EXPECT_LT(orientation_error, 1e-9);
+  EXPECT_LT(position_error, 1e-3);  // the soles' creep, as above
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 
 #include "servowalk/model/configuration.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
@@ -12,7 +13,6 @@ namespace servowalk::control {
 FloatingBaseEstimator::FloatingBaseEstimator(const model::RobotModule& robot,
                                              const Settings& settings)
     : robot_(robot),
-      settings_(settings),
       contact_force_(settings.contact_weight_share * robot.model.totalMass() *
                      robot.model.gravity.norm()),
       soles_{robot.left_foot.frame, robot.right_foot.frame},
@@ -32,6 +32,7 @@ void FloatingBaseEstimator::reset(const wbc::RobotState& state, double t) {
   }
   was_in_contact_ = {true, true};
   last_stamp_ = t;
+  align_ = true;
   const Eigen::Quaterniond quat(state.q.segment<4>(3));
   v_world_base_ = quat * Eigen::Vector3d(state.v.head<3>());
 }
@@ -61,7 +62,16 @@ void FloatingBaseEstimator::orient(const wbc::SensorReadings& readings) {
   model::forwardKinematics(model, relative_, q_relative_, v_relative_);
   // The IMU's orientation and rate, through the joints between it and the base.
   const model::SE3 X_base_imu = model::framePlacement(model, relative_, robot_.sensors.imu);
-  R_world_base_ = readings.imu.orientation.toRotationMatrix() * X_base_imu.R.transpose();
+  const Eigen::Matrix3d R_imu_world_base =
+      readings.imu.orientation.toRotationMatrix() * X_base_imu.R.transpose();
+  if (align_) {
+    const Eigen::Matrix3d R_state = Eigen::Quaterniond(state_.q.segment<4>(3)).toRotationMatrix();
+    const double yaw = std::atan2(R_state(1, 0), R_state(0, 0)) -
+                       std::atan2(R_imu_world_base(1, 0), R_imu_world_base(0, 0));
+    R_world_imu_world_ = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    align_ = false;
+  }
+  R_world_base_ = R_world_imu_world_ * R_imu_world_base;
   const Eigen::Vector3d w_base_imu_relative =
       model::frameVelocity(model, relative_, robot_.sensors.imu,
                            model::Reference::kLocalWorldAligned)

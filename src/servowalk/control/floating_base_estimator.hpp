@@ -13,7 +13,8 @@ namespace servowalk::control {
 
 // Estimates the floating base from what a real robot measures (after mc_rtc's
 // KinematicInertial observer): the joints from the encoders; the base's orientation and
-// angular velocity from the IMU (its filter's orientation taken as drift-free); its position
+// angular velocity from the IMU (its filter's orientation taken as drift-free, its world
+// turned about the vertical onto the controller's at the first update after reset); its position
 // and linear velocity from the kinematics of the feet on the floor, each foot in contact
 // standing still at its anchor (where it touched down), blended by the feet's normal forces
 // through double support. A foot is on the floor while its force/torque sensor reads a normal
@@ -55,7 +56,6 @@ class FloatingBaseEstimator {
               const std::array<double, 2>& normal_forces);
 
   const model::RobotModule& robot_;
-  Settings settings_;
   double contact_force_;  // N
   std::array<int, 2> soles_;
   FootForceSensors feet_;
@@ -67,6 +67,9 @@ class FloatingBaseEstimator {
   std::array<bool, 2> was_in_contact_{true, true};
   double last_stamp_ = 0.0;
   Eigen::Matrix3d R_world_base_ = Eigen::Matrix3d::Identity();
+  // The IMU filter's world to the controller's: a yaw, found at the first update after reset.
+  Eigen::Matrix3d R_world_imu_world_ = Eigen::Matrix3d::Identity();
+  bool align_ = true;
   Eigen::Vector3d w_world_base_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_world_base_ = Eigen::Vector3d::Zero();
 };
