@@ -7,7 +7,7 @@ add_dependencies(app_cli_test servowalk)
 
 servowalk_add_test(app_test SOURCES scenario_test.cpp run_metrics_test.cpp reference_plan_test.cpp
   log_columns_test.cpp model_error_test.cpp
-  LIBS servowalk_app)
+  LIBS servowalk_app servowalk_test_files)
 
 servowalk_add_test(app_visual_test SOURCES visual_scenario_test.cpp estimation_test.cpp
   LIBS servowalk_app servowalk_test_files)

@@ -5,6 +5,11 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <fstream>
+#include <sstream>
+
+#include "scratch_directory.hpp"
+#include "servowalk/app/run_log.hpp"
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/scenario_runner.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
@@ -83,6 +88,47 @@ TEST(ModelError, TheSummaryRecordsIt) {
                                   {"duration=0.1", "outputs.progress=false"}))
           .run(nullptr, {});
   EXPECT_FALSE(nominal.model_error.has_value());
+}
+
+// The run is graded on the simulated robot: its CoM, as logged, is the changed model's.
+TEST(ModelError, GradingUsesTheSimulatedRobotsMasses) {
+  const servowalk::testing::ScratchDirectory scratch("servowalk_model_error", "com");
+  const auto firstCom = [&](const std::vector<std::string>& sets, const std::string& name) {
+    std::vector<std::string> all{"duration=0.01", "outputs.progress=false"};
+    all.insert(all.end(), sets.begin(), sets.end());
+    const Scenario scenario =
+        loadScenario(std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/stand.yaml", all);
+    ScenarioRunner runner(scenario);
+    const std::string path = (scratch.path() / (name + ".csv")).string();
+    {
+      RunLog log(path, runner.module().model, runner.logColumns());
+      (void)runner.run(&log, {});
+    }
+    std::ifstream in(path);
+    std::string header;
+    std::string row;
+    std::getline(in, header);
+    std::getline(in, row);
+    const auto column = [](const std::string& line, int index) {
+      std::stringstream fields(line);
+      std::string field;
+      for (int i = 0; i <= index; ++i) {
+        std::getline(fields, field, ',');
+      }
+      return field;
+    };
+    int index = 0;
+    while (column(header, index) != "com_x") {
+      ++index;
+    }
+    return std::stod(column(row, index));
+  };
+  const double nominal = firstCom({}, "nominal");
+  const double moved = firstCom({"model_error={com_offset: [0.01, 0, 0]}"}, "moved");
+  const model::Model& model = hrp4like().model;
+  // The base body's CoM 1 cm forward moves the robot's by its share of the mass (the base's
+  // axes are the world's to within the half-sitting's small tilt).
+  EXPECT_NEAR(moved - nominal, 0.01 * model.inertias[0].mass / model.totalMass(), 1e-5);
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ control::VisualWalkingSettings ControlLoop::controllerSettings(const Scenario& s
 }
 
 ControlLoop::ControlLoop(const Scenario& scenario, const model::RobotModule& module,
-                         sim::Simulation& simulation)
+                         const model::Model& simulated, sim::Simulation& simulation)
     : scenario_(scenario),
       module_(module),
       simulation_(simulation),
@@ -48,7 +48,8 @@ ControlLoop::ControlLoop(const Scenario& scenario, const model::RobotModule& mod
       position_(module),
       torque_(module),
       state_{model::halfSittingOnFloor(module), Eigen::VectorXd::Zero(module.model.nv)},
-      data_(module.model) {
+      simulated_(simulated),
+      data_(simulated) {
   simulation_.setState(state_.q, state_.v);
   if (scenario.visual) {
     world_ =
@@ -67,8 +68,8 @@ ControlLoop::ControlLoop(const Scenario& scenario, const model::RobotModule& mod
 }
 
 void ControlLoop::updateKinematics() {
-  model::forwardKinematics(module_.model, data_, state_.q, state_.v);
-  model::centerOfMass(module_.model, data_);
+  model::forwardKinematics(simulated_, data_, state_.q, state_.v);
+  model::centerOfMass(simulated_, data_);
 }
 
 bool ControlLoop::tick(int tick, RunLog* log) {

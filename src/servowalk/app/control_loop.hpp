@@ -39,8 +39,10 @@ namespace servowalk::app {
 // Everything is allocated before the first tick.
 class ControlLoop {
  public:
+  // `module` is the controller's, `simulated` the model of the robot MuJoCo simulates (its
+  // masses changed by scenario.model_error): the ground truth of grading.
   ControlLoop(const Scenario& scenario, const model::RobotModule& module,
-              sim::Simulation& simulation);
+              const model::Model& simulated, sim::Simulation& simulation);
   ControlLoop(const ControlLoop&) = delete;
   ControlLoop& operator=(const ControlLoop&) = delete;
 
@@ -77,8 +79,9 @@ class ControlLoop {
   sim::PositionControl position_;
   sim::TorqueControl torque_;
   int torso_body_ = 0;
-  wbc::RobotState state_;  // the simulator's state at this tick
-  model::Data data_;       // its kinematics and CoM
+  wbc::RobotState state_;          // the simulator's state at this tick
+  const model::Model& simulated_;  // the simulated robot's model
+  model::Data data_;               // its kinematics and CoM in the simulator's state
   vision::TargetObservation nothing_seen_;
   double tick_us_ = 0.0;
   LogColumns columns_;

@@ -48,7 +48,7 @@ ScenarioRunner::ScenarioRunner(const Scenario& scenario)
   if (scenario.controller.whole_body.mode == wbc::ControlMode::kPosition) {
     checkPdStability();
   }
-  loop_ = std::make_unique<ControlLoop>(scenario_, module_, simulation_);
+  loop_ = std::make_unique<ControlLoop>(scenario_, module_, simulated_module_.model, simulation_);
 }
 
 ScenarioRunner::~ScenarioRunner() = default;
