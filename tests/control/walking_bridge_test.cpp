@@ -6,12 +6,15 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <numbers>
+#include <utility>
 
 #include "closed_loop.hpp"
 #include "servowalk/model/center_of_mass.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
 #include "servowalk/model/standing_pose.hpp"
+#include "servowalk/model/yaw.hpp"
 
 namespace servowalk::control {
 namespace {
@@ -87,6 +90,23 @@ TEST(WalkingBridge, TheStepSettingsReachThePatternGenerator) {
                            Eigen::VectorXd::Zero(hrp4like().model.nv));
   model::centerOfMass(hrp4like().model, data);
   EXPECT_NEAR(started.mpc.com_height, data.p_world_com.z(), 1e-9);  // the soles at z = 0
+}
+
+// Feet facing about −x, one's yaw just below π and the other's just above −π (toes out): the
+// walking frame faces −x, not the mean of the two numbers (+x).
+TEST(WalkingBridge, FeetFacingBackwardGiveABackwardHeading) {
+  wbc::WholeBodyController controller(hrp4like(), {});
+  controller.reset(
+      {model::halfSittingOnFloor(hrp4like()), Eigen::VectorXd::Zero(hrp4like().model.nv)}, 0.0);
+  for (const auto& [foot, yaw] : {std::pair{wbc::Foot::kLeft, std::numbers::pi - 0.05},
+                                  std::pair{wbc::Foot::kRight, -std::numbers::pi + 0.05}}) {
+    model::SE3 X = controller.foot(foot).reference();
+    X.R = model::rotZ(yaw);
+    controller.foot(foot).setReference(X);
+  }
+  WalkingBridge bridge({}, 0.005);
+  bridge.start(controller, 0.0);
+  EXPECT_NEAR(std::cos(bridge.generator().references().heading), -1.0, 1e-12);
 }
 
 // While walking, the controller's contacts follow the plan: a foot the plan swings carries no

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "servowalk/model/frames.hpp"
+#include "servowalk/model/yaw.hpp"
 #include "servowalk/sim/support_polygon.hpp"
 
 namespace servowalk::app {
@@ -153,7 +154,7 @@ void RunGrader::measure(int tick, double t, const wbc::RobotState& state, const 
     // The torso's yaw: its task follows the heading, while the pelvis swings with the steps.
     const Eigen::Matrix3d& R = model::framePlacement(module_.model, data, module_.torso).R;
     const control::WalkingBridge& walk = *controller_.walking();
-    walk_metrics_->addTick(t, std::atan2(R(1, 0), R(0, 0)), data.p_world_com, soles,
+    walk_metrics_->addTick(t, model::yawOf(R), data.p_world_com, soles,
                            {walk.plannedContact(0), walk.plannedContact(1)});
   }
 }

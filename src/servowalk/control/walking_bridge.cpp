@@ -4,19 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "servowalk/model/yaw.hpp"
+
 namespace servowalk::control {
 
-namespace {
-
-double yawOf(const Eigen::Matrix3d& R) {
-  return std::atan2(R(1, 0), R(0, 0));
-}
-
-Eigen::Matrix3d rotZ(double yaw) {
-  return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-}
-
-}  // namespace
+using model::rotZ;
+using model::yawOf;
 
 WalkingBridge::WalkingBridge(const WalkingSettings& settings, double control_period)
     : settings_(settings), dt_(control_period) {}
@@ -39,6 +32,9 @@ void WalkingBridge::start(wbc::WholeBodyController& controller, double t) {
     feet[side] = {X_world_foot0_[side].p.head<2>(), yaw,
                   side == 0 ? walking::Side::kLeft : walking::Side::kRight};
   }
+  // The generator works on continuous yaws: the right foot's is taken within π of the left's
+  // (two feet facing about −x would otherwise average to +x).
+  feet[1].yaw = feet[0].yaw + model::wrapAngle(feet[1].yaw - feet[0].yaw);
   const double heading0 = 0.5 * (feet[0].yaw + feet[1].yaw);
   const model::SE3& X_world_torso = controller.torso().reference();
   R_yaw0_torso_ = rotZ(-heading0) * X_world_torso.R;
