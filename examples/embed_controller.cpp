@@ -24,13 +24,13 @@ namespace {
 
 // What a camera driver and a tag detector would report: the target centre seen from the
 // camera pose of the robot's current state, if it is in front of the camera.
-sw::vision::TargetObservation observe(const sw::model::RobotModule& robot, sw::model::Data& data,
-                                      const sw::wbc::RobotState& state,
+sw::vision::TargetObservation observe(const sw::model::RobotModule& robot,
+                                      const sw::vision::PinholeCamera& camera,
+                                      sw::model::Data& data, const sw::wbc::RobotState& state,
                                       const Eigen::Vector3d& p_world_target, double t) {
   sw::model::forwardKinematics(robot.model, data, state.q, state.v);
   const sw::model::SE3 X_world_camera =
       sw::model::framePlacement(robot.model, data, robot.camera.frame);
-  const sw::vision::PinholeCamera camera = sw::vision::PinholeCamera::fromSpec(robot.camera);
   sw::vision::TargetObservation seen;
   seen.stamp = t;
   seen.X_camera_target.p = X_world_camera.actInvPoint(p_world_target);
@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   const Eigen::Vector3d com0 = controller.wholeBody().com().referencePosition();
 
   const double dt = settings.whole_body.dt;
+  const sw::vision::PinholeCamera camera = sw::vision::PinholeCamera::fromSpec(robot.camera);
   Eigen::VectorXd q_next(model.nq);
   Eigen::VectorXd step(model.nv);
   sw::vision::TargetObservation observation;
@@ -80,7 +81,7 @@ int main(int argc, char** argv) {
     if (k % 6 == 0) {  // a 33 Hz camera
       const double s = std::min(t / 2.0, 1.0);
       const Eigen::Vector3d target(1.5, 0.3 - 0.4 * s * s * (3.0 - 2.0 * s), 0.9);
-      observation = observe(robot, data, state, target, t);
+      observation = observe(robot, camera, data, state, target, t);
     }
     const sw::wbc::Command& command = controller.tick(state, observation, t);
     finite =
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
     sw::model::integrate(model, state.q, step, q_next);
     state.q = q_next;
     const sw::vision::ImagePointTask& gaze = controller.visualServo()->gaze();
-    gaze_error_px = gaze.error().norm() * sw::vision::PinholeCamera::fromSpec(robot.camera).fx;
+    gaze_error_px = gaze.error().norm() * camera.fx;
   }
 
   sw::model::forwardKinematics(model, data, state.q, state.v);

@@ -34,6 +34,19 @@ TEST(VisualWalkingController, ACouplingNeedsAWalkAndBothVisualTasks) {
   EXPECT_NO_THROW(VisualWalkingController(hrp4like(), missionSettings()));
 }
 
+// The stabiliser realises its wrenches as position offsets: it needs a walk and position mode.
+TEST(VisualWalkingController, AStabiliserNeedsAWalkInPositionMode) {
+  VisualWalkingSettings settings = missionSettings();
+  settings.stabilizer.emplace();
+  EXPECT_NO_THROW(VisualWalkingController(hrp4like(), settings));
+  settings.whole_body.mode = wbc::ControlMode::kTorque;
+  EXPECT_THROW(VisualWalkingController(hrp4like(), settings), std::invalid_argument);
+  settings.whole_body.mode = wbc::ControlMode::kPosition;
+  settings.coupling.reset();
+  settings.walking.reset();
+  EXPECT_THROW(VisualWalkingController(hrp4like(), settings), std::invalid_argument);
+}
+
 // Only the configured parts exist: the whole-body controller alone stands where it was reset.
 TEST(VisualWalkingController, TheWholeBodyControllerAloneStandsStill) {
   ClosedLoop loop(hrp4like(), {});

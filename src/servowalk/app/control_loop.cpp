@@ -18,11 +18,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// Whether the run renders a video or screenshots (it needs an output folder).
-bool recordsPictures(const Scenario& scenario) {
-  return (scenario.outputs.video || scenario.outputs.screenshots) && !scenario.outputs.dir.empty();
-}
-
 }  // namespace
 
 control::VisualWalkingSettings ControlLoop::controllerSettings(const Scenario& scenario) {
@@ -57,7 +52,7 @@ ControlLoop::ControlLoop(const Scenario& scenario, const model::RobotModule& mod
     visual_grader_.emplace(*scenario.visual, module, *controller_.visualServo(),
                            scenario.control_period);
   }
-  if (recordsPictures(scenario)) {
+  if (scenario.recordsPictures()) {
     recorder_ = std::make_unique<RunRecorder>(scenario, module, simulation);
   }
   controller_.reset(state_, 0.0);

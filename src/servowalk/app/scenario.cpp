@@ -363,6 +363,10 @@ double Walk::segmentsDuration() const {
   return total;
 }
 
+bool Scenario::recordsPictures() const {
+  return (outputs.video || outputs.screenshots) && !outputs.dir.empty();
+}
+
 int Scenario::stepsPerTick() const {
   return static_cast<int>(std::lround(control_period / physics.timestep));
 }
@@ -418,6 +422,9 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
                          "controller.contact_ramp_time");
       }
     }
+  }
+  if (scenario.controller.stabilizer && whole_body.mode != wbc::ControlMode::kPosition) {
+    reader.child("tasks").child("walk").fail("stabilizer", "needs mode: position");
   }
   scenario.visual = readVisual(reader, scenario.controller);
   if (const auto& walk = scenario.tasks.walk) {

@@ -154,6 +154,8 @@ struct Scenario {
 
   // Physics steps per control tick.
   [[nodiscard]] int stepsPerTick() const;
+  // Whether the run renders a video or screenshots (they need an output folder).
+  [[nodiscard]] bool recordsPictures() const;
 };
 
 // Loads a scenario, first applying `overrides` ("dotted.key=value", the --set option). Every

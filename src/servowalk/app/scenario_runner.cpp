@@ -23,7 +23,7 @@ sim::SceneOptions sceneOptions(const Scenario& scenario, const model::RobotModul
   if (scenario.visual) {
     perception::addTaggedTarget(VisualWorld::targetSpec(scenario.visual->target), options);
   }
-  if ((scenario.outputs.video || scenario.outputs.screenshots) && !scenario.outputs.dir.empty()) {
+  if (scenario.recordsPictures()) {
     addVideoCamera(scenario, module, options);
   }
   return options;

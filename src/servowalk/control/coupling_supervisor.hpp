@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <numbers>
 
 #include "servowalk/control/visual_servo.hpp"
 #include "servowalk/control/walking_bridge.hpp"
@@ -24,7 +25,7 @@ struct CouplingSupervisorSettings {
   // Turning in place to look for a target not seen yet (rad/s, positive to the left; 0: stand
   // still), up to search_angle (rad) of turn.
   double search_yaw_rate = 0.0;
-  double search_angle = 6.2832;
+  double search_angle = 2.0 * std::numbers::pi;
 };
 
 // Agravante & Chaumette's coupling of visual servoing and walking as a state machine, run every

@@ -37,6 +37,7 @@ void Stabilizer::reset() {
   heights_ = {0.0, 0.0};
   swing_proportional_ = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   height_difference_ = 0.0;
+  distribution_failures_ = 0;
   joint_offsets_.setZero();
 }
 
@@ -64,7 +65,9 @@ void Stabilizer::update(const Input& input) {
                                                model::framePlacement(model, measured, soles_[1])};
   const std::array<bool, 2> stance{input.planned_contact[0] && input.sensed_contact[0],
                                    input.planned_contact[1] && input.sensed_contact[1]};
-  distribution_.distribute(force, zmp.cross(force), X_world_sole, stance, input.left_share);
+  if (!distribution_.distribute(force, zmp.cross(force), X_world_sole, stance, input.left_share)) {
+    ++distribution_failures_;
+  }
   // 3. Admittance, as joint offsets.
   admittance(input, X_world_sole);
   jointsFromSoles(*input.solved, X_world_sole);

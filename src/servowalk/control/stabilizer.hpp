@@ -66,7 +66,7 @@ class Stabilizer {
     std::array<model::SE3, 2> X_world_sole_ref;  // the soles' references (the foot tasks')
     std::array<bool, 2> planned_contact;         // the controller's contacts
     std::array<bool, 2> sensed_contact;          // the feet the sensors find on the floor
-    double left_share;  // of the normal force the plan gives the left foot in double support
+    double left_share;               // of the normal force the whole-body QP gives the left foot
     const model::Data* measured;     // kinematics and CoM of the measured (estimated) state
     const FootForceSensors* forces;  // the feet's sensed wrenches
     const model::Data* solved;       // kinematics of the state whose joint targets get the offsets
@@ -79,6 +79,8 @@ class Stabilizer {
   [[nodiscard]] const Eigen::Vector2d& desiredZmp() const { return zmp_desired_; }
   [[nodiscard]] const Eigen::Vector2d& dcmError() const { return dcm_error_; }
   [[nodiscard]] const WrenchDistribution& distribution() const { return distribution_; }
+  // Ticks whose wrench distribution failed (the previous one was kept).
+  [[nodiscard]] int distributionFailures() const { return distribution_failures_; }
   // The soles' offsets relative to the base: rotations (rad, about their x and y), heights
   // (m) and, in double support, the height difference (m, left minus right).
   [[nodiscard]] const Eigen::Vector2d& footRotation(int side) const { return rotations_[side]; }
@@ -104,6 +106,7 @@ class Stabilizer {
   std::array<Eigen::Vector3d, 2> swing_proportional_{Eigen::Vector3d::Zero(),
                                                      Eigen::Vector3d::Zero()};
   double height_difference_ = 0.0;
+  int distribution_failures_ = 0;
   Eigen::MatrixXd J_;  // 6 x nv scratch
   Eigen::VectorXd joint_offsets_;
 };

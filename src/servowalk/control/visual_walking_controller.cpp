@@ -14,6 +14,9 @@ const VisualWalkingSettings& checked(const VisualWalkingSettings& settings) {
   if (settings.stabilizer && !settings.walking) {
     throw std::invalid_argument("VisualWalkingController: the stabiliser needs walking settings");
   }
+  if (settings.stabilizer && settings.whole_body.mode != wbc::ControlMode::kPosition) {
+    throw std::invalid_argument("VisualWalkingController: the stabiliser needs position mode");
+  }
   if (settings.coupling) {
     if (!settings.walking) {
       throw std::invalid_argument("VisualWalkingController: coupling needs walking settings");
@@ -108,10 +111,12 @@ const wbc::Command& VisualWalkingController::tick(const wbc::RobotState& measure
 const wbc::Command& VisualWalkingController::tick(const wbc::SensorReadings& readings,
                                                   const vision::TargetObservation& observation,
                                                   double t) {
-  command_ = tick(estimator_.update(readings), observation, t);
-  if (stabilizer_ && settings_.whole_body.mode == wbc::ControlMode::kPosition) {
-    stabilize();
+  const wbc::Command& command = tick(estimator_.update(readings), observation, t);
+  if (!stabilizer_) {
+    return command;
   }
+  command_ = command;
+  stabilize();
   return command_;
 }
 

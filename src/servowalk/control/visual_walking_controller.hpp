@@ -24,7 +24,8 @@ struct VisualWalkingSettings {
   std::optional<WalkingSettings> walking;              // the pattern generator and its bridge
   std::optional<VisualServoSettings> visual;           // the tracker, gaze and hand tasks
   std::optional<CouplingSupervisorSettings> coupling;  // needs walking, gaze and hand
-  // The walking stabiliser (needs walking), for ticks from sensor readings in position mode.
+  // The walking stabiliser (needs walking and position mode); it acts in ticks from sensor
+  // readings only, which give it the feet's forces.
   std::optional<StabilizerSettings> stabilizer;
 };
 
@@ -39,7 +40,8 @@ struct VisualWalkingSettings {
 //
 // One tick at time t, top to bottom:
 //   1. kinematics of the state the QP solves at: the integrated state in position mode (the
-//      tasks and the walk live in that world), the measured one in torque mode;
+//      tasks and the walk live in that world; taken before step 5's base correction, which
+//      is zero unless the walk re-anchors), the measured one in torque mode;
 //   2. VisualServo::update: the observation into the tracker, the tasks' targets and weights;
 //   3. CouplingSupervisor::update: the visual errors into the walk's velocity, the hand's gate;
 //   4. WalkingBridge::apply: re-anchoring, the MPC, the CoM, feet, contacts and torso refs;
@@ -48,8 +50,10 @@ struct VisualWalkingSettings {
 class VisualWalkingController {
  public:
   // Throws std::invalid_argument when `coupling` is set without `walking` or without both
-  // visual tasks. `robot` must outlive the controller.
+  // visual tasks, or `stabilizer` without `walking` or in torque mode. `robot` must outlive
+  // the controller.
   VisualWalkingController(const model::RobotModule& robot, const VisualWalkingSettings& settings);
+  VisualWalkingController(model::RobotModule&& robot, const VisualWalkingSettings&) = delete;
   VisualWalkingController(const VisualWalkingController&) = delete;
   VisualWalkingController& operator=(const VisualWalkingController&) = delete;
 
@@ -87,7 +91,8 @@ class VisualWalkingController {
   // The estimator of the ticks from sensor readings, reset with the controller.
   [[nodiscard]] const FloatingBaseEstimator& estimator() const { return estimator_; }
 
-  // Kinematics and CoM of the state the last tick's tasks and walk were set at (step 1).
+  // Kinematics and CoM of the state the last tick's tasks and walk were set at (step 1:
+  // before the whole-body controller's base correction, when re-anchoring).
   [[nodiscard]] const model::Data& solvedKinematics() const { return *solved_; }
 
  private:

@@ -99,8 +99,9 @@ bool WalkingBridge::apply(wbc::WholeBodyController& controller, double t,
   if (t > start_time_) {
     switch (settings_.com_feedback) {
       case ComFeedback::kModel:
-        // The state this tick solves at; controller.data() is a tick older, and feeding its
-        // CoM back would pull the plan back by a tick's motion at every sample.
+        // The state this tick solves at (before a re-anchoring's base correction);
+        // controller.data() is a tick older, and feeding its CoM back would pull the plan back
+        // by a tick's motion at every sample.
         generator.setMeasuredCom(solved.p_world_com.head<2>(), solved.v_world_com.head<2>());
         break;
       case ComFeedback::kMeasured:

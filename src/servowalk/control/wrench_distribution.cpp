@@ -11,12 +11,6 @@ constexpr int kVariables = 12;   // [f_L; τ_L; f_R; τ_R]
 constexpr int kRowsPerFoot = 9;  // normal force, friction (4), CoP (4)
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-  Eigen::Matrix3d S;
-  S << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
-  return S;
-}
-
 }  // namespace
 
 WrenchDistribution::WrenchDistribution(const model::RobotModule& robot,
@@ -44,7 +38,7 @@ bool WrenchDistribution::distribute(const Eigen::Vector3d& force, const Eigen::V
   for (int side = 0; side < 2; ++side) {
     const int k = 6 * side;
     A_net_.block<3, 3>(0, k).setIdentity();
-    A_net_.block<3, 3>(3, k) = skew(X_world_sole[side].p);
+    A_net_.block<3, 3>(3, k) = model::skew(X_world_sole[side].p);
     A_net_.block<3, 3>(3, k + 3).setIdentity();
   }
   Eigen::MatrixXd& H = problem_.H;
