@@ -10,7 +10,10 @@ set(SERVOWALK_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/servowalk)
 
 foreach(layer ${SERVOWALK_INSTALLED_LAYERS})
   # Eigen's fixed-size types change layout with the instruction set: a user's code must be
-  # compiled as these libraries were.
+  # compiled with the libraries' flags. A native build's package is thus for the machine it
+  # was built on (its users compile with -march=native there too); a package for other
+  # machines is built without SERVOWALK_NATIVE. (The compiler's name for this CPU is no
+  # substitute: GCC 12 resolves it to an older model without this CPU's AVX-512.)
   if(SERVOWALK_NATIVE)
     target_compile_options(servowalk_${layer} INTERFACE $<INSTALL_INTERFACE:-march=native>)
   endif()

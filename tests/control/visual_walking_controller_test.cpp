@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <functional>
 #include <numbers>
 #include <stdexcept>
 
@@ -32,6 +33,28 @@ TEST(VisualWalkingController, ACouplingNeedsAWalkAndBothVisualTasks) {
   no_visual.visual.reset();
   EXPECT_THROW(VisualWalkingController(hrp4like(), no_visual), std::invalid_argument);
   EXPECT_NO_THROW(VisualWalkingController(hrp4like(), missionSettings()));
+}
+
+// The walk's timing is checked where it is used, not only by a scenario's loader.
+TEST(VisualWalkingController, RejectsAWalkWhoseTimingDoesNotFit) {
+  const auto rejects = [](const std::function<void(VisualWalkingSettings&)>& edit) {
+    VisualWalkingSettings settings;
+    settings.walking.emplace();
+    edit(settings);
+    try {
+      VisualWalkingController controller(hrp4like(), settings);
+    } catch (const std::invalid_argument&) {
+      return true;
+    }
+    return false;
+  };
+  EXPECT_FALSE(rejects([](VisualWalkingSettings&) {}));
+  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->step_time = 0.85; }));
+  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->horizon = 10; }));
+  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->mpc_period = 0.0125; }));
+  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.whole_body.contact_ramp_time = 0.2; }));
+  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->landing_height = 0.002; }));
+  EXPECT_FALSE(rejects([](VisualWalkingSettings& s) { s.walking->landing_height = 0.001; }));
 }
 
 // The stabiliser realises its wrenches as position offsets: it needs a walk and position mode.
