@@ -189,6 +189,82 @@ TEST(WholeBodyController, ContactRampBoundsTheForceRate) {
   EXPECT_EQ(controller.qpFailures(), 0);
   const double z = model::framePlacement(model, controller.data(), robot().right_foot.frame).p.z();
   EXPECT_NEAR(z, 0.05, 2e-3);
+  // Down again, and the contact back: a landing foot's bound rises to the weight only.
+  lifted.p.z() -= 0.05;
+  controller.foot(Foot::kRight).setReference(lifted);
+  for (int k = 0; k < 400; ++k, t += 0.005) {
+    controller.tick(state, t);
+  }
+  controller.addContact(Foot::kRight, t);
+  // The CoM accelerates toward the left foot: the ZMP moves toward the right one (c̈ = ω² (c − z)),
+  // which then asks a load faster than the ramp. The bound is reached and holds.
+  const Eigen::Vector3d c0 = controller.com().referencePosition();
+  const Eigen::Vector3d acceleration(0.0, 1.0, 0.0);  // m/s²
+  const double landing_rate = model.totalMass() * 9.81 / settings.contact_ramp_time;
+  bool reached = false;
+  for (int k = 0; k < 40; ++k, t += 0.005) {
+    const double s = k * 0.005;
+    controller.com().setReference(c0 + 0.5 * s * s * acceleration, s * acceleration, acceleration);
+    controller.tick(state, t);
+    ASSERT_EQ(controller.lastStatus(), qp::Status::kOptimal) << "t " << t;
+    const double force = normalForce(controller, Foot::kRight);
+    EXPECT_LE(force, landing_rate * s + 1e-6) << "t " << t;
+    reached = reached || (s > 0.0 && force > landing_rate * s - 1.0);
+  }
+  EXPECT_TRUE(reached);
+}
+
+// While a foot lands, the QP splits the load as the ZMP lies between the soles: with no torque
+// about either sole's centre, the right foot takes the share (y_left − y_zmp) / (y_left − y_right)
+// of the normal force (Kajita et al. 2010's distribution), y_zmp from the QP's own wrenches. The
+// even split that ε_λ alone gives would load it at its ramp's bound from the first tick.
+TEST(WholeBodyController, ALandingFootIsLoadedAsTheZmpMovesOntoIt) {
+  ControllerSettings settings;
+  settings.contact_ramp_time = 1.0;  // the whole transfer inside one ramp
+  WholeBodyController controller(robot(), settings);
+  const RobotState state = standingState();
+  controller.reset(state, 0.0);
+  const model::Model& model = controller.model();
+  const double y_left =
+      model::framePlacement(model, controller.data(), robot().left_foot.frame).p.y();
+  const double y_right =
+      model::framePlacement(model, controller.data(), robot().right_foot.frame).p.y();
+  const double weight = model.totalMass() * 9.81;
+  const Eigen::Vector3d middle = controller.com().referencePosition();
+  Eigen::Vector3d over_left = middle;
+  over_left.y() = y_left;
+  double t = 0.0;
+  auto moveCom = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, double duration) {
+    for (const double t0 = t; t < t0 + duration; t += 0.005) {
+      Eigen::Vector3d p, v, a;
+      minimumJerk(from, to, duration, t - t0, p, v, a);
+      controller.com().setReference(p, v, a);
+      controller.tick(state, t);
+      ASSERT_EQ(controller.lastStatus(), qp::Status::kOptimal) << "t " << t;
+    }
+  };
+  moveCom(middle, over_left, 1.5);
+  controller.removeContact(Foot::kRight, t);
+  moveCom(over_left, over_left, 1.2);
+  ASSERT_FALSE(controller.inContact(Foot::kRight));
+  controller.addContact(Foot::kRight, t);
+  t += 0.005;
+  Eigen::Vector3d toward_right = over_left;  // within the ramp's bound all along
+  toward_right.y() = y_left + 0.3 * (y_right - y_left);
+  for (const double t0 = t; t < t0 + 0.8; t += 0.005) {
+    Eigen::Vector3d p, v, a;
+    minimumJerk(over_left, toward_right, 0.8, t - t0, p, v, a);
+    controller.com().setReference(p, v, a);
+    controller.tick(state, t);
+    ASSERT_EQ(controller.lastStatus(), qp::Status::kOptimal) << "t " << t;
+    const double left = normalForce(controller, Foot::kLeft);
+    const double right = normalForce(controller, Foot::kRight);
+    const std::optional<Eigen::Vector2d> zmp =
+        contactZmp(controller.qp(), controller.model(), controller.data(), 1.0);
+    ASSERT_TRUE(zmp);
+    const double share = std::clamp((y_left - zmp->y()) / (y_left - y_right), 0.0, 1.0);
+    EXPECT_NEAR(right, share * (left + right), 0.01 * weight) << "t " << t;
+  }
 }
 
 TEST(WholeBodyController, TickDoesNotAllocateAfterWarmUp) {

@@ -42,7 +42,8 @@ WholeBodyController::WholeBodyController(const model::RobotModule& robot,
       hands_{std::make_unique<FramePoseTask>(model_, robot.left_hand),
              std::make_unique<FramePoseTask>(model_, robot.right_hand)},
       qp_(model_, soles(robot), settings.qp),
-      full_normal_force_(1.5 * model_.totalMass() * model_.gravity.norm()),
+      landing_normal_force_(model_.totalMass() * model_.gravity.norm()),
+      leaving_normal_force_(1.5 * landing_normal_force_),
       q_(model::neutralConfiguration(model_)),
       v_(Eigen::VectorXd::Zero(model_.nv)),
       q_next_(model_.nq),
@@ -97,6 +98,7 @@ void WholeBodyController::reset(const RobotState& measured, double t) {
   command_.v_desired = v_.tail(model_.njoints());
   command_.tau.setZero();
   tau_feedforward_.setZero();
+  zmp_distribution_ = 0.0;
 }
 
 void WholeBodyController::addContact(Foot foot, double t) {
@@ -119,6 +121,12 @@ bool WholeBodyController::inContact(Foot foot) const {
 
 void WholeBodyController::updateContacts(double t) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  // While a foot lands or leaves, the load follows the ZMP between the soles; otherwise the QP
+  // keeps its even split, which a step of the ZMP (a task starting) leaves in place. A landing
+  // foot, whose bound starts at 0, is split by the ZMP at once; a foot leaving a double
+  // support that had the even split fades to the ZMP's over its ramp.
+  bool ramping = false;
+  bool landing = false;
   for (int c = 0; c < 2; ++c) {
     ContactRamp& ramp = ramps_[c];
     // A ramp that ends at this tick ends now, whatever the rounding of t - start: the walk
@@ -138,16 +146,22 @@ void WholeBodyController::updateContacts(double t) {
         qp_.setContact(c, false, 0.0);
         break;
       case ContactRamp::Phase::kRampIn:
-        qp_.setContact(c, true, s * full_normal_force_);
+        qp_.setContact(c, true, s * landing_normal_force_);
+        landing = true;
         break;
       case ContactRamp::Phase::kOn:
         qp_.setContact(c, true, kInf);
         break;
       case ContactRamp::Phase::kRampOut:
-        qp_.setContact(c, true, (1.0 - s) * full_normal_force_);
+        qp_.setContact(c, true, (1.0 - s) * leaving_normal_force_);
+        ramping = true;
         break;
     }
   }
+  const double rate = settings_.dt / settings_.contact_ramp_time;
+  zmp_distribution_ =
+      landing ? 1.0 : std::clamp(zmp_distribution_ + (ramping ? rate : -rate), 0.0, 1.0);
+  qp_.distributeByZmp(zmp_distribution_);
 }
 
 void WholeBodyController::updateKinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {

@@ -111,7 +111,14 @@ class WholeBodyController {
   std::array<std::unique_ptr<FramePoseTask>, 2> hands_;
   WholeBodyQp qp_;
   std::array<ContactRamp, 2> ramps_;
-  double full_normal_force_;  // N, the ramp's bound when fully in
+  // N: a landing foot's bound grows to the robot's weight over the ramp, so that its load rises
+  // no faster than the weight per ramp time; a leaving foot's falls from 1.5 times the weight,
+  // which the CoM's deceleration onto it may ask.
+  double landing_normal_force_;
+  double leaving_normal_force_;
+  // The share of the QP's ankle-torque cost: it fades in over a ramp time while a contact
+  // ramps, and out over one after, so that the split changes as smoothly as the contacts.
+  double zmp_distribution_ = 0.0;
 
   Eigen::VectorXd q_;       // integrated configuration
   Eigen::VectorXd v_;       // integrated velocity

@@ -1,5 +1,6 @@
 #include "servowalk/wbc/whole_body_qp.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "servowalk/model/frames.hpp"
@@ -68,6 +69,7 @@ qp::Status WholeBodyQp::solve(const model::Model& model, const model::Data& data
   buildCost(model, data, q, v);
   buildContacts(model, data);
   buildDynamics(model, data);
+  buildAnkleTorques(model, data);
   buildBounds(model, q, v, dt);
   // Warm start from the previous tick's active set (the solver allows this aliasing).
   const qp::Result& result = solver_.solve(problem_, solver_.result().active_set);
@@ -141,6 +143,30 @@ void WholeBodyQp::buildDynamics(const model::Model& model, const model::Data& da
   }
   problem_.l.segment(torque_row, nj) = -model.tau_max - data.nle.tail(nj);
   problem_.u.segment(torque_row, nj) = model.tau_max - data.nle.tail(nj);
+}
+
+void WholeBodyQp::buildAnkleTorques(const model::Model& model, const model::Data& data) {
+  int active = 0;
+  for (const Contact& contact : contacts_) {
+    active += contact.active ? 1 : 0;
+  }
+  if (zmp_distribution_ <= 0.0 || active < 2) {
+    return;
+  }
+  // The split answers to w_τ's ratio to ε_λ, so the share fades w_τ geometrically, over the
+  // decades between w_τ and a hundredth of ε_λ.
+  const double floor = 1e-2 * settings_.force_regularisation / settings_.ankle_torque_weight;
+  const double weight = settings_.ankle_torque_weight * std::pow(floor, 1.0 - zmp_distribution_);
+  for (int c = 0; c < contactCount(); ++c) {
+    const Contact& contact = contacts_[c];
+    if (!contact.active) {
+      continue;
+    }
+    // The torque about the sole's x and y: T λ, T = [x y]ᵀ G_τ.
+    const Eigen::Matrix3d& R = model::framePlacement(model, data, contact.surface.frame()).R;
+    const Eigen::Matrix<double, 2, kG> T = R.leftCols<2>().transpose() * contact.G.bottomRows<3>();
+    problem_.H.block<kG, kG>(nv_ + kG * c, nv_ + kG * c).noalias() += weight * T.transpose() * T;
+  }
 }
 
 void WholeBodyQp::buildBounds(const model::Model& model, const Eigen::VectorXd& q,

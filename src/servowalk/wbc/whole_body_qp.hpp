@@ -12,7 +12,7 @@ namespace servowalk::wbc {
 
 // The acceleration-resolved weighted QP of the whole-body controller (Vaillant et al. 2016,
 // as in Agravante & Chaumette). Variables x = [q̈ (nv); λ (16 per contact surface)]:
-//   min Σ_k w_k ‖J_k q̈ + J̇_k q̇ - ë*_k‖² + ε_q ‖q̈‖² + ε_λ ‖λ‖²
+//   min Σ_k w_k ‖J_k q̈ + J̇_k q̇ - ë*_k‖² + ε_q ‖q̈‖² + ε_λ ‖λ‖² + w_τ Σ_c ‖τ_c,xy‖²
 //   s.t. M_b q̈ + h_b = Σ_c (J_cᵀ G_c)_b λ_c                (floating-base dynamics, 6 rows)
 //        J_c q̈ + J̇_c q̇ = -k_c v_c for each active contact  (velocity-damped contact)
 //        -τ_max <= M_j q̈ + h_j - Σ_c (J_cᵀ G_c)_j λ_c <= τ_max
@@ -25,7 +25,13 @@ class WholeBodyQp {
   struct Settings {
     double acceleration_regularisation = 1e-6;  // ε_q
     double force_regularisation = 1e-6;         // ε_λ, 1/N^2
-    double contact_damping = 20.0;              // k_c, 1/s
+    // w_τ, 1/(N m)^2, faded by distributeByZmp's share, with two contacts or more: the
+    // contact torques about each sole's x and y axes at its centre. The net wrench fixes only
+    // the forces' sum and the ZMP; this cost splits them as the ZMP lies between the soles
+    // (Kajita et al. 2010's distribution), so that a landing foot is loaded as the ZMP moves
+    // onto it, not at once as ε_λ alone would.
+    double ankle_torque_weight = 1e-3;
+    double contact_damping = 20.0;  // k_c, 1/s
     JointLimitDamper::Settings joint_limits;
     int max_iterations = 500;
   };
@@ -45,6 +51,9 @@ class WholeBodyQp {
   // max_normal_force (N; +infinity for no bound).
   void setContact(int contact, bool active, double max_normal_force);
   [[nodiscard]] bool contactActive(int contact) const { return contacts_[contact].active; }
+  // How much of the ankle-torque cost (Settings::ankle_torque_weight) splits the load, in
+  // [0, 1]: at s the weight is w_τ f^(1 − s), f = 1e-2 ε_λ / w_τ, and 0 at s = 0.
+  void distributeByZmp(double share) { zmp_distribution_ = share; }
   [[nodiscard]] int contactCount() const { return static_cast<int>(contacts_.size()); }
   [[nodiscard]] const ContactSurface& contactSurface(int c) const { return contacts_[c].surface; }
 
@@ -81,6 +90,7 @@ class WholeBodyQp {
                  const Eigen::VectorXd& v);
   void buildContacts(const model::Model& model, const model::Data& data);
   void buildDynamics(const model::Model& model, const model::Data& data);
+  void buildAnkleTorques(const model::Model& model, const model::Data& data);
   void buildBounds(const model::Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                    double dt);
   void extractSolution(const model::Model& model, const model::Data& data);
@@ -92,6 +102,7 @@ class WholeBodyQp {
   JointLimitDamper damper_;
   qp::Problem problem_;
   qp::DualActiveSetSolver solver_;
+  double zmp_distribution_ = 0.0;
   Eigen::VectorXd desired_;     // scratch: the constant part of one task's residual
   Eigen::MatrixXd weighted_J_;  // scratch: W J of one task
   Eigen::VectorXd qdd_;
