@@ -4,8 +4,9 @@
 # forces) inside the support polygon, the mean forward velocity over the last 6 s of the
 # segment within 10 % of the reference, each foot slipping less than 1 cm while in contact,
 # and the robot standing at the end with its CoM within 1 cm of the centre of its soles.
-# Known open problem: the run fails the force-jump criterion (a foot's load changes faster than
-# the contact ramp allows as it lands; docs/scenario.md, Walking).
+# Known open problem: in position mode the run fails the force-jump criterion (a foot's load
+# changes faster than the contact ramp allows as it lands; docs/scenario.md, Walking); with
+# --set mode=torque it meets every criterion.
 # Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque

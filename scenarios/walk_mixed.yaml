@@ -5,6 +5,8 @@
 # for the velocity criterion (a step lasts 0.8 s and the generator needs about a step to change its
 # pace), so each segment's mean velocity is reported but its bound is off here; walk_forward.yaml
 # and walk_turn.yaml check the tracking. Schema: docs/scenario.md.
+# Known open problem: in position mode the run fails the force-jump criterion at touchdown
+# (docs/scenario.md, Walking); with --set mode=torque it meets every criterion.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
 duration: 17.0                          # s: 0.5 standing, 12 walking, 2 steps to stop, centring

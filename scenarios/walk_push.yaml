@@ -4,6 +4,8 @@
 # inside the support polygon throughout, the mean forward velocity over the last 4 s of walking
 # (after the push) within 10 % of the reference, each foot slipping less than 1 cm while in
 # contact, and the CoM within 1 cm of the soles' centre at the end.
+# Known open problem: in position mode the run fails the force-jump criterion at touchdown
+# (docs/scenario.md, Walking); with --set mode=torque it meets every criterion.
 # Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque

@@ -311,17 +311,18 @@ TEST_F(WalkCliTest, RecoversFromALateralPushAndKeepsWalking) {
   EXPECT_NEAR(velocity[0], 0.2, 0.02) << summary;
 }
 
-// Torque mode: walk_forward and walk_turn with the QP's torques driving the joints. The pattern
+// Torque mode: walk_forward and walk_turn with the QP's torques driving the joints, and the
+// drives' low-gain impedance around the integrated state at every physics step. The pattern
 // generator is fed back from the state the QP solves at, the measured one in torque mode (the
 // integrated state is not what the QP solves at there, and feeding it back would make the CoM
-// reference jump at every MPC sample). walk_turn meets every criterion of its own, the
-// force-jump one too.
+// reference jump at every MPC sample). Both meet every criterion of their own, the force-jump
+// one too (exit code 0).
 TEST_F(WalkCliTest, WalksAndTurnsInTorqueMode) {
   std::string summary = runWalk("walk_forward.yaml", 15.0, " --set mode=torque");
-  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
+  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
   EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(0), 0.2, 0.02) << summary;
   summary = runWalk("walk_turn.yaml", 11.0, " --set mode=torque");
-  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;  // exit code 0
+  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
   EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(2), 0.3, 0.03) << summary;
 }
 

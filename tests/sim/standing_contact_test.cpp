@@ -11,6 +11,7 @@
 #include "servowalk/sim/mjcf_writer.hpp"
 #include "servowalk/sim/position_control.hpp"
 #include "servowalk/sim/simulation.hpp"
+#include "servowalk/sim/torque_control.hpp"
 
 namespace servowalk::sim {
 namespace {
@@ -85,6 +86,47 @@ TEST(SimulationLoopTest, HoldingTargetsAndSensingContactsDoNotAllocate) {
     EXPECT_EQ(allocations.count(), 0U);
     EXPECT_GT(total_normal_force, 0.0);
   }
+}
+
+// A torque drive runs its impedance before every physics step, as a position servo runs its PD:
+// with the servo's gains and the same feed-forward, τ_ff + kp (q_ref − q) + kd (q̇_ref − q̇) is
+// the servo's kp (q_ref + τ_ff / kp − q) + kd (q̇_ref − q̇), so both drive the robot along the same
+// path. A drive that held its first step's torque over the period would not.
+TEST(TorqueControlTest, RunsItsImpedanceAtEveryPhysicsStep) {
+  StandingScene position("robots/hrp4like/module.yaml");
+  StandingScene torque("robots/hrp4like/module.yaml");
+  const model::Model& model = position.module.model;
+  const int n = model.njoints();
+  TorqueControl drive(torque.module);
+  const Eigen::VectorXd q_ref = position.q0.tail(n);
+  const Eigen::VectorXd v_ref = Eigen::VectorXd::Constant(n, 0.01);
+  const Eigen::VectorXd tau = Eigen::VectorXd::LinSpaced(n, -2.0, 2.0);
+  const Eigen::VectorXd& kp = position.control.servo().kp();
+  const Eigen::VectorXd& kd = position.control.servo().kd();
+  Eigen::VectorXd tau_first_tick;
+  for (int tick = 0; tick < 40; ++tick) {
+    ASSERT_EQ(position.control.hold(position.simulation, q_ref, v_ref, tau, 5).status,
+              StepStatus::kOk);
+    ASSERT_EQ(drive.hold(torque.simulation, {tau, q_ref, v_ref, kp, kd}, 5).status,
+              StepStatus::kOk);
+    if (tick == 0) {
+      tau_first_tick = drive.firstStepTorque();
+    }
+  }
+  Eigen::VectorXd q_position(model.nq), v_position(model.nv), q_torque(model.nq),
+      v_torque(model.nv);
+  position.simulation.state(q_position, v_position);
+  torque.simulation.state(q_torque, v_torque);
+  EXPECT_LT((q_position - q_torque).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((v_position - v_torque).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT((drive.firstStepTorque() - position.control.firstStepTorque()).cwiseAbs().maxCoeff(),
+            1e-6);
+  // The robot moved (the test is not of a robot at rest): the impedance's torque changed.
+  EXPECT_GT((drive.firstStepTorque() - tau_first_tick).cwiseAbs().maxCoeff(), 1.0);
+  // Allocation-free, as the control loop needs.
+  const testing::AllocationCounter allocations;
+  (void)drive.hold(torque.simulation, {tau, q_ref, v_ref, kp, kd}, 5);
+  EXPECT_EQ(allocations.count(), 0U);
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, StandingContactTest,

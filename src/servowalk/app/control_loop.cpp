@@ -112,7 +112,7 @@ bool ControlLoop::tick(int tick, RunLog* log) {
     columns_.fill(extra_);
     const bool torque_mode = scenario_.controller.whole_body.mode == wbc::ControlMode::kTorque;
     const Eigen::VectorXd& tau =
-        torque_mode ? torque_.appliedTorque() : position_.firstStepTorque();
+        torque_mode ? torque_.firstStepTorque() : position_.firstStepTorque();
     log->write({t, state_.q, state_.v, tau, data_.p_world_com, grader_.contacts(),
                 grader_.zmpMargin(), extra_});
   }
@@ -122,7 +122,10 @@ bool ControlLoop::tick(int tick, RunLog* log) {
 sim::HoldResult ControlLoop::hold(const wbc::Command& command) {
   const int steps = scenario_.stepsPerTick();
   if (scenario_.controller.whole_body.mode == wbc::ControlMode::kTorque) {
-    return torque_.hold(simulation_, command.tau, steps);
+    return torque_.hold(
+        simulation_,
+        {command.tau, command.q_desired, command.v_desired, command.stiffness, command.damping},
+        steps);
   }
   if (scenario_.feedforward_torque) {
     return position_.hold(simulation_, command.q_desired, command.v_desired, command.tau, steps);

@@ -8,23 +8,38 @@
 
 namespace servowalk::sim {
 
-// A robot in torque mode: the control tick's joint torques (N m, per actuated joint) are held
-// constant over the physics steps of one control period, saturated at ±tau_max as the motors
-// would. Owns its buffers, so holding allocates nothing. MuJoCo's sensors are computed in the last
-// step of a hold only (the readings of the control tick that follows).
+// A robot in torque mode: its drives apply the control tick's joint torques plus a joint
+// impedance around the tick's targets, recomputed from the fresh MuJoCo state before every
+// physics step as a torque-controlled drive runs its inner loop faster than the controller:
+// τ = τ_ff + K (q_ref − q) + D (q̇_ref − q̇), saturated at ±tau_max. Per actuated joint (N m,
+// rad, rad/s; K in N m/rad, D in N m s/rad). Owns its buffers, so holding allocates nothing.
+// MuJoCo's sensors are computed in the last step of a hold only (the readings of the control
+// tick that follows).
 class TorqueControl {
  public:
   explicit TorqueControl(const model::RobotModule& module);
 
-  // Runs `steps` physics steps with torques `tau`; stops at the first step that diverges.
-  HoldResult hold(Simulation& simulation, const Eigen::Ref<const Eigen::VectorXd>& tau, int steps);
+  // What a hold applies: the feed-forward torques, the targets and the impedance's gains.
+  struct Targets {
+    const Eigen::VectorXd& tau;
+    const Eigen::VectorXd& q_ref;
+    const Eigen::VectorXd& v_ref;
+    const Eigen::VectorXd& stiffness;
+    const Eigen::VectorXd& damping;
+  };
+  // Runs `steps` physics steps; stops at the first step that diverges.
+  HoldResult hold(Simulation& simulation, const Targets& targets, int steps);
 
-  // The saturated torques of the last hold (N m).
-  [[nodiscard]] const Eigen::VectorXd& appliedTorque() const { return tau_applied_; }
+  // Joint torques (N m) applied at the first step of the last hold.
+  [[nodiscard]] const Eigen::VectorXd& firstStepTorque() const { return tau_first_; }
 
  private:
   Eigen::VectorXd tau_max_;
+  Eigen::VectorXd q_;  // nq, our convention
+  Eigen::VectorXd v_;  // nv
+  Eigen::VectorXd tau_demanded_;
   Eigen::VectorXd tau_applied_;
+  Eigen::VectorXd tau_first_;
 };
 
 }  // namespace servowalk::sim

@@ -48,9 +48,7 @@ WholeBodyController::WholeBodyController(const model::RobotModule& robot,
       v_(Eigen::VectorXd::Zero(model_.nv)),
       q_next_(model_.nq),
       dq_(model_.nv),
-      qdd_(Eigen::VectorXd::Zero(model_.nv)),
-      kp_(Eigen::VectorXd::Zero(model_.njoints())),
-      kd_(Eigen::VectorXd::Zero(model_.njoints())) {
+      qdd_(Eigen::VectorXd::Zero(model_.nv)) {
   qp_.addTask(*posture_, gainsFor(model_.njoints(), settings.posture));
   qp_.addTask(*com_, gainsFor(3, settings.com));
   for (auto& foot : feet_) {
@@ -62,14 +60,17 @@ WholeBodyController::WholeBodyController(const model::RobotModule& robot,
   for (auto& hand : hands_) {
     qp_.addTask(*hand, gainsFor(6, settings.hand));
   }
-  for (const model::JointDrive& drive : robot.drives) {
-    kp_[drive.joint] = settings.torque_feedback_ratio * drive.kp;
-    kd_[drive.joint] = settings.torque_feedback_ratio * drive.kd;
-  }
   const int nj = model_.njoints();
   command_.q_desired = Eigen::VectorXd::Zero(nj);
   command_.v_desired = Eigen::VectorXd::Zero(nj);
   command_.tau = Eigen::VectorXd::Zero(nj);
+  command_.stiffness = Eigen::VectorXd::Zero(nj);
+  command_.damping = Eigen::VectorXd::Zero(nj);
+  const double share = settings.mode == ControlMode::kTorque ? settings.torque_feedback_ratio : 1.0;
+  for (const model::JointDrive& drive : robot.drives) {
+    command_.stiffness[drive.joint] = share * drive.kp;
+    command_.damping[drive.joint] = share * drive.kd;
+  }
   tau_feedforward_ = Eigen::VectorXd::Zero(nj);
 }
 
@@ -189,7 +190,7 @@ const Command& WholeBodyController::tick(const RobotState& measured, double t) {
     qdd_ = -v_ / settings_.fallback_time;
   }
   integrate(qdd_);
-  writeCommand(measured, !ok);
+  writeCommand(!ok);
   return command_;
 }
 
@@ -214,7 +215,7 @@ void WholeBodyController::integrate(const Eigen::VectorXd& qdd) {
   q_ = q_next_;
 }
 
-void WholeBodyController::writeCommand(const RobotState& measured, bool fallback) {
+void WholeBodyController::writeCommand(bool fallback) {
   const int nj = model_.njoints();
   command_.fallback = fallback;
   command_.q_desired = q_.tail(nj);
@@ -223,10 +224,6 @@ void WholeBodyController::writeCommand(const RobotState& measured, bool fallback
     tau_feedforward_ = qp_.torques();
   }
   command_.tau = tau_feedforward_;
-  if (settings_.mode == ControlMode::kTorque) {
-    command_.tau += kp_.cwiseProduct(q_.tail(nj) - measured.q.tail(nj)) +
-                    kd_.cwiseProduct(v_.tail(nj) - measured.v.tail(nj));
-  }
 }
 
 }  // namespace servowalk::wbc

@@ -23,9 +23,11 @@ struct TaskSetting {
 struct ControllerSettings {
   double dt = 0.005;  // control period, s
   ControlMode mode = ControlMode::kPosition;
-  double contact_ramp_time = 0.1;       // s for a contact's force bound to go from 0 to full
-  double fallback_time = 0.1;           // s, time constant of the damped stop after a QP failure
-  double torque_feedback_ratio = 0.05;  // torque mode: fraction of the drives' PD gains
+  double contact_ramp_time = 0.1;  // s for a contact's force bound to go from 0 to full
+  double fallback_time = 0.1;      // s, time constant of the damped stop after a QP failure
+  // Torque mode: the share of the module's PD gains in the joint impedance the drives run
+  // around the integrated state (Command::stiffness, Command::damping).
+  double torque_feedback_ratio = 0.05;
   // Position mode: the share of the measured - integrated floating-base pose and velocity
   // removed from the integrated state at each tick (0: open loop on the integrated state, as
   // mc_rtc drives HRP-4; 1: the base is the measured one). Joints always stay integrated.
@@ -98,7 +100,7 @@ class WholeBodyController {
   void updateKinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   void integrate(const Eigen::VectorXd& qdd);
   void correctBase(const RobotState& measured);
-  void writeCommand(const RobotState& measured, bool fallback);
+  void writeCommand(bool fallback);
 
   const model::RobotModule& robot_;
   model::Model model_;
@@ -127,8 +129,6 @@ class WholeBodyController {
   Eigen::VectorXd qdd_;
   Command command_;
   Eigen::VectorXd tau_feedforward_;  // the last optimal QP torques
-  Eigen::VectorXd kp_;
-  Eigen::VectorXd kd_;
   int qp_failures_ = 0;
   qp::Status last_status_ = qp::Status::kOptimal;
 };
