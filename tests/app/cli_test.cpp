@@ -326,6 +326,17 @@ TEST_F(WalkCliTest, WalksAndTurnsInTorqueMode) {
   EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(2), 0.3, 0.03) << summary;
 }
 
+// scenarios/walk_sideways.yaml: 0.1 m/s to the left in torque mode, every criterion met (exit 0),
+// the lateral velocity within 10 % of the reference and no forward drift beyond 1 cm/s.
+TEST_F(WalkCliTest, WalksSidewaysAtItsReference) {
+  const std::string summary = runWalk("walk_sideways.yaml", 15.0);
+  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
+  const std::vector<double> velocity = jsonNumbers(summary, "mean_velocity");
+  ASSERT_EQ(velocity.size(), 3U) << summary;
+  EXPECT_NEAR(velocity[1], 0.1, 0.01) << summary;
+  EXPECT_NEAR(velocity[0], 0.0, 0.01) << summary;
+}
+
 // A 60 N push to the right at 3.7 s, early in the single support on the left foot, tips the
 // robot over that sole's inner edge (the servos ride out 50 N there). Open loop the plan never
 // sees it and the robot falls; with re-anchoring (tasks.walk.reanchor_dcm_error, on by

@@ -1,0 +1,59 @@
+# Walking sideways (to the left) at 0.1 m/s for 10 s, then stopping, in torque mode: the Herdt
+# MPC plans the CoM and the footsteps, the lateral step weight (δ) moving each footstep toward
+# the reference. Success: as walk_forward.yaml, on vy: no fall, no QP or MPC failure, the ZMP
+# inside the support polygon, the mean lateral velocity over the last 6 s of the segment within
+# 10 % of the reference, slip < 1 cm, the CoM within 1 cm of the soles' centre at the end, and
+# the force-jump criterion. In position mode (--set mode=position) it fails that criterion at
+# touchdown (docs/scenario.md, Walking). Schema: docs/scenario.md.
+# --set mode=torque it meets every criterion.
+# Schema: docs/scenario.md.
+robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
+mode: torque                            # position | torque
+duration: 15.0                          # s: 0.5 standing, 10 walking, 2 steps to stop, centring
+physics:
+  timestep: 0.001                       # s
+  integrator: Euler                     # Euler | RK4 | implicit
+control:
+  period: 0.005                         # s, 200 Hz
+initial:
+  posture: half_sitting
+controller:
+  contact_ramp_time: 0.1                # s, one MPC period: the double support of a step
+  # The posture task's damping (2 sqrt(K) q_dot) opposes the leg motion that walking needs:
+  # at the default weight 10 it pulls the model's CoM millimetres off its plan in single
+  # support, which at CoM stiffness 1000 moves the ZMP by centimetres, onto the sole's edge.
+  # At 0.1 the CoM follows its plan closely.
+  posture: {stiffness: 1.0, weight: 0.1}
+tasks:
+  walk:
+    start: 0.5                          # s
+    segments:
+      - {velocity: [0.0, 0.1, 0.0], duration: 10.0, measure: 6.0}   # m/s, m/s, rad/s; s
+    step_height: 0.05                   # m
+    step_time: 0.8                      # s: 0.7 single + 0.1 double support
+    mpc_period: 0.1                     # s
+    horizon: 16                         # samples
+    # m, the MPC's ZMP margin inside the sole along its length: the swing leg's dynamics, which
+    # the LIPM ignores, move the controller's ZMP by up to about 2 cm along the sole, which at
+    # a 0.02 margin reaches the toe.
+    zmp_margin_x: 0.04
+    zmp_margin_y: 0.02                  # m, across
+    # β, the MPC's ZMP centring on the footsteps (Herdt et al. 2010; the default is 1e-6). At
+    # 1e-6 the plan puts the ZMP on its margins' edge and the servos' compliance takes the
+    # simulator's ZMP to within millimetres of the sole's edge; at 10 the plan keeps it near the
+    # sole's centre, which leaves centimetres of margin (docs/scenario.md, Walking).
+    zmp_weight: 10.0
+    # δ, the footsteps' lateral displacement toward the reference while it moves sideways (at 0,
+    # Herdt et al. 2010's cost alone, a sideways walk reaches a small fraction of its reference;
+    # docs/scenario.md, Walking).
+    lateral_step_weight: 300.0
+    com_feedback: model                 # model | measured | none
+criteria:
+  min_zmp_margin: 0.0                   # m
+  max_qp_failures: 0
+  max_velocity_error_ratio: 0.1
+  max_foot_slip: 0.01                   # m
+  max_final_com_offset: 0.01            # m
+outputs:
+  log: true
+  scene: true
