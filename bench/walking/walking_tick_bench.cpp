@@ -2,6 +2,9 @@
 // tick (control::VisualWalkingController: the kinematics of the solved state, the walk's
 // references with the Herdt MPC every 0.1 s, the whole-body QP and the integration), in closed
 // loop on the controller's own integrated state (no physics), as a scenario's loop calls it.
+// FromSensors: the same tick from a real robot's readings (encoders, IMU, the feet's F/T
+// sensors, made from the integrated state and the QP's contact wrenches), with the floating-base
+// estimator and the stabiliser.
 // Counters: median, p99 and max of the tick over the run (µs) and the steps taken.
 #include <benchmark/benchmark.h>
 
@@ -10,6 +13,8 @@
 #include <vector>
 
 #include "servowalk/control/visual_walking_controller.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
 #include "servowalk/model/robot_module.hpp"
 #include "servowalk/model/standing_pose.hpp"
 
@@ -23,16 +28,54 @@ double percentile(std::vector<double>& values, double share) {
   return values[static_cast<std::size_t>(share * static_cast<double>(values.size() - 1))];
 }
 
-void BM_ControlTickWhileWalking(benchmark::State& bench) {
-  const servowalk::model::RobotModule robot = servowalk::model::loadRobotModule(
-      std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  // scenarios/walk_forward.yaml's settings.
+// scenarios/walk_forward.yaml's settings.
+control::VisualWalkingSettings walkForward() {
   control::VisualWalkingSettings settings;
   settings.whole_body.posture = {1.0, 0.1};
   control::WalkingSettings& walking = settings.walking.emplace();
   walking.zmp_margin_x = 0.04;
   walking.zmp_weight = 10.0;
   walking.lateral_step_weight = 300.0;
+  return settings;
+}
+
+// What ideal sensors read on `state` (`data`: its kinematics) with the floor's wrenches on the
+// soles the QP found: each F/T sensor's wrench is the leg's on the foot body at rest,
+// f_leg = −f − m g, τ_leg = −τ_o − (s − o) × f_leg − (c − o) × m g, in the sensor's axes.
+void readSensors(const servowalk::model::RobotModule& robot,
+                 const servowalk::wbc::WholeBodyController& controller,
+                 const servowalk::wbc::RobotState& state, servowalk::model::Data& data,
+                 servowalk::wbc::SensorReadings& readings) {
+  namespace model = servowalk::model;
+  const model::Model& m = robot.model;
+  model::forwardKinematics(m, data, state.q, state.v);
+  readings.joint_positions = state.q.tail(m.njoints());
+  readings.joint_velocities = state.v.tail(m.njoints());
+  readings.imu.orientation =
+      Eigen::Quaterniond(model::framePlacement(m, data, robot.sensors.imu).R);
+  readings.imu.angular_velocity =
+      model::frameVelocity(m, data, robot.sensors.imu, model::Reference::kLocal).tail<3>();
+  const std::array<int, 2> soles{robot.left_foot.frame, robot.right_foot.frame};
+  for (int side = 0; side < 2; ++side) {
+    const int sensor = robot.sensors.force_torque[side];
+    const int body = m.frames[sensor].body;
+    const model::SE3 X_world_sensor = model::framePlacement(m, data, sensor);
+    const Eigen::Vector3d o = model::framePlacement(m, data, soles[side]).p;
+    const Eigen::Vector3d c = data.oMi[body].actPoint(m.inertias[body].com);
+    const Eigen::Vector3d weight = m.inertias[body].mass * m.gravity;
+    const model::Vector6d floor = controller.qp().contactWrench(side);
+    const Eigen::Vector3d f_leg = -floor.head<3>() - weight;
+    const Eigen::Vector3d tau_leg =
+        -floor.tail<3>() - (X_world_sensor.p - o).cross(f_leg) - (c - o).cross(weight);
+    readings.foot_wrenches[side] << X_world_sensor.R.transpose() * f_leg,
+        X_world_sensor.R.transpose() * tau_leg;
+  }
+}
+
+void BM_ControlTickWhileWalking(benchmark::State& bench) {
+  const servowalk::model::RobotModule robot = servowalk::model::loadRobotModule(
+      std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
+  const control::VisualWalkingSettings settings = walkForward();
   control::VisualWalkingController controller(robot, settings);
   servowalk::wbc::RobotState state{servowalk::model::halfSittingOnFloor(robot),
                                    Eigen::VectorXd::Zero(robot.model.nv)};
@@ -63,6 +106,48 @@ void BM_ControlTickWhileWalking(benchmark::State& bench) {
   bench.counters["mpc_failures"] = controller.walking()->mpcFailures();
 }
 BENCHMARK(BM_ControlTickWhileWalking)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+
+void BM_ControlTickWhileWalkingFromSensors(benchmark::State& bench) {
+  const servowalk::model::RobotModule robot = servowalk::model::loadRobotModule(
+      std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
+  control::VisualWalkingSettings settings = walkForward();
+  settings.stabilizer.emplace();
+  control::VisualWalkingController controller(robot, settings);
+  servowalk::wbc::RobotState state{servowalk::model::halfSittingOnFloor(robot),
+                                   Eigen::VectorXd::Zero(robot.model.nv)};
+  controller.reset(state, 0.0);
+  servowalk::model::Data data(robot.model);
+  servowalk::wbc::SensorReadings readings;
+  const servowalk::vision::TargetObservation nothing_seen;
+  std::vector<double> tick_us;
+  tick_us.reserve(1 << 20);
+  const double dt = settings.whole_body.dt;
+  int k = 0;
+  for (auto _ : bench) {
+    const double t = dt * k++;
+    controller.walking()->setVelocity(t >= 0.5 ? Eigen::Vector3d(0.2, 0.0, 0.0)
+                                               : Eigen::Vector3d::Zero());
+    readSensors(robot, controller.wholeBody(), state, data, readings);
+    readings.stamp = t;
+    const Clock::time_point start = Clock::now();
+    const servowalk::wbc::Command& command = controller.tick(readings, nothing_seen, t);
+    const Clock::time_point stop = Clock::now();
+    state.q = controller.wholeBody().integratedConfiguration();
+    state.v = controller.wholeBody().integratedVelocity();
+    benchmark::DoNotOptimize(command);
+    if (tick_us.size() < tick_us.capacity()) {
+      tick_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+    }
+  }
+  bench.counters["median_us"] = percentile(tick_us, 0.5);
+  bench.counters["p99_us"] = percentile(tick_us, 0.99);
+  bench.counters["max_us"] = tick_us.back();
+  bench.counters["steps"] = controller.walking()->generator().steps();
+  bench.counters["qp_failures"] = controller.wholeBody().qpFailures();
+  bench.counters["mpc_failures"] = controller.walking()->mpcFailures();
+  bench.counters["stabilizer_failures"] = controller.stabilizer()->distributionFailures();
+}
+BENCHMARK(BM_ControlTickWhileWalkingFromSensors)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 
 }  // namespace
 

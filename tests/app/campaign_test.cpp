@@ -507,17 +507,17 @@ TEST(SummaryJson, KeepsEveryKeyInItsOrder) {
                               "estimation",
                               "model_error",
                               "tasks"}));
-  EXPECT_EQ(keys(json.at("model_error")),
-            (Keys{"mass_scale", "mass_noise", "seed", "com_offset_m", "model_mass_kg",
-                  "simulated_mass_kg"}));
+  EXPECT_EQ(keys(json.at("model_error")), (Keys{"mass_scale", "mass_noise", "seed", "com_offset_m",
+                                                "model_mass_kg", "simulated_mass_kg"}));
   EXPECT_EQ(keys(json.at("estimation")),
             (Keys{"max_position_error_m", "rms_position_error_m", "max_orientation_error_rad",
                   "max_velocity_error_m_s"}));
   EXPECT_EQ(keys(json.at("tick_us")), (Keys{"median", "p99", "max"}));
   EXPECT_EQ(keys(json.at("reach").at(0)),
             (Keys{"time_s", "position_error_m", "orientation_error_rad"}));
-  EXPECT_EQ(keys(json.at("walk")), (Keys{"steps", "mpc_failures", "reanchorings", "segments",
-                                         "max_foot_slip_m", "foot_slip_m", "final_com_offset_m"}));
+  EXPECT_EQ(keys(json.at("walk")),
+            (Keys{"steps", "mpc_failures", "reanchorings", "stabilizer_failures", "segments",
+                  "max_foot_slip_m", "foot_slip_m", "final_com_offset_m"}));
   EXPECT_EQ(keys(json.at("walk").at("segments").at(0)),
             (Keys{"reference", "window_s", "measured", "mean_velocity", "error"}));
   EXPECT_EQ(keys(json.at("visual")),

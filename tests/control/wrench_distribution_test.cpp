@@ -109,5 +109,27 @@ TEST(WrenchDistribution, AZmpOutsideTheSupportGoesToItsEdge) {
   EXPECT_NEAR(cop.z(), 380.0, 0.02 * 380.0);  // the moment's error traded against the force's
 }
 
+// The split does not depend on where the world's origin is: the same stance and net wrench
+// 100 km away give the same feet's wrenches (at their soles) to 1e-4 N, the rounding of moments
+// of 4e7 N m.
+TEST(WrenchDistribution, DoesNotDependOnTheWorldOrigin) {
+  WrenchDistribution near(hrp4like(), {});
+  WrenchDistribution far(hrp4like(), {});
+  const Eigen::Vector3d f(8.0, -5.0, 380.0);
+  const Eigen::Vector3d zmp(0.02, 0.03, 0.0);
+  const Eigen::Vector3d shift(1e5, -3e4, 0.0);
+  std::array<model::SE3, 2> far_soles = soles();
+  for (model::SE3& X : far_soles) {
+    X.p += shift;
+  }
+  const auto [force, moment] = through(zmp, f);
+  const auto [far_force, far_moment] = through(zmp + shift, f);
+  ASSERT_TRUE(near.distribute(force, moment, soles(), {true, true}, 0.6));
+  ASSERT_TRUE(far.distribute(far_force, far_moment, far_soles, {true, true}, 0.6));
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_LT((near.wrench(side) - far.wrench(side)).cwiseAbs().maxCoeff(), 1e-4) << side;
+  }
+}
+
 }  // namespace
 }  // namespace servowalk::control

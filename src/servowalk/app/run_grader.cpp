@@ -227,6 +227,9 @@ void RunGrader::fill(RunSummary& summary) const {
   if (const control::WalkingBridge* walk = controller_.walking()) {
     summary.walk = walk_metrics_->result(walk->generator().steps(), walk->mpcFailures());
     summary.walk->reanchorings = walk->reanchorings();
+    if (const control::Stabilizer* stabilizer = controller_.stabilizer()) {
+      summary.walk->stabilizer_failures = stabilizer->distributionFailures();
+    }
   }
   if (const control::CouplingSupervisor* coupling = controller_.coupling()) {
     summary.mission = MissionResult{path_length_, coupling->walkingTime(), coupling->searchTurn()};

@@ -69,6 +69,8 @@ Json walkResult(const std::optional<WalkResult>& walk) {
   return {{"steps", walk->steps},
           {"mpc_failures", walk->mpc_failures},
           {"reanchorings", walk->reanchorings},
+          {"stabilizer_failures",
+           walk->stabilizer_failures ? Json(*walk->stabilizer_failures) : Json(nullptr)},
           {"segments", std::move(segments)},
           {"max_foot_slip_m", number(walk->max_foot_slip_m)},
           {"foot_slip_m", numbers(walk->foot_slip_m)},

@@ -31,6 +31,8 @@ struct WalkResult {
   double final_com_offset_m = 0.0;  // final CoM (x-y) from the centre of the two soles
   int mpc_failures = 0;
   int reanchorings = 0;  // times the model was re-anchored on the measured base
+  // Ticks whose stabiliser wrench distribution failed (the previous kept); none without one.
+  std::optional<int> stabilizer_failures;
 };
 
 // Accumulates the WalkResult tick by tick; allocation-free after construction.

@@ -32,13 +32,16 @@ WrenchDistribution::WrenchDistribution(const model::RobotModule& robot,
 bool WrenchDistribution::distribute(const Eigen::Vector3d& force, const Eigen::Vector3d& moment,
                                     const std::array<model::SE3, 2>& X_world_sole,
                                     const std::array<bool, 2>& in_contact, double left_share) {
+  // Moments about the soles' midpoint, not the world origin: far from it (a long walk) the
+  // moment rows would grow with the distance and the QP's conditioning with them.
+  const Eigen::Vector3d middle = 0.5 * (X_world_sole[0].p + X_world_sole[1].p);
   model::Vector6d desired;
-  desired << force, moment;
+  desired << force, moment - middle.cross(force);
   A_net_.setZero();
   for (int side = 0; side < 2; ++side) {
     const int k = 6 * side;
     A_net_.block<3, 3>(0, k).setIdentity();
-    A_net_.block<3, 3>(3, k) = model::skew(X_world_sole[side].p);
+    A_net_.block<3, 3>(3, k) = model::skew(X_world_sole[side].p - middle);
     A_net_.block<3, 3>(3, k + 3).setIdentity();
   }
   Eigen::MatrixXd& H = problem_.H;
