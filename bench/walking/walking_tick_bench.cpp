@@ -72,10 +72,11 @@ void readSensors(const servowalk::model::RobotModule& robot,
   }
 }
 
-void BM_ControlTickWhileWalking(benchmark::State& bench) {
-  const servowalk::model::RobotModule robot = servowalk::model::loadRobotModule(
-      std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  const control::VisualWalkingSettings settings = walkForward();
+// Walks forward at 0.2 m/s from 0.5 s, timing `tick(controller, state, t)` (the controller's
+// tick on what the robot reads of the integrated `state`), and reports the counters.
+template <typename Tick>
+void walk(benchmark::State& bench, const servowalk::model::RobotModule& robot,
+          const control::VisualWalkingSettings& settings, Tick tick) {
   control::VisualWalkingController controller(robot, settings);
   servowalk::wbc::RobotState state{servowalk::model::halfSittingOnFloor(robot),
                                    Eigen::VectorXd::Zero(robot.model.nv)};
@@ -88,14 +89,11 @@ void BM_ControlTickWhileWalking(benchmark::State& bench) {
     const double t = dt * k++;
     controller.walking()->setVelocity(t >= 0.5 ? Eigen::Vector3d(0.2, 0.0, 0.0)
                                                : Eigen::Vector3d::Zero());
-    const Clock::time_point start = Clock::now();
-    const servowalk::wbc::Command& command = controller.tick(state, t);
-    const Clock::time_point stop = Clock::now();
+    const double us = tick(controller, state, t);
     state.q = controller.wholeBody().integratedConfiguration();
     state.v = controller.wholeBody().integratedVelocity();
-    benchmark::DoNotOptimize(command);
     if (tick_us.size() < tick_us.capacity()) {
-      tick_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
+      tick_us.push_back(us);
     }
   }
   bench.counters["median_us"] = percentile(tick_us, 0.5);
@@ -104,6 +102,25 @@ void BM_ControlTickWhileWalking(benchmark::State& bench) {
   bench.counters["steps"] = controller.walking()->generator().steps();
   bench.counters["qp_failures"] = controller.wholeBody().qpFailures();
   bench.counters["mpc_failures"] = controller.walking()->mpcFailures();
+  if (const control::Stabilizer* stabilizer = controller.stabilizer()) {
+    bench.counters["stabilizer_failures"] = stabilizer->distributionFailures();
+  }
+}
+
+// The microseconds `call` takes.
+template <typename Call>
+double timed(Call call) {
+  const Clock::time_point start = Clock::now();
+  benchmark::DoNotOptimize(call());
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
+}
+
+void BM_ControlTickWhileWalking(benchmark::State& bench) {
+  const servowalk::model::RobotModule robot = servowalk::model::loadRobotModule(
+      std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
+  walk(bench, robot, walkForward(),
+       [](control::VisualWalkingController& controller, const servowalk::wbc::RobotState& state,
+          double t) { return timed([&] { return &controller.tick(state, t); }); });
 }
 BENCHMARK(BM_ControlTickWhileWalking)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 
@@ -112,40 +129,16 @@ void BM_ControlTickWhileWalkingFromSensors(benchmark::State& bench) {
       std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
   control::VisualWalkingSettings settings = walkForward();
   settings.stabilizer.emplace();
-  control::VisualWalkingController controller(robot, settings);
-  servowalk::wbc::RobotState state{servowalk::model::halfSittingOnFloor(robot),
-                                   Eigen::VectorXd::Zero(robot.model.nv)};
-  controller.reset(state, 0.0);
   servowalk::model::Data data(robot.model);
   servowalk::wbc::SensorReadings readings;
   const servowalk::vision::TargetObservation nothing_seen;
-  std::vector<double> tick_us;
-  tick_us.reserve(1 << 20);
-  const double dt = settings.whole_body.dt;
-  int k = 0;
-  for (auto _ : bench) {
-    const double t = dt * k++;
-    controller.walking()->setVelocity(t >= 0.5 ? Eigen::Vector3d(0.2, 0.0, 0.0)
-                                               : Eigen::Vector3d::Zero());
-    readSensors(robot, controller.wholeBody(), state, data, readings);
-    readings.stamp = t;
-    const Clock::time_point start = Clock::now();
-    const servowalk::wbc::Command& command = controller.tick(readings, nothing_seen, t);
-    const Clock::time_point stop = Clock::now();
-    state.q = controller.wholeBody().integratedConfiguration();
-    state.v = controller.wholeBody().integratedVelocity();
-    benchmark::DoNotOptimize(command);
-    if (tick_us.size() < tick_us.capacity()) {
-      tick_us.push_back(std::chrono::duration<double, std::micro>(stop - start).count());
-    }
-  }
-  bench.counters["median_us"] = percentile(tick_us, 0.5);
-  bench.counters["p99_us"] = percentile(tick_us, 0.99);
-  bench.counters["max_us"] = tick_us.back();
-  bench.counters["steps"] = controller.walking()->generator().steps();
-  bench.counters["qp_failures"] = controller.wholeBody().qpFailures();
-  bench.counters["mpc_failures"] = controller.walking()->mpcFailures();
-  bench.counters["stabilizer_failures"] = controller.stabilizer()->distributionFailures();
+  walk(bench, robot, settings,
+       [&](control::VisualWalkingController& controller, const servowalk::wbc::RobotState& state,
+           double t) {
+         readSensors(robot, controller.wholeBody(), state, data, readings);
+         readings.stamp = t;
+         return timed([&] { return &controller.tick(readings, nothing_seen, t); });
+       });
 }
 BENCHMARK(BM_ControlTickWhileWalkingFromSensors)->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 
