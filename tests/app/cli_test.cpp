@@ -315,8 +315,8 @@ TEST_F(WalkCliTest, RecoversFromALateralPushAndKeepsWalking) {
 // drives' low-gain impedance around the integrated state at every physics step. The pattern
 // generator is fed back from the state the QP solves at, the measured one in torque mode (the
 // integrated state is not what the QP solves at there, and feeding it back would make the CoM
-// reference jump at every MPC sample). Both meet every criterion of their own, the force-jump
-// one too (exit code 0).
+// reference jump at every MPC sample). Both, and walk_mixed and walk_push, meet every criterion
+// of their own, the force-jump one too (exit code 0).
 TEST_F(WalkCliTest, WalksAndTurnsInTorqueMode) {
   std::string summary = runWalk("walk_forward.yaml", 15.0, " --set mode=torque");
   EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
@@ -324,6 +324,10 @@ TEST_F(WalkCliTest, WalksAndTurnsInTorqueMode) {
   summary = runWalk("walk_turn.yaml", 11.0, " --set mode=torque");
   EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
   EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(2), 0.3, 0.03) << summary;
+  summary = runWalk("walk_mixed.yaml", 17.0, " --set mode=torque");
+  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
+  summary = runWalk("walk_push.yaml", 15.0, " --set mode=torque");
+  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
 }
 
 // scenarios/walk_sideways.yaml: 0.1 m/s to the left in torque mode, every criterion met (exit 0),
