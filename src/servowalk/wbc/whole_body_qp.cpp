@@ -150,7 +150,7 @@ void WholeBodyQp::buildAnkleTorques(const model::Model& model, const model::Data
   for (const Contact& contact : contacts_) {
     active += contact.active ? 1 : 0;
   }
-  if (zmp_distribution_ <= 0.0 || active < 2) {
+  if (zmp_distribution_ <= 0.0 || settings_.ankle_torque_weight <= 0.0 || active < 2) {
     return;
   }
   // The split answers to w_τ's ratio to ε_λ, so the share fades w_τ geometrically, over the
