@@ -14,7 +14,7 @@ control:
 initial:
   posture: half_sitting
 controller:
-  contact_ramp_time: 0.1                # s, a contact's normal-force bound goes 0 <-> 1.5 m g
+  contact_ramp_time: 0.1                # s: a landing bound 0 -> m g, a release 1.5 m g -> 0
 tasks:
   foot_lift:
     foot: right

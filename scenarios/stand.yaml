@@ -2,7 +2,7 @@
 # under 5 mm. `mode` is position or torque (--set mode=torque).
 # Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
-mode: position                          # position: joint servos track the integrated state; torque: QP torques
+mode: position                          # position: servos; torque: QP torques + drive impedance
 duration: 10.0                          # s, simulated
 physics:
   timestep: 0.001                       # s

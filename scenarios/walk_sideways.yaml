@@ -4,9 +4,8 @@
 # inside the support polygon, the mean lateral velocity over the last 6 s of the segment within
 # 10 % of the reference, slip < 1 cm, the CoM within 1 cm of the soles' centre at the end, and
 # the force-jump criterion. In position mode (--set mode=position) it fails that criterion at
-# touchdown (docs/scenario.md, Walking). Schema: docs/scenario.md.
-# --set mode=torque it meets every criterion.
-# Schema: docs/scenario.md.
+# touchdown (docs/scenario.md, Walking). The other settings are walk_forward.yaml's, whose
+# comments give their reasons. Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: torque                            # position | torque
 duration: 15.0                          # s: 0.5 standing, 10 walking, 2 steps to stop, centring
@@ -19,10 +18,6 @@ initial:
   posture: half_sitting
 controller:
   contact_ramp_time: 0.1                # s, one MPC period: the double support of a step
-  # The posture task's damping (2 sqrt(K) q_dot) opposes the leg motion that walking needs:
-  # at the default weight 10 it pulls the model's CoM millimetres off its plan in single
-  # support, which at CoM stiffness 1000 moves the ZMP by centimetres, onto the sole's edge.
-  # At 0.1 the CoM follows its plan closely.
   posture: {stiffness: 1.0, weight: 0.1}
 tasks:
   walk:
@@ -33,20 +28,10 @@ tasks:
     step_time: 0.8                      # s: 0.7 single + 0.1 double support
     mpc_period: 0.1                     # s
     horizon: 16                         # samples
-    # m, the MPC's ZMP margin inside the sole along its length: the swing leg's dynamics, which
-    # the LIPM ignores, move the controller's ZMP by up to about 2 cm along the sole, which at
-    # a 0.02 margin reaches the toe.
-    zmp_margin_x: 0.04
+    zmp_margin_x: 0.04                  # m, the MPC's ZMP margin along the sole
     zmp_margin_y: 0.02                  # m, across
-    # β, the MPC's ZMP centring on the footsteps (Herdt et al. 2010; the default is 1e-6). At
-    # 1e-6 the plan puts the ZMP on its margins' edge and the servos' compliance takes the
-    # simulator's ZMP to within millimetres of the sole's edge; at 10 the plan keeps it near the
-    # sole's centre, which leaves centimetres of margin (docs/scenario.md, Walking).
-    zmp_weight: 10.0
-    # δ, the footsteps' lateral displacement toward the reference while it moves sideways (at 0,
-    # Herdt et al. 2010's cost alone, a sideways walk reaches a small fraction of its reference;
-    # docs/scenario.md, Walking).
-    lateral_step_weight: 300.0
+    zmp_weight: 10.0                    # β, ZMP centring on the footsteps
+    lateral_step_weight: 300.0          # δ, footsteps toward the sideways reference
     com_feedback: model                 # model | measured | none
 criteria:
   min_zmp_margin: 0.0                   # m

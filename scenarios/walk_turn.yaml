@@ -4,7 +4,8 @@
 # over the last 4.8 s (three gait cycles) within 10 % of the reference, each foot slipping less than
 # 1 cm while in contact, the CoM within 1 cm of the soles' centre at the end, and the ZMP inside the
 # support polygon. Known open problem: in position mode the run fails the force-jump criterion
-# at touchdown (docs/scenario.md, Walking); with --set mode=torque it meets every criterion. Schema: docs/scenario.md.
+# at touchdown (docs/scenario.md, Walking); with --set mode=torque it meets every criterion.
+# Schema: docs/scenario.md.
 robot: ../robots/hrp4like/module.yaml   # robot module, relative to this file
 mode: position                          # position | torque
 duration: 11.0                          # s: 0.5 standing, 6 turning, 2 steps to stop, centring

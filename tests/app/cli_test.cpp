@@ -232,8 +232,8 @@ class WalkCliTest : public CliTest {
 // failure, the ZMP inside the support polygon, the mean forward velocity over the last 6 s of the
 // segment within 10 % of 0.2 m/s, feet slipping less than 1 cm per stance, and the robot standing
 // at the end with its CoM within 1 cm of the centre of its soles. The run's own `success` also
-// needs the force-jump criterion, which walking does not meet (an open problem: docs/scenario.md,
-// Walking): it is reported, not asserted.
+// needs the force-jump criterion, which walking in position mode does not meet (an open problem:
+// docs/scenario.md, Walking): it is reported, not asserted.
 TEST_F(WalkCliTest, WalksForwardAtTheReferenceVelocityAndStopsCentred) {
   const std::string summary = runWalk("walk_forward.yaml", 15.0);
   EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
@@ -317,7 +317,7 @@ TEST_F(WalkCliTest, RecoversFromALateralPushAndKeepsWalking) {
 // integrated state is not what the QP solves at there, and feeding it back would make the CoM
 // reference jump at every MPC sample). Both, and walk_mixed and walk_push, meet every criterion
 // of their own, the force-jump one too (exit code 0).
-TEST_F(WalkCliTest, WalksAndTurnsInTorqueMode) {
+TEST_F(WalkCliTest, EveryWalkMeetsEveryCriterionInTorqueMode) {
   std::string summary = runWalk("walk_forward.yaml", 15.0, " --set mode=torque");
   EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
   EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(0), 0.2, 0.02) << summary;

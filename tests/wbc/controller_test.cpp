@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "allocation_counter.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
@@ -264,6 +266,25 @@ TEST(WholeBodyController, ALandingFootIsLoadedAsTheZmpMovesOntoIt) {
     ASSERT_TRUE(zmp);
     const double share = std::clamp((y_left - zmp->y()) / (y_left - y_right), 0.0, 1.0);
     EXPECT_NEAR(right, share * (left + right), 0.01 * weight) << "t " << t;
+  }
+}
+
+// The impedance a Command asks of the drives: in torque mode torque_feedback_ratio of the
+// module's PD gains, in position mode the gains themselves, per joint with a drive.
+TEST(WholeBodyController, TheCommandCarriesTheDrivesImpedance) {
+  for (const ControlMode mode : {ControlMode::kTorque, ControlMode::kPosition}) {
+    ControllerSettings settings;
+    settings.mode = mode;
+    settings.torque_feedback_ratio = 0.07;
+    WholeBodyController controller(robot(), settings);
+    controller.reset(standingState(), 0.0);
+    const Command& command = controller.tick(standingState(), 0.0);
+    const double share = mode == ControlMode::kTorque ? 0.07 : 1.0;
+    ASSERT_FALSE(robot().drives.empty());
+    for (const model::JointDrive& drive : robot().drives) {
+      EXPECT_DOUBLE_EQ(command.stiffness[drive.joint], share * drive.kp) << drive.joint;
+      EXPECT_DOUBLE_EQ(command.damping[drive.joint], share * drive.kd) << drive.joint;
+    }
   }
 }
 

@@ -33,8 +33,9 @@ namespace servowalk::app {
 //   3. script:     the scenario's scripted references (ReferencePlan, WalkScript);
 //   4. controller: control::VisualWalkingController::tick, timed;
 //   5. grading:    RunGrader and VisualGrader against the simulator's ground truth;
-//   6. servo:      the command held over the physics steps up to the next tick, by the
-//                  position servos (position mode) or as joint torques (torque mode);
+//   6. servo:      the command over the physics steps up to the next tick: the position
+//                  servos (position mode) or the torque drives' impedance around the targets
+//                  plus the QP's torques (torque mode), recomputed before every step;
 //   7. record:     the video frame when one is due, the log row.
 // Everything is allocated before the first tick.
 class ControlLoop {

@@ -126,7 +126,7 @@ void WholeBodyController::updateContacts(double t) {
   // keeps its even split, which a step of the ZMP (a task starting) leaves in place. A landing
   // foot, whose bound starts at 0, is split by the ZMP at once; a foot leaving a double
   // support that had the even split fades to the ZMP's over its ramp.
-  bool ramping = false;
+  bool leaving = false;
   bool landing = false;
   for (int c = 0; c < 2; ++c) {
     ContactRamp& ramp = ramps_[c];
@@ -155,13 +155,13 @@ void WholeBodyController::updateContacts(double t) {
         break;
       case ContactRamp::Phase::kRampOut:
         qp_.setContact(c, true, (1.0 - s) * leaving_normal_force_);
-        ramping = true;
+        leaving = true;
         break;
     }
   }
   const double rate = settings_.dt / settings_.contact_ramp_time;
   zmp_distribution_ =
-      landing ? 1.0 : std::clamp(zmp_distribution_ + (ramping ? rate : -rate), 0.0, 1.0);
+      landing ? 1.0 : std::clamp(zmp_distribution_ + (leaving ? rate : -rate), 0.0, 1.0);
   qp_.distributeByZmp(zmp_distribution_);
 }
 

@@ -23,8 +23,10 @@ struct TaskSetting {
 struct ControllerSettings {
   double dt = 0.005;  // control period, s
   ControlMode mode = ControlMode::kPosition;
-  double contact_ramp_time = 0.1;  // s for a contact's force bound to go from 0 to full
-  double fallback_time = 0.1;      // s, time constant of the damped stop after a QP failure
+  // s for a landing contact's normal-force bound to rise from 0 to m g, and a leaving one's to
+  // fall from 1.5 m g to 0
+  double contact_ramp_time = 0.1;
+  double fallback_time = 0.1;  // s, time constant of the damped stop after a QP failure
   // Torque mode: the share of the module's PD gains in the joint impedance the drives run
   // around the integrated state (Command::stiffness, Command::damping).
   double torque_feedback_ratio = 0.05;
@@ -118,8 +120,9 @@ class WholeBodyController {
   // which the CoM's deceleration onto it may ask.
   double landing_normal_force_;
   double leaving_normal_force_;
-  // The share of the QP's ankle-torque cost: it fades in over a ramp time while a contact
-  // ramps, and out over one after, so that the split changes as smoothly as the contacts.
+  // The share of the QP's ankle-torque cost: 1 while a contact lands, fading in over a ramp
+  // time while one leaves and out over one after, so that the split changes as smoothly as
+  // the contacts.
   double zmp_distribution_ = 0.0;
 
   Eigen::VectorXd q_;       // integrated configuration

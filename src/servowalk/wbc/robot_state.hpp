@@ -27,8 +27,8 @@ struct Command {
   // The joint impedance the drives run around (q_desired, v_desired) at their own servo rate,
   // τ_drive = tau + stiffness (q_desired − q) + damping (v_desired − q̇): in torque mode
   // ControllerSettings::torque_feedback_ratio of the module's gains, in position mode the
-  // module's gains (the servos' own, which a position-controlled drive applies to
-  // q_desired + tau / stiffness).
+  // module's gains (the servos' own; with the torque fed forward, a position-controlled drive
+  // applies them to q_desired + tau / stiffness). 0 for a joint without a drive.
   Eigen::VectorXd stiffness;  // N m / rad
   Eigen::VectorXd damping;    // N m s / rad
   bool fallback = false;      // the QP failed this tick and this is the safe command
