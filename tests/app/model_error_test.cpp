@@ -88,6 +88,9 @@ TEST(ModelError, TheSummaryRecordsIt) {
                                   {"duration=0.1", "outputs.progress=false"}))
           .run(nullptr, {});
   EXPECT_FALSE(nominal.model_error.has_value());
+  // The contact ramp moves the simulated robot's weight: the force-step allowance is its.
+  EXPECT_NEAR(summary.contact_ramp_step_n, 1.1 * nominal.contact_ramp_step_n,
+              1e-9 * nominal.contact_ramp_step_n);
 }
 
 // The run is graded on the simulated robot: its CoM, as logged, is the changed model's.

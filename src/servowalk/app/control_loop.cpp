@@ -37,7 +37,8 @@ ControlLoop::ControlLoop(const Scenario& scenario, const model::RobotModule& mod
       plan_(scenario.tasks, module),
       walk_(scenario.tasks.walk ? std::optional<WalkScript>(std::in_place, *scenario.tasks.walk)
                                 : std::nullopt),
-      grader_(scenario, module, simulation, plan_, controller_, walk_ ? &*walk_ : nullptr, ticks_),
+      grader_(scenario, module, simulated, simulation, plan_, controller_,
+              walk_ ? &*walk_ : nullptr, ticks_),
       sensors_(simulation, module),
       readings_(sensors_.makeReadings()),
       position_(module),

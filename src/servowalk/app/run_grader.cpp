@@ -90,9 +90,9 @@ wbc::Task& taskAt(wbc::WholeBodyController& controller, int index) {
 }  // namespace
 
 RunGrader::RunGrader(const Scenario& scenario, const model::RobotModule& module,
-                     const sim::Simulation& simulation, const ReferencePlan& plan,
-                     const control::VisualWalkingController& controller, const WalkScript* walk,
-                     int ticks)
+                     const model::Model& simulated, const sim::Simulation& simulation,
+                     const ReferencePlan& plan, const control::VisualWalkingController& controller,
+                     const WalkScript* walk, int ticks)
     : scenario_(scenario),
       module_(module),
       plan_(plan),
@@ -112,7 +112,7 @@ RunGrader::RunGrader(const Scenario& scenario, const model::RobotModule& module,
     const int max_stances = 2 * static_cast<int>(scenario.duration / step_time) + 8;
     walk_metrics_.emplace(script, starts, max_stances);
   }
-  const double weight = module.model.totalMass() * module.model.gravity.norm();
+  const double weight = simulated.totalMass() * simulated.gravity.norm();
   const wbc::ControllerSettings& whole_body = scenario.controller.whole_body;
   contact_ramp_step_ = 1.5 * weight * whole_body.dt / whole_body.contact_ramp_time;
   // One per reach target (the plan's checkpoints are built when it starts, after this).

@@ -28,10 +28,13 @@ namespace servowalk::app {
 // errors on the final state. Allocation-free per tick once built.
 class RunGrader {
  public:
-  // `walk` is null without tasks.walk; `ticks` bounds the ticks recorded.
+  // `walk` is null without tasks.walk; `ticks` bounds the ticks recorded; `simulated`: the
+  // simulated robot's model (its masses changed by model_error), whose weight the contact
+  // ramp's allowance moves.
   RunGrader(const Scenario& scenario, const model::RobotModule& module,
-            const sim::Simulation& simulation, const ReferencePlan& plan,
-            const control::VisualWalkingController& controller, const WalkScript* walk, int ticks);
+            const model::Model& simulated, const sim::Simulation& simulation,
+            const ReferencePlan& plan, const control::VisualWalkingController& controller,
+            const WalkScript* walk, int ticks);
 
   // After the controller's tick at t (s), on the simulated state (whose kinematics and CoM
   // `data` holds); `tick_us` is the duration of the controller's whole tick (µs,
