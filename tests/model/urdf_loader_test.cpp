@@ -44,6 +44,37 @@ TEST(UrdfLoader, RejectsAMissingFile) {
 TEST(UrdfLoader, RejectsAMovingLinkWithoutInertia) {
   const std::string message = errorOf(twoLinks("", "revolute"));
   EXPECT_NE(message.find("link 'arm'"), std::string::npos) << message;
+  EXPECT_NE(message.find("needs mass"), std::string::npos) << message;
+}
+
+// The most common published pattern: a massless root base_link, the pelvis fixed to it (a chain
+// of two fixed joints here), a zero-mass sensor frame, and top-level elements for other tools.
+// The root body takes the pelvis's mass at the pelvis's place; every link stays a frame.
+TEST(UrdfLoader, AMasslessRootTakesTheMassFixedToIt) {
+  const std::string xml = std::string(R"(<robot name="r"><link name="base_link"/>)") +
+                          R"(<link name="mount"/><link name="pelvis">)" + kInertial +
+                          R"(</link>
+<link name="imu"><inertial><mass value="0"/><inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial></link>
+<link name="thigh">)" + kInertial +
+                          R"(</link>
+<joint name="f1" type="fixed"><parent link="base_link"/><child link="mount"/><origin xyz="0 0 0.1"/></joint>
+<joint name="f2" type="fixed"><parent link="mount"/><child link="pelvis"/><origin xyz="0 0 0.2"/></joint>
+<joint name="f3" type="fixed"><parent link="pelvis"/><child link="imu"/></joint>
+<joint name="hip" type="revolute"><parent link="pelvis"/><child link="thigh"/><axis xyz="0 1 0"/>
+  <limit lower="-1" upper="1" velocity="2" effort="10"/></joint>
+<transmission name="t"><type>transmission_interface/SimpleTransmission</type><joint name="hip"/></transmission>
+<gazebo reference="pelvis"><mu1>1</mu1></gazebo>
+<sensor name="s" update_rate="100"><parent link="imu"/></sensor></robot>)";
+  const Model model = parseUrdf(xml, "test.urdf");
+  EXPECT_EQ(model.nbodies, 2);
+  EXPECT_EQ(model.nv, 7);
+  EXPECT_DOUBLE_EQ(model.inertias[0].mass, 2.0);
+  EXPECT_TRUE(model.inertias[0].com.isApprox(Eigen::Vector3d(0.0, 0.0, 0.3)));
+  for (const char* link : {"base_link", "mount", "pelvis", "imu"}) {
+    ASSERT_TRUE(model.findFrame(link).has_value()) << link;
+    EXPECT_EQ(model.frames[*model.findFrame(link)].body, 0) << link;
+  }
+  EXPECT_NEAR(model.frames[*model.findFrame("pelvis")].X_body_frame.p.z(), 0.3, 1e-12);
 }
 
 TEST(UrdfLoader, RejectsZeroAndNegativeMass) {

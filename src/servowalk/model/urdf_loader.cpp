@@ -74,12 +74,20 @@ class TreeBuilder {
     model_.joint_types.push_back(type);
     model_.joint_axes.push_back(axis);
     model_.X_parent_body.push_back(X_parent_body);
-    if (!link.inertial) {
-      throw LoadError(file_, "link '" + link.name + "'",
-                      "a moving link needs an <inertial> element");
-    }
-    model_.inertias.push_back(inertiaOf(link));
+    // A massless link (no <inertial>, or mass 0) takes the mass of the links fixed to it, as a
+    // URDF's massless root base_link takes its pelvis's.
+    model_.inertias.push_back(hasMass(link) ? inertiaOf(link) : Inertia{});
     addLink(link, body, SE3::identity());
+    if (!(model_.inertias[body].mass > 0.0)) {
+      throw LoadError(file_, "link '" + link.name + "'",
+                      "a moving link needs mass: an <inertial> on it or on a link fixed to it");
+    }
+  }
+
+  // Whether a link has an <inertial> with a mass other than 0 (a negative one is an error
+  // inertiaOf reports).
+  static bool hasMass(const urdf::Link& link) {
+    return link.inertial && link.inertial->mass != 0.0;
   }
 
   // Adds a link rigidly attached to `body` at X_body_link: its frame, geometry and children.
@@ -90,7 +98,7 @@ class TreeBuilder {
       const urdf::LinkConstSharedPtr child = findChild(link, joint->child_link_name);
       const SE3 X_body_joint = X_body_link * toSE3(joint->parent_to_joint_origin_transform);
       if (joint->type == urdf::Joint::FIXED) {
-        if (child->inertial) {
+        if (hasMass(*child)) {
           model_.inertias[body] =
               model_.inertias[body].plus(X_body_joint.actInertia(inertiaOf(*child)));
         }
