@@ -13,8 +13,8 @@ namespace servowalk::model {
 namespace {
 
 // Writes a copy of the shipped hrp4like module, edited by `edit`, beside a copy of its URDF in
-// a fresh temporary folder, and returns the LoadError message of loading it ("" if none).
-std::string errorOfEditedModule(const std::function<std::string(std::string)>& edit) {
+// a fresh temporary folder, and loads it.
+RobotModule loadEditedModule(const std::function<std::string(std::string)>& edit) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("servowalk_module_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
@@ -25,8 +25,13 @@ std::string errorOfEditedModule(const std::function<std::string(std::string)>& e
   text << in.rdbuf();
   const std::filesystem::path module = dir / "module.yaml";
   std::ofstream(module) << edit(text.str());
+  return loadRobotModule(module.string());
+}
+
+// The LoadError message of loading the edited module ("" if none).
+std::string errorOfEditedModule(const std::function<std::string(std::string)>& edit) {
   try {
-    (void)loadRobotModule(module.string());
+    (void)loadEditedModule(edit);
   } catch (const config::LoadError& e) {
     return e.what();
   }
@@ -105,6 +110,50 @@ TEST(RobotModule, RejectsAForceTorqueSensorOffItsFoot) {
   EXPECT_EQ(errorOfEditedModule(
                 [&](std::string s) { return s + replaced(sensors, "R_KNEE_P_LINK", "r_sole"); }),
             "");
+}
+
+// Frames by offset: a module names frames on a URDF link (or on a frame added before) so that the
+// URDF needs no sole, palm or camera links, and they serve wherever a frame is named.
+TEST(RobotModule, AddsFramesAtAnOffsetFromTheirParent) {
+  const RobotModule module = loadEditedModule([](std::string s) {
+    s = replaced(s, "left:  \\{frame: l_sole,", "left:  {frame: sole_left,");
+    return s +
+           "frames:\n  sole_left: {parent: l_sole}\n"
+           "  tilted: {parent: r_hand_palm, xyz: [0.01, 0.02, 0.03], rpy: [0, 90, 0]}\n"
+           "  on_tilted: {parent: tilted, xyz: [0.1, 0, 0]}\n";
+  });
+  const Model& model = module.model;
+  const Frame& sole = model.frames[*model.findFrame("l_sole")];
+  ASSERT_EQ(module.left_foot.frame, *model.findFrame("sole_left"));
+  const Frame& added = model.frames[module.left_foot.frame];
+  EXPECT_EQ(added.body, sole.body);
+  EXPECT_TRUE(added.X_body_frame.p.isApprox(sole.X_body_frame.p));
+  EXPECT_TRUE(added.X_body_frame.R.isApprox(sole.X_body_frame.R));
+  const Frame& palm = model.frames[*model.findFrame("r_hand_palm")];
+  const Frame& tilted = model.frames[*model.findFrame("tilted")];
+  EXPECT_EQ(tilted.body, palm.body);
+  const Eigen::Vector3d offset =
+      palm.X_body_frame.R.transpose() * (tilted.X_body_frame.p - palm.X_body_frame.p);
+  EXPECT_TRUE(offset.isApprox(Eigen::Vector3d(0.01, 0.02, 0.03)));
+  // Pitch 90°: the frame's x axis is its parent's −z.
+  const Eigen::Vector3d x_in_palm = palm.X_body_frame.R.transpose() * tilted.X_body_frame.R.col(0);
+  EXPECT_TRUE(x_in_palm.isApprox(-Eigen::Vector3d::UnitZ(), 1e-12));
+  // A frame on an added frame: 0.1 m along the tilted frame's x, its parent's −z.
+  const Frame& chained = model.frames[*model.findFrame("on_tilted")];
+  const Eigen::Vector3d chained_offset =
+      palm.X_body_frame.R.transpose() * (chained.X_body_frame.p - tilted.X_body_frame.p);
+  EXPECT_TRUE(chained_offset.isApprox(Eigen::Vector3d(0.0, 0.0, -0.1), 1e-12));
+}
+
+TEST(RobotModule, RejectsAnAddedFrameOnNoParentOrUnderATakenName) {
+  const std::string no_parent = errorOfEditedModule(
+      [](const std::string& s) { return s + "frames:\n  extra: {parent: nowhere}\n"; });
+  EXPECT_NE(no_parent.find("frames.extra.parent"), std::string::npos) << no_parent;
+  EXPECT_NE(no_parent.find("nowhere"), std::string::npos) << no_parent;
+  const std::string taken = errorOfEditedModule(
+      [](const std::string& s) { return s + "frames:\n  l_sole: {parent: torso}\n"; });
+  EXPECT_NE(taken.find("frames.l_sole"), std::string::npos) << taken;
+  EXPECT_EQ(taken.find('\n'), std::string::npos) << taken;
 }
 
 }  // namespace

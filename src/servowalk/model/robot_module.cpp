@@ -1,5 +1,6 @@
 #include "servowalk/model/robot_module.hpp"
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <numbers>
 
@@ -54,6 +55,36 @@ Eigen::VectorXd readHalfSitting(const Model& model, const YamlReader& node) {
     q[7 + joint] = angle;
   }
   return q;
+}
+
+// `frames` (optional): frames the module adds, each on a parent frame (a URDF link or a frame
+// added before it) at an offset, so that a URDF without sole, palm or camera links is used as it
+// is: {NAME: {parent: FRAME, xyz: [m], rpy: [deg]}} (rpy about the parent's fixed x, y, z).
+void readFrames(Model& model, const YamlReader& root) {
+  if (!root.has("frames")) {
+    return;
+  }
+  constexpr double kDegree = std::numbers::pi / 180.0;
+  const YamlReader frames = root.child("frames");
+  for (const std::string& name : frames.keys()) {
+    const YamlReader frame = frames.child(name);
+    if (model.findFrame(name)) {
+      frames.fail(name, "a frame (link) of that name already exists in " + model.source_file);
+    }
+    const int parent = frameOf(model, frame, "parent");
+    const Eigen::Vector3d xyz = frame.has("xyz")
+                                    ? Eigen::Vector3d(frame.vector("xyz", 3, -10.0, 10.0))
+                                    : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d rpy =
+        frame.has("rpy") ? Eigen::Vector3d(frame.vector("rpy", 3, -360.0, 360.0) * kDegree)
+                         : Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    const Frame& on = model.frames[parent];
+    model.frames.push_back({name, on.body, on.X_body_frame * SE3{R, xyz}});
+  }
 }
 
 std::vector<JointDrive> readDrives(Model& model, const YamlReader& node) {
@@ -117,6 +148,7 @@ RobotModule loadRobotModule(const std::string& path) {
   const std::filesystem::path urdf =
       std::filesystem::path(path).parent_path() / root.string("urdf");
   module.model = loadUrdf(urdf.string());
+  readFrames(module.model, root);
   const Model& model = module.model;
   module.friction = root.number("friction", 0.01, 5.0);
   const YamlReader feet = root.child("feet");
