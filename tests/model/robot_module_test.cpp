@@ -156,5 +156,25 @@ TEST(RobotModule, RejectsAnAddedFrameOnNoParentOrUnderATakenName) {
   EXPECT_EQ(taken.find('\n'), std::string::npos) << taken;
 }
 
+// A sole frame must lie on the bottom of its foot's collision shapes and face the floor: one
+// 5 cm up (as a sole frame at the ankle would be) or upside down is a one-line error naming it.
+TEST(RobotModule, RejectsASoleFrameOffTheSoleOrNotFacingTheFloor) {
+  const auto withLeftSole = [](const std::string& frame) {
+    return [frame](std::string s) {
+      s = replaced(s, "left:  \\{frame: l_sole,", "left:  {frame: moved,");
+      return s + "frames:\n  moved: " + frame + "\n";
+    };
+  };
+  EXPECT_EQ(errorOfEditedModule(withLeftSole("{parent: l_sole, xyz: [0, 0, 0.004]}")), "");
+  const std::string high = errorOfEditedModule(withLeftSole("{parent: l_sole, xyz: [0, 0, 0.05]}"));
+  EXPECT_NE(high.find("feet.left.frame"), std::string::npos) << high;
+  EXPECT_NE(high.find("50 mm above"), std::string::npos) << high;
+  EXPECT_EQ(high.find('\n'), std::string::npos) << high;
+  const std::string flipped =
+      errorOfEditedModule(withLeftSole("{parent: l_sole, rpy: [180, 0, 0]}"));
+  EXPECT_NE(flipped.find("does not face the floor"), std::string::npos) << flipped;
+  EXPECT_NE(flipped.find("180 degrees"), std::string::npos) << flipped;
+}
+
 }  // namespace
 }  // namespace servowalk::model

@@ -1,12 +1,17 @@
 #include "servowalk/model/robot_module.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <optional>
 
 #include "servowalk/config/load_error.hpp"
 #include "servowalk/config/yaml_reader.hpp"
 #include "servowalk/model/configuration.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
 #include "servowalk/model/urdf_loader.hpp"
 
 namespace servowalk::model {
@@ -87,6 +92,56 @@ void readFrames(Model& model, const YamlReader& root) {
   }
 }
 
+// The lowest point of a shape along z in a frame where the shape's centre is at (R, c) (m).
+double lowestPoint(const Geometry& geometry, const SE3& X_frame_geom) {
+  const Eigen::Vector3d& c = X_frame_geom.p;
+  const Eigen::Matrix3d& R = X_frame_geom.R;
+  switch (geometry.shape) {
+    case Geometry::Shape::kBox:
+      return c.z() - 0.5 * R.row(2).cwiseAbs().dot(geometry.size);
+    case Geometry::Shape::kCylinder: {
+      const double axis_z = R(2, 2);
+      return c.z() - 0.5 * geometry.size.y() * std::abs(axis_z) -
+             geometry.size.x() * std::sqrt(std::max(0.0, 1.0 - axis_z * axis_z));
+    }
+    case Geometry::Shape::kSphere:
+      return c.z() - geometry.size.x();
+  }
+  return c.z();
+}
+
+// A sole frame must face the floor at half-sitting (its z axis within 10° of the world's up,
+// the base upright) and lie on the bottom of its foot body's collision shapes, within 5 mm:
+// a sole frame at the ankle would put the controller's contact centimetres above the floor.
+void checkSole(const Model& model, const Data& half_sitting, const Foot& foot,
+               const YamlReader& node) {
+  constexpr double kMaxTilt = 10.0 * std::numbers::pi / 180.0;
+  constexpr double kMaxGap = 0.005;  // m
+  const Frame& sole = model.frames[foot.frame];
+  const Eigen::Vector3d z = framePlacement(model, half_sitting, foot.frame).R.col(2);
+  if (z.z() < std::cos(kMaxTilt)) {
+    node.fail("frame", "sole frame '" + sole.name + "' does not face the floor at half-sitting (" +
+                           "its z axis is " +
+                           std::to_string(std::lround(std::acos(std::clamp(z.z(), -1.0, 1.0)) *
+                                                      180.0 / std::numbers::pi)) +
+                           " degrees from up)");
+  }
+  std::optional<double> lowest;
+  for (const Geometry& geometry : model.geometries) {
+    if (geometry.collision && geometry.body == sole.body) {
+      const double z_low =
+          lowestPoint(geometry, sole.X_body_frame.inverse() * geometry.X_body_geom);
+      lowest = lowest ? std::min(*lowest, z_low) : z_low;
+    }
+  }
+  if (lowest && std::abs(*lowest) > kMaxGap) {
+    node.fail("frame", "sole frame '" + sole.name + "' is " +
+                           std::to_string(std::lround(-*lowest * 1000.0)) +
+                           " mm above the bottom of its foot's collision shapes (within 5 mm "
+                           "wanted: place it on the sole, e.g. with frames)");
+  }
+}
+
 std::vector<JointDrive> readDrives(Model& model, const YamlReader& node) {
   std::vector<JointDrive> drives;
   std::vector<bool> seen(model.njoints(), false);
@@ -161,6 +216,10 @@ RobotModule loadRobotModule(const std::string& path) {
   module.camera = readCamera(model, root.child("camera"));
   module.sensors = readSensors(model, root, module.left_foot, module.right_foot);
   module.half_sitting = readHalfSitting(model, root.child("half_sitting_deg"));
+  Data half_sitting(model);
+  forwardKinematics(model, half_sitting, module.half_sitting, Eigen::VectorXd::Zero(model.nv));
+  checkSole(model, half_sitting, module.left_foot, feet.child("left"));
+  checkSole(model, half_sitting, module.right_foot, feet.child("right"));
   module.drives = readDrives(module.model, root.child("joints"));
   root.rejectUnknownKeys();
   return module;
