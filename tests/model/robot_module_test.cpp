@@ -176,5 +176,25 @@ TEST(RobotModule, RejectsASoleFrameOffTheSoleOrNotFacingTheFloor) {
   EXPECT_NE(flipped.find("180 degrees"), std::string::npos) << flipped;
 }
 
+// A drive's `effort` and `velocity` replace the URDF's limits of that joint, others untouched.
+TEST(RobotModule, ADrivesLimitsReplaceTheUrdfs) {
+  const RobotModule shipped = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
+  const RobotModule module = loadEditedModule([](const std::string& s) {
+    return replaced(s, "R_HIP_Y: \\{kp: 3000, kd: 60, armature: 0.08\\}",
+                    "R_HIP_Y: {kp: 3000, kd: 60, armature: 0.08, effort: 55, velocity: 4.5}");
+  });
+  const int hip = *module.model.findJoint("R_HIP_Y");
+  EXPECT_DOUBLE_EQ(module.model.tau_max[hip], 55.0);
+  EXPECT_DOUBLE_EQ(module.model.v_max[hip], 4.5);
+  EXPECT_NE(shipped.model.tau_max[hip], 55.0);
+  const int knee = *module.model.findJoint("R_KNEE_P");
+  EXPECT_DOUBLE_EQ(module.model.tau_max[knee], shipped.model.tau_max[knee]);
+  EXPECT_NE(errorOfEditedModule([](const std::string& s) {
+              return replaced(s, "R_HIP_Y: \\{kp: 3000, kd: 60, armature: 0.08\\}",
+                              "R_HIP_Y: {kp: 3000, kd: 60, armature: 0.08, effort: -1}");
+            }).find("joints.R_HIP_Y.effort"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace servowalk::model

@@ -150,6 +150,9 @@ std::vector<JointDrive> readDrives(Model& model, const YamlReader& node) {
     const YamlReader drive = node.child(name);
     drives.push_back({joint, drive.number("kp", 0.0, 1e6), drive.number("kd", 0.0, 1e5),
                       drive.number("armature", 0.0, 100.0)});
+    // The motor's limits, replacing the URDF's (often placeholders) when given.
+    model.tau_max[joint] = drive.numberOr("effort", model.tau_max[joint], 1e-3, 1e5);
+    model.v_max[joint] = drive.numberOr("velocity", model.v_max[joint], 1e-3, 1e3);
     model.armature[6 + joint] = drives.back().armature;
     seen[joint] = true;
   }
