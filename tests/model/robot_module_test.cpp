@@ -4,9 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <regex>
 
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
 #include "test_models.hpp"
 
 namespace servowalk::model {
@@ -194,6 +197,43 @@ TEST(RobotModule, ADrivesLimitsReplaceTheUrdfs) {
                               "R_HIP_Y: {kp: 3000, kd: 60, armature: 0.08, effort: -1}");
             }).find("joints.R_HIP_Y.effort"),
             std::string::npos);
+}
+
+// Locked joints are held at their angle and are no degree of freedom: the right hand's two
+// finger joints locked at 30° and 0° leave 32 actuated joints, need no drive, and the finger's
+// link sits where the URDF's joint at 30° puts it.
+TEST(RobotModule, LockedJointsAreHeldAndNeedNoDrive) {
+  const RobotModule shipped = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
+  const RobotModule module = loadEditedModule([](std::string s) {
+    s = replaced(s, "  R_HAND_J0: \\{[^}]*\\}\\n", "");
+    s = replaced(s, "  R_HAND_J1: \\{[^}]*\\}\\n", "");
+    return s + "locked_joints: {R_HAND_J0: 30, R_HAND_J1: 0}\n";
+  });
+  EXPECT_EQ(module.model.njoints(), shipped.model.njoints() - 2);
+  EXPECT_EQ(module.drives.size(), shipped.drives.size() - 2);
+  EXPECT_FALSE(module.model.findJoint("R_HAND_J0").has_value());
+  // The locked link, in its parent link's frame, is the shipped model's at q = 30°.
+  const int j0 = *shipped.model.findJoint("R_HAND_J0");
+  const int child_body = j0 + 1;  // a joint's index is its body's minus one
+  const std::string child = shipped.model.body_names[child_body];
+  const std::string parent = shipped.model.body_names[shipped.model.parents[child_body]];
+  Eigen::VectorXd q = shipped.half_sitting;
+  q[7 + j0] = 30.0 * std::numbers::pi / 180.0;
+  Data data(shipped.model);
+  forwardKinematics(shipped.model, data, q, Eigen::VectorXd::Zero(shipped.model.nv));
+  const SE3 expected = data.oMi[shipped.model.parents[child_body]].inverse() * data.oMi[child_body];
+  Data locked(module.model);
+  forwardKinematics(module.model, locked, module.half_sitting,
+                    Eigen::VectorXd::Zero(module.model.nv));
+  const SE3 got = framePlacement(module.model, locked, *module.model.findFrame(parent)).inverse() *
+                  framePlacement(module.model, locked, *module.model.findFrame(child));
+  EXPECT_TRUE(got.p.isApprox(expected.p, 1e-12));
+  EXPECT_TRUE(got.R.isApprox(expected.R, 1e-12));
+  EXPECT_NEAR(module.model.totalMass(), shipped.model.totalMass(), 1e-9);
+  // A locked joint the URDF does not have is a one-line error naming it.
+  const std::string unknown = errorOfEditedModule(
+      [](const std::string& s) { return s + "locked_joints: {NO_SUCH_JOINT: 0}\n"; });
+  EXPECT_NE(unknown.find("NO_SUCH_JOINT"), std::string::npos) << unknown;
 }
 
 }  // namespace

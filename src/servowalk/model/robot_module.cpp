@@ -62,6 +62,21 @@ Eigen::VectorXd readHalfSitting(const Model& model, const YamlReader& node) {
   return q;
 }
 
+// `locked_joints` (optional): {URDF joint: degrees} held at that angle, no degree of freedom of
+// the robot, without a drive (a hand's fingers, say).
+LockedJoints readLockedJoints(const YamlReader& root) {
+  LockedJoints locked;
+  if (!root.has("locked_joints")) {
+    return locked;
+  }
+  constexpr double kDegree = std::numbers::pi / 180.0;
+  const YamlReader node = root.child("locked_joints");
+  for (const std::string& name : node.keys()) {
+    locked[name] = node.child(name).asNumber(-360.0, 360.0) * kDegree;
+  }
+  return locked;
+}
+
 // `frames` (optional): frames the module adds, each on a parent frame (a URDF link or a frame
 // added before it) at an offset, so that a URDF without sole, palm or camera links is used as it
 // is: {NAME: {parent: FRAME, xyz: [m], rpy: [deg]}} (rpy about the parent's fixed x, y, z).
@@ -205,7 +220,7 @@ RobotModule loadRobotModule(const std::string& path) {
   module.name = root.string("name");
   const std::filesystem::path urdf =
       std::filesystem::path(path).parent_path() / root.string("urdf");
-  module.model = loadUrdf(urdf.string());
+  module.model = loadUrdf(urdf.string(), readLockedJoints(root));
   readFrames(module.model, root);
   const Model& model = module.model;
   module.friction = root.number("friction", 0.01, 5.0);

@@ -4,9 +4,11 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <set>
 #include <sstream>
 
 #include "servowalk/config/load_error.hpp"
@@ -49,7 +51,8 @@ SE3 toSE3(const urdf::Pose& pose) {
 // Builds the Model while walking the URDF tree depth first.
 class TreeBuilder {
  public:
-  explicit TreeBuilder(std::string file) : file_(std::move(file)) {}
+  TreeBuilder(std::string file, const LockedJoints& locked)
+      : file_(std::move(file)), locked_(locked) {}
 
   Model build(const urdf::ModelInterface& urdf) {
     model_.name = urdf.getName();
@@ -61,6 +64,12 @@ class TreeBuilder {
     }
     addBody(*root, -1, "root", JointType::kFreeFlyer, Eigen::Vector3d::Zero(), SE3::identity());
     finish();
+    for (const auto& [name, value] : locked_) {
+      if (used_.count(name) == 0) {
+        throw LoadError(file_, "joint '" + name + "'",
+                        "locked, but the URDF has no moving joint of that name");
+      }
+    }
     return std::move(model_);
   }
 
@@ -96,8 +105,13 @@ class TreeBuilder {
     addGeometry(link, body, X_body_link);
     for (const auto& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = findChild(link, joint->child_link_name);
-      const SE3 X_body_joint = X_body_link * toSE3(joint->parent_to_joint_origin_transform);
-      if (joint->type == urdf::Joint::FIXED) {
+      SE3 X_body_joint = X_body_link * toSE3(joint->parent_to_joint_origin_transform);
+      const auto locked = locked_.find(joint->name);
+      if (locked != locked_.end() && joint->type != urdf::Joint::FIXED) {
+        X_body_joint = X_body_joint * lockedMotion(*joint, locked->second);
+        used_.insert(joint->name);
+      }
+      if (joint->type == urdf::Joint::FIXED || locked != locked_.end()) {
         if (hasMass(*child)) {
           model_.inertias[body] =
               model_.inertias[body].plus(X_body_joint.actInertia(inertiaOf(*child)));
@@ -107,6 +121,19 @@ class TreeBuilder {
         addJoint(*joint, *child, body, X_body_joint);
       }
     }
+  }
+
+  // The child's placement in the joint frame of a joint held at `value`.
+  SE3 lockedMotion(const urdf::Joint& joint, double value) const {
+    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+    if (!(axis.norm() > 1e-9)) {
+      throw LoadError(file_, "joint '" + joint.name + "'", "zero axis");
+    }
+    if (joint.type == urdf::Joint::PRISMATIC) {
+      return {Eigen::Matrix3d::Identity(), value * axis.normalized()};
+    }
+    return {Eigen::AngleAxisd(value, axis.normalized()).toRotationMatrix(),
+            Eigen::Vector3d::Zero()};
   }
 
   void addJoint(const urdf::Joint& joint, const urdf::Link& child, int body,
@@ -248,6 +275,8 @@ class TreeBuilder {
   }
 
   std::string file_;
+  const LockedJoints& locked_;
+  std::set<std::string> used_;  // the locked joints found
   Model model_;
   std::vector<double> lower_;
   std::vector<double> upper_;
@@ -257,7 +286,7 @@ class TreeBuilder {
 
 }  // namespace
 
-Model parseUrdf(const std::string& xml, const std::string& file) {
+Model parseUrdf(const std::string& xml, const std::string& file, const LockedJoints& locked) {
   urdf::ModelInterfaceSharedPtr urdf;
   {
     CapturingOutput output;
@@ -267,17 +296,17 @@ Model parseUrdf(const std::string& xml, const std::string& file) {
       throw LoadError(file, "URDF", reason);
     }
   }
-  return TreeBuilder(file).build(*urdf);
+  return TreeBuilder(file, locked).build(*urdf);
 }
 
-Model loadUrdf(const std::string& path) {
+Model loadUrdf(const std::string& path, const LockedJoints& locked) {
   std::ifstream in(path);
   if (!in) {
     throw LoadError(path, "", "cannot open file");
   }
   std::stringstream text;
   text << in.rdbuf();
-  return parseUrdf(text.str(), path);
+  return parseUrdf(text.str(), path, locked);
 }
 
 }  // namespace servowalk::model

@@ -1,20 +1,27 @@
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "servowalk/model/model.hpp"
 
 namespace servowalk::model {
 
-// Builds a Model from a URDF file with a free-flyer root at the URDF's root link. Fixed joints
-// are fused (their child's inertia joins the parent body, its link becomes a Frame). Throws
-// config::LoadError naming the file and the element for: a file that does not parse, a moving
-// or root link without <inertial>, a mass <= 0, an inertia that is not physically valid, a joint
-// type other than revolute, continuous, prismatic or fixed, a mimic joint, a zero axis, missing
-// velocity or effort limits, and mesh geometry.
-[[nodiscard]] Model loadUrdf(const std::string& path);
+// Joints held at a value (rad, or m for a prismatic joint), by URDF joint name: they are fused
+// like fixed joints, their child at that value, and are no degree of freedom of the Model.
+using LockedJoints = std::map<std::string, double>;
+
+// Builds a Model from a URDF file with a free-flyer root at the URDF's root link. Fixed (and
+// locked) joints are fused: their child's inertia joins the parent body, its link becomes a
+// Frame; a massless link takes the mass fixed to it. Throws config::LoadError naming the file
+// and the element for: a file that does not parse, a moving link with no mass on it or fixed to
+// it, a negative mass, an inertia that is not physically valid, a joint type other than
+// revolute, continuous, prismatic or fixed, a mimic joint that is not locked, a zero axis,
+// missing velocity or effort limits, mesh geometry, and a locked joint the URDF does not have.
+[[nodiscard]] Model loadUrdf(const std::string& path, const LockedJoints& locked = {});
 
 // The same from URDF text; `file` names it in errors.
-[[nodiscard]] Model parseUrdf(const std::string& xml, const std::string& file);
+[[nodiscard]] Model parseUrdf(const std::string& xml, const std::string& file,
+                              const LockedJoints& locked = {});
 
 }  // namespace servowalk::model
