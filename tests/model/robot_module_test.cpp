@@ -207,7 +207,7 @@ TEST(RobotModule, LockedJointsAreHeldAndNeedNoDrive) {
   const RobotModule module = loadEditedModule([](std::string s) {
     s = replaced(s, "  R_HAND_J0: \\{[^}]*\\}\\n", "");
     s = replaced(s, "  R_HAND_J1: \\{[^}]*\\}\\n", "");
-    return s + "locked_joints: {R_HAND_J0: 30, R_HAND_J1: 0}\n";
+    return s + "locked_joints: {R_HAND_J0: 0.5235987755982988, R_HAND_J1: 0}\n";  // 30°, 0
   });
   EXPECT_EQ(module.model.njoints(), shipped.model.njoints() - 2);
   EXPECT_EQ(module.drives.size(), shipped.drives.size() - 2);

@@ -62,17 +62,17 @@ Eigen::VectorXd readHalfSitting(const Model& model, const YamlReader& node) {
   return q;
 }
 
-// `locked_joints` (optional): {URDF joint: degrees} held at that angle, no degree of freedom of
-// the robot, without a drive (a hand's fingers, say).
+// `locked_joints` (optional): {URDF joint: value} held at that value (rad, or m for a prismatic
+// joint: SI, as every key not named _deg), no degree of freedom of the robot, without a drive
+// (a hand's fingers, say).
 LockedJoints readLockedJoints(const YamlReader& root) {
   LockedJoints locked;
   if (!root.has("locked_joints")) {
     return locked;
   }
-  constexpr double kDegree = std::numbers::pi / 180.0;
   const YamlReader node = root.child("locked_joints");
   for (const std::string& name : node.keys()) {
-    locked[name] = node.child(name).asNumber(-360.0, 360.0) * kDegree;
+    locked[name] = node.child(name).asNumber(-10.0, 10.0);
   }
   return locked;
 }
