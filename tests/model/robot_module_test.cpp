@@ -122,7 +122,8 @@ TEST(RobotModule, AddsFramesAtAnOffsetFromTheirParent) {
     s = replaced(s, "left:  \\{frame: l_sole,", "left:  {frame: sole_left,");
     return s +
            "frames:\n  sole_left: {parent: l_sole}\n"
-           "  tilted: {parent: r_hand_palm, xyz: [0.01, 0.02, 0.03], rpy: [0, 90, 0]}\n"
+           "  tilted: {parent: r_hand_palm, xyz: [0.01, 0.02, 0.03], rpy: [0, 1.5707963267948966, "
+           "0]}\n"
            "  on_tilted: {parent: tilted, xyz: [0.1, 0, 0]}\n";
   });
   const Model& model = module.model;
@@ -174,7 +175,7 @@ TEST(RobotModule, RejectsASoleFrameOffTheSoleOrNotFacingTheFloor) {
   EXPECT_NE(high.find("50 mm above"), std::string::npos) << high;
   EXPECT_EQ(high.find('\n'), std::string::npos) << high;
   const std::string flipped =
-      errorOfEditedModule(withLeftSole("{parent: l_sole, rpy: [180, 0, 0]}"));
+      errorOfEditedModule(withLeftSole("{parent: l_sole, rpy: [3.141592653589793, 0, 0]}"));
   EXPECT_NE(flipped.find("does not face the floor"), std::string::npos) << flipped;
   EXPECT_NE(flipped.find("180 degrees"), std::string::npos) << flipped;
 }

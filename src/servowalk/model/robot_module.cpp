@@ -79,12 +79,12 @@ LockedJoints readLockedJoints(const YamlReader& root) {
 
 // `frames` (optional): frames the module adds, each on a parent frame (a URDF link or a frame
 // added before it) at an offset, so that a URDF without sole, palm or camera links is used as it
-// is: {NAME: {parent: FRAME, xyz: [m], rpy: [deg]}} (rpy about the parent's fixed x, y, z).
+// is: {NAME: {parent: FRAME, xyz: [m], rpy: [rad]}} (rpy about the parent's fixed x, y, z, as a
+// URDF origin's).
 void readFrames(Model& model, const YamlReader& root) {
   if (!root.has("frames")) {
     return;
   }
-  constexpr double kDegree = std::numbers::pi / 180.0;
   const YamlReader frames = root.child("frames");
   for (const std::string& name : frames.keys()) {
     const YamlReader frame = frames.child(name);
@@ -95,9 +95,9 @@ void readFrames(Model& model, const YamlReader& root) {
     const Eigen::Vector3d xyz = frame.has("xyz")
                                     ? Eigen::Vector3d(frame.vector("xyz", 3, -10.0, 10.0))
                                     : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d rpy =
-        frame.has("rpy") ? Eigen::Vector3d(frame.vector("rpy", 3, -360.0, 360.0) * kDegree)
-                         : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d rpy = frame.has("rpy")
+                                    ? Eigen::Vector3d(frame.vector("rpy", 3, -7.0, 7.0))
+                                    : Eigen::Vector3d::Zero();
     const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
                                Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
                                Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
