@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "servowalk/config/load_error.hpp"
 
 namespace servowalk::model {
@@ -98,6 +100,20 @@ TEST(UrdfLoader, RejectsUnsupportedJoints) {
   EXPECT_NE(errorOf(twoLinks(kInertial, "planar")).find("joint 'j'"), std::string::npos);
   EXPECT_NE(errorOf(twoLinks(kInertial, "revolute", "<mimic joint=\"j\"/>")).find("mimic"),
             std::string::npos);
+}
+
+// A mimic joint loads when locked (a hand's fingers, say), fused at its value.
+TEST(UrdfLoader, LoadsALockedMimicJoint) {
+  const std::string xml = twoLinks(kInertial, "revolute", "<mimic joint=\"j\"/>");
+  EXPECT_NE(errorOf(xml).find("locked_joints"), std::string::npos) << errorOf(xml);
+  const Model model = parseUrdf(xml, "test.urdf", {{"j", 0.5}});
+  EXPECT_EQ(model.nbodies, 1);
+  EXPECT_EQ(model.njoints(), 0);
+  EXPECT_DOUBLE_EQ(model.totalMass(), 4.0);
+  // The arm turned by 0.5 rad about y: its frame's x axis is (cos 0.5, 0, −sin 0.5).
+  const Frame& arm = model.frames[*model.findFrame("arm")];
+  EXPECT_TRUE(
+      arm.X_body_frame.R.col(0).isApprox(Eigen::Vector3d(std::cos(0.5), 0.0, -std::sin(0.5))));
 }
 
 TEST(UrdfLoader, FusesFixedLinksKeepingMassAndFrames) {

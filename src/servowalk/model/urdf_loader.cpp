@@ -148,7 +148,8 @@ class TreeBuilder {
                       "fixed only)");
     }
     if (joint.mimic) {
-      throw LoadError(file_, where, "mimic joints are not supported");
+      throw LoadError(file_, where,
+                      "mimic joints are not supported: lock it (the robot module's locked_joints)");
     }
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!(axis.norm() > 1e-9)) {
