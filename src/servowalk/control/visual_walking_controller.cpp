@@ -71,8 +71,8 @@ VisualWalkingController::VisualWalkingController(const model::RobotModule& robot
       whole_body_(robot, settings.whole_body),
       estimator_(robot, settings.estimator),
       measured_data_(whole_body_.model()),
-      integrated_data_(whole_body_.model()),
-      solved_(&measured_data_) {
+      solved_(&whole_body_.data()),
+      measured_(&whole_body_.data()) {
   if (settings.visual) {
     visual_.emplace(robot, *settings.visual, whole_body_);
   }
@@ -107,18 +107,13 @@ void VisualWalkingController::reset(const wbc::RobotState& measured, double t) {
 }
 
 void VisualWalkingController::updateKinematics(const wbc::RobotState& measured) {
-  const bool torque_mode = settings_.whole_body.mode == wbc::ControlMode::kTorque;
-  if (walking_ || (visual_ && torque_mode)) {
+  solved_ = &whole_body_.prepare(measured);
+  // In torque mode the QP solves at the measured state: its kinematics are the solved ones.
+  measured_ = solved_;
+  if (walking_ && settings_.whole_body.mode == wbc::ControlMode::kPosition) {
     model::forwardKinematics(whole_body_.model(), measured_data_, measured.q, measured.v);
     model::centerOfMass(whole_body_.model(), measured_data_);
-  }
-  solved_ = &measured_data_;
-  if ((walking_ || visual_) && !torque_mode) {
-    model::forwardKinematics(whole_body_.model(), integrated_data_,
-                             whole_body_.integratedConfiguration(),
-                             whole_body_.integratedVelocity());
-    model::centerOfMass(whole_body_.model(), integrated_data_);
-    solved_ = &integrated_data_;
+    measured_ = &measured_data_;
   }
 }
 
@@ -133,7 +128,7 @@ const wbc::Command& VisualWalkingController::tick(const wbc::RobotState& measure
     coupling_->update(t, *visual_, *walking_);
   }
   if (walking_) {
-    walking_->apply(whole_body_, t, measured_data_, *solved_);
+    walking_->apply(whole_body_, t, *measured_, *solved_);
   }
   return whole_body_.tick(measured, t);
 }
@@ -149,7 +144,11 @@ const wbc::Command& VisualWalkingController::tick(const wbc::SensorReadings& rea
   if (!stabilizer_) {
     return command;
   }
-  command_ = command;
+  // The joint targets and torques change every tick; the drives' impedance is the reset's.
+  command_.q_desired = command.q_desired;
+  command_.v_desired = command.v_desired;
+  command_.tau = command.tau;
+  command_.fallback = command.fallback;
   stabilize();
   return command_;
 }
@@ -169,7 +168,7 @@ void VisualWalkingController::stabilize() {
                            whole_body_.inContact(wbc::Foot::kRight)};
   input.sensed_contact = estimator_.inContact();
   input.left_share = left + right > 0.0 ? left / (left + right) : 0.5;
-  input.measured = &measured_data_;
+  input.measured = measured_;
   input.forces = &estimator_.feet();
   input.solved = &whole_body_.data();
   stabilizer_->update(input);

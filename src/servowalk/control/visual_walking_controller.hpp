@@ -91,8 +91,8 @@ class VisualWalkingController {
   // The estimator of the ticks from sensor readings, reset with the controller.
   [[nodiscard]] const FloatingBaseEstimator& estimator() const { return estimator_; }
 
-  // Kinematics and CoM of the state the last tick's tasks and walk were set at (step 1:
-  // before the whole-body controller's base correction, when re-anchoring).
+  // Kinematics and CoM of the state the last tick's QP solved at, where its tasks and walk were
+  // set (when re-anchoring moved the base, they were set at the state before the correction).
   [[nodiscard]] const model::Data& solvedKinematics() const { return *solved_; }
 
  private:
@@ -106,9 +106,9 @@ class VisualWalkingController {
   std::optional<WalkingBridge> walking_;
   std::optional<CouplingSupervisor> coupling_;
   std::optional<Stabilizer> stabilizer_;
-  model::Data measured_data_;    // kinematics of the measured state
-  model::Data integrated_data_;  // kinematics of the controller's integrated state
-  const model::Data* solved_;
+  model::Data measured_data_;    // kinematics of the measured state, walking in position mode
+  const model::Data* solved_;    // the whole-body controller's data(), prepared for the tick
+  const model::Data* measured_;  // measured_data_, or the solved kinematics in torque mode
   vision::TargetObservation nothing_seen_;
   wbc::Command command_;  // the whole-body controller's, with the stabiliser's offsets
 };

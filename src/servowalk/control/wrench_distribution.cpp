@@ -25,6 +25,13 @@ WrenchDistribution::WrenchDistribution(const model::RobotModule& robot,
                        Eigen::Vector2d::Constant(settings.cop_margin);
     half_sole_[side] = half_sole_[side].cwiseMax(0.0);
   }
+  // The net wrench's map: forces and torques sum; each force's moment (the skew blocks) is set
+  // by distribute().
+  A_net_.setZero();
+  for (int side = 0; side < 2; ++side) {
+    A_net_.block<3, 3>(0, 6 * side).setIdentity();
+    A_net_.block<3, 3>(3, 6 * side + 3).setIdentity();
+  }
   problem_.l.setConstant(-kInfinity);
   problem_.u.setZero();
 }
@@ -37,12 +44,8 @@ bool WrenchDistribution::distribute(const Eigen::Vector3d& force, const Eigen::V
   const Eigen::Vector3d middle = 0.5 * (X_world_sole[0].p + X_world_sole[1].p);
   model::Vector6d desired;
   desired << force, moment - middle.cross(force);
-  A_net_.setZero();
   for (int side = 0; side < 2; ++side) {
-    const int k = 6 * side;
-    A_net_.block<3, 3>(0, k).setIdentity();
-    A_net_.block<3, 3>(3, k) = model::skew(X_world_sole[side].p - middle);
-    A_net_.block<3, 3>(3, k + 3).setIdentity();
+    A_net_.block<3, 3>(3, 6 * side) = model::skew(X_world_sole[side].p - middle);
   }
   Eigen::MatrixXd& H = problem_.H;
   H = 2.0 * settings_.net_wrench_weight * A_net_.transpose() * A_net_;

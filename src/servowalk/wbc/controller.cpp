@@ -100,6 +100,7 @@ void WholeBodyController::reset(const RobotState& measured, double t) {
   command_.tau.setZero();
   tau_feedforward_.setZero();
   zmp_distribution_ = 0.0;
+  prepared_ = false;
 }
 
 void WholeBodyController::addContact(Foot foot, double t) {
@@ -172,15 +173,25 @@ void WholeBodyController::updateKinematics(const Eigen::VectorXd& q, const Eigen
   model::centerOfMass(model_, data_);
 }
 
+const model::Data& WholeBodyController::prepare(const RobotState& measured) {
+  const bool torque_mode = settings_.mode == ControlMode::kTorque;
+  updateKinematics(torque_mode ? measured.q : q_, torque_mode ? measured.v : v_);
+  prepared_ = true;
+  return data_;
+}
+
 const Command& WholeBodyController::tick(const RobotState& measured, double t) {
   const bool torque_mode = settings_.mode == ControlMode::kTorque;
   const Eigen::VectorXd& q = torque_mode ? measured.q : q_;
   const Eigen::VectorXd& v = torque_mode ? measured.v : v_;
-  if (!torque_mode) {
-    correctBase(measured);
+  if (!torque_mode && correctBase(measured)) {
+    prepared_ = false;
   }
   updateContacts(t);
-  updateKinematics(q, v);
+  if (!prepared_) {
+    updateKinematics(q, v);
+  }
+  prepared_ = false;
   last_status_ = qp_.solve(model_, data_, q, v, settings_.dt);
   const bool ok = last_status_ == qp::Status::kOptimal && qp_.jointSpaceAcceleration().allFinite();
   if (ok) {
@@ -194,10 +205,10 @@ const Command& WholeBodyController::tick(const RobotState& measured, double t) {
   return command_;
 }
 
-void WholeBodyController::correctBase(const RobotState& measured) {
+bool WholeBodyController::correctBase(const RobotState& measured) {
   const double share = settings_.base_correction;
   if (share <= 0.0) {
-    return;
+    return false;
   }
   model::difference(model_, q_, measured.q, dq_);
   dq_.head<6>() *= share;
@@ -205,6 +216,7 @@ void WholeBodyController::correctBase(const RobotState& measured) {
   model::integrate(model_, q_, dq_, q_next_);
   q_ = q_next_;
   v_.head<6>() += share * (measured.v.head<6>() - v_.head<6>());
+  return true;
 }
 
 void WholeBodyController::integrate(const Eigen::VectorXd& qdd) {

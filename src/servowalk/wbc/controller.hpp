@@ -56,6 +56,11 @@ class WholeBodyController {
   // `measured`, the CoM, feet, torso and hand references the current ones, and the posture
   // reference the robot module's half-sitting.
   void reset(const RobotState& measured, double t);
+  // The kinematics and dynamics of the state the next tick's QP solves at (the measured state
+  // in torque mode, the integrated one in position mode), computed into data() so that task
+  // references can be set from them; that tick reuses them unless a base correction moves the
+  // state first. `measured` must be the one that tick is given.
+  const model::Data& prepare(const RobotState& measured);
   // One control tick at time t (s).
   const Command& tick(const RobotState& measured, double t);
 
@@ -101,7 +106,8 @@ class WholeBodyController {
   void updateContacts(double t);
   void updateKinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
   void integrate(const Eigen::VectorXd& qdd);
-  void correctBase(const RobotState& measured);
+  // Whether it moved the integrated floating base.
+  bool correctBase(const RobotState& measured);
   void writeCommand(bool fallback);
 
   const model::RobotModule& robot_;
@@ -124,6 +130,7 @@ class WholeBodyController {
   // time while one leaves and out over one after, so that the split changes as smoothly as
   // the contacts.
   double zmp_distribution_ = 0.0;
+  bool prepared_ = false;  // data_ holds the state the next tick solves at (prepare())
 
   Eigen::VectorXd q_;       // integrated configuration
   Eigen::VectorXd v_;       // integrated velocity

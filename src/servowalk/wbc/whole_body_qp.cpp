@@ -69,7 +69,7 @@ qp::Status WholeBodyQp::solve(const model::Model& model, const model::Data& data
   buildCost(model, data, q, v);
   buildContacts(model, data);
   buildDynamics(model, data);
-  buildAnkleTorques(model, data);
+  buildAnkleTorques();
   buildBounds(model, q, v, dt);
   // Warm start from the previous tick's active set (the solver allows this aliasing).
   const qp::Result& result = solver_.solve(problem_, solver_.result().active_set);
@@ -110,7 +110,9 @@ void WholeBodyQp::buildContacts(const model::Model& model, const model::Data& da
   for (int c = 0; c < contactCount(); ++c) {
     Contact& contact = contacts_[c];
     const int frame = contact.surface.frame();
-    contact.surface.generators(model::framePlacement(model, data, frame), contact.G);
+    const model::SE3 X_world_surface = model::framePlacement(model, data, frame);
+    contact.R_world_surface = X_world_surface.R;
+    contact.surface.generators(X_world_surface, contact.G);
     model::frameJacobian(model, data, frame, Reference::kLocalWorldAligned, contact.J);
     contact.Jdot_qdot = model::frameJdotQdot(model, data, frame, Reference::kLocalWorldAligned);
     contact.velocity = model::frameVelocity(model, data, frame, Reference::kLocalWorldAligned);
@@ -124,7 +126,7 @@ void WholeBodyQp::buildContacts(const model::Model& model, const model::Data& da
 
     // Normal force: n · Σ f_k, n the surface normal in the world.
     const int normal_row = 6 * contactCount() + model.njoints() + c;
-    const Eigen::Vector3d normal = model::framePlacement(model, data, frame).R.col(2);
+    const Eigen::Vector3d normal = X_world_surface.R.col(2);
     problem_.C.block(normal_row, nv_ + kG * c, 1, kG) = normal.transpose() * contact.G.topRows<3>();
     problem_.l[normal_row] = 0.0;
     problem_.u[normal_row] = contact.active ? contact.max_normal_force : kInf;
@@ -145,7 +147,7 @@ void WholeBodyQp::buildDynamics(const model::Model& model, const model::Data& da
   problem_.u.segment(torque_row, nj) = model.tau_max - data.nle.tail(nj);
 }
 
-void WholeBodyQp::buildAnkleTorques(const model::Model& model, const model::Data& data) {
+void WholeBodyQp::buildAnkleTorques() {
   int active = 0;
   for (const Contact& contact : contacts_) {
     active += contact.active ? 1 : 0;
@@ -163,8 +165,8 @@ void WholeBodyQp::buildAnkleTorques(const model::Model& model, const model::Data
       continue;
     }
     // The torque about the sole's x and y: T λ, T = [x y]ᵀ G_τ.
-    const Eigen::Matrix3d& R = model::framePlacement(model, data, contact.surface.frame()).R;
-    const Eigen::Matrix<double, 2, kG> T = R.leftCols<2>().transpose() * contact.G.bottomRows<3>();
+    const Eigen::Matrix<double, 2, kG> T =
+        contact.R_world_surface.leftCols<2>().transpose() * contact.G.bottomRows<3>();
     problem_.H.block<kG, kG>(nv_ + kG * c, nv_ + kG * c).noalias() += weight * T.transpose() * T;
   }
 }

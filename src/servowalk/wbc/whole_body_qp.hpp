@@ -84,13 +84,14 @@ class WholeBodyQp {
     Eigen::MatrixXd JtG{};  // nv x 16
     model::Vector6d Jdot_qdot = model::Vector6d::Zero();
     model::Vector6d velocity = model::Vector6d::Zero();
+    Eigen::Matrix3d R_world_surface = Eigen::Matrix3d::Identity();  // of the last build
   };
 
   void buildCost(const model::Model& model, const model::Data& data, const Eigen::VectorXd& q,
                  const Eigen::VectorXd& v);
   void buildContacts(const model::Model& model, const model::Data& data);
   void buildDynamics(const model::Model& model, const model::Data& data);
-  void buildAnkleTorques(const model::Model& model, const model::Data& data);
+  void buildAnkleTorques();
   void buildBounds(const model::Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                    double dt);
   void extractSolution(const model::Model& model, const model::Data& data);
