@@ -40,8 +40,7 @@ control::VisualWalkingSettings walkForward() {
 }
 
 // What ideal sensors read on `state` (`data`: its kinematics) with the floor's wrenches on the
-// soles the QP found: each F/T sensor's wrench is the leg's on the foot body at rest,
-// f_leg = −f − m g, τ_leg = −τ_o − (s − o) × f_leg − (c − o) × m g, in the sensor's axes.
+// soles the QP found.
 void readSensors(const servowalk::model::RobotModule& robot,
                  const servowalk::wbc::WholeBodyController& controller,
                  const servowalk::wbc::RobotState& state, servowalk::model::Data& data,
@@ -55,20 +54,9 @@ void readSensors(const servowalk::model::RobotModule& robot,
       Eigen::Quaterniond(model::framePlacement(m, data, robot.sensors.imu).R);
   readings.imu.angular_velocity =
       model::frameVelocity(m, data, robot.sensors.imu, model::Reference::kLocal).tail<3>();
-  const std::array<int, 2> soles{robot.left_foot.frame, robot.right_foot.frame};
   for (int side = 0; side < 2; ++side) {
-    const int sensor = robot.sensors.force_torque[side];
-    const int body = m.frames[sensor].body;
-    const model::SE3 X_world_sensor = model::framePlacement(m, data, sensor);
-    const Eigen::Vector3d o = model::framePlacement(m, data, soles[side]).p;
-    const Eigen::Vector3d c = data.oMi[body].actPoint(m.inertias[body].com);
-    const Eigen::Vector3d weight = m.inertias[body].mass * m.gravity;
-    const model::Vector6d floor = controller.qp().contactWrench(side);
-    const Eigen::Vector3d f_leg = -floor.head<3>() - weight;
-    const Eigen::Vector3d tau_leg =
-        -floor.tail<3>() - (X_world_sensor.p - o).cross(f_leg) - (c - o).cross(weight);
-    readings.foot_wrenches[side] << X_world_sensor.R.transpose() * f_leg,
-        X_world_sensor.R.transpose() * tau_leg;
+    readings.foot_wrenches[side] = servowalk::control::forceTorqueReading(
+        robot, data, side, controller.qp().contactWrench(side));
   }
 }
 

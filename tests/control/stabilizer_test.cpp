@@ -21,7 +21,7 @@ using testing::hrp4like;
 constexpr double kDt = 0.005;
 
 // Readings whose feet's sensors give the floor wrenches `ground` (at the soles, world axes) on
-// hrp4like standing in `q` (FootForceSensors' foot-at-rest formula, inverted).
+// hrp4like standing in `q`.
 wbc::SensorReadings readingsFor(const Eigen::VectorXd& q,
                                 const std::array<model::Vector6d, 2>& ground) {
   const model::RobotModule& robot = hrp4like();
@@ -30,18 +30,8 @@ wbc::SensorReadings readingsFor(const Eigen::VectorXd& q,
   model::forwardKinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
   wbc::SensorReadings readings =
       testing::idealReadings(robot, {q, Eigen::VectorXd::Zero(model.nv)}, 0.0);
-  const std::array<int, 2> soles{robot.left_foot.frame, robot.right_foot.frame};
   for (int side = 0; side < 2; ++side) {
-    const int sensor = robot.sensors.force_torque[side];
-    const int body = model.frames[sensor].body;
-    const model::SE3 X_s = model::framePlacement(model, data, sensor);
-    const Eigen::Vector3d o = model::framePlacement(model, data, soles[side]).p;
-    const Eigen::Vector3d c = data.oMi[body].actPoint(model.inertias[body].com);
-    const Eigen::Vector3d weight = model.inertias[body].mass * model.gravity;
-    const Eigen::Vector3d f_leg = -ground[side].head<3>() - weight;
-    const Eigen::Vector3d tau_leg =
-        -ground[side].tail<3>() - (X_s.p - o).cross(f_leg) - (c - o).cross(weight);
-    readings.foot_wrenches[side] << X_s.R.transpose() * f_leg, X_s.R.transpose() * tau_leg;
+    readings.foot_wrenches[side] = forceTorqueReading(robot, data, side, ground[side]);
   }
   return readings;
 }
@@ -104,6 +94,36 @@ struct Standing {
   std::array<int, 2> frames{hrp4like().left_foot.frame, hrp4like().right_foot.frame};
   std::array<model::SE3, 2> X_sole;
 };
+
+// forceTorqueReading inverts FootForceSensors::update: the readings it makes from floor wrenches,
+// on a base turned and tilted, give those wrenches back.
+TEST(FootForceSensors, ReadBackTheFloorWrenchesTheirReadingsWereMadeFrom) {
+  const model::RobotModule& robot = hrp4like();
+  const model::Model& model = robot.model;
+  Eigen::VectorXd q = model::halfSittingOnFloor(robot);
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitX()));
+  q.segment<4>(3) = turn.coeffs();
+  model::Data world(model);
+  model::forwardKinematics(model, world, q, Eigen::VectorXd::Zero(model.nv));
+  Eigen::VectorXd q_relative = q;
+  q_relative.head<3>().setZero();
+  q_relative.segment<4>(3) = Eigen::Quaterniond::Identity().coeffs();
+  model::Data relative(model);
+  model::forwardKinematics(model, relative, q_relative, Eigen::VectorXd::Zero(model.nv));
+  const std::array<model::Vector6d, 2> floor{
+      (model::Vector6d() << 3.0, -2.0, 150.0, 1.5, -4.0, 0.2).finished(),
+      (model::Vector6d() << -1.0, 4.0, 230.0, -2.5, 3.0, -0.1).finished()};
+  wbc::SensorReadings readings;
+  for (int side = 0; side < 2; ++side) {
+    readings.foot_wrenches[side] = forceTorqueReading(robot, world, side, floor[side]);
+  }
+  FootForceSensors sensors(robot);
+  sensors.update(readings, relative, turn.toRotationMatrix());
+  for (int side = 0; side < 2; ++side) {
+    EXPECT_LT((sensors.groundWrench(side) - floor[side]).cwiseAbs().maxCoeff(), 1e-9) << side;
+  }
+}
 
 TEST(Stabilizer, TheDesiredZmpLeadsTheDcmErrorByTheGain) {
   Standing standing;

@@ -30,6 +30,24 @@ void FootForceSensors::update(const wbc::SensorReadings& readings, const model::
   }
 }
 
+model::Vector6d forceTorqueReading(const model::RobotModule& robot, const model::Data& data,
+                                   int side, const model::Vector6d& floor) {
+  const model::Model& model = robot.model;
+  const int sensor = robot.sensors.force_torque[side];
+  const int body = model.frames[sensor].body;
+  const model::SE3 X_world_sensor = model::framePlacement(model, data, sensor);
+  const int sole = side == 0 ? robot.left_foot.frame : robot.right_foot.frame;
+  const Eigen::Vector3d o = model::framePlacement(model, data, sole).p;
+  const Eigen::Vector3d c = data.oMi[body].actPoint(model.inertias[body].com);
+  const Eigen::Vector3d weight = model.inertias[body].mass * model.gravity;
+  const Eigen::Vector3d f_leg = -floor.head<3>() - weight;
+  const Eigen::Vector3d tau_leg =
+      -floor.tail<3>() - (X_world_sensor.p - o).cross(f_leg) - (c - o).cross(weight);
+  model::Vector6d reading;
+  reading << X_world_sensor.R.transpose() * f_leg, X_world_sensor.R.transpose() * tau_leg;
+  return reading;
+}
+
 std::optional<Eigen::Vector2d> FootForceSensors::zmp(const Eigen::Vector3d& p_world_base,
                                                      double min_normal_force) const {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();

@@ -40,4 +40,11 @@ class FootForceSensors {
   std::array<Eigen::Vector3d, 2> r_world_sole_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
 };
 
+// What foot `side`'s force/torque sensor reads ([f; τ] in its axes) when the floor's wrench on
+// the foot at rest is `floor` ([f; τ] at the sole frame, world axes), `data` the robot's world
+// kinematics: the inverse of FootForceSensors::update, to make readings from a contact solution.
+[[nodiscard]] model::Vector6d forceTorqueReading(const model::RobotModule& robot,
+                                                 const model::Data& data, int side,
+                                                 const model::Vector6d& floor);
+
 }  // namespace servowalk::control
