@@ -14,15 +14,12 @@
 #include "servowalk/app/scenario_runner.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
 #include "servowalk/sim/simulation.hpp"
+#include "shipped_robots.hpp"
 
 namespace servowalk::app {
 namespace {
 
-const model::RobotModule& hrp4like() {
-  static const model::RobotModule module =
-      model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  return module;
-}
+using servowalk::testing::hrp4like;
 
 double sceneMass(const model::RobotModule& module) {
   const sim::Simulation simulation(sim::writeSceneMjcf(module, {}), "scene");

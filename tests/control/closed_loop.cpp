@@ -22,12 +22,6 @@ Eigen::Matrix3d rpyDeg(double roll, double pitch, double yaw) {
 
 }  // namespace
 
-const model::RobotModule& hrp4like() {
-  static const model::RobotModule module =
-      model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  return module;
-}
-
 model::SE3 targetFacingTheOrigin(const Eigen::Vector3d& p_world_target) {
   const double yaw = std::atan2(-p_world_target.y(), -p_world_target.x());
   model::SE3 X;

@@ -12,11 +12,11 @@
 #include "servowalk/vision/pinhole_camera.hpp"
 #include "servowalk/vision/target_observation.hpp"
 #include "servowalk/wbc/sensor_readings.hpp"
+#include "shipped_robots.hpp"
 
 namespace servowalk::control::testing {
 
-// The shipped HRP-4-class robot, loaded once.
-const model::RobotModule& hrp4like();
+using servowalk::testing::hrp4like;
 
 // A target pose (world) whose tagged face (z) looks horizontally back at the origin, y up.
 model::SE3 targetFacingTheOrigin(const Eigen::Vector3d& p_world_target);

@@ -13,6 +13,7 @@
 #include "servowalk/sim/foot_contacts.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
 #include "servowalk/sim/position_control.hpp"
+#include "shipped_robots.hpp"
 
 namespace servowalk::sim {
 namespace {
@@ -109,8 +110,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, SensorReaderTest,
                                            "robots/biped12/module.yaml"));
 
 TEST(SensorReader, ASceneWithoutTheSensorsIsAnError) {
-  const model::RobotModule module =
-      model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
+  const model::RobotModule& module = servowalk::testing::hrp4like();
   const Simulation oracle(writeOracleMjcf(module.model), "oracle");
   EXPECT_THROW(SensorReader(oracle, module), std::invalid_argument);
 }

@@ -12,6 +12,7 @@
 #include "servowalk/model/robot_module.hpp"
 #include "servowalk/vision/image_point_task.hpp"
 #include "servowalk/vision/pbvs_task.hpp"
+#include "shipped_robots.hpp"
 
 namespace servowalk::vision {
 namespace {
@@ -21,9 +22,7 @@ constexpr double kStep = 1e-6;
 constexpr double kTolerance = 1e-6;
 
 const model::RobotModule& robot() {
-  static const model::RobotModule module =
-      model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  return module;
+  return servowalk::testing::hrp4like();
 }
 
 Eigen::VectorXd gaussian(int n, std::mt19937& rng) {

@@ -11,14 +11,13 @@
 #include "servowalk/model/frames.hpp"
 #include "servowalk/model/rnea.hpp"
 #include "servowalk/wbc/contact_zmp.hpp"
+#include "shipped_robots.hpp"
 
 namespace servowalk::wbc {
 namespace {
 
 const model::RobotModule& robot() {
-  static const model::RobotModule module =
-      model::loadRobotModule(std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  return module;
+  return servowalk::testing::hrp4like();
 }
 
 // Half-sitting with the base raised so that the soles touch z = 0.
