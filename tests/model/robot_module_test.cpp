@@ -41,10 +41,13 @@ std::string errorOfEditedModule(const std::function<std::string(std::string)>& e
   return "";
 }
 
+// `text` with the first match of `pattern` replaced; a pattern that matches nothing fails the
+// test, which would otherwise go on with the module unedited.
 std::string replaced(const std::string& text, const std::string& pattern,
                      const std::string& replacement) {
-  return std::regex_replace(text, std::regex(pattern), replacement,
-                            std::regex_constants::format_first_only);
+  const std::regex regex(pattern);
+  EXPECT_TRUE(std::regex_search(text, regex)) << "no match for " << pattern;
+  return std::regex_replace(text, regex, replacement, std::regex_constants::format_first_only);
 }
 
 TEST(RobotModule, LoadsTheShippedModule) {

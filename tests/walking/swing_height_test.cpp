@@ -5,19 +5,22 @@
 
 #include <gtest/gtest.h>
 
-#include "servowalk/walking/quintic.hpp"
-
 namespace servowalk::walking {
 namespace {
 
 constexpr double kApex = 0.05;
 constexpr double kDuration = 0.7;
 
+// The closed form, written out: 64 h s³ (1 − s)³ and its rate 192 h s² (1 − s)² (1 − 2 s) / T.
 TEST(SwingHeight, WithoutALandingPhaseItIsTheClassicProfile) {
   const SwingHeight profile(kApex, kDuration, 0.0, 0.005);
   for (double t = 0.0; t <= kDuration; t += 0.01) {
-    EXPECT_EQ(profile.position(t), swingHeight(t / kDuration, kApex));
-    EXPECT_EQ(profile.velocity(t), swingHeightRate(t / kDuration, kApex) / kDuration);
+    const double s = t / kDuration;
+    const double u = 1.0 - s;
+    EXPECT_NEAR(profile.position(t), 64.0 * kApex * s * s * s * u * u * u, 1e-15) << t;
+    EXPECT_NEAR(profile.velocity(t), 192.0 * kApex * s * s * u * u * (1.0 - 2.0 * s) / kDuration,
+                1e-13)
+        << t;
   }
 }
 

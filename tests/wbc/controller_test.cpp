@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "allocation_counter.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
@@ -235,29 +236,28 @@ TEST(WholeBodyController, ALandingFootIsLoadedAsTheZmpMovesOntoIt) {
   Eigen::Vector3d over_left = middle;
   over_left.y() = y_left;
   double t = 0.0;
-  auto moveCom = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, double duration) {
+  // The CoM along a minimum-jerk path, `check` after each tick.
+  auto moveCom = [&](const Eigen::Vector3d& from, const Eigen::Vector3d& to, double duration,
+                     const std::function<void()>& check) {
     for (const double t0 = t; t < t0 + duration; t += 0.005) {
       Eigen::Vector3d p, v, a;
       minimumJerk(from, to, duration, t - t0, p, v, a);
       controller.com().setReference(p, v, a);
       controller.tick(state, t);
       ASSERT_EQ(controller.lastStatus(), qp::Status::kOptimal) << "t " << t;
+      check();
     }
   };
-  moveCom(middle, over_left, 1.5);
+  const auto nothing = [] {};
+  moveCom(middle, over_left, 1.5, nothing);
   controller.removeContact(Foot::kRight, t);
-  moveCom(over_left, over_left, 1.2);
+  moveCom(over_left, over_left, 1.2, nothing);
   ASSERT_FALSE(controller.inContact(Foot::kRight));
   controller.addContact(Foot::kRight, t);
   t += 0.005;
   Eigen::Vector3d toward_right = over_left;  // within the ramp's bound all along
   toward_right.y() = y_left + 0.3 * (y_right - y_left);
-  for (const double t0 = t; t < t0 + 0.8; t += 0.005) {
-    Eigen::Vector3d p, v, a;
-    minimumJerk(over_left, toward_right, 0.8, t - t0, p, v, a);
-    controller.com().setReference(p, v, a);
-    controller.tick(state, t);
-    ASSERT_EQ(controller.lastStatus(), qp::Status::kOptimal) << "t " << t;
+  moveCom(over_left, toward_right, 0.8, [&] {
     const double left = normalForce(controller, Foot::kLeft);
     const double right = normalForce(controller, Foot::kRight);
     const std::optional<Eigen::Vector2d> zmp =
@@ -265,7 +265,7 @@ TEST(WholeBodyController, ALandingFootIsLoadedAsTheZmpMovesOntoIt) {
     ASSERT_TRUE(zmp);
     const double share = std::clamp((y_left - zmp->y()) / (y_left - y_right), 0.0, 1.0);
     EXPECT_NEAR(right, share * (left + right), 0.01 * weight) << "t " << t;
-  }
+  });
 }
 
 // The impedance a Command asks of the drives: in torque mode torque_feedback_ratio of the
