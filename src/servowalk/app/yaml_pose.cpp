@@ -1,16 +1,13 @@
 #include "servowalk/app/yaml_pose.hpp"
 
-#include <Eigen/Geometry>
 #include <numbers>
+
+#include "servowalk/model/rpy.hpp"
 
 namespace servowalk::app {
 
 Eigen::Matrix3d readRotationRpyDeg(const config::YamlReader& reader, const std::string& key) {
-  const Eigen::Vector3d rpy = reader.vector(key, 3, -360.0, 360.0) * std::numbers::pi / 180.0;
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
+  return model::rotationFromRpy(reader.vector(key, 3, -360.0, 360.0) * std::numbers::pi / 180.0);
 }
 
 model::SE3 readPose(const config::YamlReader& pose, double max_position) {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "servowalk/model/yaw.hpp"
+
 namespace servowalk::control {
 
 CouplingSupervisor::CouplingSupervisor(const CouplingSupervisorSettings& settings)
@@ -33,7 +35,7 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
   if (desired && !servo.targetLost(t)) {
     const walking::WalkingReferences& plan = walk.generator().references();
     const model::SE3 X_world_walk{
-        Eigen::AngleAxisd(plan.heading, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+        model::rotZ(plan.heading),
         Eigen::Vector3d(plan.com_position.x(), plan.com_position.y(), 0.0)};
     // t_x from the walking frame's origin rather than from the hand: the hand's own reach
     // must not feed back into the walk (it would walk away once the hand moves).

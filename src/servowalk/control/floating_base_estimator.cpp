@@ -7,6 +7,7 @@
 #include "servowalk/model/configuration.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
+#include "servowalk/model/yaw.hpp"
 
 namespace servowalk::control {
 
@@ -66,9 +67,7 @@ void FloatingBaseEstimator::orient(const wbc::SensorReadings& readings) {
       readings.imu.orientation.toRotationMatrix() * X_base_imu.R.transpose();
   if (align_) {
     const Eigen::Matrix3d R_state = Eigen::Quaterniond(state_.q.segment<4>(3)).toRotationMatrix();
-    const double yaw = std::atan2(R_state(1, 0), R_state(0, 0)) -
-                       std::atan2(R_imu_world_base(1, 0), R_imu_world_base(0, 0));
-    R_world_imu_world_ = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    R_world_imu_world_ = model::rotZ(model::yawOf(R_state) - model::yawOf(R_imu_world_base));
     align_ = false;
   }
   R_world_base_ = R_world_imu_world_ * R_imu_world_base;

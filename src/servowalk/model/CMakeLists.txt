@@ -12,6 +12,7 @@ add_library(servowalk_model STATIC
   urdf_loader.cpp
   robot_module.cpp
   standing_pose.cpp
+  rpy.cpp
   yaw.cpp
 )
 target_link_libraries(servowalk_model PUBLIC servowalk_config Eigen3::Eigen PRIVATE PkgConfig::URDFDOM)

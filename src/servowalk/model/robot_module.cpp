@@ -12,6 +12,7 @@
 #include "servowalk/model/configuration.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
+#include "servowalk/model/rpy.hpp"
 #include "servowalk/model/urdf_loader.hpp"
 
 namespace servowalk::model {
@@ -98,10 +99,7 @@ void readFrames(Model& model, const YamlReader& root) {
     const Eigen::Vector3d rpy = frame.has("rpy")
                                     ? Eigen::Vector3d(frame.vector("rpy", 3, -7.0, 7.0))
                                     : Eigen::Vector3d::Zero();
-    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-                               Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix();
+    const Eigen::Matrix3d R = rotationFromRpy(rpy);
     const Frame& on = model.frames[parent];
     model.frames.push_back({name, on.body, on.X_body_frame * SE3{R, xyz}});
   }
