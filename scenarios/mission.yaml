@@ -93,7 +93,7 @@ criteria:
   max_foot_slip: 0.01                   # m
   max_final_com_offset: 0.02            # m, the reach leans the body
   # Not a mission criterion: the walk's force steps as a foot takes or sheds its load (an open
-  # problem: the model's contact timing against the real foot's; docs/scenario.md, Walking) are
+  # problem in position mode: the sole lands off flat and slaps down; docs/scenario.md, Walking) are
   # reported in the summary (max_contact_force_step_n) but do not fail the mission.
   force_jump_tolerance: 1000.0          # N
 outputs:

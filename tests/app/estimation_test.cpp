@@ -16,7 +16,7 @@ RunSummary runWalk(const std::string& source) {
   return runner.run(nullptr, {});
 }
 
-// Walking 2.6 m, the estimate stays within a few millimetres of the truth: the soles that the
+// Walking 1.8 m, the estimate stays within a few millimetres of the truth: the soles that the
 // estimator takes as still at their anchors sink and creep that much in MuJoCo's soft contacts.
 TEST(Estimation, TheEstimatedBaseOfAWalkStaysWithinMillimetresOfTheTruth) {
   const RunSummary from_sensors = runWalk("sensors");
