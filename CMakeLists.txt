@@ -33,6 +33,7 @@ find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_package(Qhull REQUIRED)
+find_package(assimp REQUIRED)
 find_package(mujoco REQUIRED)
 
 # Where the shipped robots and scenarios live, for tests and the command line defaults.

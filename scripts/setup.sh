@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config git
   libeigen3-dev liburdfdom-dev libyaml-cpp-dev libcli11-dev
   libmujoco-dev libqhull-dev libosmesa6-dev
-  libapriltag-dev libpng-dev
+  libapriltag-dev libpng-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev nlohmann-json3-dev jq
   python3-matplotlib ffmpeg
 )

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh_fixtures.hpp"
 #include "scratch_directory.hpp"
 #include "strict_json.hpp"
 
@@ -432,6 +433,38 @@ TEST_F(CliTest, TheSecondRobotStandsToo) {
           "' --set duration=2");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
   EXPECT_TRUE(jsonTrue(readTextFile(dir_ / "out/summary.json"), "success"));
+}
+
+TEST_F(CliTest, ARobotWithMeshesStandsItsMeshesConvertedBesideTheScene) {
+  fs::create_directories(dir_ / "description/meshes");
+  servowalk::testing::writeBoxCollada(dir_ / "description/meshes/trunk.dae",
+                                      Eigen::Vector3d(160, 260, 300), Eigen::Vector3d::Zero(),
+                                      0.001);
+  const fs::path scenario = writeBiped([](std::string& urdf, std::string& module) {
+    const std::string box = "<box size=\"0.16 0.26 0.3\"/>";
+    ASSERT_NE(urdf.find(box), std::string::npos);
+    urdf.replace(urdf.find(box), box.size(),
+                 "<mesh filename=\"package://biped_description/meshes/trunk.dae\"/>");
+    module += "\npackage_paths: {biped_description: description}\n";
+  });
+  const Outcome outcome = run("'" + scenario.string() + "'");
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
+  const std::vector<fs::path> meshes{fs::directory_iterator(dir_ / "out/meshes"), {}};
+  ASSERT_EQ(meshes.size(), 1U);
+  EXPECT_EQ(meshes[0].extension(), ".stl");
+  EXPECT_NE(readTextFile(dir_ / "out/scene.xml").find(meshes[0].string()), std::string::npos);
+}
+
+TEST_F(CliTest, AMissingMeshIsBadInput) {
+  const fs::path scenario = writeBiped([](std::string& urdf, std::string& /*module*/) {
+    const std::string box = "<box size=\"0.16 0.26 0.3\"/>";
+    ASSERT_NE(urdf.find(box), std::string::npos);
+    urdf.replace(urdf.find(box), box.size(), "<mesh filename=\"package://nowhere/trunk.dae\"/>");
+  });
+  const Outcome outcome = run("'" + scenario.string() + "'");
+  expectBadInput(outcome, dir_ / "biped12.urdf", "/visual/0");
+  EXPECT_NE(outcome.stderr_text.find("package 'nowhere'"), std::string::npos)
+      << outcome.stderr_text;
 }
 
 TEST_F(CliTest, FailedCriterionExitsWithOne) {

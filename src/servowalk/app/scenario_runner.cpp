@@ -1,6 +1,7 @@
 #include "servowalk/app/scenario_runner.hpp"
 
 #include <chrono>
+#include <filesystem>
 #include <sstream>
 
 #include "servowalk/app/control_loop.hpp"
@@ -20,6 +21,9 @@ namespace {
 // external camera when the run records pictures.
 sim::SceneOptions sceneOptions(const Scenario& scenario, const model::RobotModule& module) {
   sim::SceneOptions options = scenario.physics;
+  if (!scenario.outputs.dir.empty()) {
+    options.mesh_cache_dir = std::filesystem::path(scenario.outputs.dir) / "meshes";
+  }
   if (scenario.visual) {
     perception::addTaggedTarget(VisualWorld::targetSpec(scenario.visual->target), options);
   }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -22,12 +23,15 @@ struct Frame {
 
 // A primitive shape attached to a body, for collision or display.
 struct Geometry {
-  enum class Shape { kBox, kCylinder, kSphere };
+  enum class Shape { kBox, kCylinder, kSphere, kMesh };
   int body = 0;
-  SE3 X_body_geom;  // pose of the shape's centre in its body's frame; a cylinder's axis is z
+  // Pose of the shape's centre in its body's frame (a cylinder's axis is z); of a mesh file's
+  // frame for a mesh.
+  SE3 X_body_geom;
   Shape shape = Shape::kBox;
   Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents (m); cylinder: radius,
-                                                   // length; sphere: radius
+                                                   // length; sphere: radius; mesh: scale
+  std::filesystem::path mesh_file;                 // a mesh's file, resolved
   Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};
   bool collision = false;  // true for a URDF <collision>, false for a <visual>
   std::string name;        // "<link>/collision/<i>" or "<link>/visual/<i>"

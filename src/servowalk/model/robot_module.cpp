@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -12,6 +13,7 @@
 #include "servowalk/model/configuration.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
+#include "servowalk/model/mesh_vertices.hpp"
 #include "servowalk/model/rpy.hpp"
 #include "servowalk/model/urdf_loader.hpp"
 
@@ -78,6 +80,24 @@ LockedJoints readLockedJoints(const YamlReader& root) {
   return locked;
 }
 
+// `package_paths` (optional): {NAME: DIR} for the URDF's package://NAME/… meshes, DIR relative to
+// the module's directory; packages not listed are looked for under ROS_PACKAGE_PATH.
+PackagePaths readPackagePaths(const YamlReader& root, const std::filesystem::path& module_dir) {
+  PackagePaths packages;
+  if (!root.has("package_paths")) {
+    return packages;
+  }
+  const YamlReader node = root.child("package_paths");
+  for (const std::string& name : node.keys()) {
+    const std::filesystem::path dir = module_dir / node.string(name);
+    if (!std::filesystem::is_directory(dir)) {
+      node.fail(name, "no directory " + dir.string());
+    }
+    packages[name] = dir;
+  }
+  return packages;
+}
+
 // `frames` (optional): frames the module adds, each on a parent frame (a URDF link or a frame
 // added before it) at an offset, so that a URDF without sole, palm or camera links is used as it
 // is: {NAME: {parent: FRAME, xyz: [m], rpy: [rad]}} (rpy about the parent's fixed x, y, z, as a
@@ -105,11 +125,28 @@ void readFrames(Model& model, const YamlReader& root) {
   }
 }
 
+// The lowest point of a mesh along z in a frame where its file's frame is X_frame_geom (m).
+double lowestMeshPoint(const Model& model, const Geometry& geometry, const SE3& X_frame_geom) {
+  std::vector<Eigen::Vector3d> vertices;
+  try {
+    vertices = readMeshVertices(geometry.mesh_file);
+  } catch (const std::runtime_error& error) {
+    throw config::LoadError(model.source_file, geometry.name, error.what());
+  }
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& vertex : vertices) {
+    lowest = std::min(lowest, X_frame_geom.actPoint(geometry.size.cwiseProduct(vertex)).z());
+  }
+  return lowest;
+}
+
 // The lowest point of a shape along z in a frame where the shape's centre is at (R, c) (m).
-double lowestPoint(const Geometry& geometry, const SE3& X_frame_geom) {
+double lowestPoint(const Model& model, const Geometry& geometry, const SE3& X_frame_geom) {
   const Eigen::Vector3d& c = X_frame_geom.p;
   const Eigen::Matrix3d& R = X_frame_geom.R;
   switch (geometry.shape) {
+    case Geometry::Shape::kMesh:
+      return lowestMeshPoint(model, geometry, X_frame_geom);
     case Geometry::Shape::kBox:
       return c.z() - 0.5 * R.row(2).cwiseAbs().dot(geometry.size);
     case Geometry::Shape::kCylinder: {
@@ -143,7 +180,7 @@ void checkSole(const Model& model, const Data& half_sitting, const Foot& foot,
   for (const Geometry& geometry : model.geometries) {
     if (geometry.collision && geometry.body == sole.body) {
       const double z_low =
-          lowestPoint(geometry, sole.X_body_frame.inverse() * geometry.X_body_geom);
+          lowestPoint(model, geometry, sole.X_body_frame.inverse() * geometry.X_body_geom);
       lowest = lowest ? std::min(*lowest, z_low) : z_low;
     }
   }
@@ -218,7 +255,8 @@ RobotModule loadRobotModule(const std::string& path) {
   module.name = root.string("name");
   const std::filesystem::path urdf =
       std::filesystem::path(path).parent_path() / root.string("urdf");
-  module.model = loadUrdf(urdf.string(), readLockedJoints(root));
+  module.model = loadUrdf(urdf.string(), readLockedJoints(root),
+                          readPackagePaths(root, std::filesystem::path(path).parent_path()));
   readFrames(module.model, root);
   const Model& model = module.model;
   module.friction = root.number("friction", 0.01, 5.0);

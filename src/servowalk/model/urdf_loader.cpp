@@ -6,6 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -51,8 +53,11 @@ SE3 toSE3(const urdf::Pose& pose) {
 // Builds the Model while walking the URDF tree depth first.
 class TreeBuilder {
  public:
-  TreeBuilder(std::string file, const LockedJoints& locked)
-      : file_(std::move(file)), locked_(locked) {}
+  TreeBuilder(std::string file, const LockedJoints& locked, const PackagePaths& packages)
+      : file_(std::move(file)), locked_(locked), packages_(packages) {
+    const char* ros_package_path = std::getenv("ROS_PACKAGE_PATH");
+    ros_package_path_ = ros_package_path != nullptr ? ros_package_path : "";
+  }
 
   Model build(const urdf::ModelInterface& urdf) {
     model_.name = urdf.getName();
@@ -245,8 +250,23 @@ class TreeBuilder {
         g.size << sphere.radius, 0.0, 0.0;
         break;
       }
+      case urdf::Geometry::MESH: {
+        const auto& mesh = dynamic_cast<const urdf::Mesh&>(*geometry);
+        g.shape = Geometry::Shape::kMesh;
+        g.size << mesh.scale.x, mesh.scale.y, mesh.scale.z;
+        if (!(g.size.minCoeff() > 0.0)) {
+          throw LoadError(file_, name, "mesh scale must be positive");
+        }
+        try {
+          g.mesh_file = resolveMeshPath(mesh.filename, std::filesystem::path(file_).parent_path(),
+                                        packages_, ros_package_path_);
+        } catch (const std::runtime_error& error) {
+          throw LoadError(file_, name, error.what());
+        }
+        break;
+      }
       default:
-        throw LoadError(file_, name, "only box, cylinder and sphere geometry are supported");
+        throw LoadError(file_, name, "unknown geometry type");
     }
     model_.geometries.push_back(g);
   }
@@ -277,6 +297,8 @@ class TreeBuilder {
 
   std::string file_;
   const LockedJoints& locked_;
+  const PackagePaths& packages_;
+  std::string ros_package_path_;
   std::set<std::string> used_;  // the locked joints found
   Model model_;
   std::vector<double> lower_;
@@ -287,7 +309,8 @@ class TreeBuilder {
 
 }  // namespace
 
-Model parseUrdf(const std::string& xml, const std::string& file, const LockedJoints& locked) {
+Model parseUrdf(const std::string& xml, const std::string& file, const LockedJoints& locked,
+                const PackagePaths& packages) {
   urdf::ModelInterfaceSharedPtr urdf;
   {
     CapturingOutput output;
@@ -297,17 +320,17 @@ Model parseUrdf(const std::string& xml, const std::string& file, const LockedJoi
       throw LoadError(file, "URDF", reason);
     }
   }
-  return TreeBuilder(file, locked).build(*urdf);
+  return TreeBuilder(file, locked, packages).build(*urdf);
 }
 
-Model loadUrdf(const std::string& path, const LockedJoints& locked) {
+Model loadUrdf(const std::string& path, const LockedJoints& locked, const PackagePaths& packages) {
   std::ifstream in(path);
   if (!in) {
     throw LoadError(path, "", "cannot open file");
   }
   std::stringstream text;
   text << in.rdbuf();
-  return parseUrdf(text.str(), path, locked);
+  return parseUrdf(text.str(), path, locked, packages);
 }
 
 }  // namespace servowalk::model

@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "servowalk/model/mesh_path.hpp"
 #include "servowalk/model/model.hpp"
 
 namespace servowalk::model {
@@ -17,11 +18,14 @@ using LockedJoints = std::map<std::string, double>;
 // and the element for: a file that does not parse, a moving link with no mass on it or fixed to
 // it, a negative mass, an inertia that is not physically valid, a joint type other than
 // revolute, continuous, prismatic or fixed, a mimic joint that is not locked, a zero axis,
-// missing velocity or effort limits, mesh geometry, and a locked joint the URDF does not have.
-[[nodiscard]] Model loadUrdf(const std::string& path, const LockedJoints& locked = {});
+// missing velocity or effort limits, a mesh file that is not found (resolveMeshPath, with
+// `packages` and the environment's ROS_PACKAGE_PATH), and a locked joint the URDF does not
+// have. Mesh files are found here and read when used (the scene, the sole check).
+[[nodiscard]] Model loadUrdf(const std::string& path, const LockedJoints& locked = {},
+                             const PackagePaths& packages = {});
 
-// The same from URDF text; `file` names it in errors.
+// The same from URDF text; `file` names it in errors, its directory anchors relative meshes.
 [[nodiscard]] Model parseUrdf(const std::string& xml, const std::string& file,
-                              const LockedJoints& locked = {});
+                              const LockedJoints& locked = {}, const PackagePaths& packages = {});
 
 }  // namespace servowalk::model

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace servowalk::sim {
 
@@ -13,10 +14,22 @@ namespace {
 
 using RowMajor3d = Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>;
 
-// The geom's extent from its centre along the unit direction whose components in the geom's
-// axes are `a`.
-double support(int type, const mjtNum* size, const Eigen::Vector3d& a) {
-  switch (type) {
+// The geom's extent from its centre along the unit direction −a, a's components in the
+// geom's axes: max over the shape's points x of −a·x (the vertices' for a mesh, whose MuJoCo
+// convex hull they span).
+double support(const mjModel* m, int geom, const Eigen::Vector3d& a) {
+  const mjtNum* size = m->geom_size + 3 * static_cast<std::ptrdiff_t>(geom);
+  switch (m->geom_type[geom]) {
+    case mjGEOM_MESH: {
+      const int mesh = m->geom_dataid[geom];
+      const float* vertices = m->mesh_vert + 3 * static_cast<std::ptrdiff_t>(m->mesh_vertadr[mesh]);
+      double extent = -std::numeric_limits<double>::infinity();
+      for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+        const float* x = vertices + 3 * static_cast<std::ptrdiff_t>(v);
+        extent = std::max(extent, -(a.x() * x[0] + a.y() * x[1] + a.z() * x[2]));
+      }
+      return extent;
+    }
     case mjGEOM_SPHERE:
       return size[0];
     case mjGEOM_CAPSULE:  // radius, half-length along z
@@ -33,7 +46,7 @@ double support(int type, const mjtNum* size, const Eigen::Vector3d& a) {
 bool hasFloorClearance(const Simulation& simulation, int geom) {
   const int type = simulation.mujocoModel()->geom_type[geom];
   return type == mjGEOM_SPHERE || type == mjGEOM_CAPSULE || type == mjGEOM_CYLINDER ||
-         type == mjGEOM_BOX;
+         type == mjGEOM_BOX || type == mjGEOM_MESH;
 }
 
 double floorClearance(const Simulation& simulation, int plane, int geom) {
@@ -47,7 +60,7 @@ double floorClearance(const Simulation& simulation, int plane, int geom) {
   const Eigen::Vector3d p_plane_geom = Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g) -
                                        Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * p);
   const Eigen::Vector3d n_geom = R_world_geom.transpose() * n_world;
-  return n_world.dot(p_plane_geom) - support(m->geom_type[geom], m->geom_size + 3 * g, n_geom);
+  return n_world.dot(p_plane_geom) - support(m, geom, n_geom);
 }
 
 }  // namespace servowalk::sim

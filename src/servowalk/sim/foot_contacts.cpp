@@ -31,7 +31,7 @@ FootContactSensor::FootContactSensor(const Simulation& simulation, int left_foot
       throw std::invalid_argument("FootContactSensor: geom '" +
                                   (name != nullptr ? std::string(name) : std::to_string(geom)) +
                                   "' does not meet the floor in MuJoCo and is not a sphere, "
-                                  "capsule, cylinder or box");
+                                  "capsule, cylinder, box or mesh");
     }
     unmodelled_geoms_.push_back(geom);
   }

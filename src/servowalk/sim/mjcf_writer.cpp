@@ -1,11 +1,15 @@
 #include "servowalk/sim/mjcf_writer.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
+
+#include "servowalk/sim/mesh_files.hpp"
 
 namespace servowalk::sim {
 
@@ -67,6 +71,14 @@ class MjcfWriter {
     for (int i = 1; i < model.nbodies; ++i) {
       children_[model.parents[i]].push_back(i);
     }
+    const bool meshes = std::any_of(model.geometries.begin(), model.geometries.end(),
+                                    [](const Geometry& g) { return isMesh(g); });
+    if (meshes) {
+      mesh_files_ =
+          prepareMeshFiles(model, options.mesh_cache_dir.empty()
+                                      ? std::filesystem::temp_directory_path() / "servowalk-meshes"
+                                      : options.mesh_cache_dir);
+    }
   }
 
   std::string write() {
@@ -110,7 +122,24 @@ class MjcfWriter {
          << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.3 0.35 0.4\" "
             "rgb2=\"0.45 0.5 0.55\" width=\"256\" height=\"256\"/>\n"
          << "    <material name=\"floor\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n"
-         << options_.extra_assets << "  </asset>\n";
+         << meshAssets() << options_.extra_assets << "  </asset>\n";
+  }
+
+  static bool isMesh(const Geometry& geometry) { return geometry.shape == Geometry::Shape::kMesh; }
+
+  static std::string meshName(const Geometry& geometry) { return geometry.name + "/mesh"; }
+
+  // One <mesh> per mesh geometry: each has its own scale.
+  std::string meshAssets() const {
+    std::string out;
+    for (std::size_t i = 0; i < model_.geometries.size(); ++i) {
+      const Geometry& geometry = model_.geometries[i];
+      if (isMesh(geometry)) {
+        out += "    <mesh name=\"" + meshName(geometry) + "\" file=\"" + mesh_files_[i].string() +
+               "\" scale=\"" + Numbers::join(geometry.size) + "\"/>\n";
+      }
+    }
+    return out;
   }
 
   void writeWorld() {
@@ -134,6 +163,7 @@ class MjcfWriter {
         writeGeom(geometry, indent + "  ");
       }
     }
+    writeSoleBox(body, indent + "  ");
     writeCamera(body, indent + "  ");
     writeSensorSites(body, indent + "  ");
     for (int child : children_[body]) {
@@ -180,18 +210,49 @@ class MjcfWriter {
          << Numbers::pose(geometry.X_body_geom) << " " << shapeAttributes(geometry) << " rgba=\""
          << Numbers::join(geometry.rgba) << "\"";
     if (geometry.collision) {
-      out_ << collisionBits(geometry.body) << " friction=\"" << friction() << "\"";
+      out_ << collisionBits(geometry.body, !(isMesh(geometry) && hasSoleBox(geometry.body)))
+           << " friction=\"" << friction() << "\"";
     } else {
       out_ << " contype=\"0\" conaffinity=\"0\" group=\"" << kVisualGeomGroup << "\"";
     }
     out_ << "/>\n";
   }
 
+  // A foot whose collision geometry has a mesh meets the floor through the module's sole
+  // rectangle: a box on the sole frame, its bottom face the sole, kSoleBoxThickness thick.
+  bool hasSoleBox(int body) const {
+    return module_ != nullptr && isFoot(body) &&
+           std::any_of(
+               model_.geometries.begin(), model_.geometries.end(),
+               [body](const Geometry& g) { return g.body == body && g.collision && isMesh(g); });
+  }
+
+  void writeSoleBox(int body, const std::string& indent) {
+    if (!hasSoleBox(body)) {
+      return;
+    }
+    constexpr double kSoleBoxThickness = 0.01;  // m
+    const model::Foot& foot = body == model_.frames[module_->left_foot.frame].body
+                                  ? module_->left_foot
+                                  : module_->right_foot;
+    const model::Frame& sole = model_.frames[foot.frame];
+    const SE3 X_body_box =
+        sole.X_body_frame *
+        SE3{Eigen::Matrix3d::Identity(), Eigen::Vector3d(0.0, 0.0, kSoleBoxThickness / 2)};
+    out_ << indent << "<geom name=\"" << sole.name << "/sole_box\" " << Numbers::pose(X_body_box)
+         << " type=\"box\" size=\""
+         << Numbers::join(Eigen::Vector3d(foot.length, foot.width, kSoleBoxThickness) / 2.0)
+         << "\" rgba=\"0.5 0.5 0.5 1\"" << collisionBits(body, true) << " friction=\"" << friction()
+         << "\"/>\n";
+  }
+
   // contype and conaffinity. The floor keeps MuJoCo's defaults (1, 1); the robot's geoms meet
   // each other through bit 2 when self_collision is on, and the floor through bit 1 in their
-  // contype: all of them, or with kFeetOnly the feet's only.
-  std::string collisionBits(int body) const {
-    const bool floor = options_.floor_collision == FloorCollision::kAllGeoms || isFoot(body);
+  // contype: all of them, or with kFeetOnly the feet's only; never a foot's meshes when a sole
+  // box stands for them (`floor_allowed` false).
+  std::string collisionBits(int body, bool floor_allowed) const {
+    const bool floor =
+        floor_allowed && (options_.floor_collision == FloorCollision::kAllGeoms || isFoot(body));
     const int self = options_.self_collision ? 2 : 0;
     return " contype=\"" + std::to_string((floor ? 1 : 0) | self) + "\" conaffinity=\"" +
            std::to_string(self) + "\"";
@@ -207,6 +268,8 @@ class MjcfWriter {
 
   static std::string shapeAttributes(const Geometry& geometry) {
     switch (geometry.shape) {
+      case Geometry::Shape::kMesh:
+        return "type=\"mesh\" mesh=\"" + meshName(geometry) + "\"";
       case Geometry::Shape::kBox:
         return "type=\"box\" size=\"" + Numbers::join(geometry.size / 2.0) + "\"";
       case Geometry::Shape::kCylinder:
@@ -313,6 +376,7 @@ class MjcfWriter {
   const model::RobotModule* module_;
   SceneOptions options_;
   std::vector<std::vector<int>> children_;
+  std::vector<std::filesystem::path> mesh_files_;  // per geometry, for its MuJoCo mesh
   std::ostringstream out_;
 };
 

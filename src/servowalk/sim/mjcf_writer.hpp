@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <filesystem>
 #include <string>
 
 #include "servowalk/model/robot_module.hpp"
@@ -30,6 +31,9 @@ struct SceneOptions {
   int offscreen_width = 640;   // px, size of the offscreen render buffer
   int offscreen_height = 480;  // px
   int shadow_size = 1024;      // px, shadow map (small: llvmpipe renders it on the CPU)
+  // Where meshes MuJoCo cannot read are converted (prepareMeshFiles); empty: a directory
+  // servowalk-meshes in the system's temporary directory.
+  std::filesystem::path mesh_cache_dir;
   // MJCF elements of the scene's objects (for example a tagged target), added verbatim inside
   // <asset> and <worldbody> (after the robot's bodies).
   std::string extra_assets;
@@ -58,7 +62,10 @@ inline constexpr std::array<const char*, 2> kForceTorqueSiteNames{"left_force_to
 // position servos), its armature from the module and its limits. The module's sensors are
 // MuJoCo sensors (SensorReader reads them): joint positions and velocities, the IMU's
 // orientation, gyro and accelerometer, the feet's force and torque, and, for grading only, the
-// floating base's true pose and velocity.
+// floating base's true pose and velocity. Mesh geometries become MuJoCo meshes (their files from
+// prepareMeshFiles, converted into options.mesh_cache_dir where needed); a foot whose collision
+// geometry has a mesh meets the floor through a box under its sole, the module's sole
+// rectangle, and its meshes do not.
 [[nodiscard]] std::string writeSceneMjcf(const model::RobotModule& module,
                                          const SceneOptions& options);
 

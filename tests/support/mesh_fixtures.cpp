@@ -1,0 +1,96 @@
+#include "mesh_fixtures.hpp"
+
+#include <Eigen/Geometry>
+#include <array>
+#include <fstream>
+
+namespace servowalk::testing {
+
+namespace {
+
+// Vertex i has the box's x, y, z at the low (bit clear) or high (bit set) side of bits 0, 1, 2.
+Eigen::Vector3d corner(int i, const Eigen::Vector3d& size, const Eigen::Vector3d& centre) {
+  const Eigen::Vector3d side((i & 1) != 0 ? 0.5 : -0.5, (i & 2) != 0 ? 0.5 : -0.5,
+                             (i & 4) != 0 ? 0.5 : -0.5);
+  return centre + side.cwiseProduct(size);
+}
+
+// Counter-clockwise seen from outside.
+constexpr std::array<std::array<int, 3>, 12> kTriangles{{{0, 2, 3},
+                                                         {0, 3, 1},
+                                                         {4, 5, 7},
+                                                         {4, 7, 6},
+                                                         {0, 1, 5},
+                                                         {0, 5, 4},
+                                                         {3, 2, 6},
+                                                         {3, 6, 7},
+                                                         {2, 0, 4},
+                                                         {2, 4, 6},
+                                                         {1, 3, 7},
+                                                         {1, 7, 5}}};
+
+}  // namespace
+
+void writeBoxStl(const std::filesystem::path& file, const Eigen::Vector3d& size,
+                 const Eigen::Vector3d& centre) {
+  std::ofstream out(file);
+  out << "solid box\n";
+  for (const auto& triangle : kTriangles) {
+    const Eigen::Vector3d a = corner(triangle[0], size, centre);
+    const Eigen::Vector3d b = corner(triangle[1], size, centre);
+    const Eigen::Vector3d c = corner(triangle[2], size, centre);
+    const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    out << "facet normal " << n.x() << ' ' << n.y() << ' ' << n.z() << "\nouter loop\n";
+    for (const Eigen::Vector3d& p : {a, b, c}) {
+      out << "vertex " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+    }
+    out << "endloop\nendfacet\n";
+  }
+  out << "endsolid box\n";
+}
+
+void writeBoxObj(const std::filesystem::path& file, const Eigen::Vector3d& size,
+                 const Eigen::Vector3d& centre) {
+  std::ofstream out(file);
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d p = corner(i, size, centre);
+    out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
+  }
+  for (const auto& triangle : kTriangles) {
+    out << "f " << triangle[0] + 1 << ' ' << triangle[1] + 1 << ' ' << triangle[2] + 1 << '\n';
+  }
+}
+
+void writeBoxCollada(const std::filesystem::path& file, const Eigen::Vector3d& size,
+                     const Eigen::Vector3d& centre, double metres_per_unit) {
+  std::ofstream out(file);
+  out << "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
+         "<COLLADA xmlns=\"http://www.collada.org/2005/11/COLLADASchema\" version=\"1.4.1\">\n"
+         "<asset><unit name=\"unit\" meter=\""
+      << metres_per_unit
+      << "\"/><up_axis>Z_UP</up_axis></asset>\n"
+         "<library_geometries><geometry id=\"box\"><mesh>\n"
+         "<source id=\"box-positions\"><float_array id=\"box-positions-array\" count=\"24\">";
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3d p = corner(i, size, Eigen::Vector3d::Zero());
+    out << p.x() << ' ' << p.y() << ' ' << p.z() << ' ';
+  }
+  out << "</float_array><technique_common><accessor source=\"#box-positions-array\" count=\"8\" "
+         "stride=\"3\"><param name=\"X\" type=\"float\"/><param name=\"Y\" type=\"float\"/>"
+         "<param name=\"Z\" type=\"float\"/></accessor></technique_common></source>\n"
+         "<vertices id=\"box-vertices\"><input semantic=\"POSITION\" "
+         "source=\"#box-positions\"/></vertices>\n"
+         "<triangles count=\"12\"><input semantic=\"VERTEX\" source=\"#box-vertices\" "
+         "offset=\"0\"/><p>";
+  for (const auto& triangle : kTriangles) {
+    out << triangle[0] << ' ' << triangle[1] << ' ' << triangle[2] << ' ';
+  }
+  out << "</p></triangles>\n</mesh></geometry></library_geometries>\n"
+         "<library_visual_scenes><visual_scene id=\"scene\"><node id=\"box-node\"><translate>"
+      << centre.x() << ' ' << centre.y() << ' ' << centre.z()
+      << "</translate><instance_geometry url=\"#box\"/></node></visual_scene>"
+         "</library_visual_scenes>\n"
+         "<scene><instance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n";
+}
+
+}  // namespace servowalk::testing

@@ -1,0 +1,18 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <filesystem>
+
+namespace servowalk::testing {
+
+// Mesh files of a box of full extents `size` centred at `centre`, in the file's own units,
+// triangles facing out, for tests of mesh loading: ASCII STL, Wavefront OBJ, and COLLADA with a
+// <unit meter="…"> (metres per file unit), a Z_UP axis and the centre as its node's <translate>.
+void writeBoxStl(const std::filesystem::path& file, const Eigen::Vector3d& size,
+                 const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
+void writeBoxObj(const std::filesystem::path& file, const Eigen::Vector3d& size,
+                 const Eigen::Vector3d& centre = Eigen::Vector3d::Zero());
+void writeBoxCollada(const std::filesystem::path& file, const Eigen::Vector3d& size,
+                     const Eigen::Vector3d& centre, double metres_per_unit);
+
+}  // namespace servowalk::testing
