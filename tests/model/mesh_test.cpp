@@ -93,10 +93,8 @@ TEST(MeshVertices, ReadsStlObjAndColladaInMetres) {
   const ScratchDirectory scratch("servowalk_mesh_test", "read");
   const Eigen::Vector3d size(0.2, 0.1, 0.04);
   const Eigen::Vector3d centre(0.01, -0.02, 0.03);
-  testing::writeBoxStl(scratch.path() / "box.stl", size, centre);
-  testing::writeBoxObj(scratch.path() / "box.obj", size, centre);
-  // In millimetres, its centre in the node's transform, Z up: the same box in metres.
-  testing::writeBoxCollada(scratch.path() / "box.dae", 1000.0 * size, 1000.0 * centre, 0.001);
+  // The COLLADA file in millimetres, Z up, its centre in the node's transform.
+  testing::writeBoxFiles(scratch.path(), size, centre);
   for (const char* name : {"box.stl", "box.obj", "box.dae"}) {
     const auto [low, high] = bounds(readMeshVertices(scratch.path() / name));
     EXPECT_LT((low - (centre - size / 2)).norm(), 1e-6) << name << ": " << low.transpose();

@@ -42,9 +42,8 @@ TEST(MeshFiles, HandsStlAndObjToMuJoCoAndConvertsCollada) {
   const ScratchDirectory scratch("servowalk_mesh_scene_test", "convert");
   const Eigen::Vector3d size(0.2, 0.1, 0.04);
   const Eigen::Vector3d centre(0.01, -0.02, 0.03);
-  testing::writeBoxStl(scratch.path() / "box.stl", size, centre);
-  testing::writeBoxObj(scratch.path() / "box.obj", size, centre);
-  testing::writeBoxCollada(scratch.path() / "box.dae", 1000.0 * size, 1000.0 * centre, 0.001);
+  // The COLLADA file in millimetres, Z up, its centre in the node's transform.
+  testing::writeBoxFiles(scratch.path(), size, centre);
   const model::Model model =
       meshLinks(scratch.path(), {"box.stl", "box.obj", "box.dae", "box.dae"});
   const std::vector<fs::path> files = prepareMeshFiles(model, scratch.path() / "cache");

@@ -93,4 +93,11 @@ void writeBoxCollada(const std::filesystem::path& file, const Eigen::Vector3d& s
          "<scene><instance_visual_scene url=\"#scene\"/></scene>\n</COLLADA>\n";
 }
 
+void writeBoxFiles(const std::filesystem::path& dir, const Eigen::Vector3d& size,
+                   const Eigen::Vector3d& centre) {
+  writeBoxStl(dir / "box.stl", size, centre);
+  writeBoxObj(dir / "box.obj", size, centre);
+  writeBoxCollada(dir / "box.dae", 1000.0 * size, 1000.0 * centre, 0.001);
+}
+
 }  // namespace servowalk::testing

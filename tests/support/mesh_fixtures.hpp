@@ -15,4 +15,9 @@ void writeBoxObj(const std::filesystem::path& file, const Eigen::Vector3d& size,
 void writeBoxCollada(const std::filesystem::path& file, const Eigen::Vector3d& size,
                      const Eigen::Vector3d& centre, double metres_per_unit);
 
+// The same box three ways in `dir`: box.stl and box.obj in metres, box.dae in millimetres with
+// its centre in the node's transform.
+void writeBoxFiles(const std::filesystem::path& dir, const Eigen::Vector3d& size,
+                   const Eigen::Vector3d& centre);
+
 }  // namespace servowalk::testing
