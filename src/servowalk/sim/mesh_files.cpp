@@ -3,6 +3,7 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <assimp/Exporter.hpp>
@@ -65,11 +66,14 @@ fs::path meshFileFor(const fs::path& source, const fs::path& cache_dir) {
        << std::hash<std::string>{}(fs::absolute(source).string()) << ".stl";
   fs::create_directories(cache_dir);
   fs::path converted = fs::absolute(cache_dir / name.str());
+  // Written beside, then renamed: runs sharing a cache never read a half-written file.
+  const fs::path partial = converted.string() + "." + std::to_string(::getpid()) + ".part";
   Assimp::Exporter exporter;
-  if (exporter.Export(scene, "stlb", converted.string()) != aiReturn_SUCCESS) {
+  if (exporter.Export(scene, "stlb", partial.string()) != aiReturn_SUCCESS) {
     throw std::runtime_error("mesh '" + source.string() + "' cannot be converted to " +
                              converted.string() + ": " + exporter.GetErrorString());
   }
+  fs::rename(partial, converted);
   return converted;
 }
 
