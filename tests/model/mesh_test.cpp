@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <regex>
 
 #include "mesh_fixtures.hpp"
 #include "scratch_directory.hpp"
@@ -12,7 +11,6 @@
 #include "servowalk/model/mesh_vertices.hpp"
 #include "servowalk/model/robot_module.hpp"
 #include "servowalk/model/urdf_loader.hpp"
-#include "test_models.hpp"
 
 namespace servowalk::model {
 namespace {
@@ -152,37 +150,21 @@ TEST(UrdfLoader, AMissingMeshNamesTheElementAndTheFile) {
   }
 }
 
-// The hrp4like module beside a copy of its URDF whose left foot's collision box is the mesh
-// `mesh` (the box's size and origin kept), written in `dir`.
-fs::path hrp4likeWithMeshFoot(const fs::path& dir, const std::string& mesh) {
-  const std::string urdf = testing::readTextFile(testing::robotPath("hrp4like/hrp4like.urdf"));
-  const std::regex foot_collision(
-      "(<link name=\"L_ANKLE_R_LINK\">[\\s\\S]*?<collision>[\\s\\S]*?<geometry>)<box size=\"0.224 "
-      "0.13 0.03\"/>");
-  EXPECT_TRUE(std::regex_search(urdf, foot_collision));
-  testing::writeTextFile(
-      dir / "hrp4like.urdf",
-      std::regex_replace(urdf, foot_collision, "$1<mesh filename=\"" + mesh + "\"/>",
-                         std::regex_constants::format_first_only));
-  fs::copy_file(testing::robotPath("hrp4like/module.yaml"), dir / "module.yaml",
-                fs::copy_options::overwrite_existing);
-  return dir / "module.yaml";
-}
-
 TEST(RobotModule, ChecksTheSoleAgainstAMeshFoot) {
   const ScratchDirectory scratch("servowalk_mesh_test", "sole");
   testing::writeBoxStl(scratch.path() / "foot.stl", Eigen::Vector3d(0.224, 0.13, 0.03));
   // 2 cm higher: the sole frame 2 cm under the foot.
   testing::writeBoxStl(scratch.path() / "high.stl", Eigen::Vector3d(0.224, 0.13, 0.03),
                        Eigen::Vector3d(0, 0, 0.02));
-  const RobotModule module = loadRobotModule(hrp4likeWithMeshFoot(scratch.path(), "foot.stl"));
+  const RobotModule module =
+      loadRobotModule(testing::writeHrp4likeWithMeshFeet(scratch.path(), "foot.stl"));
   const auto foot =
       std::find_if(module.model.geometries.begin(), module.model.geometries.end(),
                    [](const Geometry& g) { return g.shape == Geometry::Shape::kMesh; });
   ASSERT_NE(foot, module.model.geometries.end());
   EXPECT_TRUE(foot->collision);
   try {
-    (void)loadRobotModule(hrp4likeWithMeshFoot(scratch.path(), "high.stl"));
+    (void)loadRobotModule(testing::writeHrp4likeWithMeshFeet(scratch.path(), "high.stl"));
     FAIL() << "no error";
   } catch (const config::LoadError& e) {
     EXPECT_NE(std::string(e.what()).find("20 mm above the bottom"), std::string::npos) << e.what();

@@ -5,7 +5,6 @@
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
-#include <regex>
 
 #include "mesh_fixtures.hpp"
 #include "scratch_directory.hpp"
@@ -124,22 +123,8 @@ fs::path hrp4likeWithMeshFeet(const fs::path& dir) {
   fs::create_directories(dir / "description/meshes");
   testing::writeBoxCollada(dir / "description/meshes/foot.dae", Eigen::Vector3d(260, 150, 30),
                            Eigen::Vector3d::Zero(), 0.001);
-  const fs::path robots = fs::path(SERVOWALK_SOURCE_DIR) / "robots/hrp4like";
-  const std::regex foot_box("<box size=\"0.224 0.13 0.03\"/>");
-  std::string urdf = testing::readTextFile(robots / "hrp4like.urdf");
-  // The feet's visual box comes before its collision box: keep the visual, mesh the collision.
-  const std::regex foot_collision(
-      "(<collision>\\s*<origin[^>]*>\\s*<geometry>)<box size=\"0.224 "
-      "0.13 0.03\"/>");
-  const auto count = std::distance(std::sregex_iterator(urdf.begin(), urdf.end(), foot_collision),
-                                   std::sregex_iterator());
-  EXPECT_EQ(count, 2);
-  urdf = std::regex_replace(urdf, foot_collision,
-                            "$1<mesh filename=\"package://feet/meshes/foot.dae\"/>");
-  testing::writeTextFile(dir / "hrp4like.urdf", urdf);
-  testing::writeTextFile(dir / "module.yaml", testing::readTextFile(robots / "module.yaml") +
-                                                  "\npackage_paths: {feet: description}\n");
-  return dir / "module.yaml";
+  return testing::writeHrp4likeWithMeshFeet(dir, "package://feet/meshes/foot.dae",
+                                            "\npackage_paths: {feet: description}\n");
 }
 
 // What meets the floor after standing 1 s in half-sitting: the feet's normal forces (N), the

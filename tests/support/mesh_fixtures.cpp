@@ -3,6 +3,11 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <fstream>
+#include <iterator>
+#include <regex>
+#include <stdexcept>
+
+#include "scratch_directory.hpp"
 
 namespace servowalk::testing {
 
@@ -98,6 +103,25 @@ void writeBoxFiles(const std::filesystem::path& dir, const Eigen::Vector3d& size
   writeBoxStl(dir / "box.stl", size, centre);
   writeBoxObj(dir / "box.obj", size, centre);
   writeBoxCollada(dir / "box.dae", 1000.0 * size, 1000.0 * centre, 0.001);
+}
+
+std::filesystem::path writeHrp4likeWithMeshFeet(const std::filesystem::path& dir,
+                                                const std::string& filename,
+                                                const std::string& module_extra) {
+  const std::filesystem::path robot =
+      std::filesystem::path(SERVOWALK_SOURCE_DIR) / "robots/hrp4like";
+  std::string urdf = readTextFile(robot / "hrp4like.urdf");
+  // A foot's visual box comes before its collision box: the visual is kept.
+  const std::regex foot_collision(
+      "(<collision>\\s*<origin[^>]*>\\s*<geometry>)<box size=\"0.224 0.13 0.03\"/>");
+  if (std::distance(std::sregex_iterator(urdf.begin(), urdf.end(), foot_collision),
+                    std::sregex_iterator()) != 2) {
+    throw std::runtime_error("writeHrp4likeWithMeshFeet: hrp4like's feet are not two boxes");
+  }
+  urdf = std::regex_replace(urdf, foot_collision, "$1<mesh filename=\"" + filename + "\"/>");
+  writeTextFile(dir / "hrp4like.urdf", urdf);
+  writeTextFile(dir / "module.yaml", readTextFile(robot / "module.yaml") + module_extra);
+  return dir / "module.yaml";
 }
 
 }  // namespace servowalk::testing

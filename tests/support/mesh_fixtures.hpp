@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <string>
 
 namespace servowalk::testing {
 
@@ -19,5 +20,12 @@ void writeBoxCollada(const std::filesystem::path& file, const Eigen::Vector3d& s
 // its centre in the node's transform.
 void writeBoxFiles(const std::filesystem::path& dir, const Eigen::Vector3d& size,
                    const Eigen::Vector3d& centre);
+
+// A copy of the shipped hrp4like in `dir` whose two feet's collision boxes are the mesh
+// `filename` (a URDF mesh filename; the boxes' origins kept), its module with `module_extra`
+// appended. Returns the module's path.
+std::filesystem::path writeHrp4likeWithMeshFeet(const std::filesystem::path& dir,
+                                                const std::string& filename,
+                                                const std::string& module_extra = "");
 
 }  // namespace servowalk::testing

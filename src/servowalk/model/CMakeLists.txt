@@ -10,6 +10,7 @@ add_library(servowalk_model STATIC
   rnea.cpp
   center_of_mass.cpp
   mesh_path.cpp
+  mesh_import.cpp
   mesh_vertices.cpp
   urdf_loader.cpp
   robot_module.cpp

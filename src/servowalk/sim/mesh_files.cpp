@@ -1,7 +1,5 @@
 #include "servowalk/sim/mesh_files.hpp"
 
-#include <assimp/config.h>
-#include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <unistd.h>
 
@@ -18,6 +16,7 @@
 #include <string>
 
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/model/mesh_import.hpp"
 
 namespace servowalk::sim {
 
@@ -49,16 +48,10 @@ bool isBinaryStl(const fs::path& file) {
 // std::runtime_error saying why it cannot be read.
 fs::path meshFileFor(const fs::path& source, const fs::path& cache_dir) {
   Assimp::Importer importer;
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene =
-      importer.ReadFile(source.string(), aiProcess_PreTransformVertices | aiProcess_Triangulate);
-  if (scene == nullptr || scene->mNumMeshes == 0) {
-    throw std::runtime_error("mesh '" + source.string() + "' cannot be read: " +
-                             (scene == nullptr ? importer.GetErrorString() : "no mesh in it"));
-  }
+  const aiScene& scene = model::importMesh(importer, source);
   const std::string extension = lowerExtension(source);
   if ((extension == ".stl" && isBinaryStl(source)) ||
-      (extension == ".obj" && scene->mNumMeshes == 1)) {
+      (extension == ".obj" && scene.mNumMeshes == 1)) {
     return fs::absolute(source);
   }
   std::ostringstream name;
@@ -69,7 +62,7 @@ fs::path meshFileFor(const fs::path& source, const fs::path& cache_dir) {
   // Written beside, then renamed: runs sharing a cache never read a half-written file.
   const fs::path partial = converted.string() + "." + std::to_string(::getpid()) + ".part";
   Assimp::Exporter exporter;
-  if (exporter.Export(scene, "stlb", partial.string()) != aiReturn_SUCCESS) {
+  if (exporter.Export(&scene, "stlb", partial.string()) != aiReturn_SUCCESS) {
     throw std::runtime_error("mesh '" + source.string() + "' cannot be converted to " +
                              converted.string() + ": " + exporter.GetErrorString());
   }

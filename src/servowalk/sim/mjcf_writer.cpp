@@ -73,6 +73,17 @@ class MjcfWriter {
     }
     const bool meshes = std::any_of(model.geometries.begin(), model.geometries.end(),
                                     [](const Geometry& g) { return isMesh(g); });
+    sole_boxes_.assign(model.nbodies, nullptr);
+    if (module != nullptr) {
+      for (const model::Foot* foot : {&module->left_foot, &module->right_foot}) {
+        const int body = model.frames[foot->frame].body;
+        if (std::any_of(
+                model.geometries.begin(), model.geometries.end(),
+                [body](const Geometry& g) { return g.body == body && g.collision && isMesh(g); })) {
+          sole_boxes_[body] = foot;
+        }
+      }
+    }
     if (meshes) {
       mesh_files_ =
           prepareMeshFiles(model, options.mesh_cache_dir.empty()
@@ -220,21 +231,14 @@ class MjcfWriter {
 
   // A foot whose collision geometry has a mesh meets the floor through the module's sole
   // rectangle: a box on the sole frame, its bottom face the sole, kSoleBoxThickness thick.
-  bool hasSoleBox(int body) const {
-    return module_ != nullptr && isFoot(body) &&
-           std::any_of(
-               model_.geometries.begin(), model_.geometries.end(),
-               [body](const Geometry& g) { return g.body == body && g.collision && isMesh(g); });
-  }
+  bool hasSoleBox(int body) const { return sole_boxes_[body] != nullptr; }
 
   void writeSoleBox(int body, const std::string& indent) {
     if (!hasSoleBox(body)) {
       return;
     }
     constexpr double kSoleBoxThickness = 0.01;  // m
-    const model::Foot& foot = body == model_.frames[module_->left_foot.frame].body
-                                  ? module_->left_foot
-                                  : module_->right_foot;
+    const model::Foot& foot = *sole_boxes_[body];
     const model::Frame& sole = model_.frames[foot.frame];
     const SE3 X_body_box =
         sole.X_body_frame *
@@ -377,6 +381,7 @@ class MjcfWriter {
   SceneOptions options_;
   std::vector<std::vector<int>> children_;
   std::vector<std::filesystem::path> mesh_files_;  // per geometry, for its MuJoCo mesh
+  std::vector<const model::Foot*> sole_boxes_;     // per body: the foot its sole box is, if any
   std::ostringstream out_;
 };
 
