@@ -35,7 +35,8 @@ TEST(VisualWalkingController, ACouplingNeedsAWalkAndBothVisualTasks) {
   EXPECT_NO_THROW(VisualWalkingController(hrp4like(), missionSettings()));
 }
 
-// The walk's timing is checked where it is used, not only by a scenario's loader.
+// The walk's timing is checked where it is used, not only by a scenario's loader; each case
+// breaks one rule only.
 TEST(VisualWalkingController, RejectsAWalkWhoseTimingDoesNotFit) {
   const auto rejects = [](const std::function<void(VisualWalkingSettings&)>& edit) {
     VisualWalkingSettings settings;
@@ -49,9 +50,9 @@ TEST(VisualWalkingController, RejectsAWalkWhoseTimingDoesNotFit) {
     return false;
   };
   EXPECT_FALSE(rejects([](VisualWalkingSettings&) {}));
-  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->step_time = 0.85; }));
+  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->step_time = 0.75; }));
   EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->horizon = 10; }));
-  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->mpc_period = 0.0125; }));
+  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.whole_body.dt = 0.003; }));
   EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.whole_body.contact_ramp_time = 0.2; }));
   EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->landing_height = 0.002; }));
   EXPECT_FALSE(rejects([](VisualWalkingSettings& s) { s.walking->landing_height = 0.001; }));

@@ -9,6 +9,7 @@
 #include "servowalk/app/yaml_pose.hpp"
 #include "servowalk/config/load_error.hpp"
 #include "servowalk/config/yaml_reader.hpp"
+#include "servowalk/control/walking_timing.hpp"
 
 namespace servowalk::app {
 
@@ -150,11 +151,6 @@ FootLift readFootLift(const config::YamlReader& lift) {
   return out;
 }
 
-bool isMultiple(double value, double period) {
-  const double ratio = value / period;
-  return ratio > 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-6;
-}
-
 // tasks.walk.reachable: five vertices [x, y] (m) of a convex, counter-clockwise pentagon on
 // the left of the support foot (y > 0).
 std::array<Eigen::Vector2d, 5> readReachable(const config::YamlReader& walk) {
@@ -217,17 +213,7 @@ control::WalkingSettings readWalking(const config::YamlReader& walk) {
   out.ending_time = walk.numberOr("ending_time", out.ending_time, 0.05, 60.0);
   out.mpc_period = walk.numberOr("mpc_period", out.mpc_period, 0.01, 1.0);
   out.step_time = walk.numberOr("step_time", out.step_time, 0.02, 10.0);
-  if (!isMultiple(out.step_time, out.mpc_period) ||
-      std::lround(out.step_time / out.mpc_period) < 2) {
-    walk.fail("step_time", "must be a whole multiple (at least 2) of mpc_period");
-  }
   out.horizon = walk.has("horizon") ? walk.integer("horizon", 2, 100) : out.horizon;
-  if (out.landing_height / out.landing_speed >= 0.5 * (out.step_time - out.mpc_period)) {
-    walk.fail("landing_height", "landing_height / landing_speed must be under half the swing");
-  }
-  if (out.horizon < 2 * std::lround(out.step_time / out.mpc_period)) {
-    walk.fail("horizon", "must cover two steps (2 step_time / mpc_period samples)");
-  }
   out.velocity_weight = walk.numberOr("velocity_weight", out.velocity_weight, 0.0, 1e6);
   out.velocity_window = walk.has("velocity_window")
                             ? walk.integer("velocity_window", 1, out.horizon)
@@ -411,15 +397,8 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
     scenario.tasks = readTasks(tasks, scenario.controller);
     if (const auto& walk = scenario.controller.walking) {
       const config::YamlReader walk_reader = tasks.child("walk");
-      if (!isMultiple(walk->mpc_period, scenario.control_period)) {
-        walk_reader.fail("mpc_period", "must be a whole multiple of control.period");
-      }
-      // The old support foot's contact ramps out during the step's double support (one MPC
-      // period); a longer ramp would still hold the foot down when its swing starts.
-      if (whole_body.contact_ramp_time > walk->mpc_period + 1e-9) {
-        walk_reader.fail("mpc_period",
-                         "the double support (one mpc_period) must be at least "
-                         "controller.contact_ramp_time");
+      if (const auto error = control::walkingTimingError(*walk, whole_body)) {
+        walk_reader.fail(error->key, error->what);
       }
     }
   }

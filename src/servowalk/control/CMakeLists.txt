@@ -1,5 +1,6 @@
 add_library(servowalk_control STATIC
   walking_bridge.cpp
+  walking_timing.cpp
   visual_servo.cpp
   coupling_supervisor.cpp
   foot_force_sensors.cpp

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "servowalk/control/walking_timing.hpp"
 #include "servowalk/model/center_of_mass.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 
@@ -12,38 +13,12 @@ namespace servowalk::control {
 
 namespace {
 
-bool isWholeMultiple(double value, double period) {
-  const double ratio = value / period;
-  return ratio > 1.0 - 1e-9 && std::abs(ratio - std::round(ratio)) < 1e-6;
-}
-
-// The walk's timing: the generator steps by whole samples, the controller by whole ticks.
-void checkWalking(const WalkingSettings& walk, const wbc::ControllerSettings& whole_body) {
-  const auto fail = [](const std::string& what) {
-    throw std::invalid_argument("VisualWalkingController: walking." + what);
-  };
-  if (!isWholeMultiple(walk.mpc_period, whole_body.dt)) {
-    fail("mpc_period must be a whole multiple of the control period");
-  }
-  if (!isWholeMultiple(walk.step_time, walk.mpc_period) ||
-      std::lround(walk.step_time / walk.mpc_period) < 2) {
-    fail("step_time must be a whole multiple (at least 2) of mpc_period");
-  }
-  if (walk.horizon < 2 * std::lround(walk.step_time / walk.mpc_period)) {
-    fail("horizon must cover two steps");
-  }
-  if (whole_body.contact_ramp_time > walk.mpc_period + 1e-9) {
-    fail("mpc_period (the double support) must be at least the contact ramp time");
-  }
-  if (walk.landing_height > 0.0 &&
-      walk.landing_height / walk.landing_speed >= 0.5 * (walk.step_time - walk.mpc_period)) {
-    fail("landing_height / landing_speed must be under half the swing");
-  }
-}
-
 const VisualWalkingSettings& checked(const VisualWalkingSettings& settings) {
   if (settings.walking) {
-    checkWalking(*settings.walking, settings.whole_body);
+    if (const auto error = walkingTimingError(*settings.walking, settings.whole_body)) {
+      throw std::invalid_argument("VisualWalkingController: walking." + error->key + ": " +
+                                  error->what);
+    }
   }
   if (settings.stabilizer && !settings.walking) {
     throw std::invalid_argument("VisualWalkingController: the stabiliser needs walking settings");
