@@ -1,16 +1,10 @@
 #include "servowalk/sim/position_control.hpp"
 
-#include <algorithm>
-
 namespace servowalk::sim {
 
 PositionControl::PositionControl(const model::RobotModule& module)
     : servo_(module),
-      q_(module.model.nq),
-      v_(module.model.nv),
-      tau_demanded_(module.model.njoints()),
-      tau_applied_(module.model.njoints()),
-      tau_first_(Eigen::VectorXd::Zero(module.model.njoints())),
+      loop_(module.model),
       q_offset_ref_(Eigen::VectorXd::Zero(module.model.njoints())) {}
 
 HoldResult PositionControl::hold(Simulation& simulation,
@@ -28,20 +22,11 @@ HoldResult PositionControl::hold(Simulation& simulation,
 HoldResult PositionControl::hold(Simulation& simulation,
                                  const Eigen::Ref<const Eigen::VectorXd>& q_ref,
                                  const Eigen::Ref<const Eigen::VectorXd>& v_ref, int steps) {
-  const auto n = static_cast<Eigen::Index>(tau_applied_.size());
-  HoldResult result;
-  for (int step = 0; step < steps && result.status == StepStatus::kOk; ++step) {
-    simulation.state(q_, v_);
-    servo_.torque(q_.tail(n), v_.tail(n), q_ref, v_ref, tau_demanded_, tau_applied_);
-    result.max_torque_ratio =
-        std::max(result.max_torque_ratio,
-                 tau_demanded_.cwiseAbs().cwiseQuotient(servo_.tauMax()).maxCoeff());
-    if (step == 0) {
-      tau_first_ = tau_applied_;
-    }
-    result.status = simulation.step(tau_applied_, step == steps - 1);
-  }
-  return result;
+  return loop_.run(simulation, steps,
+                   [&](const auto& q, const auto& v, Eigen::VectorXd& tau_demanded,
+                       Eigen::VectorXd& tau_applied) {
+                     servo_.torque(q, v, q_ref, v_ref, tau_demanded, tau_applied);
+                   });
 }
 
 }  // namespace servowalk::sim

@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 
 #include "servowalk/model/robot_module.hpp"
-#include "servowalk/sim/position_control.hpp"
+#include "servowalk/sim/drive_loop.hpp"
 #include "servowalk/sim/simulation.hpp"
 
 namespace servowalk::sim {
@@ -12,9 +12,7 @@ namespace servowalk::sim {
 // impedance around the tick's targets, recomputed from the fresh MuJoCo state before every
 // physics step as a torque-controlled drive runs its inner loop faster than the controller:
 // τ = τ_ff + K (q_ref − q) + D (q̇_ref − q̇), saturated at ±tau_max. Per actuated joint (N m,
-// rad, rad/s; K in N m/rad, D in N m s/rad). Owns its buffers, so holding allocates nothing.
-// MuJoCo's sensors are computed in the last step of a hold only (the readings of the control
-// tick that follows).
+// rad, rad/s; K in N m/rad, D in N m s/rad), run by a DriveLoop. Holding allocates nothing.
 class TorqueControl {
  public:
   explicit TorqueControl(const model::RobotModule& module);
@@ -31,15 +29,10 @@ class TorqueControl {
   HoldResult hold(Simulation& simulation, const Targets& targets, int steps);
 
   // Joint torques (N m) applied at the first step of the last hold.
-  [[nodiscard]] const Eigen::VectorXd& firstStepTorque() const { return tau_first_; }
+  [[nodiscard]] const Eigen::VectorXd& firstStepTorque() const { return loop_.firstStepTorque(); }
 
  private:
-  Eigen::VectorXd tau_max_;
-  Eigen::VectorXd q_;  // nq, our convention
-  Eigen::VectorXd v_;  // nv
-  Eigen::VectorXd tau_demanded_;
-  Eigen::VectorXd tau_applied_;
-  Eigen::VectorXd tau_first_;
+  DriveLoop loop_;
 };
 
 }  // namespace servowalk::sim
