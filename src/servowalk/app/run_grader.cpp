@@ -9,6 +9,7 @@
 #include "servowalk/model/frames.hpp"
 #include "servowalk/model/yaw.hpp"
 #include "servowalk/sim/support_polygon.hpp"
+#include "servowalk/wbc/controller.hpp"
 
 namespace servowalk::app {
 
@@ -114,7 +115,8 @@ RunGrader::RunGrader(const Scenario& scenario, const model::RobotModule& module,
   }
   const double weight = simulated.totalMass() * simulated.gravity.norm();
   const wbc::ControllerSettings& whole_body = scenario.controller.whole_body;
-  contact_ramp_step_ = 1.5 * weight * whole_body.dt / whole_body.contact_ramp_time;
+  contact_ramp_step_ =
+      wbc::kLeavingForceBound * weight * whole_body.dt / whole_body.contact_ramp_time;
   // One per reach target (the plan's checkpoints are built when it starts, after this).
   reach_errors_.reserve(scenario.tasks.reach ? scenario.tasks.reach->targets.size() : 0);
 }

@@ -46,7 +46,6 @@ VisualWalkingController::VisualWalkingController(const model::RobotModule& robot
       whole_body_(robot, settings.whole_body),
       estimator_(robot, settings.estimator),
       measured_data_(whole_body_.model()),
-      solved_(&whole_body_.data()),
       measured_(&whole_body_.data()) {
   if (settings.visual) {
     visual_.emplace(robot, *settings.visual, whole_body_);
@@ -82,9 +81,8 @@ void VisualWalkingController::reset(const wbc::RobotState& measured, double t) {
 }
 
 void VisualWalkingController::updateKinematics(const wbc::RobotState& measured) {
-  solved_ = &whole_body_.prepare(measured);
   // In torque mode the QP solves at the measured state: its kinematics are the solved ones.
-  measured_ = solved_;
+  measured_ = &whole_body_.prepare(measured);
   if (walking_ && settings_.whole_body.mode == wbc::ControlMode::kPosition) {
     model::forwardKinematics(whole_body_.model(), measured_data_, measured.q, measured.v);
     model::centerOfMass(whole_body_.model(), measured_data_);
@@ -97,13 +95,13 @@ const wbc::Command& VisualWalkingController::tick(const wbc::RobotState& measure
                                                   double t) {
   updateKinematics(measured);
   if (visual_) {
-    visual_->update(t, observation, *solved_);
+    visual_->update(t, observation, whole_body_.data());
   }
   if (coupling_) {
     coupling_->update(t, *visual_, *walking_);
   }
   if (walking_) {
-    walking_->apply(whole_body_, t, *measured_, *solved_);
+    walking_->apply(whole_body_, t, *measured_, whole_body_.data());
   }
   return whole_body_.tick(measured, t);
 }
@@ -119,11 +117,7 @@ const wbc::Command& VisualWalkingController::tick(const wbc::SensorReadings& rea
   if (!stabilizer_) {
     return command;
   }
-  // The joint targets and torques change every tick; the drives' impedance is the reset's.
-  command_.q_desired = command.q_desired;
-  command_.v_desired = command.v_desired;
-  command_.tau = command.tau;
-  command_.fallback = command.fallback;
+  command_ = command;
   stabilize();
   return command_;
 }

@@ -93,7 +93,7 @@ class VisualWalkingController {
 
   // Kinematics and CoM of the state the last tick's QP solved at, where its tasks and walk were
   // set (when re-anchoring moved the base, they were set at the state before the correction).
-  [[nodiscard]] const model::Data& solvedKinematics() const { return *solved_; }
+  [[nodiscard]] const model::Data& solvedKinematics() const { return whole_body_.data(); }
 
  private:
   void updateKinematics(const wbc::RobotState& measured);
@@ -107,7 +107,6 @@ class VisualWalkingController {
   std::optional<CouplingSupervisor> coupling_;
   std::optional<Stabilizer> stabilizer_;
   model::Data measured_data_;    // kinematics of the measured state, walking in position mode
-  const model::Data* solved_;    // the whole-body controller's data(), prepared for the tick
   const model::Data* measured_;  // measured_data_, or the solved kinematics in torque mode
   vision::TargetObservation nothing_seen_;
   wbc::Command command_;  // the whole-body controller's, with the stabiliser's offsets

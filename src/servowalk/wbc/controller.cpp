@@ -1,5 +1,6 @@
 #include "servowalk/wbc/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -43,7 +44,7 @@ WholeBodyController::WholeBodyController(const model::RobotModule& robot,
              std::make_unique<FramePoseTask>(model_, robot.right_hand)},
       qp_(model_, soles(robot), settings.qp),
       landing_normal_force_(model_.totalMass() * model_.gravity.norm()),
-      leaving_normal_force_(1.5 * landing_normal_force_),
+      leaving_normal_force_(kLeavingForceBound * landing_normal_force_),
       q_(model::neutralConfiguration(model_)),
       v_(Eigen::VectorXd::Zero(model_.nv)),
       q_next_(model_.nq),
@@ -174,9 +175,16 @@ void WholeBodyController::updateKinematics(const Eigen::VectorXd& q, const Eigen
 }
 
 const model::Data& WholeBodyController::prepare(const RobotState& measured) {
-  const bool torque_mode = settings_.mode == ControlMode::kTorque;
-  updateKinematics(torque_mode ? measured.q : q_, torque_mode ? measured.v : v_);
-  prepared_ = true;
+  if (settings_.mode == ControlMode::kTorque) {
+    updateKinematics(measured.q, measured.v);
+    prepared_ = true;
+  } else if (settings_.base_correction > 0.0) {
+    model::forwardKinematics(model_, data_, q_, v_);
+    model::centerOfMass(model_, data_);
+  } else {
+    updateKinematics(q_, v_);
+    prepared_ = true;
+  }
   return data_;
 }
 

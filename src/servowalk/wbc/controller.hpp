@@ -19,12 +19,16 @@ struct TaskSetting {
   double weight = 0.0;
 };
 
+// A leaving contact's normal-force bound at the start of its ramp out, in robot weights (m g):
+// the CoM's deceleration onto that foot may ask more than the weight. A landing one's rises to 1.
+inline constexpr double kLeavingForceBound = 1.5;
+
 // Settings of the whole-body controller. Defaults follow mc_rtc's.
 struct ControllerSettings {
   double dt = 0.005;  // control period, s
   ControlMode mode = ControlMode::kPosition;
   // s for a landing contact's normal-force bound to rise from 0 to m g, and a leaving one's to
-  // fall from 1.5 m g to 0
+  // fall from kLeavingForceBound m g to 0
   double contact_ramp_time = 0.1;
   double fallback_time = 0.1;  // s, time constant of the damped stop after a QP failure
   // Torque mode: the share of the module's PD gains in the joint impedance the drives run
@@ -58,8 +62,9 @@ class WholeBodyController {
   void reset(const RobotState& measured, double t);
   // The kinematics and dynamics of the state the next tick's QP solves at (the measured state
   // in torque mode, the integrated one in position mode), computed into data() so that task
-  // references can be set from them; that tick reuses them unless a base correction moves the
-  // state first. `measured` must be the one that tick is given.
+  // references can be set from them; that tick reuses them. With a base correction, which moves
+  // the state first, only the kinematics and the CoM are computed here, the tick computes the
+  // rest. `measured` must be the one that tick is given.
   const model::Data& prepare(const RobotState& measured);
   // One control tick at time t (s).
   const Command& tick(const RobotState& measured, double t);
@@ -122,8 +127,8 @@ class WholeBodyController {
   WholeBodyQp qp_;
   std::array<ContactRamp, 2> ramps_;
   // N: a landing foot's bound grows to the robot's weight over the ramp, so that its load rises
-  // no faster than the weight per ramp time; a leaving foot's falls from 1.5 times the weight,
-  // which the CoM's deceleration onto it may ask.
+  // no faster than the weight per ramp time; a leaving foot's falls from kLeavingForceBound
+  // times the weight.
   double landing_normal_force_;
   double leaving_normal_force_;
   // The share of the QP's ankle-torque cost: 1 while a contact lands, fading in over a ramp
