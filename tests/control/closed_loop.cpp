@@ -6,21 +6,10 @@
 
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
+#include "servowalk/model/rpy.hpp"
 #include "servowalk/model/standing_pose.hpp"
 
 namespace servowalk::control::testing {
-
-namespace {
-
-Eigen::Matrix3d rpyDeg(double roll, double pitch, double yaw) {
-  const double k = std::numbers::pi / 180.0;
-  return (Eigen::AngleAxisd(yaw * k, Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(pitch * k, Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(roll * k, Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
-
-}  // namespace
 
 model::SE3 targetFacingTheOrigin(const Eigen::Vector3d& p_world_target) {
   const double yaw = std::atan2(-p_world_target.y(), -p_world_target.x());
@@ -60,7 +49,9 @@ VisualWalkingSettings missionSettings() {
   visual.gaze.emplace();
   visual.gaze->gains = {10.0, 500.0};
   HandServoSettings& hand = visual.hand.emplace();
-  hand.X_target_desired = {rpyDeg(0.0, 30.0, 90.0), Eigen::Vector3d(0.13, -0.03, 0.06)};
+  hand.X_target_desired = {
+      model::rotationFromRpy(Eigen::Vector3d(0.0, 30.0, 90.0) * std::numbers::pi / 180.0),
+      Eigen::Vector3d(0.13, -0.03, 0.06)};
   hand.gains = {10.0, 1000.0};
   CouplingSupervisorSettings& coupling = settings.coupling.emplace();
   coupling.law.k_theta = 1.5;

@@ -238,6 +238,7 @@ TEST(RobotModule, LockedJointsAreHeldAndNeedNoDrive) {
   const std::string unknown = errorOfEditedModule(
       [](const std::string& s) { return s + "locked_joints: {NO_SUCH_JOINT: 0}\n"; });
   EXPECT_NE(unknown.find("NO_SUCH_JOINT"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("module.yaml: locked_joints.NO_SUCH_JOINT"), std::string::npos) << unknown;
 }
 
 }  // namespace

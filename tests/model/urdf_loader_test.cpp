@@ -98,6 +98,13 @@ TEST(UrdfLoader, RejectsAnInertiaViolatingTheTriangleInequality) {
 
 TEST(UrdfLoader, RejectsUnsupportedJoints) {
   EXPECT_NE(errorOf(twoLinks(kInertial, "planar")).find("joint 'j'"), std::string::npos);
+  // Locked, too: a planar joint is no rotation about its normal.
+  try {
+    (void)parseUrdf(twoLinks(kInertial, "planar"), "test.urdf", {{"j", 0.5}});
+    ADD_FAILURE() << "a locked planar joint loaded";
+  } catch (const config::LoadError& e) {
+    EXPECT_NE(std::string(e.what()).find("unsupported joint type"), std::string::npos) << e.what();
+  }
   EXPECT_NE(errorOf(twoLinks(kInertial, "revolute", "<mimic joint=\"j\"/>")).find("mimic"),
             std::string::npos);
 }

@@ -18,12 +18,20 @@ Vector6d jointMotionAxis(const Model& model, int body) {
 
 // X_parent_body at joint position q_joint.
 SE3 jointPlacement(const Model& model, int body, double q_joint) {
-  const SE3& X0 = model.X_parent_body[body];
-  if (model.joint_types[body] == JointType::kRevolute) {
-    return {X0.R * Eigen::AngleAxisd(q_joint, model.joint_axes[body]).toRotationMatrix(), X0.p};
-  }
-  return {X0.R, X0.p + X0.R * (model.joint_axes[body] * q_joint)};
+  return model.X_parent_body[body] *
+         jointMotion(model.joint_types[body], model.joint_axes[body], q_joint);
 }
+
+}  // namespace
+
+SE3 jointMotion(JointType type, const Eigen::Vector3d& axis, double q) {
+  if (type == JointType::kRevolute) {
+    return {Eigen::AngleAxisd(q, axis).toRotationMatrix(), Eigen::Vector3d::Zero()};
+  }
+  return {Eigen::Matrix3d::Identity(), axis * q};
+}
+
+namespace {
 
 void baseKinematics(Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
                     const Eigen::Ref<const Eigen::VectorXd>& v,

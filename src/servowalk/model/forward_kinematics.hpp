@@ -4,6 +4,10 @@
 
 namespace servowalk::model {
 
+// A revolute or prismatic joint's motion at position q (rad, or m): its child's placement in
+// the joint's frame, a rotation about or a translation along the unit `axis`.
+[[nodiscard]] SE3 jointMotion(JointType type, const Eigen::Vector3d& axis, double q);
+
 // Forward kinematics to second order. Sets data.oMi (body placements), data.ov (spatial
 // velocities), data.oa (spatial accelerations for joint accelerations `a`), data.J (the joint
 // motion axes, i.e. the world-frame joint Jacobian columns) and data.oYi (body inertias), all in

@@ -253,10 +253,15 @@ RobotModule loadRobotModule(const std::string& path) {
   RobotModule module;
   module.file = path;
   module.name = root.string("name");
-  const std::filesystem::path urdf =
-      std::filesystem::path(path).parent_path() / root.string("urdf");
-  module.model = loadUrdf(urdf.string(), readLockedJoints(root),
-                          readPackagePaths(root, std::filesystem::path(path).parent_path()));
+  const std::filesystem::path module_dir = std::filesystem::path(path).parent_path();
+  const std::filesystem::path urdf = module_dir / root.string("urdf");
+  try {
+    module.model =
+        loadUrdf(urdf.string(), readLockedJoints(root), readPackagePaths(root, module_dir));
+  } catch (const UnknownLockedJoint& error) {
+    root.child("locked_joints")
+        .fail(error.joint(), "no moving joint of that name in " + urdf.string());
+  }
   readFrames(module.model, root);
   const Model& model = module.model;
   module.friction = root.number("friction", 0.01, 5.0);

@@ -12,8 +12,10 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
 
 namespace servowalk::model {
 
@@ -71,8 +73,7 @@ class TreeBuilder {
     finish();
     for (const auto& [name, value] : locked_) {
       if (used_.count(name) == 0) {
-        throw LoadError(file_, "joint '" + name + "'",
-                        "locked, but the URDF has no moving joint of that name");
+        throw UnknownLockedJoint(file_, name);
       }
     }
     return std::move(model_);
@@ -128,22 +129,9 @@ class TreeBuilder {
     }
   }
 
-  // The child's placement in the joint frame of a joint held at `value`.
-  SE3 lockedMotion(const urdf::Joint& joint, double value) const {
-    const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
-    if (!(axis.norm() > 1e-9)) {
-      throw LoadError(file_, "joint '" + joint.name + "'", "zero axis");
-    }
-    if (joint.type == urdf::Joint::PRISMATIC) {
-      return {Eigen::Matrix3d::Identity(), value * axis.normalized()};
-    }
-    return {Eigen::AngleAxisd(value, axis.normalized()).toRotationMatrix(),
-            Eigen::Vector3d::Zero()};
-  }
-
-  void addJoint(const urdf::Joint& joint, const urdf::Link& child, int body,
-                const SE3& X_body_joint) {
-    const std::string where = "joint '" + joint.name + "'";
+  // A moving joint's type and unit axis; throws for the types and axes the Model cannot hold.
+  std::pair<JointType, Eigen::Vector3d> typeAndAxis(const urdf::Joint& joint,
+                                                    const std::string& where) const {
     JointType type = JointType::kRevolute;
     if (joint.type == urdf::Joint::PRISMATIC) {
       type = JointType::kPrismatic;
@@ -152,16 +140,29 @@ class TreeBuilder {
                       "unsupported joint type (revolute, continuous, prismatic, "
                       "fixed only)");
     }
-    if (joint.mimic) {
-      throw LoadError(file_, where,
-                      "mimic joints are not supported: lock it (the robot module's locked_joints)");
-    }
     const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
     if (!(axis.norm() > 1e-9)) {
       throw LoadError(file_, where, "zero axis");
     }
+    return {type, axis.normalized()};
+  }
+
+  // The child's placement in the joint frame of a joint held at `value`.
+  SE3 lockedMotion(const urdf::Joint& joint, double value) const {
+    const auto [type, axis] = typeAndAxis(joint, "joint '" + joint.name + "'");
+    return jointMotion(type, axis, value);
+  }
+
+  void addJoint(const urdf::Joint& joint, const urdf::Link& child, int body,
+                const SE3& X_body_joint) {
+    const std::string where = "joint '" + joint.name + "'";
+    const auto [type, axis] = typeAndAxis(joint, where);
+    if (joint.mimic) {
+      throw LoadError(file_, where,
+                      "mimic joints are not supported: lock it (the robot module's locked_joints)");
+    }
     addLimits(joint, where);
-    addBody(child, body, joint.name, type, axis.normalized(), X_body_joint);
+    addBody(child, body, joint.name, type, axis, X_body_joint);
   }
 
   void addLimits(const urdf::Joint& joint, const std::string& where) {
@@ -308,6 +309,11 @@ class TreeBuilder {
 };
 
 }  // namespace
+
+UnknownLockedJoint::UnknownLockedJoint(const std::string& file, std::string joint)
+    : LoadError(file, "joint '" + joint + "'",
+                "locked, but the URDF has no moving joint of that name"),
+      joint_(std::move(joint)) {}
 
 Model parseUrdf(const std::string& xml, const std::string& file, const LockedJoints& locked,
                 const PackagePaths& packages) {

@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 
+#include "servowalk/config/load_error.hpp"
 #include "servowalk/model/mesh_path.hpp"
 #include "servowalk/model/model.hpp"
 
@@ -12,6 +13,17 @@ namespace servowalk::model {
 // like fixed joints, their child at that value, and are no degree of freedom of the Model.
 using LockedJoints = std::map<std::string, double>;
 
+// The LoadError for a locked joint the URDF has no moving joint of: `joint()` names it, so that
+// the file that locks it can name its own key.
+class UnknownLockedJoint : public config::LoadError {
+ public:
+  UnknownLockedJoint(const std::string& file, std::string joint);
+  [[nodiscard]] const std::string& joint() const { return joint_; }
+
+ private:
+  std::string joint_;
+};
+
 // Builds a Model from a URDF file with a free-flyer root at the URDF's root link. Fixed (and
 // locked) joints are fused: their child's inertia joins the parent body, its link becomes a
 // Frame; a massless link takes the mass fixed to it. Throws config::LoadError naming the file
@@ -20,7 +32,8 @@ using LockedJoints = std::map<std::string, double>;
 // revolute, continuous, prismatic or fixed, a mimic joint that is not locked, a zero axis,
 // missing velocity or effort limits, a mesh file that is not found (resolveMeshPath, with
 // `packages` and the environment's ROS_PACKAGE_PATH), and a locked joint the URDF does not
-// have. Mesh files are found here and read when used (the scene, the sole check).
+// have (UnknownLockedJoint). Mesh files are found here and read when used (the scene, the sole
+// check).
 [[nodiscard]] Model loadUrdf(const std::string& path, const LockedJoints& locked = {},
                              const PackagePaths& packages = {});
 
