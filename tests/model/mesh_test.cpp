@@ -113,19 +113,12 @@ TEST(MeshVertices, RejectsAFileThatIsNoMesh) {
   }
 }
 
-std::string oneMeshLink(const std::string& filename, const std::string& scale = "") {
-  return "<robot name=\"r\"><link name=\"base\"><inertial><mass value=\"2\"/><inertia "
-         "ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>"
-         "<visual><origin xyz=\"0 0 0.5\"/><geometry><mesh filename=\"" +
-         filename + "\"" + scale + "/></geometry></visual></link></robot>";
-}
-
 TEST(UrdfLoader, LoadsMeshGeometryWithItsScale) {
   const ScratchDirectory scratch("servowalk_mesh_test", "urdf");
   fs::create_directories(scratch.path() / "pkg/meshes");
   testing::writeBoxStl(scratch.path() / "pkg/meshes/box.stl", Eigen::Vector3d::Ones());
   const Model model =
-      parseUrdf(oneMeshLink("package://pkg/meshes/box.stl", " scale=\"2 3 4\""),
+      parseUrdf(testing::meshLinkUrdf({"package://pkg/meshes/box.stl"}, " scale=\"2 3 4\""),
                 (scratch.path() / "r.urdf").string(), {}, {{"pkg", scratch.path() / "pkg"}});
   ASSERT_EQ(model.geometries.size(), 1U);
   const Geometry& mesh = model.geometries[0];
@@ -139,7 +132,8 @@ TEST(UrdfLoader, LoadsMeshGeometryWithItsScale) {
 TEST(UrdfLoader, AMissingMeshNamesTheElementAndTheFile) {
   const ScratchDirectory scratch("servowalk_mesh_test", "missing");
   try {
-    (void)parseUrdf(oneMeshLink("meshes/none.dae"), (scratch.path() / "r.urdf").string());
+    (void)parseUrdf(testing::meshLinkUrdf({"meshes/none.dae"}),
+                    (scratch.path() / "r.urdf").string());
     FAIL() << "no error";
   } catch (const config::LoadError& e) {
     const std::string message = e.what();

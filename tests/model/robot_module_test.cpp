@@ -3,13 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <regex>
 
+#include "scratch_directory.hpp"
 #include "servowalk/config/load_error.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
+#include "shipped_robots.hpp"
 #include "test_models.hpp"
 
 namespace servowalk::model {
@@ -18,17 +19,13 @@ namespace {
 // Writes a copy of the shipped hrp4like module, edited by `edit`, beside a copy of its URDF in
 // a fresh temporary folder, and loads it.
 RobotModule loadEditedModule(const std::function<std::string(std::string)>& edit) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("servowalk_module_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::filesystem::copy_file(testing::robotPath("hrp4like/hrp4like.urdf"), dir / "hrp4like.urdf",
-                             std::filesystem::copy_options::overwrite_existing);
-  std::ifstream in(testing::robotPath("hrp4like/module.yaml"));
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::filesystem::path module = dir / "module.yaml";
-  std::ofstream(module) << edit(text.str());
-  return loadRobotModule(module.string());
+  const testing::ScratchDirectory dir(
+      "servowalk_module_test", ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::copy_file(testing::robotPath("hrp4like/hrp4like.urdf"),
+                             dir.path() / "hrp4like.urdf");
+  testing::writeTextFile(dir.path() / "module.yaml",
+                         edit(testing::readTextFile(testing::robotPath("hrp4like/module.yaml"))));
+  return loadRobotModule((dir.path() / "module.yaml").string());
 }
 
 // The LoadError message of loading the edited module ("" if none).
@@ -101,7 +98,7 @@ TEST(RobotModule, RejectsAnUnknownFrame) {
 // The sensors default to an IMU on the floating base's link and force/torque sensors at the
 // soles; a module may place them elsewhere, a force/torque sensor only on its foot's body.
 TEST(RobotModule, SensorsDefaultToTheBaseAndTheSoles) {
-  const RobotModule module = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
+  const RobotModule& module = testing::hrp4like();
   EXPECT_EQ(module.model.frames[module.sensors.imu].body, 0);
   EXPECT_EQ(module.sensors.force_torque[0], module.left_foot.frame);
   EXPECT_EQ(module.sensors.force_torque[1], module.right_foot.frame);
@@ -185,7 +182,7 @@ TEST(RobotModule, RejectsASoleFrameOffTheSoleOrNotFacingTheFloor) {
 
 // A drive's `effort` and `velocity` replace the URDF's limits of that joint, others untouched.
 TEST(RobotModule, ADrivesLimitsReplaceTheUrdfs) {
-  const RobotModule shipped = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
+  const RobotModule& shipped = testing::hrp4like();
   const RobotModule module = loadEditedModule([](const std::string& s) {
     return replaced(s, "R_HIP_Y: \\{kp: 3000, kd: 60, armature: 0.08\\}",
                     "R_HIP_Y: {kp: 3000, kd: 60, armature: 0.08, effort: 55, velocity: 4.5}");
@@ -207,7 +204,7 @@ TEST(RobotModule, ADrivesLimitsReplaceTheUrdfs) {
 // finger joints locked at 30° and 0° leave 32 actuated joints, need no drive, and the finger's
 // link sits where the URDF's joint at 30° puts it.
 TEST(RobotModule, LockedJointsAreHeldAndNeedNoDrive) {
-  const RobotModule shipped = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
+  const RobotModule& shipped = testing::hrp4like();
   const RobotModule module = loadEditedModule([](std::string s) {
     s = replaced(s, "  R_HAND_J0: \\{[^}]*\\}\\n", "");
     s = replaced(s, "  R_HAND_J1: \\{[^}]*\\}\\n", "");

@@ -10,15 +10,11 @@
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
 #include "servowalk/model/robot_module.hpp"
+#include "shipped_robots.hpp"
 #include "test_models.hpp"
 
 namespace servowalk::model {
 namespace {
-
-const RobotModule& hrp4() {
-  static const RobotModule module = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
-  return module;
-}
 
 // Highest point of any collision or visual shape (m, world z) in the current placement.
 double topOfGeometry(const Model& model, const Data& data) {
@@ -44,23 +40,23 @@ TEST(Hrp4Like, HasTheThirtyFourHrp4Joints) {
       "R_SHOULDER_Y", "R_ELBOW_P",    "R_WRIST_Y", "R_WRIST_P", "R_WRIST_R",    "L_SHOULDER_P",
       "L_SHOULDER_R", "L_SHOULDER_Y", "L_ELBOW_P", "L_WRIST_Y", "L_WRIST_P",    "L_WRIST_R",
       "R_HAND_J0",    "R_HAND_J1",    "L_HAND_J0", "L_HAND_J1"};
-  const Model& model = hrp4().model;
+  const Model& model = testing::hrp4like().model;
   const std::set<std::string> actual(model.joint_names.begin() + 1, model.joint_names.end());
   EXPECT_EQ(actual, expected);
 }
 
 TEST(Hrp4Like, MassAndHeightMatchHrp4) {
-  const Model& model = hrp4().model;
+  const Model& model = testing::hrp4like().model;
   EXPECT_NEAR(model.totalMass(), 39.0, 1.0);
   Data data(model);
   const Eigen::VectorXd q = neutralConfiguration(model);
   forwardKinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
-  const double sole_z = framePlacement(model, data, hrp4().right_foot.frame).p.z();
+  const double sole_z = framePlacement(model, data, testing::hrp4like().right_foot.frame).p.z();
   EXPECT_NEAR(topOfGeometry(model, data) - sole_z, 1.51, 0.02);
 }
 
 TEST(Hrp4Like, HalfSittingStandsOnBothSolesWithThePelvisAtHrp4Height) {
-  const RobotModule& module = hrp4();
+  const RobotModule& module = testing::hrp4like();
   const Model& model = module.model;
   Data data(model);
   forwardKinematics(model, data, module.half_sitting, Eigen::VectorXd::Zero(model.nv));
@@ -79,7 +75,7 @@ TEST(Hrp4Like, HalfSittingStandsOnBothSolesWithThePelvisAtHrp4Height) {
 }
 
 TEST(Hrp4Like, SoleSizeMatchesHrp4AndTheFootGeometry) {
-  const RobotModule& module = hrp4();
+  const RobotModule& module = testing::hrp4like();
   EXPECT_DOUBLE_EQ(module.right_foot.length, 0.224);
   EXPECT_DOUBLE_EQ(module.right_foot.width, 0.13);
   const Model& model = module.model;
@@ -94,7 +90,7 @@ TEST(Hrp4Like, SoleSizeMatchesHrp4AndTheFootGeometry) {
 }
 
 TEST(Hrp4Like, CameraLooksForwardWithImageYDown) {
-  const RobotModule& module = hrp4();
+  const RobotModule& module = testing::hrp4like();
   const Model& model = module.model;
   Data data(model);
   forwardKinematics(model, data, module.half_sitting, Eigen::VectorXd::Zero(model.nv));
@@ -108,7 +104,7 @@ TEST(Hrp4Like, CameraLooksForwardWithImageYDown) {
 }
 
 TEST(Hrp4Like, LimitsArePlausible) {
-  const Model& model = hrp4().model;
+  const Model& model = testing::hrp4like().model;
   for (int j = 0; j < model.njoints(); ++j) {
     EXPECT_LT(model.q_lower[j], model.q_upper[j]) << model.joint_names[j + 1];
     EXPECT_GT(model.v_max[j], 0.5) << model.joint_names[j + 1];

@@ -24,17 +24,9 @@ namespace {
 namespace fs = std::filesystem;
 using testing::ScratchDirectory;
 
-// A one-link URDF whose visuals are the given mesh files.
+// A one-link model whose visuals are the given mesh files, in `dir`.
 model::Model meshLinks(const fs::path& dir, const std::vector<std::string>& files) {
-  std::string visuals;
-  for (const std::string& file : files) {
-    visuals += "<visual><geometry><mesh filename=\"" + file + "\"/></geometry></visual>";
-  }
-  const std::string urdf =
-      "<robot name=\"r\"><link name=\"base\"><inertial><mass value=\"2\"/><inertia ixx=\"0.1\" "
-      "iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>" +
-      visuals + "</link></robot>";
-  return model::parseUrdf(urdf, (dir / "r.urdf").string());
+  return model::parseUrdf(testing::meshLinkUrdf(files), (dir / "r.urdf").string());
 }
 
 TEST(MeshFiles, HandsStlAndObjToMuJoCoAndConvertsCollada) {

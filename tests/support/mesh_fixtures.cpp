@@ -105,6 +105,17 @@ void writeBoxFiles(const std::filesystem::path& dir, const Eigen::Vector3d& size
   writeBoxCollada(dir / "box.dae", 1000.0 * size, 1000.0 * centre, 0.001);
 }
 
+std::string meshLinkUrdf(const std::vector<std::string>& filenames, const std::string& attributes) {
+  std::string visuals;
+  for (const std::string& filename : filenames) {
+    visuals += "<visual><origin xyz=\"0 0 0.5\"/><geometry><mesh filename=\"" + filename + "\"" +
+               attributes + "/></geometry></visual>";
+  }
+  return "<robot name=\"r\"><link name=\"base\"><inertial><mass value=\"2\"/><inertia "
+         "ixx=\"0.1\" iyy=\"0.1\" izz=\"0.1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial>" +
+         visuals + "</link></robot>";
+}
+
 std::filesystem::path writeHrp4likeWithMeshFeet(const std::filesystem::path& dir,
                                                 const std::string& filename,
                                                 const std::string& module_extra) {

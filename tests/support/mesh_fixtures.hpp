@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace servowalk::testing {
 
@@ -20,6 +21,11 @@ void writeBoxCollada(const std::filesystem::path& file, const Eigen::Vector3d& s
 // its centre in the node's transform.
 void writeBoxFiles(const std::filesystem::path& dir, const Eigen::Vector3d& size,
                    const Eigen::Vector3d& centre);
+
+// A URDF of one link, "base", whose visuals are the given mesh filenames (each with `attributes`
+// added to its <mesh>, e.g. a scale), 0.5 m above the link's origin.
+std::string meshLinkUrdf(const std::vector<std::string>& filenames,
+                         const std::string& attributes = "");
 
 // A copy of the shipped hrp4like in `dir` whose two feet's collision boxes are the mesh
 // `filename` (a URDF mesh filename; the boxes' origins kept), its module with `module_extra`

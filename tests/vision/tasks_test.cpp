@@ -21,9 +21,7 @@ namespace {
 constexpr double kStep = 1e-6;
 constexpr double kTolerance = 1e-6;
 
-const model::RobotModule& robot() {
-  return servowalk::testing::hrp4like();
-}
+using servowalk::testing::hrp4like;
 
 Eigen::VectorXd gaussian(int n, std::mt19937& rng) {
   std::normal_distribution<double> g(0.0, 1.0);
@@ -39,7 +37,7 @@ Eigen::VectorXd gaussian(int n, std::mt19937& rng) {
 class Trajectory {
  public:
   Trajectory(const Eigen::VectorXd& q, const Eigen::VectorXd& v)
-      : model_(robot().model), data_(model_), q_(q), v_(v), q_t_(model_.nq) {}
+      : model_(hrp4like().model), data_(model_), q_(q), v_(v), q_t_(model_.nq) {}
 
   void evaluate(wbc::Task& task, double t) {
     model::integrate(model_, q_, t * v_, q_t_);
@@ -86,17 +84,17 @@ void expectDerivativesMatch(wbc::Task& task, Trajectory& trajectory, SetTargetAt
 }
 
 Eigen::VectorXd randomState(std::mt19937& rng) {
-  Eigen::VectorXd q = robot().half_sitting;
-  q.tail(robot().model.njoints()) += 0.2 * gaussian(robot().model.njoints(), rng);
+  Eigen::VectorXd q = hrp4like().half_sitting;
+  q.tail(hrp4like().model.njoints()) += 0.2 * gaussian(hrp4like().model.njoints(), rng);
   return q;
 }
 
 TEST(ImagePointTask, RateAndAccelerationMatchFiniteDifferencesForStaticAndMovingTargets) {
-  const model::Model& model = robot().model;
+  const model::Model& model = hrp4like().model;
   std::mt19937 rng(51);
   for (int trial = 0; trial < 20; ++trial) {
     Trajectory trajectory(randomState(rng), gaussian(model.nv, rng));
-    ImagePointTask task(model, robot().camera.frame);
+    ImagePointTask task(model, hrp4like().camera.frame);
     trajectory.evaluate(task, 0.0);
     const model::SE3 X_world_camera = model::framePlacement(model, trajectory.data(), task.frame());
     const Eigen::Vector3d target = X_world_camera.actPoint(
@@ -117,9 +115,9 @@ TEST(ImagePointTask, RateAndAccelerationMatchFiniteDifferencesForStaticAndMoving
 }
 
 TEST(ImagePointTask, IsInertForATargetBehindTheCamera) {
-  const model::Model& model = robot().model;
-  Trajectory trajectory(robot().half_sitting, Eigen::VectorXd::Zero(model.nv));
-  ImagePointTask task(model, robot().camera.frame);
+  const model::Model& model = hrp4like().model;
+  Trajectory trajectory(hrp4like().half_sitting, Eigen::VectorXd::Zero(model.nv));
+  ImagePointTask task(model, hrp4like().camera.frame);
   trajectory.evaluate(task, 0.0);
   const model::SE3 X = model::framePlacement(model, trajectory.data(), task.frame());
   task.setTarget(X.actPoint(Eigen::Vector3d(0.1, 0.0, -1.0)), Eigen::Vector3d::Zero());
@@ -131,11 +129,11 @@ TEST(ImagePointTask, IsInertForATargetBehindTheCamera) {
 }
 
 TEST(PbvsTask, RateAndAccelerationMatchFiniteDifferences) {
-  const model::Model& model = robot().model;
+  const model::Model& model = hrp4like().model;
   std::mt19937 rng(52);
   for (int trial = 0; trial < 20; ++trial) {
     Trajectory trajectory(randomState(rng), gaussian(model.nv, rng));
-    PbvsTask task(model, robot().right_hand);
+    PbvsTask task(model, hrp4like().right_hand);
     const Eigen::VectorXd r = gaussian(6, rng);
     const double angle = trial < 10 ? 1.0 : 2.8;  // include errors close to θ = π
     const model::SE3 X_world_target{
@@ -150,11 +148,11 @@ TEST(PbvsTask, RateAndAccelerationMatchFiniteDifferences) {
 }
 
 TEST(PbvsTask, RateIncludesTheTargetsMotion) {
-  const model::Model& model = robot().model;
+  const model::Model& model = hrp4like().model;
   std::mt19937 rng(53);
   for (int trial = 0; trial < 20; ++trial) {
     Trajectory trajectory(randomState(rng), gaussian(model.nv, rng));
-    PbvsTask task(model, robot().right_hand);
+    PbvsTask task(model, hrp4like().right_hand);
     const Eigen::VectorXd r = gaussian(6, rng);
     const model::SE3 X0{Eigen::AngleAxisd(1.0, r.head<3>().normalized()).toRotationMatrix(),
                         r.tail<3>()};
@@ -172,16 +170,16 @@ TEST(PbvsTask, RateIncludesTheTargetsMotion) {
 }
 
 TEST(VisionTasks, UpdateDoesNotAllocate) {
-  const model::Model& model = robot().model;
-  Trajectory trajectory(robot().half_sitting, Eigen::VectorXd::Constant(model.nv, 0.1));
-  ImagePointTask gaze(model, robot().camera.frame);
-  PbvsTask hand(model, robot().right_hand);
+  const model::Model& model = hrp4like().model;
+  Trajectory trajectory(hrp4like().half_sitting, Eigen::VectorXd::Constant(model.nv, 0.1));
+  ImagePointTask gaze(model, hrp4like().camera.frame);
+  PbvsTask hand(model, hrp4like().right_hand);
   gaze.setTarget(Eigen::Vector3d(2.0, 0.0, 1.0), Eigen::Vector3d::Zero());
   trajectory.evaluate(gaze, 0.0);
   trajectory.evaluate(hand, 0.0);
   const testing::AllocationCounter counter;
-  gaze.update(trajectory.model(), trajectory.data(), robot().half_sitting, trajectory.v());
-  hand.update(trajectory.model(), trajectory.data(), robot().half_sitting, trajectory.v());
+  gaze.update(trajectory.model(), trajectory.data(), hrp4like().half_sitting, trajectory.v());
+  hand.update(trajectory.model(), trajectory.data(), hrp4like().half_sitting, trajectory.v());
   EXPECT_EQ(counter.count(), 0U);
 }
 
