@@ -12,8 +12,8 @@ foreach(layer ${SERVOWALK_INSTALLED_LAYERS})
   # Eigen's fixed-size types change layout with the instruction set: a user's code must be
   # compiled with the libraries' flags. A native build's package is thus for the machine it
   # was built on (its users compile with -march=native there too); a package for other
-  # machines is built without SERVOWALK_NATIVE. (The compiler's name for this CPU is no
-  # substitute: GCC 12 resolves it to an older model without this CPU's AVX-512.)
+  # machines is built without SERVOWALK_NATIVE. (A CPU model's name is no substitute: the
+  # compiler may resolve it to a model without instructions -march=native enabled.)
   if(SERVOWALK_NATIVE)
     target_compile_options(servowalk_${layer} INTERFACE $<INSTALL_INTERFACE:-march=native>)
   endif()

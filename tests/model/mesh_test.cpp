@@ -161,7 +161,7 @@ TEST(RobotModule, ChecksTheSoleAgainstAMeshFoot) {
     (void)loadRobotModule(testing::writeHrp4likeWithMeshFeet(scratch.path(), "high.stl"));
     FAIL() << "no error";
   } catch (const config::LoadError& e) {
-    EXPECT_NE(std::string(e.what()).find("20 mm above the bottom"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("20 mm below the bottom"), std::string::npos) << e.what();
   }
 }
 

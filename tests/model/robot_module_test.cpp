@@ -174,6 +174,8 @@ TEST(RobotModule, RejectsASoleFrameOffTheSoleOrNotFacingTheFloor) {
   EXPECT_NE(high.find("feet.left.frame"), std::string::npos) << high;
   EXPECT_NE(high.find("50 mm above"), std::string::npos) << high;
   EXPECT_EQ(high.find('\n'), std::string::npos) << high;
+  const std::string low = errorOfEditedModule(withLeftSole("{parent: l_sole, xyz: [0, 0, -0.02]}"));
+  EXPECT_NE(low.find("20 mm below"), std::string::npos) << low;
   const std::string flipped =
       errorOfEditedModule(withLeftSole("{parent: l_sole, rpy: [3.141592653589793, 0, 0]}"));
   EXPECT_NE(flipped.find("does not face the floor"), std::string::npos) << flipped;

@@ -21,7 +21,7 @@ struct Frame {
   SE3 X_body_frame;  // pose of the frame in its body's frame
 };
 
-// A primitive shape attached to a body, for collision or display.
+// A shape attached to a body (a primitive or a mesh file), for collision or display.
 struct Geometry {
   enum class Shape { kBox, kCylinder, kSphere, kMesh };
   int body = 0;
@@ -62,7 +62,8 @@ struct Model {
   std::vector<int> idx_q;                   // first index in q
   std::vector<int> idx_v;                   // first index in v
 
-  // Per actuated joint (size njoints), from the URDF <limit> (rad or m, rad/s or m/s, N m or N).
+  // Per actuated joint (size njoints), from the URDF <limit> unless the robot module's drives
+  // replace them (rad or m, rad/s or m/s, N m or N).
   Eigen::VectorXd q_lower;
   Eigen::VectorXd q_upper;
   Eigen::VectorXd v_max;
@@ -70,7 +71,7 @@ struct Model {
   // Reflected rotor inertia (kg m^2) added to the mass matrix diagonal (size nv, 0 for the base).
   Eigen::VectorXd armature;
 
-  std::vector<Frame> frames;  // one per URDF link, moving or fused
+  std::vector<Frame> frames;  // one per URDF link, moving or fused, then the module's
   std::vector<Geometry> geometries;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame
 

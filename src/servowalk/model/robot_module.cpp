@@ -1,6 +1,5 @@
 #include "servowalk/model/robot_module.hpp"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -113,13 +112,12 @@ void readFrames(Model& model, const YamlReader& root) {
       frames.fail(name, "a frame (link) of that name already exists in " + model.source_file);
     }
     const int parent = frameOf(model, frame, "parent");
-    const Eigen::Vector3d xyz = frame.has("xyz")
-                                    ? Eigen::Vector3d(frame.vector("xyz", 3, -10.0, 10.0))
-                                    : Eigen::Vector3d::Zero();
-    const Eigen::Vector3d rpy = frame.has("rpy")
-                                    ? Eigen::Vector3d(frame.vector("rpy", 3, -7.0, 7.0))
-                                    : Eigen::Vector3d::Zero();
-    const Eigen::Matrix3d R = rotationFromRpy(rpy);
+    const auto optional3 = [&frame](const std::string& key, double bound) {
+      return frame.has(key) ? Eigen::Vector3d(frame.vector(key, 3, -bound, bound))
+                            : Eigen::Vector3d::Zero();
+    };
+    const Eigen::Vector3d xyz = optional3("xyz", 10.0);
+    const Eigen::Matrix3d R = rotationFromRpy(optional3("rpy", 7.0));
     const Frame& on = model.frames[parent];
     model.frames.push_back({name, on.body, on.X_body_frame * SE3{R, xyz}});
   }
@@ -140,7 +138,8 @@ double lowestMeshPoint(const Model& model, const Geometry& geometry, const SE3& 
   return lowest;
 }
 
-// The lowest point of a shape along z in a frame where the shape's centre is at (R, c) (m).
+// The lowest point of a shape along z (m) in a frame where the shape's centre (a mesh's file
+// frame) is at X_frame_geom.
 double lowestPoint(const Model& model, const Geometry& geometry, const SE3& X_frame_geom) {
   const Eigen::Vector3d& c = X_frame_geom.p;
   const Eigen::Matrix3d& R = X_frame_geom.R;
@@ -161,7 +160,8 @@ double lowestPoint(const Model& model, const Geometry& geometry, const SE3& X_fr
 }
 
 // A sole frame must face the floor at half-sitting (its z axis within 10° of the world's up,
-// the base upright) and lie on the bottom of its foot body's collision shapes, within 5 mm:
+// the base upright) and lie on the bottom of its foot body's collision shapes, if it has any,
+// within 5 mm:
 // a sole frame at the ankle would put the controller's contact centimetres above the floor.
 void checkSole(const Model& model, const Data& half_sitting, const Foot& foot,
                const YamlReader& node) {
@@ -186,8 +186,9 @@ void checkSole(const Model& model, const Data& half_sitting, const Foot& foot,
   }
   if (lowest && std::abs(*lowest) > kMaxGap) {
     node.fail("frame", "sole frame '" + sole.name + "' is " +
-                           std::to_string(std::lround(-*lowest * 1000.0)) +
-                           " mm above the bottom of its foot's collision shapes (within 5 mm "
+                           std::to_string(std::lround(std::abs(*lowest) * 1000.0)) +
+                           (*lowest < 0.0 ? " mm above" : " mm below") +
+                           " the bottom of its foot's collision shapes (within 5 mm "
                            "wanted: place it on the sole, e.g. with frames)");
   }
 }

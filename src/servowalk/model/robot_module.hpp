@@ -40,7 +40,9 @@ struct JointDrive {
 };
 
 // What the controller needs to know about a robot beyond its URDF: the "robot module" YAML
-// (schema in robots/README.md). Loading it loads the URDF and sets the model's armature.
+// (schema in robots/README.md). Loading it loads the URDF (locked joints fused, meshes found)
+// and edits the model: the module's frames added, each drive's armature and any effort and
+// velocity limits that replace the URDF's.
 struct RobotModule {
   std::string name;
   std::string file;  // the module YAML
@@ -58,8 +60,9 @@ struct RobotModule {
 };
 
 // Loads a robot module and its URDF. Every error (missing or unknown key, a value out of range,
-// a frame or joint absent from the URDF, an actuated joint without a drive) is a
-// config::LoadError naming the file and the key.
+// a frame or joint absent from the URDF, an actuated joint without a drive, a sole frame off
+// its foot's sole) is a config::LoadError naming the file and the key; the URDF's own errors,
+// and a foot's collision mesh that cannot be read, name the URDF and its element.
 [[nodiscard]] RobotModule loadRobotModule(const std::string& path);
 
 }  // namespace servowalk::model
