@@ -129,7 +129,7 @@ TEST_P(DynamicsTest, VelocityTermsConserveEnergy) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, DynamicsTest, ::testing::Range(0, 5), testing::modelName);
+INSTANTIATE_TEST_SUITE_P(Models, DynamicsTest, ::testing::Range(0, 7), testing::modelName);
 
 }  // namespace
 }  // namespace servowalk::model

@@ -205,7 +205,29 @@ TEST_P(KinematicsTest, IntegrateFollowsTheBodyVelocity) {
   EXPECT_LT((p_dot - quat * v.head<3>()).norm(), 1e-5 * (1.0 + v.norm()));
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, KinematicsTest, ::testing::Range(0, 5), testing::modelName);
+INSTANTIATE_TEST_SUITE_P(Models, KinematicsTest, ::testing::Range(0, 7), testing::modelName);
+
+// The random mimic trees exercise what they are for: several mimic joints, one of them below
+// its leader on the same chain (the mass matrix's diagonal then gathers cross terms).
+TEST(RandomMimicTrees, HoldMimicChainsAndMimicsOnTheirLeadersChain) {
+  int mimics = 0;
+  bool on_own_chain = false;
+  for (const auto& named : testing::testModels()) {
+    const Model& model = named.model;
+    for (int body = 1; body < model.nbodies; ++body) {
+      const int leader = model.mimic_leader[body];
+      if (leader < 0) {
+        continue;
+      }
+      ++mimics;
+      for (int b = model.parents[body]; b > 0; b = model.parents[b]) {
+        on_own_chain = on_own_chain || b == leader;
+      }
+    }
+  }
+  EXPECT_GE(mimics, 4);
+  EXPECT_TRUE(on_own_chain);
+}
 
 }  // namespace
 }  // namespace servowalk::model

@@ -217,7 +217,7 @@ TEST(RobotModule, LockedJointsAreHeldAndNeedNoDrive) {
   EXPECT_FALSE(module.model.findJoint("R_HAND_J0").has_value());
   // The locked link, in its parent link's frame, is the shipped model's at q = 30°.
   const int j0 = *shipped.model.findJoint("R_HAND_J0");
-  const int child_body = j0 + 1;  // a joint's index is its body's minus one
+  const int child_body = shipped.model.joint_bodies[j0];
   const std::string child = shipped.model.body_names[child_body];
   const std::string parent = shipped.model.body_names[shipped.model.parents[child_body]];
   Eigen::VectorXd q = shipped.half_sitting;

@@ -29,6 +29,10 @@ inline std::vector<NamedModel> testModels() {
     models.push_back({"random_tree_" + std::to_string(seed),
                       model::parseUrdf(randomTreeUrdf(seed, 18), "random")});
   }
+  for (std::uint32_t seed : {4U, 5U}) {
+    models.push_back({"random_mimic_tree_" + std::to_string(seed),
+                      model::parseUrdf(randomTreeUrdf(seed, 18, true), "random")});
+  }
   return models;
 }
 

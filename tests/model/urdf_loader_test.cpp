@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/model/data.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
 
 namespace servowalk::model {
 namespace {
@@ -110,9 +112,95 @@ TEST(UrdfLoader, RejectsUnsupportedJoints) {
 }
 
 // A mimic joint loads when locked (a hand's fingers, say), fused at its value.
+// A base, a leader joint "lead" (base -> arm) and joint "j" (arm -> hand) with `mimic` inside.
+std::string leaderAndMimic(const std::string& mimic, const std::string& limit =
+                                                         "<limit lower=\"-1\" upper=\"1\" "
+                                                         "velocity=\"2\" effort=\"10\"/>") {
+  return std::string("<robot name=\"r\"><link name=\"base\">") + kInertial +
+         "</link><link name=\"arm\">" + kInertial + "</link><link name=\"hand\">" + kInertial +
+         "</link><joint name=\"lead\" type=\"revolute\"><parent link=\"base\"/><child "
+         "link=\"arm\"/><axis xyz=\"0 1 0\"/><limit lower=\"-1\" upper=\"1\" velocity=\"2\" "
+         "effort=\"10\"/></joint><joint name=\"j\" type=\"revolute\"><parent "
+         "link=\"arm\"/><child link=\"hand\"/><origin xyz=\"0.5 0 0\"/><axis xyz=\"0 1 0\"/>" +
+         limit + mimic + "</joint></robot>";
+}
+
+// The mimic joint is no degree of freedom: its body shares the leader's dof, and forward
+// kinematics turns it by multiplier · q + offset.
+TEST(UrdfLoader, AMimicJointIsItsLeadersFunction) {
+  const Model model = parseUrdf(
+      leaderAndMimic(R"(<mimic joint="lead" multiplier="0.5" offset="0.1"/>)"), "test.urdf");
+  EXPECT_EQ(model.nbodies, 3);
+  EXPECT_EQ(model.njoints(), 1);
+  EXPECT_EQ(model.nv, 7);
+  EXPECT_EQ(model.jointName(0), "lead");
+  EXPECT_FALSE(model.findJoint("j").has_value());
+  const int hand = *model.findJointBody("j");
+  EXPECT_EQ(model.mimic_leader[hand], *model.findJointBody("lead"));
+  EXPECT_EQ(model.idx_v[hand], 6);
+  EXPECT_DOUBLE_EQ(model.mimic_multiplier[hand], 0.5);
+  EXPECT_DOUBLE_EQ(model.mimic_offset[hand], 0.1);
+  // Both joints turn about y: the hand's pitch is q + (0.5 q + 0.1).
+  Data data(model);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.nq);
+  q[6] = 1.0;
+  q[7] = 0.4;
+  forwardKinematics(model, data, q, Eigen::VectorXd::Zero(model.nv));
+  const double pitch = std::atan2(-data.oMi[hand].R(2, 0), data.oMi[hand].R(0, 0));
+  EXPECT_NEAR(pitch, 0.4 + 0.5 * 0.4 + 0.1, 1e-12);
+}
+
+// The mimic's <limit> keeps it in range through its leader's: with multiplier 2, offset 0.2 and
+// its own range [-1, 1], the leader may go over [-0.6, 0.4] only, and at half the speed.
+TEST(UrdfLoader, AMimicJointsLimitsNarrowItsLeaders) {
+  const Model model = parseUrdf(
+      leaderAndMimic(R"(<mimic joint="lead" multiplier="2" offset="0.2"/>)"), "test.urdf");
+  EXPECT_DOUBLE_EQ(model.q_lower[0], -0.6);
+  EXPECT_DOUBLE_EQ(model.q_upper[0], 0.4);
+  EXPECT_DOUBLE_EQ(model.v_max[0], 1.0);
+  const std::string message =
+      errorOf(leaderAndMimic(R"(<mimic joint="lead" multiplier="1" offset="3"/>)"));
+  EXPECT_NE(message.find("joint 'j'"), std::string::npos) << message;
+  EXPECT_NE(message.find("no range"), std::string::npos) << message;
+}
+
+// A continuous mimic joint needs no <limit> (urdfdom requires one of a revolute joint).
+TEST(UrdfLoader, AMimicJointNeedsNoLimit) {
+  std::string xml = leaderAndMimic(R"(<mimic joint="lead" multiplier="-1"/>)", "");
+  const std::string mimic = R"(name="j" type="revolute")";
+  xml.replace(xml.find(mimic), mimic.size(), R"(name="j" type="continuous")");
+  const Model model = parseUrdf(xml, "test.urdf");
+  EXPECT_EQ(model.njoints(), 1);
+  EXPECT_DOUBLE_EQ(model.q_lower[0], -1.0);
+}
+
+TEST(UrdfLoader, RejectsAMimicOfAMissingOrFixedJointACycleOrAZeroMultiplier) {
+  EXPECT_NE(errorOf(leaderAndMimic(R"(<mimic joint="nope"/>)")).find("'nope', which is not in"),
+            std::string::npos);
+  EXPECT_NE(errorOf(leaderAndMimic(R"(<mimic joint="j"/>)")).find("cycle"), std::string::npos);
+  EXPECT_NE(errorOf(leaderAndMimic(R"(<mimic joint="lead" multiplier="0"/>)")).find("non-zero"),
+            std::string::npos);
+  std::string xml = leaderAndMimic(R"(<mimic joint="lead"/>)");
+  xml.replace(xml.find(R"(name="lead" type="revolute")"), 27, R"(name="lead" type="fixed")");
+  const std::string message = errorOf(xml);
+  EXPECT_NE(message.find("joint 'j'"), std::string::npos) << message;
+  EXPECT_NE(message.find("mimics fixed joint 'lead'"), std::string::npos) << message;
+}
+
+// A mimic joint whose leader is locked is held at multiplier · value + offset.
+TEST(UrdfLoader, AMimicOfALockedJointIsLockedWithIt) {
+  const Model model =
+      parseUrdf(leaderAndMimic(R"(<mimic joint="lead" multiplier="0.5" offset="0.1"/>)"),
+                "test.urdf", {{"lead", 0.4}});
+  EXPECT_EQ(model.nbodies, 1);
+  const Frame& hand = model.frames[*model.findFrame("hand")];
+  const double pitch = std::atan2(-hand.X_body_frame.R(2, 0), hand.X_body_frame.R(0, 0));
+  EXPECT_NEAR(pitch, 0.4 + 0.5 * 0.4 + 0.1, 1e-12);
+}
+
 TEST(UrdfLoader, LoadsALockedMimicJoint) {
   const std::string xml = twoLinks(kInertial, "revolute", "<mimic joint=\"j\"/>");
-  EXPECT_NE(errorOf(xml).find("locked_joints"), std::string::npos) << errorOf(xml);
+  EXPECT_NE(errorOf(xml).find("cycle"), std::string::npos) << errorOf(xml);
   const Model model = parseUrdf(xml, "test.urdf", {{"j", 0.5}});
   EXPECT_EQ(model.nbodies, 1);
   EXPECT_EQ(model.njoints(), 0);

@@ -1,6 +1,8 @@
 // The rigid-body algorithms of the model layer against MuJoCo: the same robot, written as an oracle
 // scene (no armature, damping, actuators or contacts), must give the same mass matrix, nonlinear
-// effects, frame Jacobians, CoM and CoM Jacobian at random states.
+// effects, frame Jacobians, CoM and CoM Jacobian at random states. A mimic joint is a MuJoCo
+// joint of its own, so MuJoCo's quantities are mapped to our dofs by qvel = T v, whose rows of a
+// mimic joint are its multiplier times its leader's.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -43,7 +45,7 @@ class OracleTest : public ::testing::TestWithParam<std::string> {
         data_(model_),
         simulation_(writeOracleMjcf(model_), "oracle scene of " + GetParam()),
         rng_(kSeed),
-        T_(model_.nv, model_.nv) {}
+        T_base_(model_.nv, model_.nv) {}
 
   // Draws the next state, sets it on both sides and runs both sides' algorithms.
   void nextSample(int sample) {
@@ -51,7 +53,8 @@ class OracleTest : public ::testing::TestWithParam<std::string> {
     q_ = model::randomConfiguration(model_, rng_);
     v_ = Eigen::VectorXd::NullaryExpr(model_.nv, [&] { return normal(rng_); });
     simulation_.setState(q_, v_);  // runs mj_forward: kinematics, CRB, RNE, subtree CoM
-    mujocoVelocityMap(q_, T_);
+    mujocoVelocityMap(q_, T_base_);
+    T_ = mimicMap() * T_base_;
     model::forwardKinematics(model_, data_, q_, v_);
     model::crba(model_, data_);
     model::nonLinearEffects(model_, data_);
@@ -60,16 +63,30 @@ class OracleTest : public ::testing::TestWithParam<std::string> {
              std::to_string(sample);
   }
 
+  int mujocoNv() const { return simulation_.mujocoModel()->nv; }
+
+  // G (MuJoCo's nv x our nv): MuJoCo's dof of body i's joint moves at multiplier_i v[idx_v[i]].
+  Eigen::MatrixXd mimicMap() const {
+    const mjModel* m = simulation_.mujocoModel();
+    Eigen::MatrixXd G = Eigen::MatrixXd::Zero(m->nv, model_.nv);
+    G.topLeftCorner<6, 6>().setIdentity();
+    for (int body = 1; body < model_.nbodies; ++body) {
+      const int dof = m->jnt_dofadr[m->body_jntadr[body + 1]];
+      G(dof, model_.idx_v[body]) = model_.mimic_multiplier[body];
+    }
+    return G;
+  }
+
   Eigen::MatrixXd mujocoMassMatrix() const {
-    RowMajorMatrix M(model_.nv, model_.nv);
+    RowMajorMatrix M(mujocoNv(), mujocoNv());
     mj_fullM(simulation_.mujocoModel(), M.data(), simulation_.mujocoData()->qM);
     return M;
   }
 
   // J = [jacp; jacr] of the point p_world_point fixed to our body `body`, MuJoCo's coordinates.
   Eigen::MatrixXd mujocoPointJacobian(const Eigen::Vector3d& p_world_point, int body) const {
-    RowMajorMatrix J(6, model_.nv);
-    mj_jac(simulation_.mujocoModel(), simulation_.mujocoData(), J.data(), J.data() + 3 * model_.nv,
+    RowMajorMatrix J(6, mujocoNv());
+    mj_jac(simulation_.mujocoModel(), simulation_.mujocoData(), J.data(), J.data() + 3 * mujocoNv(),
            p_world_point.data(), body + 1);
     return J;
   }
@@ -80,7 +97,8 @@ class OracleTest : public ::testing::TestWithParam<std::string> {
   std::mt19937 rng_;
   Eigen::VectorXd q_;
   Eigen::VectorXd v_;
-  Eigen::MatrixXd T_;  // qvel = T v
+  Eigen::MatrixXd T_base_;  // the free flyer's part of T
+  Eigen::MatrixXd T_;       // qvel = T v
   std::string trace_;
 };
 
@@ -100,11 +118,11 @@ TEST_P(OracleTest, NonlinearEffectsMatchMuJoCoOnRandomStates) {
     nextSample(sample);
     SCOPED_TRACE(trace_);
     const mjData* d = simulation_.mujocoData();
-    Eigen::VectorXd Tdot_v = Eigen::VectorXd::Zero(model_.nv);
+    Eigen::VectorXd Tdot_v = Eigen::VectorXd::Zero(mujocoNv());
     Tdot_v.head<3>() = T_.topLeftCorner<3, 3>() * v_.segment<3>(3).cross(v_.head<3>());
     const Eigen::VectorXd h_mujoco =
         T_.transpose() *
-        (Eigen::Map<const Eigen::VectorXd>(d->qfrc_bias, model_.nv) + mujocoMassMatrix() * Tdot_v);
+        (Eigen::Map<const Eigen::VectorXd>(d->qfrc_bias, mujocoNv()) + mujocoMassMatrix() * Tdot_v);
     EXPECT_LT(relativeError(data_.nle, h_mujoco), kRelativeTolerance);
   }
 }
@@ -145,7 +163,7 @@ TEST_P(OracleTest, CenterOfMassJacobianMatchesMuJoCoOnRandomStates) {
   for (int sample = 0; sample < kSamples; ++sample) {
     nextSample(sample);
     SCOPED_TRACE(trace_);
-    RowMajorMatrix J_com(3, model_.nv);
+    RowMajorMatrix J_com(3, mujocoNv());
     mj_jacSubtreeCom(simulation_.mujocoModel(), simulation_.mujocoData(), J_com.data(), 1);
     EXPECT_LT(relativeError(data_.J_com, J_com * T_), kRelativeTolerance);
   }
@@ -154,8 +172,9 @@ TEST_P(OracleTest, CenterOfMassJacobianMatchesMuJoCoOnRandomStates) {
 TEST_P(OracleTest, OracleSceneHasOurBodiesInOurOrderWithOurMass) {
   const mjModel* m = simulation_.mujocoModel();
   ASSERT_EQ(m->nbody, model_.nbodies + 1);
-  ASSERT_EQ(m->nq, model_.nq);
-  ASSERT_EQ(m->nv, model_.nv);
+  ASSERT_EQ(simulation_.nq(), model_.nq);
+  ASSERT_EQ(simulation_.nv(), model_.nv);
+  ASSERT_EQ(m->nv, 6 + model_.nbodies - 1);  // one MuJoCo joint per body, mimic ones included
   EXPECT_EQ(m->nu, 0);
   for (int body = 0; body < model_.nbodies; ++body) {
     EXPECT_EQ(mj_id2name(m, mjOBJ_BODY, body + 1), model_.body_names[body]);
@@ -163,10 +182,43 @@ TEST_P(OracleTest, OracleSceneHasOurBodiesInOurOrderWithOurMass) {
   EXPECT_NEAR(m->body_subtreemass[1], model_.totalMass(), 1e-12 * model_.totalMass());
 }
 
+// The scene's joint equalities make MuJoCo's mimic joints follow their leaders while the robot
+// falls and its joints swing: q_mimic = offset + multiplier · q_leader, a mimic of a mimic
+// through its composed multiplier and offset.
+TEST(MimicScene, MuJoCoKeepsMimicJointsOnTheirLeaders) {
+  const model::Model model =
+      model::loadUrdf(std::string(SERVOWALK_SOURCE_DIR) + "/tests/sim/data/mimic_gripper.urdf");
+  Simulation simulation(writeOracleMjcf(model), "mimic scene");
+  ASSERT_EQ(simulation.nv(), model.nv);
+  Eigen::VectorXd q = model::neutralConfiguration(model);
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(model.nv);
+  v.tail(model.njoints()).setConstant(1.0);
+  simulation.setState(q, v);
+  const mjModel* m = simulation.mujocoModel();
+  const mjData* d = simulation.mujocoData();
+  const auto qpos = [&](int body) { return d->qpos[m->jnt_qposadr[m->body_jntadr[body + 1]]]; };
+  double worst = 0.0;
+  for (int step = 0; step < 500; ++step) {
+    ASSERT_EQ(simulation.step(Eigen::VectorXd::Zero(0)), StepStatus::kOk);
+    for (int body = 1; body < model.nbodies; ++body) {
+      const int leader = model.mimic_leader[body];
+      if (leader >= 0) {
+        worst = std::max(worst, std::abs(qpos(body) - model.mimic_offset[body] -
+                                         model.mimic_multiplier[body] * qpos(leader)));
+      }
+    }
+  }
+  // MuJoCo's soft constraint (default solref: 0.02 s time constant) lets it lag a little.
+  EXPECT_LT(worst, 2e-3);
+  simulation.state(q, v);
+  EXPECT_TRUE(q.allFinite());
+}
+
 INSTANTIATE_TEST_SUITE_P(Robots, OracleTest,
                          ::testing::Values("robots/hrp4like/hrp4like.urdf",
                                            "robots/biped12/biped12.urdf",
-                                           "tests/sim/data/tiny.urdf"),
+                                           "tests/sim/data/tiny.urdf",
+                                           "tests/sim/data/mimic_gripper.urdf"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            const std::string& path = info.param;
                            const std::size_t slash = path.find_last_of('/');

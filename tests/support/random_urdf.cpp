@@ -1,7 +1,9 @@
 #include "random_urdf.hpp"
 
+#include <cmath>
 #include <random>
 #include <sstream>
+#include <vector>
 
 namespace servowalk::testing {
 
@@ -42,9 +44,12 @@ struct Generator {
 
 }  // namespace
 
-std::string randomTreeUrdf(std::uint32_t seed, int links) {
+std::string randomTreeUrdf(std::uint32_t seed, int links, bool mimic) {
   Generator gen{std::mt19937(seed)};
+  // The mimic draws have their own generator, so a tree without them is the same tree.
+  Generator mimic_gen{std::mt19937(seed + 7919U)};
   std::uniform_int_distribution<int> kind(0, 9);
+  std::vector<int> moving;
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n<robot name=\"random_" << seed << "\">\n";
   out << "<link name=\"link0\">" << gen.inertial() << "</link>\n";
@@ -56,7 +61,21 @@ std::string randomTreeUrdf(std::uint32_t seed, int links) {
     out << "<link name=\"link" << i << "\">" << (massless ? "" : gen.inertial()) << "</link>\n";
     out << "<joint name=\"joint" << i << "\" type=\"" << type << "\"><parent link=\"link" << parent
         << "\"/><child link=\"link" << i << "\"/>" << gen.origin() << gen.axis()
-        << "<limit lower=\"-1.5\" upper=\"1.5\" velocity=\"5\" effort=\"50\"/></joint>\n";
+        << "<limit lower=\"-1.5\" upper=\"1.5\" velocity=\"5\" effort=\"50\"/>";
+    // A mimic of an earlier moving joint, itself perhaps a mimic.
+    if (mimic && k < 8 && !moving.empty() &&
+        std::uniform_int_distribution<int>(0, 2)(mimic_gen.rng) == 0) {
+      const int leader =
+          moving[std::uniform_int_distribution<std::size_t>(0, moving.size() - 1)(mimic_gen.rng)];
+      const double sign = mimic_gen.unit(mimic_gen.rng) < 0.0 ? -1.0 : 1.0;
+      out << "<mimic joint=\"joint" << leader << "\" multiplier=\""
+          << sign * (0.5 + 0.5 * std::abs(mimic_gen.unit(mimic_gen.rng))) << "\" offset=\""
+          << 0.2 * mimic_gen.unit(mimic_gen.rng) << "\"/>";
+    }
+    if (k < 8) {
+      moving.push_back(i);
+    }
+    out << "</joint>\n";
   }
   out << "</robot>\n";
   return out.str();

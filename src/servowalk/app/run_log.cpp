@@ -15,17 +15,17 @@ std::string header(const model::Model& model, const std::vector<std::string>& ex
   for (const char* axis : {"x", "y", "z", "qx", "qy", "qz", "qw"}) {
     out += std::string(",q_base_") + axis;
   }
-  for (int body = 1; body < model.nbodies; ++body) {
-    out += ",q_" + model.joint_names[body];
+  for (int joint = 0; joint < model.njoints(); ++joint) {
+    out += ",q_" + model.jointName(joint);
   }
   for (const char* axis : {"vx", "vy", "vz", "wx", "wy", "wz"}) {
     out += std::string(",v_base_") + axis;
   }
-  for (int body = 1; body < model.nbodies; ++body) {
-    out += ",v_" + model.joint_names[body];
+  for (int joint = 0; joint < model.njoints(); ++joint) {
+    out += ",v_" + model.jointName(joint);
   }
-  for (int body = 1; body < model.nbodies; ++body) {
-    out += ",tau_" + model.joint_names[body];
+  for (int joint = 0; joint < model.njoints(); ++joint) {
+    out += ",tau_" + model.jointName(joint);
   }
   out += ",com_x,com_y,com_z,zmp_x,zmp_y,zmp_margin";
   for (const char* foot : {"left", "right"}) {

@@ -75,7 +75,7 @@ void ScenarioRunner::checkPdStability() const {
          << joint_inertia[*joint] << " kg m^2 must exceed h*kd/2 + h^2*kp/4 = "
          << h * servo.kd()[*joint] / 2.0 + h * h * servo.kp()[*joint] / 4.0
          << " (raise the armature, lower the gains or the timestep)";
-    throw config::LoadError(module_.file, "joints." + model.joint_names[*joint + 1], what.str());
+    throw config::LoadError(module_.file, "joints." + model.jointName(*joint), what.str());
   }
 }
 

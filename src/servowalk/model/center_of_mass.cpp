@@ -28,15 +28,16 @@ void centerOfMass(const Model& model, Data& data) {
   data.p_world_com = data.subtree_com[0];
   data.v_world_com = mv_total / mass;
   data.Jdot_qdot_com = ma_total / mass;
-  // Column of dof k: the velocity of its subtree's CoM, times the subtree's mass fraction.
+  // Column of dof k: the velocity of its subtree's CoM, times the subtree's mass fraction (summed
+  // over the bodies a mimic joint moves with it).
+  data.J_com.setZero();
   for (int i = 1; i < model.nbodies; ++i) {
-    const int iv = model.idx_v[i];
-    const auto S = data.J.col(iv);
-    data.J_com.col(iv) =
+    const Vector6d& S = data.S[i];
+    data.J_com.col(model.idx_v[i]) +=
         (data.subtree_mass[i] / mass) * (S.head<3>() + S.tail<3>().cross(data.subtree_com[i]));
   }
   for (int k = 0; k < 6; ++k) {
-    const auto S = data.J.col(k);
+    const auto S = data.J_base.col(k);
     data.J_com.col(k) = S.head<3>() + S.tail<3>().cross(data.p_world_com);
   }
 }

@@ -17,7 +17,10 @@ struct Data {
   std::vector<Vector6d> ov;   // body spatial velocity
   std::vector<Vector6d> oa;   // body spatial acceleration (for the given q̈, 0 by default)
   std::vector<Matrix6d> oYi;  // body spatial inertia
-  Matrix6Xd J;                // 6 x nv joint motion axes: column k is dof k's unit motion
+  Matrix6d J_base;            // the base's six joint motion axes (its Jacobian columns)
+  // Per body: its joint's motion per unit rate of its dof, v[idx_v] (the mimic multiplier
+  // included); a body's contribution to its dof's Jacobian column.
+  std::vector<Vector6d> S;
 
   // Set by crba.
   std::vector<Matrix6d> oYcrb;  // composite inertia of each body's subtree

@@ -16,8 +16,10 @@ Vector6d jointMotionAxis(const Model& model, int body) {
   return S;
 }
 
-// X_parent_body at joint position q_joint.
-SE3 jointPlacement(const Model& model, int body, double q_joint) {
+// X_parent_body at configuration q: the joint at multiplier · q[idx_q] + offset.
+SE3 jointPlacement(const Model& model, int body, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const double q_joint =
+      model.mimic_multiplier[body] * q[model.idx_q[body]] + model.mimic_offset[body];
   return model.X_parent_body[body] *
          jointMotion(model.joint_types[body], model.joint_axes[body], q_joint);
 }
@@ -41,13 +43,13 @@ void baseKinematics(Data& data, const Eigen::Ref<const Eigen::VectorXd>& q,
   oM0.R = quat.normalized().toRotationMatrix();
   oM0.p = q.head<3>();
   // Columns of the base: the action of oM0 on the unit body-frame twists.
-  data.J.block<3, 3>(0, 0) = oM0.R;
-  data.J.block<3, 3>(3, 0).setZero();
-  data.J.block<3, 3>(0, 3) = skew(oM0.p) * oM0.R;
-  data.J.block<3, 3>(3, 3) = oM0.R;
-  data.ov[0] = data.J.leftCols<6>() * v.head<6>();
+  data.J_base.block<3, 3>(0, 0) = oM0.R;
+  data.J_base.block<3, 3>(3, 0).setZero();
+  data.J_base.block<3, 3>(0, 3) = skew(oM0.p) * oM0.R;
+  data.J_base.block<3, 3>(3, 3) = oM0.R;
+  data.ov[0] = data.J_base * v.head<6>();
   // d/dt (oM0 · v_base) = oM0 · v̇_base + ov0 x ov0, and the last term vanishes.
-  data.oa[0] = data.J.leftCols<6>() * a.head<6>();
+  data.oa[0] = data.J_base * a.head<6>();
 }
 
 template <bool kWithAcceleration>
@@ -58,11 +60,10 @@ void forwardPass(const Model& model, Data& data, const Eigen::Ref<const Eigen::V
   data.oYi[0] = data.oMi[0].actInertia(model.inertias[0]).matrix();
   for (int i = 1; i < model.nbodies; ++i) {
     const int parent = model.parents[i];
-    const int iq = model.idx_q[i];
     const int iv = model.idx_v[i];
-    data.oMi[i] = data.oMi[parent] * jointPlacement(model, i, q[iq]);
-    const Vector6d S = data.oMi[i].actMotion(jointMotionAxis(model, i));
-    data.J.col(iv) = S;
+    data.oMi[i] = data.oMi[parent] * jointPlacement(model, i, q);
+    const Vector6d& S = data.S[i] =
+        model.mimic_multiplier[i] * data.oMi[i].actMotion(jointMotionAxis(model, i));
     const Vector6d v_joint = S * v[iv];
     data.ov[i] = data.ov[parent] + v_joint;
     data.oa[i] = data.oa[parent] + crossMotion(data.ov[i], v_joint);

@@ -33,11 +33,10 @@ void frameJacobian(const Model& model, const Data& data, int frame, Reference re
   const SE3 X_world_frame = framePlacement(model, data, frame);
   J.setZero();
   for (int body = model.frames[frame].body; body > 0; body = model.parents[body]) {
-    const int iv = model.idx_v[body];
-    J.col(iv) = expressMotion(X_world_frame, data.J.col(iv), reference);
+    J.col(model.idx_v[body]) += expressMotion(X_world_frame, data.S[body], reference);
   }
   for (int k = 0; k < 6; ++k) {
-    J.col(k) = expressMotion(X_world_frame, data.J.col(k), reference);
+    J.col(k) = expressMotion(X_world_frame, data.J_base.col(k), reference);
   }
 }
 

@@ -12,9 +12,18 @@ std::optional<int> Model::findFrame(std::string_view frame_name) const {
 }
 
 std::optional<int> Model::findJoint(std::string_view joint) const {
+  for (int j = 0; j < njoints(); ++j) {
+    if (jointName(j) == joint) {
+      return j;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<int> Model::findJointBody(std::string_view joint) const {
   for (int i = 1; i < nbodies; ++i) {
     if (joint_names[i] == joint) {
-      return i - 1;
+      return i;
     }
   }
   return std::nullopt;

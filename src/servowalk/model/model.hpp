@@ -11,7 +11,8 @@
 namespace servowalk::model {
 
 // The joint that moves a body relative to its parent. Body 0 is always the free-flying base;
-// every other body has one 1-DoF joint (fixed joints are fused away when loading).
+// every other body has one 1-DoF joint (fixed joints are fused away when loading), which is
+// either actuated (a degree of freedom) or a mimic of an actuated one.
 enum class JointType { kFreeFlyer, kRevolute, kPrismatic };
 
 // A named frame rigidly attached to a body: a URDF link (moving or fused by a fixed joint).
@@ -38,8 +39,10 @@ struct Geometry {
 };
 
 // An immutable kinematic tree with a free-flyer root, as read from a URDF (after Pinocchio's
-// Model). Bodies are numbered in depth-first order, so parents[i] < i. Body i >= 1 is moved
-// by actuated joint j = i - 1, whose position is q[7 + j] and velocity v[6 + j].
+// Model). Bodies are numbered in depth-first order, so parents[i] < i. Actuated joint j moves
+// body joint_bodies[j]; its position is q[7 + j] and its velocity v[6 + j]. A mimic joint (a
+// URDF <mimic>) is no degree of freedom: its body's joint position is multiplier · q[idx_q] +
+// offset, with its leader's idx_q and idx_v, so algorithms add its motion to the leader's column.
 // Configuration q = [p_world_base (m); quat_world_base (x, y, z, w); joint positions] (nq),
 // velocity v = [v_base (m/s, base frame); w_base (rad/s, base frame); joint rates] (nv).
 struct Model {
@@ -49,7 +52,8 @@ struct Model {
   int nq = 7;       // configuration size: 7 + number of joints
   int nv = 6;       // velocity size: 6 + number of joints
   int nbodies = 1;  // number of moving bodies, the base included
-  int njoints() const { return nbodies - 1; }
+  // Number of actuated joints (degrees of freedom besides the base's).
+  [[nodiscard]] int njoints() const { return static_cast<int>(joint_bodies.size()); }
 
   // Per body (size nbodies).
   std::vector<std::string> body_names;   // URDF link names
@@ -61,6 +65,13 @@ struct Model {
   std::vector<Inertia> inertias;            // in the body frame, fused children included
   std::vector<int> idx_q;                   // first index in q
   std::vector<int> idx_v;                   // first index in v
+  // A body's joint position is mimic_multiplier · q[idx_q] + mimic_offset: 1 and 0 but for a
+  // mimic joint, whose leader is the actuated body mimic_leader (-1 for an actuated joint).
+  std::vector<double> mimic_multiplier;
+  std::vector<double> mimic_offset;  // rad or m
+  std::vector<int> mimic_leader;
+
+  std::vector<int> joint_bodies;  // per actuated joint: the body it moves
 
   // Per actuated joint (size njoints), from the URDF <limit> unless the robot module's drives
   // replace them (rad or m, rad/s or m/s, N m or N).
@@ -75,9 +86,15 @@ struct Model {
   std::vector<Geometry> geometries;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, world frame
 
-  // Index of a frame or joint by name; nullopt when there is none.
+  // Index of a frame, or of an actuated joint, by name; nullopt when there is none.
   [[nodiscard]] std::optional<int> findFrame(std::string_view frame_name) const;
   [[nodiscard]] std::optional<int> findJoint(std::string_view joint) const;
+  // The body whose joint has this URDF name (actuated or mimic); nullopt when there is none.
+  [[nodiscard]] std::optional<int> findJointBody(std::string_view joint) const;
+  // URDF name of actuated joint j.
+  [[nodiscard]] const std::string& jointName(int joint) const {
+    return joint_names[joint_bodies[joint]];
+  }
   // Sum of all body masses (kg).
   [[nodiscard]] double totalMass() const;
 };

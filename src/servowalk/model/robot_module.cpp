@@ -45,6 +45,11 @@ CameraSpec readCamera(const Model& model, const YamlReader& node) {
 int jointOf(const Model& model, const YamlReader& node, const std::string& name) {
   const std::optional<int> joint = model.findJoint(name);
   if (!joint) {
+    const std::optional<int> body = model.findJointBody(name);
+    if (body && model.mimic_leader[*body] >= 0) {
+      node.fail(name, "a mimic joint of '" + model.joint_names[model.mimic_leader[*body]] +
+                          "' in " + model.source_file + ": it follows its leader, name that");
+    }
     node.fail(name, "no actuated joint named '" + name + "' in " + model.source_file);
   }
   return *joint;
@@ -209,7 +214,7 @@ std::vector<JointDrive> readDrives(Model& model, const YamlReader& node) {
   }
   for (int j = 0; j < model.njoints(); ++j) {
     if (!seen[j]) {
-      node.fail(model.joint_names[j + 1], "actuated joint of the URDF has no drive");
+      node.fail(model.jointName(j), "actuated joint of the URDF has no drive");
     }
   }
   return drives;

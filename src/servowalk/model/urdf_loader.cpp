@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <utility>
@@ -52,6 +53,21 @@ SE3 toSE3(const urdf::Pose& pose) {
           Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z)};
 }
 
+// A mimic joint's position as its leader's function, multiplier · q_leader + offset, the leader
+// an actuated (not mimic) joint.
+struct Mimicry {
+  std::string leader;
+  double multiplier = 1.0;
+  double offset = 0.0;
+};
+
+// A mimic joint's body, numbered once every actuated joint is.
+struct PendingMimic {
+  int body = 0;
+  Mimicry mimicry;
+  const urdf::Joint* joint = nullptr;
+};
+
 // Builds the Model while walking the URDF tree depth first.
 class TreeBuilder {
  public:
@@ -62,6 +78,7 @@ class TreeBuilder {
   }
 
   Model build(const urdf::ModelInterface& urdf) {
+    urdf_ = &urdf;
     model_.name = urdf.getName();
     model_.source_file = file_;
     model_.nbodies = 0;
@@ -112,12 +129,11 @@ class TreeBuilder {
     for (const auto& joint : link.child_joints) {
       const urdf::LinkConstSharedPtr child = findChild(link, joint->child_link_name);
       SE3 X_body_joint = X_body_link * toSE3(joint->parent_to_joint_origin_transform);
-      const auto locked = locked_.find(joint->name);
-      if (locked != locked_.end() && joint->type != urdf::Joint::FIXED) {
-        X_body_joint = X_body_joint * lockedMotion(*joint, locked->second);
-        used_.insert(joint->name);
+      const std::optional<double> locked = lockedValue(*joint);
+      if (locked && joint->type != urdf::Joint::FIXED) {
+        X_body_joint = X_body_joint * lockedMotion(*joint, *locked);
       }
-      if (joint->type == urdf::Joint::FIXED || locked != locked_.end()) {
+      if (joint->type == urdf::Joint::FIXED || locked) {
         if (hasMass(*child)) {
           model_.inertias[body] =
               model_.inertias[body].plus(X_body_joint.actInertia(inertiaOf(*child)));
@@ -127,6 +143,56 @@ class TreeBuilder {
         addJoint(*joint, *child, body, X_body_joint);
       }
     }
+  }
+
+  // The value a moving joint is held at: its own in the locked joints, or a mimic joint's from
+  // its leader's; nullopt for a joint that moves.
+  std::optional<double> lockedValue(const urdf::Joint& joint) {
+    if (joint.type == urdf::Joint::FIXED) {
+      return std::nullopt;
+    }
+    if (const auto own = locked_.find(joint.name); own != locked_.end()) {
+      used_.insert(joint.name);
+      return own->second;
+    }
+    if (joint.mimic) {
+      const Mimicry mimicry = resolveMimic(joint);
+      if (const auto leader = locked_.find(mimicry.leader); leader != locked_.end()) {
+        return mimicry.multiplier * leader->second + mimicry.offset;
+      }
+    }
+    return std::nullopt;
+  }
+
+  // A mimic joint's actuated leader, through any chain of mimic joints.
+  Mimicry resolveMimic(const urdf::Joint& joint) const {
+    const std::string where = "joint '" + joint.name + "'";
+    Mimicry mimicry{joint.name, 1.0, 0.0};
+    const urdf::Joint* current = &joint;
+    for (std::size_t depth = 0; current->mimic; ++depth) {
+      if (depth > urdf_->joints_.size()) {
+        throw LoadError(file_, where, "its <mimic> joints form a cycle");
+      }
+      const urdf::JointMimic& mimic = *current->mimic;
+      const urdf::JointConstSharedPtr leader = urdf_->getJoint(mimic.joint_name);
+      if (!leader) {
+        throw LoadError(file_, where,
+                        "mimics joint '" + mimic.joint_name + "', which is not in the URDF");
+      }
+      if (leader->type == urdf::Joint::FIXED) {
+        throw LoadError(file_, where, "mimics fixed joint '" + mimic.joint_name + "'");
+      }
+      // q = m (m' q'' + o') + o.
+      mimicry.offset += mimicry.multiplier * mimic.offset;
+      mimicry.multiplier *= mimic.multiplier;
+      mimicry.leader = leader->name;
+      current = leader.get();
+    }
+    if (!std::isfinite(mimicry.multiplier) || mimicry.multiplier == 0.0 ||
+        !std::isfinite(mimicry.offset)) {
+      throw LoadError(file_, where, "mimic multiplier must be finite and non-zero, offset finite");
+    }
+    return mimicry;
   }
 
   // A moving joint's type and unit axis; throws for the types and axes the Model cannot hold.
@@ -158,10 +224,10 @@ class TreeBuilder {
     const std::string where = "joint '" + joint.name + "'";
     const auto [type, axis] = typeAndAxis(joint, where);
     if (joint.mimic) {
-      throw LoadError(file_, where,
-                      "mimic joints are not supported: lock it (the robot module's locked_joints)");
+      mimics_.push_back({model_.nbodies, resolveMimic(joint), &joint});
+    } else {
+      addLimits(joint, where);
     }
-    addLimits(joint, where);
     addBody(child, body, joint.name, type, axis, X_body_joint);
   }
 
@@ -281,26 +347,77 @@ class TreeBuilder {
     throw LoadError(file_, "link '" + name + "'", "child link not found");
   }
 
+  // Numbers the actuated joints in body order and points each mimic body at its leader's dof.
   void finish() {
+    model_.idx_q.assign(model_.nbodies, 0);
+    model_.idx_v.assign(model_.nbodies, 0);
+    model_.mimic_multiplier.assign(model_.nbodies, 1.0);
+    model_.mimic_offset.assign(model_.nbodies, 0.0);
+    model_.mimic_leader.assign(model_.nbodies, -1);
+    std::vector<bool> mimic(model_.nbodies, false);
+    for (const auto& pending : mimics_) {
+      mimic[pending.body] = true;
+    }
+    for (int i = 1; i < model_.nbodies; ++i) {
+      if (!mimic[i]) {
+        model_.idx_q[i] = 7 + model_.njoints();
+        model_.idx_v[i] = 6 + model_.njoints();
+        model_.joint_bodies.push_back(i);
+      }
+    }
     const int n = model_.njoints();
     model_.nq = 7 + n;
     model_.nv = 6 + n;
-    for (int i = 0; i < model_.nbodies; ++i) {
-      model_.idx_q.push_back(i == 0 ? 0 : 6 + i);
-      model_.idx_v.push_back(i == 0 ? 0 : 5 + i);
-    }
     model_.q_lower = Eigen::Map<Eigen::VectorXd>(lower_.data(), n);
     model_.q_upper = Eigen::Map<Eigen::VectorXd>(upper_.data(), n);
     model_.v_max = Eigen::Map<Eigen::VectorXd>(velocity_.data(), n);
     model_.tau_max = Eigen::Map<Eigen::VectorXd>(effort_.data(), n);
     model_.armature = Eigen::VectorXd::Zero(model_.nv);
+    for (const auto& pending : mimics_) {
+      addMimic(pending);
+    }
+  }
+
+  // Points a mimic body at its leader's dof and narrows the leader's limits to those that keep
+  // the mimic joint within its own <limit>, if it has one.
+  void addMimic(const PendingMimic& pending) {
+    const int leader = *model_.findJointBody(pending.mimicry.leader);
+    const int j = model_.idx_v[leader] - 6;
+    const int body = pending.body;
+    model_.idx_q[body] = model_.idx_q[leader];
+    model_.idx_v[body] = model_.idx_v[leader];
+    model_.mimic_multiplier[body] = pending.mimicry.multiplier;
+    model_.mimic_offset[body] = pending.mimicry.offset;
+    model_.mimic_leader[body] = leader;
+    const urdf::Joint& joint = *pending.joint;
+    if (!joint.limits) {
+      return;
+    }
+    const double m = pending.mimicry.multiplier;
+    const double o = pending.mimicry.offset;
+    if (joint.type != urdf::Joint::CONTINUOUS && joint.limits->lower < joint.limits->upper) {
+      const double a = (joint.limits->lower - o) / m;
+      const double b = (joint.limits->upper - o) / m;
+      model_.q_lower[j] = std::max(model_.q_lower[j], std::min(a, b));
+      model_.q_upper[j] = std::min(model_.q_upper[j], std::max(a, b));
+      if (!(model_.q_lower[j] < model_.q_upper[j])) {
+        throw LoadError(file_, "joint '" + joint.name + "'",
+                        "its <limit> and its leader '" + pending.mimicry.leader +
+                            "''s leave the leader no range");
+      }
+    }
+    if (joint.limits->velocity > 0.0) {
+      model_.v_max[j] = std::min(model_.v_max[j], joint.limits->velocity / std::abs(m));
+    }
   }
 
   std::string file_;
   const LockedJoints& locked_;
   const PackagePaths& packages_;
   std::string ros_package_path_;
+  const urdf::ModelInterface* urdf_ = nullptr;
   std::set<std::string> used_;  // the locked joints found
+  std::vector<PendingMimic> mimics_;
   Model model_;
   std::vector<double> lower_;
   std::vector<double> upper_;

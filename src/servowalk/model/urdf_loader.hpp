@@ -26,14 +26,16 @@ class UnknownLockedJoint : public config::LoadError {
 
 // Builds a Model from a URDF file with a free-flyer root at the URDF's root link. Fixed (and
 // locked) joints are fused: their child's inertia joins the parent body, its link becomes a
-// Frame; a massless link takes the mass fixed to it. Throws config::LoadError naming the file
-// and the element for: a file that does not parse, a moving link with no mass on it or fixed to
-// it, a negative mass, an inertia that is not physically valid, a joint type other than
-// revolute, continuous, prismatic or fixed, a mimic joint that is not locked, a zero axis,
-// missing velocity or effort limits, a mesh file that is not found (resolveMeshPath, with
-// `packages` and the environment's ROS_PACKAGE_PATH), and a locked joint the URDF does not
-// have (UnknownLockedJoint). Mesh files are found here and read when used (the scene, the sole
-// check).
+// Frame; a massless link takes the mass fixed to it. A <mimic> joint follows its leader (through
+// chains of mimics) and is no degree of freedom; it is locked with its leader, and its <limit>
+// narrows the leader's. Throws config::LoadError naming the file and the element for: a file
+// that does not parse, a moving link with no mass on it or fixed to it, a negative mass, an
+// inertia that is not physically valid, a joint type other than revolute, continuous, prismatic
+// or fixed, a mimic of a missing or fixed joint, a zero multiplier or a mimic cycle, a zero axis,
+// an actuated joint without velocity or effort limits, a mesh file that is not found
+// (resolveMeshPath, with `packages` and the environment's ROS_PACKAGE_PATH), and a locked joint the
+// URDF does not have (UnknownLockedJoint). Mesh files are found here and read when used (the scene,
+// the sole check).
 [[nodiscard]] Model loadUrdf(const std::string& path, const LockedJoints& locked = {},
                              const PackagePaths& packages = {});
 

@@ -102,6 +102,7 @@ class MjcfWriter {
     // FootContactSensor rely on it).
     out_ << options_.extra_worldbody;
     out_ << "  </worldbody>\n";
+    writeEqualities();
     writeActuators();
     writeSensors();
     out_ << "</mujoco>\n";
@@ -188,15 +189,17 @@ class MjcfWriter {
       out_ << indent << "<freejoint name=\"" << model_.joint_names[0] << "\"/>\n";
       return;
     }
-    const int joint = body - 1;
     const bool revolute = model_.joint_types[body] == model::JointType::kRevolute;
+    const bool mimic = model_.mimic_leader[body] >= 0;
+    const int iv = model_.idx_v[body];
+    // A mimic joint has no drive, so no rotor; its range is the leader's (writeEqualities).
     out_ << indent << "<joint name=\"" << model_.joint_names[body] << "\" type=\""
          << (revolute ? "hinge" : "slide") << "\" axis=\"" << Numbers::join(model_.joint_axes[body])
          << "\" damping=\"0\" armature=\""
-         << Numbers::one(options_.oracle ? 0.0 : model_.armature[6 + joint]) << "\"";
-    const double lower = model_.q_lower[joint];
-    const double upper = model_.q_upper[joint];
-    if (std::isfinite(lower) && std::isfinite(upper)) {
+         << Numbers::one(options_.oracle || mimic ? 0.0 : model_.armature[iv]) << "\"";
+    const double lower = model_.q_lower[iv - 6];
+    const double upper = model_.q_upper[iv - 6];
+    if (!mimic && std::isfinite(lower) && std::isfinite(upper)) {
       out_ << " limited=\"true\" range=\"" << Numbers::join(Eigen::Vector2d(lower, upper)) << "\"";
     }
     out_ << "/>\n";
@@ -333,8 +336,8 @@ class MjcfWriter {
       return;
     }
     out_ << "  <sensor>\n";
-    for (int joint = 1; joint < model_.nbodies; ++joint) {
-      const std::string& name = model_.joint_names[joint];
+    for (int joint = 0; joint < model_.njoints(); ++joint) {
+      const std::string& name = model_.jointName(joint);
       out_ << "    <jointpos name=\"q_" << name << "\" joint=\"" << name << "\"/>\n"
            << "    <jointvel name=\"v_" << name << "\" joint=\"" << name << "\"/>\n";
     }
@@ -354,6 +357,24 @@ class MjcfWriter {
     out_ << "  </sensor>\n";
   }
 
+  // A mimic joint follows its leader through MuJoCo's joint equality, q = offset + multiplier ·
+  // q_leader (polycoef's constant and linear terms).
+  void writeEqualities() {
+    std::string out;
+    for (int body = 1; body < model_.nbodies; ++body) {
+      const int leader = model_.mimic_leader[body];
+      if (leader >= 0) {
+        out += "    <joint name=\"" + model_.joint_names[body] + "/mimic\" joint1=\"" +
+               model_.joint_names[body] + "\" joint2=\"" + model_.joint_names[leader] +
+               "\" polycoef=\"" + Numbers::one(model_.mimic_offset[body]) + " " +
+               Numbers::one(model_.mimic_multiplier[body]) + " 0 0 0\"/>\n";
+      }
+    }
+    if (!out.empty()) {
+      out_ << "  <equality>\n" << out << "  </equality>\n";
+    }
+  }
+
   // Torque motors in actuated-joint order: ctrl[j] is the torque of joint j (N m or N).
   void writeActuators() {
     if (options_.oracle || model_.njoints() == 0) {
@@ -361,7 +382,7 @@ class MjcfWriter {
     }
     out_ << "  <actuator>\n";
     for (int joint = 0; joint < model_.njoints(); ++joint) {
-      const std::string& name = model_.joint_names[joint + 1];
+      const std::string& name = model_.jointName(joint);
       const double tau_max = model_.tau_max[joint];
       out_ << "    <motor name=\"" << name << "\" joint=\"" << name
            << "\" gear=\"1\" ctrllimited=\"true\" ctrlrange=\""

@@ -29,11 +29,11 @@ Eigen::Quaterniond quaternion(const double* wxyz) {
 SensorReader::SensorReader(const Simulation& simulation, const model::RobotModule& module)
     : njoints_(module.model.njoints()) {
   const mjModel* model = simulation.mujocoModel();
-  const std::string first = njoints_ > 0 ? module.model.joint_names[1] : "";
+  const std::string first = njoints_ > 0 ? module.model.jointName(0) : "";
   joint_positions_ = njoints_ > 0 ? sensorAddress(model, "q_" + first, 1) : 0;
   // writeSceneMjcf writes position then velocity per joint, in joint order: check the layout.
   for (int j = 0; j < njoints_; ++j) {
-    const std::string& name = module.model.joint_names[j + 1];
+    const std::string& name = module.model.jointName(j);
     if (sensorAddress(model, "q_" + name, 1) != joint_positions_ + 2 * j ||
         sensorAddress(model, "v_" + name, 1) != joint_positions_ + 2 * j + 1) {
       throw std::invalid_argument("the MuJoCo scene's joint sensors are not in joint order");

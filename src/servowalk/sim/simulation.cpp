@@ -2,6 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstring>
 
 #include "servowalk/config/load_error.hpp"
@@ -49,8 +51,32 @@ Simulation::Simulation(const std::string& mjcf, const std::string& scene_name) {
     throw config::LoadError(scene_name, "", "the first joint of the scene must be a free joint");
   }
   data_.reset(mj_makeData(model_.get()));
-  qpos_.resize(model_->nq);
-  qvel_.resize(model_->nv);
+  mapJoints();
+  qpos_.resize(nq());
+  qvel_.resize(nv());
+}
+
+void Simulation::mapJoints() {
+  const mjModel* m = model_.get();
+  std::vector<bool> follows(m->njnt, false);
+  for (int e = 0; e < m->neq; ++e) {
+    if (m->eq_type[e] != mjEQ_JOINT || m->eq_obj2id[e] < 0) {
+      continue;
+    }
+    const int joint = m->eq_obj1id[e];
+    const int leader = m->eq_obj2id[e];
+    const mjtNum* polycoef = m->eq_data + static_cast<std::ptrdiff_t>(mjNEQDATA) * e;
+    follows[joint] = true;
+    followers_.push_back({m->jnt_qposadr[joint], m->jnt_dofadr[joint], m->jnt_qposadr[leader],
+                          m->jnt_dofadr[leader], polycoef[0], polycoef[1]});
+  }
+  for (int joint = 1; joint < m->njnt; ++joint) {
+    if (!follows[joint] &&
+        (m->jnt_type[joint] == mjJNT_HINGE || m->jnt_type[joint] == mjJNT_SLIDE)) {
+      dof_qpos_.push_back(m->jnt_qposadr[joint]);
+      dof_qvel_.push_back(m->jnt_dofadr[joint]);
+    }
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -58,10 +84,10 @@ Simulation::Simulation(Simulation&&) noexcept = default;
 Simulation& Simulation::operator=(Simulation&&) noexcept = default;
 
 int Simulation::nq() const {
-  return model_->nq;
+  return 7 + static_cast<int>(dof_qpos_.size());
 }
 int Simulation::nv() const {
-  return model_->nv;
+  return 6 + static_cast<int>(dof_qvel_.size());
 }
 int Simulation::nu() const {
   return model_->nu;
@@ -77,15 +103,28 @@ void Simulation::setState(const Eigen::Ref<const Eigen::VectorXd>& q,
                           const Eigen::Ref<const Eigen::VectorXd>& v) {
   mj_resetData(model_.get(), data_.get());
   toMujocoState(q, v, qpos_, qvel_);
-  Eigen::Map<Eigen::VectorXd>(data_->qpos, model_->nq) = qpos_;
-  Eigen::Map<Eigen::VectorXd>(data_->qvel, model_->nv) = qvel_;
+  std::copy(qpos_.data(), qpos_.data() + 7, data_->qpos);
+  std::copy(qvel_.data(), qvel_.data() + 6, data_->qvel);
+  for (std::size_t k = 0; k < dof_qpos_.size(); ++k) {
+    data_->qpos[dof_qpos_[k]] = qpos_[7 + static_cast<Eigen::Index>(k)];
+    data_->qvel[dof_qvel_[k]] = qvel_[6 + static_cast<Eigen::Index>(k)];
+  }
+  for (const Follower& f : followers_) {
+    data_->qpos[f.qpos] = f.offset + f.multiplier * data_->qpos[f.leader_qpos];
+    data_->qvel[f.qvel] = f.multiplier * data_->qvel[f.leader_qvel];
+  }
   mj_forward(model_.get(), data_.get());
   derived_time_ = data_->time;
 }
 
 void Simulation::state(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v) const {
-  fromMujocoState(Eigen::Map<const Eigen::VectorXd>(data_->qpos, model_->nq),
-                  Eigen::Map<const Eigen::VectorXd>(data_->qvel, model_->nv), q, v);
+  q.head<7>() = Eigen::Map<const Eigen::Matrix<double, 7, 1>>(data_->qpos);
+  v.head<6>() = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(data_->qvel);
+  for (std::size_t k = 0; k < dof_qpos_.size(); ++k) {
+    q[7 + static_cast<Eigen::Index>(k)] = data_->qpos[dof_qpos_[k]];
+    v[6 + static_cast<Eigen::Index>(k)] = data_->qvel[dof_qvel_[k]];
+  }
+  fromMujocoState(q, v, q, v);
 }
 
 StepStatus Simulation::step(const Eigen::Ref<const Eigen::VectorXd>& ctrl, bool sensors) {
@@ -107,7 +146,7 @@ StepStatus Simulation::step(const Eigen::Ref<const Eigen::VectorXd>& ctrl, bool 
 }
 
 void Simulation::setExternalForce(int body, const Eigen::Vector3d& force_world) {
-  double* wrench = data_->xfrc_applied + 6 * (body + 1);
+  double* wrench = data_->xfrc_applied + static_cast<std::ptrdiff_t>(6) * (body + 1);
   for (int i = 0; i < 3; ++i) {
     wrench[i] = force_world[i];
     wrench[3 + i] = 0.0;

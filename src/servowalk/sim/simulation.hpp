@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <memory>
 #include <string>
+#include <vector>
 
 // MuJoCo's types, forward-declared so that this header does not pull mujoco.h into its users.
 struct mjModel_;
@@ -18,7 +19,9 @@ enum class StepStatus {
 
 // A MuJoCo world compiled from MJCF text, owning its mjModel and mjData. The robot state is read
 // and written in our (q, v) convention (through state_bridge.hpp); raw access is for the oracle
-// tests, the contact measurement and the benchmark.
+// tests, the contact measurement and the benchmark. The robot's degrees of freedom are the free
+// joint and every hinge or slide joint that no joint equality makes follow another (a URDF
+// mimic joint): setState sets a follower from its leader, state() leaves it out.
 class Simulation {
  public:
   // Compiles `mjcf`; a compile error is a config::LoadError naming `scene_name` and MuJoCo's
@@ -30,8 +33,8 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  [[nodiscard]] int nq() const;
-  [[nodiscard]] int nv() const;
+  [[nodiscard]] int nq() const;           // our configuration size, 7 + the robot's joint dofs
+  [[nodiscard]] int nv() const;           // our velocity size, 6 + the robot's joint dofs
   [[nodiscard]] int nu() const;           // number of actuators (one torque motor per joint)
   [[nodiscard]] double timestep() const;  // s
   [[nodiscard]] double time() const;      // s since the start
@@ -69,9 +72,24 @@ class Simulation {
     void operator()(mjData_* data) const;
   };
 
+  // A joint that a joint equality makes follow another: q = offset + multiplier · q_leader.
+  struct Follower {
+    int qpos = 0;
+    int qvel = 0;
+    int leader_qpos = 0;
+    int leader_qvel = 0;
+    double offset = 0.0;
+    double multiplier = 1.0;
+  };
+
+  void mapJoints();
+
   std::unique_ptr<mjModel_, ModelDeleter> model_;
   std::unique_ptr<mjData_, DataDeleter> data_;
-  Eigen::VectorXd qpos_;  // staging buffers for the state bridge (nq, nv)
+  std::vector<int> dof_qpos_;  // per robot joint dof: its MuJoCo qpos and qvel addresses
+  std::vector<int> dof_qvel_;
+  std::vector<Follower> followers_;
+  Eigen::VectorXd qpos_;  // staging buffers for the state bridge, our layout (nq, nv)
   Eigen::VectorXd qvel_;
   double derived_time_ = 0.0;
 };
