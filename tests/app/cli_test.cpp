@@ -359,6 +359,51 @@ TEST_F(WalkCliTest, ReanchorsTheModelAfterAPushItCouldNotRideOut) {
   EXPECT_GE(jsonNumber(summary, "reanchorings"), 1.0) << summary;
 }
 
+// robots/jvrc1like, a full-size humanoid whose URDF is loaded as it is (meshes in four formats
+// through package://, mimic fingers, a massless root, placeholder limits) given only its module:
+// the shipped scenarios run on it with `--set robot=` and no other edit.
+class Jvrc1LikeCliTest : public WalkCliTest {
+ protected:
+  static std::string robot() {
+    return " --set robot=" + kSourceDir + "/robots/jvrc1like/module.yaml";
+  }
+};
+
+TEST_F(Jvrc1LikeCliTest, StandsInBothModes) {
+  for (const char* mode : {"position", "torque"}) {
+    const Outcome outcome = run("'" + kSourceDir + "/scenarios/stand.yaml' --set mode=" + mode +
+                                " --set outputs.progress=false" + robot());
+    ASSERT_EQ(outcome.exit_code, 0) << mode << outcome.stdout_text << outcome.stderr_text;
+    const std::string summary = readTextFile(dir_ / "out/summary.json");
+    EXPECT_LT(jsonNumber(summary, "com_drift_m"), 0.005) << summary;
+  }
+}
+
+// Torque mode meets every criterion; position mode every one but the force-jump one, as on
+// hrp4like (docs/scenario.md, Walking).
+TEST_F(Jvrc1LikeCliTest, WalksForward) {
+  std::string summary = runWalk("walk_forward.yaml", 15.0, " --set mode=torque" + robot());
+  EXPECT_TRUE(jsonTrue(summary, "success")) << summary;
+  EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(0), 0.2, 0.02) << summary;
+  summary = runWalk("walk_forward.yaml", 15.0, robot());
+  EXPECT_GT(jsonNumber(summary, "min_zmp_margin_m"), 0.0) << summary;
+  EXPECT_NEAR(jsonNumbers(summary, "mean_velocity").at(0), 0.2, 0.02) << summary;
+}
+
+TEST_F(Jvrc1LikeCliTest, MissionWithGroundTruthPerceptionSucceedsInBothModes) {
+  for (const char* mode : {"position", "torque"}) {
+    const Outcome outcome = run("'" + kSourceDir + "/scenarios/mission.yaml' --set mode=" + mode +
+                                " --set perception.backend=ground_truth"
+                                " --set outputs.progress=false --set outputs.video=false"
+                                " --set outputs.screenshots=false" +
+                                robot());
+    ASSERT_EQ(outcome.exit_code, 0) << mode << outcome.stdout_text << outcome.stderr_text;
+    const std::string summary = readTextFile(dir_ / "out/summary.json");
+    EXPECT_LT(jsonNumber(summary, "hand_position_error_m"), 0.02) << summary;
+    EXPECT_GE(jsonNumber(summary, "steps"), 4.0) << summary;
+  }
+}
+
 TEST_F(CliTest, ShowcaseScenarioSucceeds) {
   const Outcome outcome = run("'" + kSourceDir + "/scenarios/showcase.yaml'");
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;

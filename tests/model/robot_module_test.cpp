@@ -47,6 +47,28 @@ std::string replaced(const std::string& text, const std::string& pattern,
   return std::regex_replace(text, regex, replacement, std::regex_constants::format_first_only);
 }
 
+// jvrc1like's module, edited, in a scratch folder: its description's paths made absolute.
+RobotModule loadEditedJvrc1like(const std::function<std::string(std::string)>& edit) {
+  const testing::ScratchDirectory dir(
+      "servowalk_module_test", ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  const std::string description = testing::robotPath("jvrc1like/jvrc1like_description");
+  std::string text = testing::readTextFile(testing::robotPath("jvrc1like/module.yaml"));
+  text = replaced(text, "urdf: jvrc1like_description", "urdf: " + description);
+  text = replaced(text, "jvrc1like_description: jvrc1like_description",
+                  "jvrc1like_description: " + description);
+  testing::writeTextFile(dir.path() / "module.yaml", edit(text));
+  return loadRobotModule((dir.path() / "module.yaml").string());
+}
+
+std::string errorOfEditedJvrc1like(const std::function<std::string(std::string)>& edit) {
+  try {
+    (void)loadEditedJvrc1like(edit);
+  } catch (const config::LoadError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(RobotModule, LoadsTheShippedModule) {
   const RobotModule module = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
   EXPECT_EQ(module.drives.size(), 34U);
@@ -238,6 +260,37 @@ TEST(RobotModule, LockedJointsAreHeldAndNeedNoDrive) {
       [](const std::string& s) { return s + "locked_joints: {NO_SUCH_JOINT: 0}\n"; });
   EXPECT_NE(unknown.find("NO_SUCH_JOINT"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("module.yaml: locked_joints.NO_SUCH_JOINT"), std::string::npos) << unknown;
+}
+
+// A mimic joint is its leader's function: a drive for it is an error that names the leader.
+TEST(RobotModule, AMimicJointTakesNoDriveAndTheErrorNamesItsLeader) {
+  const std::string message = errorOfEditedJvrc1like([](const std::string& s) {
+    return s + "  r_finger2_joint: {kp: 90, kd: 1.8, armature: 0.008}\n";
+  });
+  EXPECT_NE(message.find("joints.r_finger2_joint"), std::string::npos) << message;
+  EXPECT_NE(message.find("mimic joint of 'r_finger1_joint'"), std::string::npos) << message;
+}
+
+// `controller` gives the robot's own task gains; a task or a gain it does not know is an error
+// naming the key.
+TEST(RobotModule, ControllerKeyGivesTaskGains) {
+  const RobotModule module = loadEditedModule([](const std::string& s) {
+    return s + "controller: {pelvis: {weight: 100}, posture: {stiffness: 2, weight: 0.5}}\n";
+  });
+  ASSERT_EQ(module.task_gains.count("pelvis"), 1U);
+  EXPECT_FALSE(module.task_gains.at("pelvis").stiffness.has_value());
+  EXPECT_EQ(module.task_gains.at("pelvis").weight, 100.0);
+  EXPECT_EQ(module.task_gains.at("posture").stiffness, 2.0);
+  EXPECT_TRUE(testing::hrp4like().task_gains.empty());
+  const std::string task = errorOfEditedModule(
+      [](const std::string& s) { return s + "controller: {pelvic: {weight: 1}}\n"; });
+  EXPECT_NE(task.find("controller.pelvic"), std::string::npos) << task;
+  const std::string gain = errorOfEditedModule(
+      [](const std::string& s) { return s + "controller: {pelvis: {wieght: 1}}\n"; });
+  EXPECT_NE(gain.find("controller.pelvis.wieght"), std::string::npos) << gain;
+  const std::string range = errorOfEditedModule(
+      [](const std::string& s) { return s + "controller: {pelvis: {weight: -1}}\n"; });
+  EXPECT_NE(range.find("controller.pelvis.weight"), std::string::npos) << range;
 }
 
 }  // namespace

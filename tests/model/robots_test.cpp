@@ -1,7 +1,10 @@
-// The shipped robot descriptions against the published HRP-4 figures (Kaneko et al. 2011:
-// 1.51 m, 39 kg, 34 DoF; robots/hrp4like/README.md).
+// The shipped robot descriptions: hrp4like against the published HRP-4 figures (Kaneko et al.
+// 2011: 1.51 m, 39 kg, 34 DoF; robots/hrp4like/README.md), biped12, and jvrc1like, a full-size
+// humanoid packaged as published descriptions are (robots/jvrc1like/README.md).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <set>
 
@@ -106,11 +109,11 @@ TEST(Hrp4Like, CameraLooksForwardWithImageYDown) {
 TEST(Hrp4Like, LimitsArePlausible) {
   const Model& model = testing::hrp4like().model;
   for (int j = 0; j < model.njoints(); ++j) {
-    EXPECT_LT(model.q_lower[j], model.q_upper[j]) << model.joint_names[j + 1];
-    EXPECT_GT(model.v_max[j], 0.5) << model.joint_names[j + 1];
-    EXPECT_LT(model.v_max[j], 20.0) << model.joint_names[j + 1];
-    EXPECT_GT(model.tau_max[j], 0.1) << model.joint_names[j + 1];
-    EXPECT_LT(model.tau_max[j], 400.0) << model.joint_names[j + 1];
+    EXPECT_LT(model.q_lower[j], model.q_upper[j]) << model.jointName(j);
+    EXPECT_GT(model.v_max[j], 0.5) << model.jointName(j);
+    EXPECT_LT(model.v_max[j], 20.0) << model.jointName(j);
+    EXPECT_GT(model.tau_max[j], 0.1) << model.jointName(j);
+    EXPECT_LT(model.tau_max[j], 400.0) << model.jointName(j);
   }
 }
 
@@ -119,6 +122,95 @@ TEST(Biped12, LoadsAsASecondDifferentRobot) {
   EXPECT_EQ(module.model.njoints(), 12);
   EXPECT_EQ(module.drives.size(), 12U);
   EXPECT_FALSE(module.model.findJoint("R_HIP_Y").has_value());
+}
+
+// jvrc1like's URDF is loaded as it is, given only its module: a massless root, meshes in four
+// formats through package://, mimic fingers (one locked with its leader), frames by offset and
+// placeholder limits that the module's drives replace.
+class Jvrc1Like : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    module_ = new RobotModule(loadRobotModule(testing::robotPath("jvrc1like/module.yaml")));
+  }
+  static void TearDownTestSuite() {
+    delete module_;
+    module_ = nullptr;
+  }
+  static const RobotModule& module() { return *module_; }
+
+ private:
+  static inline const RobotModule* module_ = nullptr;
+};
+
+TEST_F(Jvrc1Like, HasAFullSizeMassAndHeight) {
+  const Model& model = module().model;
+  EXPECT_NEAR(model.totalMass(), 62.0, 2.0);
+  // The massless root base_link took the mass of the pelvis fixed to it.
+  EXPECT_EQ(model.body_names[0], "base_link");
+  EXPECT_EQ(model.frames[*model.findFrame("pelvis")].body, 0);
+  EXPECT_NEAR(model.inertias[0].mass, 8.5, 1e-9);
+  Data data(model);
+  forwardKinematics(model, data, neutralConfiguration(model), Eigen::VectorXd::Zero(model.nv));
+  const double sole_z = framePlacement(model, data, module().right_foot.frame).p.z();
+  const double head_z = framePlacement(model, data, *model.findFrame("head_link")).p.z();
+  EXPECT_GT(head_z - sole_z, 1.45);  // the head link's origin, at the neck, of a 1.71 m robot
+}
+
+TEST_F(Jvrc1Like, FingersAreMimicJointsOfTheirLeaderOrLockedWithIt) {
+  const Model& model = module().model;
+  EXPECT_EQ(model.njoints(), 31);
+  EXPECT_EQ(module().drives.size(), 31U);
+  ASSERT_TRUE(model.findJoint("r_finger1_joint").has_value());
+  const int leader = model.joint_bodies[*model.findJoint("r_finger1_joint")];
+  const int finger2 = *model.findJointBody("r_finger2_joint");
+  const int tip = *model.findJointBody("r_finger2_tip_joint");
+  EXPECT_EQ(model.mimic_leader[finger2], leader);
+  EXPECT_EQ(model.mimic_leader[tip], leader);  // a mimic of a mimic resolves to the leader
+  EXPECT_DOUBLE_EQ(model.mimic_multiplier[finger2], -1.0);
+  EXPECT_DOUBLE_EQ(model.mimic_multiplier[tip], -0.8);
+  // The left hand's leader is locked: its mimics are fused with it, no body of their own.
+  EXPECT_FALSE(model.findJointBody("l_finger1_joint").has_value());
+  EXPECT_FALSE(model.findJointBody("l_finger2_joint").has_value());
+  EXPECT_TRUE(model.findFrame("l_finger2_tip_link").has_value());
+}
+
+TEST_F(Jvrc1Like, TheModuleReplacesThePlaceholderLimits) {
+  const Model& model = module().model;
+  EXPECT_DOUBLE_EQ(model.tau_max[*model.findJoint("r_knee_joint")], 300.0);
+  EXPECT_DOUBLE_EQ(model.tau_max[*model.findJoint("neck_yaw_joint")], 20.0);
+  EXPECT_DOUBLE_EQ(model.v_max[*model.findJoint("waist_yaw_joint")], 4.0);
+}
+
+TEST_F(Jvrc1Like, EveryGeometryIsAMeshOfOneOfFourFormatsFromItsPackage) {
+  std::set<std::string> extensions;
+  for (const Geometry& g : module().model.geometries) {
+    ASSERT_EQ(g.shape, Geometry::Shape::kMesh) << g.name;
+    EXPECT_TRUE(std::filesystem::exists(g.mesh_file)) << g.mesh_file;
+    EXPECT_NE(g.mesh_file.string().find("jvrc1like_description/meshes"), std::string::npos);
+    extensions.insert(g.mesh_file.extension().string());
+  }
+  EXPECT_EQ(extensions, (std::set<std::string>{".dae", ".obj", ".stl"}));
+}
+
+// The soles, palms and camera are the module's frames by offset, the sole on the foot mesh's
+// bottom face and the camera looking forward with image y down, as the mission needs.
+TEST_F(Jvrc1Like, SolePalmAndCameraAreFramesByOffset) {
+  const RobotModule& m = module();
+  const Model& model = m.model;
+  EXPECT_EQ(model.frames[m.right_foot.frame].name, "r_sole");
+  EXPECT_EQ(model.frames[m.right_hand].name, "r_palm");
+  Data data(model);
+  forwardKinematics(model, data, m.half_sitting, Eigen::VectorXd::Zero(model.nv));
+  const SE3 left = framePlacement(model, data, m.left_foot.frame);
+  const SE3 right = framePlacement(model, data, m.right_foot.frame);
+  EXPECT_NEAR(left.p.z(), right.p.z(), 1e-9);
+  EXPECT_GT(left.R.col(2).z(), std::cos(0.01));
+  // At q = 0 the optical axis is pitched 30° down, image x to the robot's right, y down.
+  forwardKinematics(model, data, neutralConfiguration(model), Eigen::VectorXd::Zero(model.nv));
+  const Eigen::Matrix3d R = framePlacement(model, data, m.camera.frame).R;
+  const double a = std::numbers::pi / 6.0;
+  EXPECT_TRUE(R.col(2).isApprox(Eigen::Vector3d(std::cos(a), 0.0, -std::sin(a)), 1e-9));
+  EXPECT_TRUE(R.col(0).isApprox(Eigen::Vector3d(0.0, -1.0, 0.0), 1e-9));
 }
 
 }  // namespace

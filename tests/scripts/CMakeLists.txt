@@ -10,3 +10,9 @@ set_tests_properties(plot_run PROPERTIES TIMEOUT 300)
 add_test(NAME compare_bench
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/compare_bench_test.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(compare_bench PROPERTIES TIMEOUT 120)
+
+# Each robot's generate.py reproduces its committed URDF, meshes and module
+# (robot_generators_test.sh).
+add_test(NAME robot_generators
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robot_generators_test.sh" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(robot_generators PROPERTIES TIMEOUT 120)

@@ -178,6 +178,7 @@ void ControlLoop::addColumns() {
   frame_task("left_foot", whole_body.foot(wbc::Foot::kLeft));
   frame_task("right_foot", whole_body.foot(wbc::Foot::kRight));
   frame_task("torso", whole_body.torso());
+  frame_task("pelvis", whole_body.pelvis());
   frame_task("left_hand", whole_body.leftHand());
   frame_task("right_hand", whole_body.rightHand());
   columns_.add({"qp_left_fz", "qp_right_fz", "qp_zmp_x", "qp_zmp_y", "qp_fallback"},

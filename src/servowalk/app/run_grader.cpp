@@ -61,11 +61,12 @@ struct NamedTask {
   const char* name;
   bool frame;  // a FramePoseTask: translation and rotation errors apart
 };
-constexpr std::array<NamedTask, 7> kTasks{{{"posture", false},
+constexpr std::array<NamedTask, 8> kTasks{{{"posture", false},
                                            {"com", false},
                                            {"left_foot", true},
                                            {"right_foot", true},
                                            {"torso", true},
+                                           {"pelvis", true},
                                            {"left_hand", true},
                                            {"right_hand", true}}};
 
@@ -82,6 +83,8 @@ wbc::Task& taskAt(wbc::WholeBodyController& controller, int index) {
     case 4:
       return controller.torso();
     case 5:
+      return controller.pelvis();
+    case 6:
       return controller.leftHand();
     default:
       return controller.rightHand();

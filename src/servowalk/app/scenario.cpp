@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <numbers>
 
 #include "servowalk/app/yaml_pose.hpp"
@@ -67,22 +68,29 @@ Criteria readCriteria(const config::YamlReader& criteria) {
 }
 
 wbc::TaskSetting readTaskSetting(const config::YamlReader& parent, const std::string& key,
-                                 const wbc::TaskSetting& fallback) {
+                                 const wbc::TaskSetting& fallback, std::set<std::string>& given) {
   if (!parent.has(key)) {
     return fallback;
   }
   const config::YamlReader task = parent.child(key);
+  for (const char* field : {"stiffness", "weight"}) {
+    if (task.has(field)) {
+      given.insert(key + "." + field);
+    }
+  }
   return {task.numberOr("stiffness", fallback.stiffness, 0.0, 1e5),
           task.numberOr("weight", fallback.weight, 0.0, 1e6)};
 }
 
-wbc::ControllerSettings readController(const config::YamlReader& controller) {
+wbc::ControllerSettings readController(const config::YamlReader& controller,
+                                       std::set<std::string>& given) {
   wbc::ControllerSettings out;
-  out.posture = readTaskSetting(controller, "posture", out.posture);
-  out.com = readTaskSetting(controller, "com", out.com);
-  out.foot = readTaskSetting(controller, "foot", out.foot);
-  out.torso = readTaskSetting(controller, "torso", out.torso);
-  out.hand = readTaskSetting(controller, "hand", {out.hand.stiffness, 1000.0});
+  out.posture = readTaskSetting(controller, "posture", out.posture, given);
+  out.com = readTaskSetting(controller, "com", out.com, given);
+  out.foot = readTaskSetting(controller, "foot", out.foot, given);
+  out.torso = readTaskSetting(controller, "torso", out.torso, given);
+  out.pelvis = readTaskSetting(controller, "pelvis", out.pelvis, given);
+  out.hand = readTaskSetting(controller, "hand", {out.hand.stiffness, 1000.0}, given);
   out.contact_ramp_time =
       controller.numberOr("contact_ramp_time", out.contact_ramp_time, 0.005, 5.0);
   out.qp.contact_damping =
@@ -379,7 +387,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   reader.child("initial").choice("posture", {"half_sitting"});
   if (reader.has("controller")) {
     const config::YamlReader controller = reader.child("controller");
-    scenario.controller.whole_body = readController(controller);
+    scenario.controller.whole_body = readController(controller, scenario.given_task_gains);
     scenario.feedforward_torque =
         controller.booleanOr("feedforward_torque", scenario.feedforward_torque);
     if (controller.has("friction")) {
@@ -430,6 +438,22 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
   }
   reader.rejectUnknownKeys();
   return scenario;
+}
+
+void applyModuleTaskGains(const model::RobotModule& module, Scenario& scenario) {
+  wbc::ControllerSettings& settings = scenario.controller.whole_body;
+  const std::map<std::string, wbc::TaskSetting*> tasks{
+      {"posture", &settings.posture}, {"com", &settings.com},       {"foot", &settings.foot},
+      {"torso", &settings.torso},     {"pelvis", &settings.pelvis}, {"hand", &settings.hand}};
+  for (const auto& [task, gains] : module.task_gains) {
+    wbc::TaskSetting& setting = *tasks.at(task);
+    if (gains.stiffness && scenario.given_task_gains.count(task + ".stiffness") == 0) {
+      setting.stiffness = *gains.stiffness;
+    }
+    if (gains.weight && scenario.given_task_gains.count(task + ".weight") == 0) {
+      setting.weight = *gains.weight;
+    }
+  }
 }
 
 }  // namespace servowalk::app

@@ -3,12 +3,14 @@
 #include <Eigen/Core>
 #include <array>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "servowalk/app/model_error.hpp"
 #include "servowalk/app/visual_scenario.hpp"
 #include "servowalk/control/visual_walking_controller.hpp"
+#include "servowalk/model/robot_module.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
 
 namespace servowalk::app {
@@ -142,6 +144,9 @@ struct Scenario {
   // The controller: the whole-body controller's gains and weights (dt and mode set from the
   // above), and the walk, the visual servoing and the coupling when the scenario has them.
   control::VisualWalkingSettings controller;
+  // The task gains ("TASK.stiffness", "TASK.weight") the scenario sets itself: the robot
+  // module's (applyModuleTaskGains) fill only the others.
+  std::set<std::string> given_task_gains;
   std::optional<double> friction;  // overrides the module's sole friction when set
   ModelError model_error;          // the simulated robot's difference from the module
   // Position mode: the QP's joint torques are fed forward to the position servos
@@ -163,5 +168,9 @@ struct Scenario {
 // is not a multiple of the physics step) is a config::LoadError naming the file and the key.
 [[nodiscard]] Scenario loadScenario(const std::string& path,
                                     const std::vector<std::string>& overrides);
+
+// Gives the controller's tasks the robot module's gains (model::RobotModule::task_gains) where
+// the scenario does not set them (Scenario::given_task_gains).
+void applyModuleTaskGains(const model::RobotModule& module, Scenario& scenario);
 
 }  // namespace servowalk::app

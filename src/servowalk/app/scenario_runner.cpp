@@ -49,6 +49,7 @@ ScenarioRunner::ScenarioRunner(const Scenario& scenario)
       simulated_module_(withModelError(module_, scenario.model_error)),
       scene_mjcf_(sim::writeSceneMjcf(simulated_module_, sceneOptions(scenario, module_))),
       simulation_(scene_mjcf_, "MuJoCo scene generated from " + module_.file) {
+  applyModuleTaskGains(module_, scenario_);
   if (scenario.controller.whole_body.mode == wbc::ControlMode::kPosition) {
     checkPdStability();
   }

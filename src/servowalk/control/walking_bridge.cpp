@@ -39,6 +39,9 @@ void WalkingBridge::start(wbc::WholeBodyController& controller, double t) {
   const model::SE3& X_world_torso = controller.torso().reference();
   R_yaw0_torso_ = rotZ(-heading0) * X_world_torso.R;
   p_world_torso0_ = X_world_torso.p;
+  const model::SE3& X_world_pelvis = controller.pelvis().reference();
+  R_yaw0_pelvis_ = rotZ(-heading0) * X_world_pelvis.R;
+  p_world_pelvis0_ = X_world_pelvis.p;
 
   const double floor_z = 0.5 * (X_world_foot0_[0].p.z() + X_world_foot0_[1].p.z());
   floor_z_ = floor_z;
@@ -127,6 +130,8 @@ bool WalkingBridge::apply(wbc::WholeBodyController& controller, double t,
   v_torso[5] = turning ? velocity_.z() : 0.0;
   controller.torso().setReference({rotZ(r.heading) * R_yaw0_torso_, p_world_torso0_}, v_torso,
                                   model::Vector6d::Zero());
+  controller.pelvis().setReference({rotZ(r.heading) * R_yaw0_pelvis_, p_world_pelvis0_}, v_torso,
+                                   model::Vector6d::Zero());
   return ok;
 }
 

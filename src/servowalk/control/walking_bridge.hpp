@@ -59,7 +59,8 @@ struct WalkingSettings {
 // The walk's bridge to the whole-body controller: a walking::WalkingPatternGenerator fed with a
 // velocity reference, whose references drive, before each of the controller's ticks, the CoM
 // task, both foot tasks (sole poses with velocity and acceleration fed forward), the contact
-// switches (through the controller's ramps) and the torso's yaw. Allocates only in start().
+// switches (through the controller's ramps) and the torso's and pelvis's yaw. Allocates only in
+// start().
 class WalkingBridge {
  public:
   WalkingBridge(const WalkingSettings& settings, double control_period);
@@ -111,6 +112,8 @@ class WalkingBridge {
   std::array<Eigen::Matrix3d, 2> R_yaw0_foot_;  // initial sole orientations, yaw removed
   Eigen::Matrix3d R_yaw0_torso_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d p_world_torso0_ = Eigen::Vector3d::Zero();  // unweighted: orientation only
+  Eigen::Matrix3d R_yaw0_pelvis_ = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d p_world_pelvis0_ = Eigen::Vector3d::Zero();  // unweighted: orientation only
   std::array<bool, 2> in_contact_{true, true};
   std::array<bool, 2> releasing_{false, false};
   int mpc_failures_ = 0;

@@ -252,6 +252,35 @@ SensorFrames readSensors(const Model& model, const YamlReader& root, const Foot&
   return out;
 }
 
+// `controller` (optional): {TASK: {stiffness, weight}}, either field optional.
+std::map<std::string, TaskGainsOverride> readTaskGains(const YamlReader& root) {
+  std::map<std::string, TaskGainsOverride> out;
+  if (!root.has("controller")) {
+    return out;
+  }
+  const YamlReader controller = root.child("controller");
+  for (const std::string& task : controller.keys()) {
+    if (std::find(kModuleTaskNames.begin(), kModuleTaskNames.end(), task) ==
+        kModuleTaskNames.end()) {
+      controller.fail(task, "not a controller task (posture, com, foot, torso, pelvis, hand)");
+    }
+    const YamlReader gains = controller.child(task);
+    for (const std::string& key : gains.keys()) {
+      if (key != "stiffness" && key != "weight") {
+        gains.fail(key, "not a task gain (stiffness, weight)");
+      }
+    }
+    TaskGainsOverride& setting = out[task];
+    if (gains.has("stiffness")) {
+      setting.stiffness = gains.number("stiffness", 0.0, 1e5);
+    }
+    if (gains.has("weight")) {
+      setting.weight = gains.number("weight", 0.0, 1e6);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 RobotModule loadRobotModule(const std::string& path) {
@@ -286,6 +315,7 @@ RobotModule loadRobotModule(const std::string& path) {
   checkSole(model, half_sitting, module.left_foot, feet.child("left"));
   checkSole(model, half_sitting, module.right_foot, feet.child("right"));
   module.drives = readDrives(module.model, root.child("joints"));
+  module.task_gains = readTaskGains(root);
   root.rejectUnknownKeys();
   return module;
 }

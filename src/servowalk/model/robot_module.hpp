@@ -1,6 +1,8 @@
 #pragma once
 
 #include <array>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +41,17 @@ struct JointDrive {
   double armature = 0.0;  // kg m^2
 };
 
+// Gains the robot module gives one of the controller's tasks (key `controller.TASK`), for a
+// robot that needs other than the controller's defaults; a scenario's own setting wins.
+struct TaskGainsOverride {
+  std::optional<double> stiffness;  // 1/s^2
+  std::optional<double> weight;
+};
+
+// The controller tasks a module may give gains: posture, com, foot, torso, pelvis and hand.
+inline constexpr std::array<const char*, 6> kModuleTaskNames{"posture", "com",    "foot",
+                                                             "torso",   "pelvis", "hand"};
+
 // What the controller needs to know about a robot beyond its URDF: the "robot module" YAML
 // (schema in robots/README.md). Loading it loads the URDF (locked joints fused, meshes found)
 // and edits the model: the module's frames added, each drive's armature and any effort and
@@ -55,8 +68,9 @@ struct RobotModule {
   int torso = 0;       // frame index
   CameraSpec camera;
   SensorFrames sensors;
-  Eigen::VectorXd half_sitting;    // configuration (nq), base at the origin
-  std::vector<JointDrive> drives;  // every actuated joint, in command order
+  Eigen::VectorXd half_sitting;                         // configuration (nq), base at the origin
+  std::vector<JointDrive> drives;                       // every actuated joint, in command order
+  std::map<std::string, TaskGainsOverride> task_gains;  // by task name (kModuleTaskNames)
 };
 
 // Loads a robot module and its URDF. Every error (missing or unknown key, a value out of range,

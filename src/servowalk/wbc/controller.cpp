@@ -23,6 +23,11 @@ std::vector<ContactSurface> soles(const model::RobotModule& robot) {
   return {surface(robot.left_foot), surface(robot.right_foot)};
 }
 
+// The frame of the floating base's root link: the frame named after body 0, on it.
+int rootFrame(const model::Model& model) {
+  return *model.findFrame(model.body_names[0]);
+}
+
 TaskGains gainsFor(int dimension, const TaskSetting& setting) {
   return TaskGains::uniform(dimension, setting.stiffness, setting.weight);
 }
@@ -40,6 +45,7 @@ WholeBodyController::WholeBodyController(const model::RobotModule& robot,
       feet_{std::make_unique<FramePoseTask>(model_, robot.left_foot.frame),
             std::make_unique<FramePoseTask>(model_, robot.right_foot.frame)},
       torso_(std::make_unique<FramePoseTask>(model_, robot.torso)),
+      pelvis_(std::make_unique<FramePoseTask>(model_, rootFrame(model_))),
       hands_{std::make_unique<FramePoseTask>(model_, robot.left_hand),
              std::make_unique<FramePoseTask>(model_, robot.right_hand)},
       qp_(model_, soles(robot), settings.qp),
@@ -55,9 +61,12 @@ WholeBodyController::WholeBodyController(const model::RobotModule& robot,
   for (auto& foot : feet_) {
     qp_.addTask(*foot, gainsFor(6, settings.foot));
   }
-  TaskGains torso = gainsFor(6, settings.torso);
-  torso.weights.head<3>().setZero();
-  qp_.addTask(*torso_, torso);
+  for (auto [task, setting] :
+       {std::pair{torso_.get(), settings.torso}, std::pair{pelvis_.get(), settings.pelvis}}) {
+    TaskGains orientation = gainsFor(6, setting);
+    orientation.weights.head<3>().setZero();
+    qp_.addTask(*task, orientation);
+  }
   for (auto& hand : hands_) {
     qp_.addTask(*hand, gainsFor(6, settings.hand));
   }
@@ -89,8 +98,8 @@ void WholeBodyController::reset(const RobotState& measured, double t) {
   updateKinematics(q_, v_);
   posture_->setReference(robot_.half_sitting.tail(model_.njoints()));
   com_->setReference(data_.p_world_com, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
-  for (auto* task :
-       {feet_[0].get(), feet_[1].get(), torso_.get(), hands_[0].get(), hands_[1].get()}) {
+  for (auto* task : {feet_[0].get(), feet_[1].get(), torso_.get(), pelvis_.get(), hands_[0].get(),
+                     hands_[1].get()}) {
     task->setReference(model::framePlacement(model_, data_, task->frame()));
   }
   for (ContactRamp& ramp : ramps_) {

@@ -42,7 +42,11 @@ struct ControllerSettings {
   TaskSetting com{1000.0, 1000.0};
   TaskSetting foot{2000.0, 500.0};
   TaskSetting torso{10.0, 100.0};  // orientation only
-  TaskSetting hand{100.0, 0.0};    // weight 0: hands free until a scenario drives them
+  // The floating base's orientation (its root link's frame): without it a light posture task
+  // lets the pelvis pitch and roll with the steps while the torso task keeps the chest upright.
+  // Weight 0 (off) unless the robot module or the scenario sets one (docs/scenario.md).
+  TaskSetting pelvis{10.0, 0.0};
+  TaskSetting hand{100.0, 0.0};  // weight 0: hands free until a scenario drives them
   WholeBodyQp::Settings qp;
 };
 
@@ -50,14 +54,14 @@ struct ControllerSettings {
 enum class Foot { kLeft = 0, kRight = 1 };
 
 // The acceleration-resolved whole-body controller: reads a RobotState, runs the QP of
-// WholeBodyQp with posture, CoM, feet, torso and hand tasks on its own model, integrates q̈
+// WholeBodyQp with posture, CoM, feet, torso, pelvis and hand tasks on its own model, integrates q̈
 // and writes a Command. It holds no simulator type. Nothing allocates in tick().
 class WholeBodyController {
  public:
   WholeBodyController(const model::RobotModule& robot, const ControllerSettings& settings);
 
   // Starts from a measured state with both feet in contact: the integrated state becomes
-  // `measured`, the CoM, feet, torso and hand references the current ones, and the posture
+  // `measured`, the CoM, feet, torso, pelvis and hand references the current ones, and the posture
   // reference the robot module's half-sitting.
   void reset(const RobotState& measured, double t);
   // The kinematics and dynamics of the state the next tick's QP solves at (the measured state
@@ -79,6 +83,8 @@ class WholeBodyController {
   [[nodiscard]] ComTask& com() { return *com_; }
   [[nodiscard]] FramePoseTask& foot(Foot foot) { return *feet_[static_cast<int>(foot)]; }
   [[nodiscard]] FramePoseTask& torso() { return *torso_; }
+  // Orientation of the floating base's root link (world frame).
+  [[nodiscard]] FramePoseTask& pelvis() { return *pelvis_; }
   [[nodiscard]] FramePoseTask& rightHand() { return *hands_[1]; }
   [[nodiscard]] FramePoseTask& leftHand() { return *hands_[0]; }
   // Gains of a task added to the QP (by the controller or by the caller through qp()).
@@ -123,6 +129,7 @@ class WholeBodyController {
   std::unique_ptr<ComTask> com_;
   std::array<std::unique_ptr<FramePoseTask>, 2> feet_;
   std::unique_ptr<FramePoseTask> torso_;
+  std::unique_ptr<FramePoseTask> pelvis_;
   std::array<std::unique_ptr<FramePoseTask>, 2> hands_;
   WholeBodyQp qp_;
   std::array<ContactRamp, 2> ramps_;
