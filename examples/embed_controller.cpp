@@ -56,8 +56,10 @@ int main(int argc, char** argv) {
   }
 
   // The controller: the whole-body QP's defaults and the IBVS gaze; no walk, no hand task.
+  // The robot module's own task gains (its `controller` key) fill those not set here.
   sw::control::VisualWalkingSettings settings;
   settings.whole_body.hand.weight = 0.0;
+  sw::wbc::applyModuleTaskGains(robot, {"hand.weight"}, settings.whole_body);
   settings.visual.emplace().gaze.emplace().gains = {10.0, 500.0};
   sw::control::VisualWalkingController controller(robot, settings);
 

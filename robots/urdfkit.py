@@ -483,10 +483,10 @@ def pd_stability_rows(joints_gains, h):
 
 
 def write_module_yaml(path, header, name, urdf, friction, feet, hands, torso, camera,
-                      half_sitting_deg, gains):
+                      half_sitting_deg, gains, controller=()):
     """Writes the robot module in the schema of robots/README.md. feet: {'left': (frame, L, W)},
     hands: {'left': frame}, camera: (frame, w, h, hfov_deg), gains: ordered {joint: (kp, kd,
-    armature)}."""
+    armature)}, controller: lines of the optional `controller` key (comments included)."""
     out = [f"# {line}" if line else "#" for line in header.splitlines()]
     out += [f"name: {name}", f"urdf: {urdf}              # path relative to this file",
             f"friction: {f(friction)}                    # Coulomb friction, foot contacts",
@@ -508,5 +508,6 @@ def write_module_yaml(path, header, name, urdf, friction, feet, hands, torso, ca
                " kp Nm/rad, kd Nm s/rad, armature kg m^2")
     for j, (kp, kd, arm) in gains.items():
         out.append(f"  {j}: {{kp: {f(kp)}, kd: {f(kd)}, armature: {f(arm)}}}")
+    out += list(controller)
     with open(path, "w") as fh:
         fh.write("\n".join(out) + "\n")

@@ -26,7 +26,9 @@ std::array<Problem, 2> controllerTicks(int warmup) {
   wbc::RobotState state{robot.half_sitting, Eigen::VectorXd::Zero(model.nv)};
   model::forwardKinematics(model, data, state.q, state.v);
   state.q[2] -= model::framePlacement(model, data, robot.left_foot.frame).p.z();
-  wbc::WholeBodyController controller(robot, {});
+  wbc::ControllerSettings settings;
+  wbc::applyModuleTaskGains(robot, {}, settings);
+  wbc::WholeBodyController controller(robot, settings);
   controller.reset(state, 0.0);
   controller.com().setReference(
       controller.com().referencePosition() + Eigen::Vector3d(0.02, 0.03, -0.02),

@@ -28,10 +28,12 @@ double percentile(std::vector<double>& values, double share) {
   return values[static_cast<std::size_t>(share * static_cast<double>(values.size() - 1))];
 }
 
-// scenarios/walk_forward.yaml's settings.
-control::VisualWalkingSettings walkForward() {
+// scenarios/walk_forward.yaml's settings on `robot`.
+control::VisualWalkingSettings walkForward(const servowalk::model::RobotModule& robot) {
   control::VisualWalkingSettings settings;
   settings.whole_body.posture = {1.0, 0.1};
+  servowalk::wbc::applyModuleTaskGains(robot, {"posture.stiffness", "posture.weight"},
+                                       settings.whole_body);
   control::WalkingSettings& walking = settings.walking.emplace();
   walking.zmp_margin_x = 0.04;
   walking.zmp_weight = 10.0;
@@ -106,7 +108,7 @@ double timed(Call call) {
 void BM_ControlTickWhileWalking(benchmark::State& bench) {
   const servowalk::model::RobotModule robot = servowalk::model::loadRobotModule(
       std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  walk(bench, robot, walkForward(),
+  walk(bench, robot, walkForward(robot),
        [](control::VisualWalkingController& controller, const servowalk::wbc::RobotState& state,
           double t) { return timed([&] { return &controller.tick(state, t); }); });
 }
@@ -115,7 +117,7 @@ BENCHMARK(BM_ControlTickWhileWalking)->Unit(benchmark::kMicrosecond)->MinTime(3.
 void BM_ControlTickWhileWalkingFromSensors(benchmark::State& bench) {
   const servowalk::model::RobotModule robot = servowalk::model::loadRobotModule(
       std::string(SERVOWALK_SOURCE_DIR) + "/robots/hrp4like/module.yaml");
-  control::VisualWalkingSettings settings = walkForward();
+  control::VisualWalkingSettings settings = walkForward(robot);
   settings.stabilizer.emplace();
   servowalk::model::Data data(robot.model);
   servowalk::wbc::SensorReadings readings;

@@ -62,6 +62,7 @@ void setReferences(wbc::WholeBodyController& controller, const Eigen::Vector3d& 
 void BM_ControllerTickDoubleSupport(benchmark::State& bench) {
   wbc::ControllerSettings settings;
   settings.hand = {100.0, 1000.0};
+  wbc::applyModuleTaskGains(robot(), {"hand.stiffness", "hand.weight"}, settings);
   wbc::WholeBodyController controller(robot(), settings);
   const wbc::RobotState state = standing();
   controller.reset(state, 0.0);

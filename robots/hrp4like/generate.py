@@ -108,6 +108,13 @@ GAINS = {  # (kp Nm/rad, kd Nm s/rad, armature kg m^2)
     "WRIST_R": (300, 10, 0.02), "HAND_J0": (50, 1, 0.005), "HAND_J1": (50, 1, 0.005),
 }
 
+# The pelvis orientation task off: with it on (the controller's default), walk_mixed and
+# walk_sideways in torque mode each meet a one-tick dip of the simulated contact force, beyond the
+# force-step bound (docs/scenario.md, controller).
+CONTROLLER = ["# The pelvis task off: with it, two torque-mode walks meet a one-tick contact-force dip",
+              "# of the 1 ms physics step (docs/scenario.md, controller).",
+              "controller: {pelvis: {weight: 0}}"]
+
 HALF_SITTING_DEG = {}
 for s in ("R", "L"):
     HALF_SITTING_DEG.update({f"{s}_HIP_P": -22.1, f"{s}_KNEE_P": 41.1, f"{s}_ANKLE_P": -18.9})
@@ -283,7 +290,7 @@ def main():
         "hrp4like", "hrp4like.urdf", 0.7,
         {"left": ("l_sole", SOLE_L, SOLE_W), "right": ("r_sole", SOLE_L, SOLE_W)},
         {"left": "l_hand_palm", "right": "r_hand_palm"}, "torso",
-        ("head_camera", 640, 480, 60), HALF_SITTING_DEG, gains)
+        ("head_camera", 640, 480, 60), HALF_SITTING_DEG, gains, CONTROLLER)
     report(urdf, order, gains)
 
 

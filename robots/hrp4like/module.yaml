@@ -60,3 +60,6 @@ joints:                          # every actuated joint, in command-vector order
   L_WRIST_R: {kp: 300, kd: 10, armature: 0.02}
   L_HAND_J0: {kp: 50, kd: 1, armature: 0.005}
   L_HAND_J1: {kp: 50, kd: 1, armature: 0.005}
+# The pelvis task off: with it, two torque-mode walks meet a one-tick contact-force dip
+# of the 1 ms physics step (docs/scenario.md, controller).
+controller: {pelvis: {weight: 0}}

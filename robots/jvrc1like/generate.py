@@ -18,7 +18,8 @@ What it exercises, on purpose (robots/README.md, "What the loader reads"):
 - no sole, palm or camera links: the module adds them as `frames` by offset;
 - placeholder <limit effort="100" velocity="10"> on every joint, as published URDFs often
   have, replaced by the module's drives;
-- <transmission> and <gazebo> elements, which the loader ignores.
+- <transmission> and <gazebo> elements, which the loader ignores;
+- the controller's defaults: the module gives no task gains.
 
 Conventions at q = 0: x forward, y left, z up in every link; legs stretched, arms hanging.
 """
@@ -76,6 +77,8 @@ LIMITS = {
     "shoulder_yaw": (-90, 90, 50, 6.0), "elbow": (-145, 3, 60, 6.0),
     "wrist_yaw": (-90, 90, 30, 7.0), "wrist_pitch": (-70, 70, 30, 7.0),
     "wrist_roll": (-45, 45, 30, 7.0), "finger1": (-10, 60, 10, 3.0),
+    # The mimic fingers' own ranges, which cover finger1's through their multipliers (-1, -0.8).
+    "finger2": (-60, 10, 10, 3.0), "finger2_tip": (-50, 10, 10, 3.0),
 }
 MIRRORED = {"hip_yaw", "hip_roll", "ankle_roll", "shoulder_roll", "shoulder_yaw", "wrist_yaw",
             "wrist_roll"}
@@ -127,7 +130,7 @@ def build():
     links, joints = [], []
 
     def rev(side, kind, parent, child, xyz, axis, mimic=None):
-        lo, hi = LIMITS[kind if mimic is None else "finger1"][:2]
+        lo, hi = LIMITS[kind][:2]
         if side == "l" and kind in MIRRORED:
             lo, hi = -hi, -lo
         prefix = f"{side}_" if side else ""
@@ -455,9 +458,6 @@ def write_module(path, joints):
             "torso: {frame: torso_link}",
             "camera: {frame: head_camera, width: 640, height: 480, hfov_deg: 60}",
             "locked_joints: {" + ", ".join(f"{k}: {f(v)}" for k, v in LOCKED.items()) + "}",
-            "# The walks' light posture task (weight 0.1) leaves the pelvis free to pitch with the",
-            "# steps; the pelvis orientation task holds it (docs/scenario.md, controller).",
-            "controller: {pelvis: {stiffness: 10, weight: 100}}",
             "half_sitting_deg:                # joints not listed are at 0"]
     out += [f"  {j}: {f(v)}" for j, v in HALF_SITTING_DEG.items()]
     out.append("joints:   # kp N m/rad, kd N m s/rad, armature kg m^2; effort N m and velocity "

@@ -20,9 +20,6 @@ hands:
 torso: {frame: torso_link}
 camera: {frame: head_camera, width: 640, height: 480, hfov_deg: 60}
 locked_joints: {l_finger1_joint: 0.2}
-# The walks' light posture task (weight 0.1) leaves the pelvis free to pitch with the
-# steps; the pelvis orientation task holds it (docs/scenario.md, controller).
-controller: {pelvis: {stiffness: 10, weight: 100}}
 half_sitting_deg:                # joints not listed are at 0
   r_hip_pitch_joint: -22
   r_knee_joint: 41

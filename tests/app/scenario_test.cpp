@@ -165,14 +165,14 @@ TEST(ScenarioTest, ModuleTaskGainsFillWhatTheScenarioLeaves) {
   const std::string file = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/walk_forward.yaml";
   model::RobotModule module;
   module.task_gains["posture"].weight = 5.0;
-  module.task_gains["pelvis"].weight = 100.0;
+  module.task_gains["pelvis"].weight = 42.0;
   module.task_gains["pelvis"].stiffness = 20.0;
   Scenario scenario = loadScenario(file, {"controller.pelvis.stiffness=30"});
   applyModuleTaskGains(module, scenario);
   const wbc::ControllerSettings& settings = scenario.controller.whole_body;
   EXPECT_DOUBLE_EQ(settings.posture.weight, 0.1);  // the scenario's
   EXPECT_DOUBLE_EQ(settings.posture.stiffness, 1.0);
-  EXPECT_DOUBLE_EQ(settings.pelvis.weight, 100.0);    // the module's
+  EXPECT_DOUBLE_EQ(settings.pelvis.weight, 42.0);     // the module's
   EXPECT_DOUBLE_EQ(settings.pelvis.stiffness, 30.0);  // --set's
   EXPECT_DOUBLE_EQ(settings.torso.weight, wbc::ControllerSettings{}.torso.weight);
 }

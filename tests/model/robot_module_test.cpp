@@ -28,14 +28,21 @@ RobotModule loadEditedModule(const std::function<std::string(std::string)>& edit
   return loadRobotModule((dir.path() / "module.yaml").string());
 }
 
-// The LoadError message of loading the edited module ("" if none).
-std::string errorOfEditedModule(const std::function<std::string(std::string)>& edit) {
+using Edit = std::function<std::string(std::string)>;
+
+// The LoadError message of `load(edit)` ("" if none).
+std::string errorOf(RobotModule (*load)(const Edit&), const Edit& edit) {
   try {
-    (void)loadEditedModule(edit);
+    (void)load(edit);
   } catch (const config::LoadError& e) {
     return e.what();
   }
   return "";
+}
+
+// The LoadError message of loading the edited module ("" if none).
+std::string errorOfEditedModule(const Edit& edit) {
+  return errorOf(loadEditedModule, edit);
 }
 
 // `text` with the first match of `pattern` replaced; a pattern that matches nothing fails the
@@ -60,15 +67,9 @@ RobotModule loadEditedJvrc1like(const std::function<std::string(std::string)>& e
   return loadRobotModule((dir.path() / "module.yaml").string());
 }
 
-std::string errorOfEditedJvrc1like(const std::function<std::string(std::string)>& edit) {
-  try {
-    (void)loadEditedJvrc1like(edit);
-  } catch (const config::LoadError& e) {
-    return e.what();
-  }
-  return "";
+std::string errorOfEditedJvrc1like(const Edit& edit) {
+  return errorOf(loadEditedJvrc1like, edit);
 }
-
 TEST(RobotModule, LoadsTheShippedModule) {
   const RobotModule module = loadRobotModule(testing::robotPath("hrp4like/module.yaml"));
   EXPECT_EQ(module.drives.size(), 34U);
@@ -85,6 +86,17 @@ TEST(RobotModule, RejectsAJointAbsentFromTheUrdf) {
       errorOfEditedModule([](std::string s) { return replaced(s, "R_HIP_Y:", "R_HIP_X:"); });
   EXPECT_NE(message.find("R_HIP_X"), std::string::npos) << message;
   EXPECT_NE(message.find("module.yaml"), std::string::npos) << message;
+}
+
+// yaml-cpp keeps a key given twice and finds the first: the second would be silently ignored.
+TEST(RobotModule, RejectsAKeyGivenTwice) {
+  const std::string message =
+      errorOfEditedModule([](const std::string& s) { return s + "\nfriction: 0.5\n"; });
+  EXPECT_NE(message.find("friction: key given twice"), std::string::npos) << message;
+  const std::string nested = errorOfEditedModule([](const std::string& s) {
+    return replaced(s, "R_HIP_Y: \\{kp: 3000,", "R_HIP_Y: {kp: 3000, kp: 10,");
+  });
+  EXPECT_NE(nested.find("joints.R_HIP_Y.kp: key given twice"), std::string::npos) << nested;
 }
 
 TEST(RobotModule, RejectsAnUnknownKey) {
@@ -274,22 +286,23 @@ TEST(RobotModule, AMimicJointTakesNoDriveAndTheErrorNamesItsLeader) {
 // `controller` gives the robot's own task gains; a task or a gain it does not know is an error
 // naming the key.
 TEST(RobotModule, ControllerKeyGivesTaskGains) {
-  const RobotModule module = loadEditedModule([](const std::string& s) {
-    return s + "controller: {pelvis: {weight: 100}, posture: {stiffness: 2, weight: 0.5}}\n";
-  });
+  EXPECT_EQ(testing::hrp4like().task_gains.at("pelvis").weight, 0.0);
+  const auto with = [](const std::string& controller) {
+    return [controller](const std::string& s) {
+      return replaced(s, "controller: \\{.*\\}", "controller: " + controller);
+    };
+  };
+  const RobotModule module =
+      loadEditedModule(with("{pelvis: {weight: 42}, posture: {stiffness: 2, weight: 0.5}}"));
   ASSERT_EQ(module.task_gains.count("pelvis"), 1U);
   EXPECT_FALSE(module.task_gains.at("pelvis").stiffness.has_value());
-  EXPECT_EQ(module.task_gains.at("pelvis").weight, 100.0);
+  EXPECT_EQ(module.task_gains.at("pelvis").weight, 42.0);
   EXPECT_EQ(module.task_gains.at("posture").stiffness, 2.0);
-  EXPECT_TRUE(testing::hrp4like().task_gains.empty());
-  const std::string task = errorOfEditedModule(
-      [](const std::string& s) { return s + "controller: {pelvic: {weight: 1}}\n"; });
+  const std::string task = errorOfEditedModule(with("{pelvic: {weight: 1}}"));
   EXPECT_NE(task.find("controller.pelvic"), std::string::npos) << task;
-  const std::string gain = errorOfEditedModule(
-      [](const std::string& s) { return s + "controller: {pelvis: {wieght: 1}}\n"; });
+  const std::string gain = errorOfEditedModule(with("{pelvis: {wieght: 1}}"));
   EXPECT_NE(gain.find("controller.pelvis.wieght"), std::string::npos) << gain;
-  const std::string range = errorOfEditedModule(
-      [](const std::string& s) { return s + "controller: {pelvis: {weight: -1}}\n"; });
+  const std::string range = errorOfEditedModule(with("{pelvis: {weight: -1}}"));
   EXPECT_NE(range.find("controller.pelvis.weight"), std::string::npos) << range;
 }
 

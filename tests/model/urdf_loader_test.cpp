@@ -198,6 +198,48 @@ TEST(UrdfLoader, AMimicOfALockedJointIsLockedWithIt) {
   EXPECT_NEAR(pitch, 0.4 + 0.5 * 0.4 + 0.1, 1e-12);
 }
 
+// A mimic of a locked mimic is held with it, not with the actuated joint up the chain.
+TEST(UrdfLoader, AMimicOfALockedMimicIsLockedWithIt) {
+  std::string xml = leaderAndMimic(R"(<mimic joint="lead" multiplier="0.5"/>)");
+  xml.replace(xml.find("</robot>"), 8,
+              std::string("<link name=\"tip\">") + kInertial +
+                  R"(</link><joint name="t" type="revolute"><parent link="hand"/>)"
+                  R"(<child link="tip"/><axis xyz="0 1 0"/>)"
+                  R"(<limit lower="-1" upper="1" velocity="2" effort="10"/>)"
+                  R"(<mimic joint="j" multiplier="2"/></joint></robot>)");
+  const Model model = parseUrdf(xml, "test.urdf", {{"j", 0.3}});
+  EXPECT_EQ(model.njoints(), 1);  // lead
+  EXPECT_EQ(model.nbodies, 2);    // base, arm (hand and tip fused to it)
+  const Frame& tip = model.frames[*model.findFrame("tip")];
+  const double pitch = std::atan2(-tip.X_body_frame.R(2, 0), tip.X_body_frame.R(0, 0));
+  EXPECT_NEAR(pitch, 0.3 + 2.0 * 0.3, 1e-12);
+}
+
+// A locked joint, or a mimic locked with its leader, outside its own <limit> is an error.
+TEST(UrdfLoader, RejectsALockedValueOutsideTheJointsLimit) {
+  const std::string xml = leaderAndMimic(R"(<mimic joint="lead" multiplier="2"/>)");
+  const auto lockedError = [&xml](const LockedJoints& locked) {
+    try {
+      (void)parseUrdf(xml, "test.urdf", locked);
+    } catch (const config::LoadError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string own = lockedError({{"lead", 1.5}});
+  EXPECT_NE(own.find("joint 'lead'"), std::string::npos) << own;
+  EXPECT_NE(own.find("outside its <limit>"), std::string::npos) << own;
+  const std::string mimic = lockedError({{"lead", 0.8}});  // j at 1.6
+  EXPECT_NE(mimic.find("joint 'j'"), std::string::npos) << mimic;
+}
+
+TEST(UrdfLoader, RejectsAMimicJointsEmptyLimit) {
+  const std::string message = errorOf(leaderAndMimic(
+      R"(<mimic joint="lead"/>)", R"(<limit lower="0" upper="0" velocity="2" effort="10"/>)"));
+  EXPECT_NE(message.find("joint 'j'"), std::string::npos) << message;
+  EXPECT_NE(message.find("lower must be below upper"), std::string::npos) << message;
+}
+
 TEST(UrdfLoader, LoadsALockedMimicJoint) {
   const std::string xml = twoLinks(kInertial, "revolute", "<mimic joint=\"j\"/>");
   EXPECT_NE(errorOf(xml).find("cycle"), std::string::npos) << errorOf(xml);

@@ -156,7 +156,7 @@ void RunGrader::measure(int tick, double t, const wbc::RobotState& state, const 
     const std::array<Eigen::Vector2d, 2> soles{
         model::framePlacement(module_.model, data, module_.left_foot.frame).p.head<2>(),
         model::framePlacement(module_.model, data, module_.right_foot.frame).p.head<2>()};
-    // The torso's yaw: its task follows the heading, while the pelvis swings with the steps.
+    // The torso's yaw: its task follows the heading, while the pelvis may swing with the steps.
     const Eigen::Matrix3d& R = model::framePlacement(module_.model, data, module_.torso).R;
     const control::WalkingBridge& walk = *controller_.walking();
     walk_metrics_->addTick(t, model::yawOf(R), data.p_world_com, soles,

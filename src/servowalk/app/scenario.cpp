@@ -4,7 +4,6 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
-#include <map>
 #include <numbers>
 
 #include "servowalk/app/yaml_pose.hpp"
@@ -441,19 +440,7 @@ Scenario loadScenario(const std::string& path, const std::vector<std::string>& o
 }
 
 void applyModuleTaskGains(const model::RobotModule& module, Scenario& scenario) {
-  wbc::ControllerSettings& settings = scenario.controller.whole_body;
-  const std::map<std::string, wbc::TaskSetting*> tasks{
-      {"posture", &settings.posture}, {"com", &settings.com},       {"foot", &settings.foot},
-      {"torso", &settings.torso},     {"pelvis", &settings.pelvis}, {"hand", &settings.hand}};
-  for (const auto& [task, gains] : module.task_gains) {
-    wbc::TaskSetting& setting = *tasks.at(task);
-    if (gains.stiffness && scenario.given_task_gains.count(task + ".stiffness") == 0) {
-      setting.stiffness = *gains.stiffness;
-    }
-    if (gains.weight && scenario.given_task_gains.count(task + ".weight") == 0) {
-      setting.weight = *gains.weight;
-    }
-  }
+  wbc::applyModuleTaskGains(module, scenario.given_task_gains, scenario.controller.whole_body);
 }
 
 }  // namespace servowalk::app

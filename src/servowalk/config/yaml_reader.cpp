@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "servowalk/config/load_error.hpp"
@@ -18,6 +19,25 @@ std::string describe(double value) {
   std::ostringstream out;
   out << value;
   return out.str();
+}
+
+// Throws for a key given twice in one map (yaml-cpp keeps both and finds the first), in `node`
+// or under it.
+void rejectDuplicateKeys(const YAML::Node& node, const std::string& path, const std::string& file) {
+  if (node.IsMap()) {
+    std::set<std::string> keys;
+    for (const auto& entry : node) {
+      const std::string key = entry.first.Scalar();
+      if (!keys.insert(key).second) {
+        throw LoadError(file, joinPath(path, key), "key given twice");
+      }
+      rejectDuplicateKeys(entry.second, joinPath(path, key), file);
+    }
+  } else if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      rejectDuplicateKeys(node[i], path + "[" + std::to_string(i) + "]", file);
+    }
+  }
 }
 
 }  // namespace
@@ -46,6 +66,7 @@ YamlReader YamlReader::parse(const std::string& text, const std::string& file) {
   if (!tracker->root.IsMap()) {
     throw LoadError(file, "", "the document must be a map of keys");
   }
+  rejectDuplicateKeys(tracker->root, "", file);
   YAML::Node root = tracker->root;
   return {std::move(tracker), root, ""};
 }

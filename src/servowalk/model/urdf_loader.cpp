@@ -146,30 +146,39 @@ class TreeBuilder {
   }
 
   // The value a moving joint is held at: its own in the locked joints, or a mimic joint's from
-  // its leader's; nullopt for a joint that moves.
+  // the locked joint its chain leads to; nullopt for a joint that moves. A value outside the
+  // joint's own <limit> is an error.
   std::optional<double> lockedValue(const urdf::Joint& joint) {
     if (joint.type == urdf::Joint::FIXED) {
       return std::nullopt;
     }
+    std::optional<double> value;
     if (const auto own = locked_.find(joint.name); own != locked_.end()) {
       used_.insert(joint.name);
-      return own->second;
-    }
-    if (joint.mimic) {
+      value = own->second;
+    } else if (joint.mimic) {
       const Mimicry mimicry = resolveMimic(joint);
       if (const auto leader = locked_.find(mimicry.leader); leader != locked_.end()) {
-        return mimicry.multiplier * leader->second + mimicry.offset;
+        value = mimicry.multiplier * leader->second + mimicry.offset;
       }
     }
-    return std::nullopt;
+    if (value && joint.limits && joint.type != urdf::Joint::CONTINUOUS &&
+        (*value < joint.limits->lower - 1e-9 || *value > joint.limits->upper + 1e-9)) {
+      throw LoadError(file_, "joint '" + joint.name + "'",
+                      "locked at " + std::to_string(*value) + ", outside its <limit> [" +
+                          std::to_string(joint.limits->lower) + ", " +
+                          std::to_string(joint.limits->upper) + "]");
+    }
+    return value;
   }
 
-  // A mimic joint's actuated leader, through any chain of mimic joints.
+  // A mimic joint's leader: the first joint up its chain of mimics that is actuated or locked.
   Mimicry resolveMimic(const urdf::Joint& joint) const {
     const std::string where = "joint '" + joint.name + "'";
     Mimicry mimicry{joint.name, 1.0, 0.0};
     const urdf::Joint* current = &joint;
-    for (std::size_t depth = 0; current->mimic; ++depth) {
+    for (std::size_t depth = 0; current->mimic && (depth == 0 || locked_.count(current->name) == 0);
+         ++depth) {
       if (depth > urdf_->joints_.size()) {
         throw LoadError(file_, where, "its <mimic> joints form a cycle");
       }
@@ -395,7 +404,10 @@ class TreeBuilder {
     }
     const double m = pending.mimicry.multiplier;
     const double o = pending.mimicry.offset;
-    if (joint.type != urdf::Joint::CONTINUOUS && joint.limits->lower < joint.limits->upper) {
+    if (joint.type != urdf::Joint::CONTINUOUS) {
+      if (!(joint.limits->lower < joint.limits->upper)) {
+        throw LoadError(file_, "joint '" + joint.name + "'", "limit lower must be below upper");
+      }
       const double a = (joint.limits->lower - o) / m;
       const double b = (joint.limits->upper - o) / m;
       model_.q_lower[j] = std::max(model_.q_lower[j], std::min(a, b));

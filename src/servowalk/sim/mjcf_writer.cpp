@@ -192,7 +192,8 @@ class MjcfWriter {
     const bool revolute = model_.joint_types[body] == model::JointType::kRevolute;
     const bool mimic = model_.mimic_leader[body] >= 0;
     const int iv = model_.idx_v[body];
-    // A mimic joint has no drive, so no rotor; its range is the leader's (writeEqualities).
+    // A mimic joint has no drive, so no rotor, and no range: its leader's keeps it in its own
+    // (the loader narrows the leader's to it), through the joint equality (writeEqualities).
     out_ << indent << "<joint name=\"" << model_.joint_names[body] << "\" type=\""
          << (revolute ? "hinge" : "slide") << "\" axis=\"" << Numbers::join(model_.joint_axes[body])
          << "\" damping=\"0\" armature=\""

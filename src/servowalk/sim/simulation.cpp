@@ -51,16 +51,22 @@ Simulation::Simulation(const std::string& mjcf, const std::string& scene_name) {
     throw config::LoadError(scene_name, "", "the first joint of the scene must be a free joint");
   }
   data_.reset(mj_makeData(model_.get()));
-  mapJoints();
+  mapJoints(scene_name);
   qpos_.resize(nq());
   qvel_.resize(nv());
 }
 
-void Simulation::mapJoints() {
+// The robot's joints: those of the tree under the free joint's body. A joint equality makes its
+// first joint follow its second (active ones, between two robot joints, the second not itself a
+// follower: the scene writer resolves chains of mimics).
+void Simulation::mapJoints(const std::string& scene_name) {
   const mjModel* m = model_.get();
+  const int root = m->body_rootid[m->jnt_bodyid[0]];
+  const auto robot = [&](int joint) { return m->body_rootid[m->jnt_bodyid[joint]] == root; };
   std::vector<bool> follows(m->njnt, false);
   for (int e = 0; e < m->neq; ++e) {
-    if (m->eq_type[e] != mjEQ_JOINT || m->eq_obj2id[e] < 0) {
+    if (m->eq_type[e] != mjEQ_JOINT || m->eq_active[e] == 0 || m->eq_obj2id[e] < 0 ||
+        !robot(m->eq_obj1id[e]) || !robot(m->eq_obj2id[e])) {
       continue;
     }
     const int joint = m->eq_obj1id[e];
@@ -70,8 +76,16 @@ void Simulation::mapJoints() {
     followers_.push_back({m->jnt_qposadr[joint], m->jnt_dofadr[joint], m->jnt_qposadr[leader],
                           m->jnt_dofadr[leader], polycoef[0], polycoef[1]});
   }
+  for (const Follower& f : followers_) {
+    for (int joint = 0; joint < m->njnt; ++joint) {
+      if (follows[joint] && m->jnt_qposadr[joint] == f.leader_qpos) {
+        throw config::LoadError(scene_name, "equality",
+                                "a joint equality follows a joint that itself follows another");
+      }
+    }
+  }
   for (int joint = 1; joint < m->njnt; ++joint) {
-    if (!follows[joint] &&
+    if (robot(joint) && !follows[joint] &&
         (m->jnt_type[joint] == mjJNT_HINGE || m->jnt_type[joint] == mjJNT_SLIDE)) {
       dof_qpos_.push_back(m->jnt_qposadr[joint]);
       dof_qvel_.push_back(m->jnt_dofadr[joint]);

@@ -82,7 +82,7 @@ class Simulation {
     double multiplier = 1.0;
   };
 
-  void mapJoints();
+  void mapJoints(const std::string& scene_name);
 
   std::unique_ptr<mjModel_, ModelDeleter> model_;
   std::unique_ptr<mjData_, DataDeleter> data_;

@@ -10,7 +10,8 @@ namespace servowalk::sim {
 //         v = [v_base (base axes); w_base (base axes); joint rates].
 // MuJoCo: qpos = [p_world_base; quat_world_base (w, x, y, z); joints],
 //         qvel = [ṗ_world_base (world axes); w_base (base axes); joint rates].
-// Joints are in the same order (the generated scene keeps our body order). Sizes: nq and nv.
+// Joints are in the same order (the generated scene keeps our body order); here MuJoCo's arrays
+// hold the robot's dofs only (Simulation gathers them, leaving out mimic joints). Sizes: nq, nv.
 
 // (q, v) to (qpos, qvel).
 void toMujocoState(const Eigen::Ref<const Eigen::VectorXd>& q,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 #include "servowalk/model/center_of_mass.hpp"
@@ -82,6 +83,22 @@ WholeBodyController::WholeBodyController(const model::RobotModule& robot,
     command_.damping[drive.joint] = share * drive.kd;
   }
   tau_feedforward_ = Eigen::VectorXd::Zero(nj);
+}
+
+void applyModuleTaskGains(const model::RobotModule& robot, const std::set<std::string>& kept,
+                          ControllerSettings& settings) {
+  const std::map<std::string, TaskSetting*> tasks{
+      {"posture", &settings.posture}, {"com", &settings.com},       {"foot", &settings.foot},
+      {"torso", &settings.torso},     {"pelvis", &settings.pelvis}, {"hand", &settings.hand}};
+  for (const auto& [task, gains] : robot.task_gains) {
+    TaskSetting& setting = *tasks.at(task);
+    if (gains.stiffness && kept.count(task + ".stiffness") == 0) {
+      setting.stiffness = *gains.stiffness;
+    }
+    if (gains.weight && kept.count(task + ".weight") == 0) {
+      setting.weight = *gains.weight;
+    }
+  }
 }
 
 TaskGains& WholeBodyController::gains(const Task& task) {

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <memory>
+#include <set>
+#include <string>
 
 #include "servowalk/model/data.hpp"
 #include "servowalk/model/robot_module.hpp"
@@ -44,11 +46,16 @@ struct ControllerSettings {
   TaskSetting torso{10.0, 100.0};  // orientation only
   // The floating base's orientation (its root link's frame): without it a light posture task
   // lets the pelvis pitch and roll with the steps while the torso task keeps the chest upright.
-  // Weight 0 (off) unless the robot module or the scenario sets one (docs/scenario.md).
-  TaskSetting pelvis{10.0, 0.0};
+  TaskSetting pelvis{10.0, 100.0};
   TaskSetting hand{100.0, 0.0};  // weight 0: hands free until a scenario drives them
   WholeBodyQp::Settings qp;
 };
+
+// Gives the tasks the robot module's own gains (model::RobotModule::task_gains, the module's
+// `controller` key), but those named in `kept` ("TASK.stiffness", "TASK.weight"): the caller's.
+// The controllers take their settings as given: call this first for the module's to apply.
+void applyModuleTaskGains(const model::RobotModule& robot, const std::set<std::string>& kept,
+                          ControllerSettings& settings);
 
 // The feet of a biped, indexing its two contact surfaces.
 enum class Foot { kLeft = 0, kRight = 1 };

@@ -682,7 +682,7 @@
     <child link="r_finger2_link"/>
     <origin xyz="-0.025 0 -0.108" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.1745329252" upper="1.047197551" effort="100" velocity="10"/>
+    <limit lower="-1.047197551" upper="0.1745329252" effort="100" velocity="10"/>
     <mimic joint="r_finger1_joint" multiplier="-1" offset="0"/>
   </joint>
   <joint name="r_finger2_tip_joint" type="revolute">
@@ -690,7 +690,7 @@
     <child link="r_finger2_tip_link"/>
     <origin xyz="0 0 -0.05" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.1745329252" upper="1.047197551" effort="100" velocity="10"/>
+    <limit lower="-0.872664626" upper="0.1745329252" effort="100" velocity="10"/>
     <mimic joint="r_finger2_joint" multiplier="0.8" offset="0"/>
   </joint>
   <joint name="l_shoulder_pitch_joint" type="revolute">
@@ -754,7 +754,7 @@
     <child link="l_finger2_link"/>
     <origin xyz="-0.025 0 -0.108" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.1745329252" upper="1.047197551" effort="100" velocity="10"/>
+    <limit lower="-1.047197551" upper="0.1745329252" effort="100" velocity="10"/>
     <mimic joint="l_finger1_joint" multiplier="-1" offset="0"/>
   </joint>
   <joint name="l_finger2_tip_joint" type="revolute">
@@ -762,7 +762,7 @@
     <child link="l_finger2_tip_link"/>
     <origin xyz="0 0 -0.05" rpy="0 0 0"/>
     <axis xyz="0 1 0"/>
-    <limit lower="-0.1745329252" upper="1.047197551" effort="100" velocity="10"/>
+    <limit lower="-0.872664626" upper="0.1745329252" effort="100" velocity="10"/>
     <mimic joint="l_finger2_joint" multiplier="0.8" offset="0"/>
   </joint>
   <transmission name="r_hip_yaw_joint_transmission">
