@@ -418,6 +418,10 @@ TEST_F(CliTest, MissionWalksToTheTargetItSeesAndPlacesItsHand) {
   ASSERT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
   const std::string summary = readTextFile(dir_ / "out/summary.json");
   EXPECT_NE(summary.find("\"backend\": \"image\""), std::string::npos) << summary;
+  // Nothing of libapriltag's reaches the user's terminal.
+  for (const std::string* text : {&outcome.stdout_text, &outcome.stderr_text}) {
+    EXPECT_EQ(text->find("apriltag"), std::string::npos) << *text;
+  }
   EXPECT_TRUE(jsonTrue(summary, "target_visible_at_start")) << summary;
   EXPECT_LT(jsonNumber(summary, "hand_position_error_m"), 0.02) << summary;
   EXPECT_LT(jsonNumber(summary, "hand_orientation_error_rad"), 0.0873) << summary;

@@ -137,6 +137,36 @@ TEST_F(ImagePerceptionTest, PoseErrorAtOneToTwoMetresIsUnderOneCentimetreAndTwoD
       1e3 * max_position, degrees(max_angle), max_pixel);
 }
 
+// A small tag far away and nearly facing the camera has two planar-pose minima of nearly the
+// same reprojection error (the tag's normal mirrored about the line of sight, tilted by twice its
+// angle to it). Over a grid of such views (above the floor in the image), 1.5-2.5 m away and
+// turned by up to 0.2 rad, the detector must find the right one each time: no orientation error
+// above 0.1 rad (a flip is 0.2-0.5 rad here; the precision at 2.5 m is a few centiradians).
+TEST_F(ImagePerceptionTest, NoPoseFlipsForSmallFarTagsNearlyFacingTheCamera) {
+  int flips = 0;
+  double max_angle = 0.0;
+  for (const double z : {1.5, 2.0, 2.5}) {
+    for (const double x : {-0.25, 0.0, 0.25}) {
+      for (const double yaw : {-0.2, -0.07, 0.07, 0.2}) {
+        for (const double pitch : {-0.15, 0.1}) {
+          const model::SE3 X = PerceptionScene::facing({x * z / 2.0, -0.1, z}, yaw, pitch);
+          const vision::TargetObservation o = captureAt(X);
+          ASSERT_TRUE(o.visible) << X.p.transpose();
+          const double angle = perception_->lastFrame().orientation_error_rad;
+          max_angle = std::max(max_angle, angle);
+          if (angle > 0.1) {
+            ++flips;
+            ADD_FAILURE() << "pose flipped by " << angle << " rad at " << X.p.transpose()
+                          << ", yaw " << yaw << ", pitch " << pitch;
+          }
+        }
+      }
+    }
+  }
+  std::printf("72 far, nearly facing views: %d flips, max orientation error %.3f deg\n", flips,
+              degrees(max_angle));
+}
+
 TEST_F(ImagePerceptionTest, NotVisibleWhenBehindOutsideOrTurnedAway) {
   const vision::PinholeCamera camera = scene_->nominalCamera();
   const double edge = (camera.width - 1) / 2.0 / camera.fx;  // x/z of the image's right edge

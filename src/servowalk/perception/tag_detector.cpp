@@ -1,7 +1,6 @@
 #include "servowalk/perception/tag_detector.hpp"
 
 #include <apriltag/apriltag.h>
-#include <apriltag/apriltag_pose.h>
 #include <apriltag/tag36h11.h>
 
 #include <Eigen/Eigenvalues>
@@ -151,11 +150,12 @@ double refinePose(const std::array<Eigen::Vector2d, 4>& corners_px, double tag_s
   Eigen::Matrix<double, 8, 6> J;
   const auto evaluate = [&](const model::SE3& X) {
     for (int i = 0; i < 4; ++i) {
+      const Eigen::Index row = 2 * static_cast<Eigen::Index>(i);
       const Eigen::Vector3d x = X.actPoint(corners_target[i]);
       const double z = std::max(x.z(), 1e-6);
-      residual.segment<2>(2 * i) = Eigen::Vector2d(intrinsics.cx + intrinsics.fx * x.x() / z,
-                                                   intrinsics.cy + intrinsics.fy * x.y() / z) -
-                                   corners_px[i];
+      residual.segment<2>(row) = Eigen::Vector2d(intrinsics.cx + intrinsics.fx * x.x() / z,
+                                                 intrinsics.cy + intrinsics.fy * x.y() / z) -
+                                 corners_px[i];
       Eigen::Matrix<double, 2, 3> projection;
       projection << intrinsics.fx / z, 0.0, -intrinsics.fx * x.x() / (z * z), 0.0,
           intrinsics.fy / z, -intrinsics.fy * x.y() / (z * z);
@@ -163,8 +163,8 @@ double refinePose(const std::array<Eigen::Vector2d, 4>& corners_px, double tag_s
       Eigen::Matrix3d r_cross;
       r_cross << 0.0, -r.z(), r.y(), r.z(), 0.0, -r.x(), -r.y(), r.x(), 0.0;
       // Left perturbation X ← (exp(δω) R, p + δt): ∂x/∂δt = I, ∂x/∂δω = -[R P]×.
-      J.block<2, 3>(2 * i, 0) = projection;
-      J.block<2, 3>(2 * i, 3) = -projection * r_cross;
+      J.block<2, 3>(row, 0) = projection;
+      J.block<2, 3>(row, 3) = -projection * r_cross;
     }
     return residual.squaredNorm();
   };
@@ -204,6 +204,55 @@ double refinePose(const std::array<Eigen::Vector2d, 4>& corners_px, double tag_s
     }
   }
   return std::sqrt(cost / 4.0);
+}
+
+// The target's pose from the homography between the tag's corners and their normalised image
+// points (direct linear transform, then H = [r1 r2 t] up to scale, R made orthonormal; Zhang,
+// "A flexible new technique for camera calibration", PAMI 2000, §2.3 and App. C).
+model::SE3 poseFromHomography(const std::array<Eigen::Vector2d, 4>& corners_px, double tag_size_m,
+                              const vision::PinholeCamera& intrinsics) {
+  const std::array<Eigen::Vector3d, 4> corners_target = tagCornersInTarget(tag_size_m);
+  Eigen::Matrix<double, 8, 8> A;
+  Eigen::Matrix<double, 8, 1> b;
+  for (int i = 0; i < 4; ++i) {
+    const Eigen::Index row = 2 * static_cast<Eigen::Index>(i);
+    const double X = corners_target[i].x();
+    const double Y = corners_target[i].y();
+    const double u = (corners_px[i].x() - intrinsics.cx) / intrinsics.fx;
+    const double v = (corners_px[i].y() - intrinsics.cy) / intrinsics.fy;
+    A.row(row) << X, Y, 1.0, 0.0, 0.0, 0.0, -u * X, -u * Y;
+    A.row(row + 1) << 0.0, 0.0, 0.0, X, Y, 1.0, -v * X, -v * Y;
+    b.segment<2>(row) << u, v;
+  }
+  const Eigen::Matrix<double, 8, 1> h = A.partialPivLu().solve(b);
+  Eigen::Matrix3d H;
+  H << h[0], h[1], h[2], h[3], h[4], h[5], h[6], h[7], 1.0;
+  double scale = 2.0 / (H.col(0).norm() + H.col(1).norm());
+  if (H(2, 2) * scale < 0.0) {  // the tag in front of the camera
+    scale = -scale;
+  }
+  Eigen::Matrix3d R;
+  R.col(0) = scale * H.col(0);
+  R.col(1) = scale * H.col(1);
+  R.col(2) = R.col(0).cross(R.col(1));
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  model::SE3 X_camera_target;
+  X_camera_target.R = svd.matrixU() * svd.matrixV().transpose();
+  X_camera_target.p = scale * H.col(2);
+  return X_camera_target;
+}
+
+// The other planar-pose minimum near `X_camera_target`: a small tag far away looks almost the
+// same with its normal mirrored about the line of sight (Schweighofer & Pinz, "Robust pose
+// estimation from a planar target", PAMI 2006). The tag turned so, about its centre.
+model::SE3 mirroredAboutLineOfSight(const model::SE3& X_camera_target) {
+  const Eigen::Vector3d ray = X_camera_target.p.normalized();
+  const Eigen::Vector3d normal = X_camera_target.R.col(2);
+  const Eigen::Vector3d mirrored = 2.0 * normal.dot(ray) * ray - normal;
+  model::SE3 out = X_camera_target;
+  out.R =
+      Eigen::Quaterniond::FromTwoVectors(normal, mirrored).toRotationMatrix() * X_camera_target.R;
+  return out;
 }
 
 struct TagDetector::AprilTag {
@@ -283,31 +332,22 @@ const TagDetection& TagDetector::detect(const GrayImage& image,
   }
   detection_.detect_s = secondsSince(start);
 
-  const Clock::time_point pose_start = Clock::now();
-  // AprilTag's estimate (homography, then orthogonal iteration and the better of the two
-  // planar-pose minima) as the starting point, in its pixel convention and its tag frame.
-  apriltag_detection_info_t info{best,
-                                 tag_size_m_,
-                                 intrinsics.fx,
-                                 intrinsics.fy,
-                                 intrinsics.cx + kAprilTagPixelOffset,
-                                 intrinsics.cy + kAprilTagPixelOffset};
-  apriltag_pose_t pose{nullptr, nullptr};
-  estimate_tag_pose(&info, &pose);
-  model::SE3 X_camera_target;
-  if (pose.R != nullptr && pose.t != nullptr) {
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_camera_apriltag(
-        pose.R->data);
-    // AprilTag's tag frame (x right, y down, z into the face) is ours turned by π about x.
-    X_camera_target.R = R_camera_apriltag * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-    X_camera_target.p = Eigen::Map<const Eigen::Vector3d>(pose.t->data);
-  }
-  std::free(pose.R);  // matd_t is one calloc'd block; Debian's library does not export matd_destroy
-  std::free(pose.t);
   apriltag_detections_destroy(detections);
 
+  // Both planar-pose minima, each refined on the corners; the one that reprojects better. (Not
+  // AprilTag's estimate_tag_pose: it keeps the minimum its orthogonal iteration finds on its
+  // own corners, which for a far tag is the mirrored one in some frames, and prints to stdout.)
+  const Clock::time_point pose_start = Clock::now();
+  model::SE3 X_camera_target = poseFromHomography(detection_.corners_px, tag_size_m_, intrinsics);
+  model::SE3 X_mirrored = mirroredAboutLineOfSight(X_camera_target);
   detection_.reprojection_rms_px =
       refinePose(detection_.corners_px, tag_size_m_, intrinsics, X_camera_target);
+  const double mirrored_rms_px =
+      refinePose(detection_.corners_px, tag_size_m_, intrinsics, X_mirrored);
+  if (mirrored_rms_px < detection_.reprojection_rms_px) {
+    X_camera_target = X_mirrored;
+    detection_.reprojection_rms_px = mirrored_rms_px;
+  }
   detection_.X_camera_target = X_camera_target;
   Line diagonal_a{detection_.corners_px[0],
                   (detection_.corners_px[2] - detection_.corners_px[0]).normalized()};
