@@ -64,6 +64,43 @@ TEST(TaggedTargetTest, TargetPoseFollowsItsMocapPose) {
   EXPECT_THROW(TargetBody(scene.simulation(), "no_such_target"), config::LoadError);
 }
 
+// The target stands on a post from its backing down to the floor, with a disc on the floor, both
+// drawn only; turned and tilted, the post still ends on the floor below the backing's centre.
+TEST(TaggedTargetTest, StandsOnAPostDownToTheFloorThatTouchesNothing) {
+  TaggedTargetSpec spec;
+  spec.X_world_target.R =
+      Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.2, 1.0, 0.3).normalized()).toRotationMatrix();
+  spec.X_world_target.p = Eigen::Vector3d(1.5, -0.4, 0.9);
+  testing::PerceptionScene scene(spec);
+  const mjModel* m = scene.simulation().mujocoModel();
+  const mjData* d = scene.simulation().mujocoData();
+  const int post = mj_name2id(m, mjOBJ_GEOM, "target_post");
+  const int base = mj_name2id(m, mjOBJ_GEOM, "target_post_base");
+  ASSERT_GE(post, 0);
+  ASSERT_GE(base, 0);
+  for (const int geom : {post, base}) {
+    EXPECT_EQ(m->geom_contype[geom], 0);
+    EXPECT_EQ(m->geom_conaffinity[geom], 0);
+  }
+  // A cylinder's axis is its frame's z; its ends are ± its half-length along it.
+  const auto end = [&](int geom, double sign) {
+    const Eigen::Vector3d centre(d->geom_xpos + 3 * geom);
+    const Eigen::Vector3d axis(d->geom_xmat[9 * geom + 2], d->geom_xmat[9 * geom + 5],
+                               d->geom_xmat[9 * geom + 8]);
+    return Eigen::Vector3d(centre + sign * m->geom_size[3 * geom + 1] * axis);
+  };
+  const Eigen::Vector3d lower =
+      end(post, 1.0).z() < end(post, -1.0).z() ? end(post, 1.0) : end(post, -1.0);
+  const Eigen::Vector3d upper =
+      end(post, 1.0).z() < end(post, -1.0).z() ? end(post, -1.0) : end(post, 1.0);
+  EXPECT_NEAR(lower.z(), 0.0, 1e-9);
+  EXPECT_NEAR((upper - lower).head<2>().norm(), 0.0, 1e-9);  // vertical
+  const Eigen::Vector3d backing_centre =
+      spec.X_world_target.actPoint(Eigen::Vector3d(0.0, 0.0, -0.001 - 0.5 * spec.backing_depth_m));
+  EXPECT_LT((upper - backing_centre).norm(), 1e-9);
+  EXPECT_NEAR(std::min(end(base, 1.0).z(), end(base, -1.0).z()), 0.0, 1e-9);
+}
+
 // MuJoCo's camera, converted to the optical convention, is our model's camera frame: the
 // ground truth and the controller's kinematics agree about where the camera is.
 TEST(TaggedTargetTest, MujocoHeadCameraIsOurOpticalFrame) {

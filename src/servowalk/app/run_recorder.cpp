@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 
@@ -14,32 +15,42 @@ namespace servowalk::app {
 
 namespace {
 
-// The default external camera position (m, world): on the robot's right of the segment from
-// the start (the origin) to the target, 2 m from its point 45 % of the way, 1.5 m high: the
-// end of the run, where the hand meets the target, is seen over the robot's right shoulder,
-// with the tagged face (which looks back along the path) in view.
-Eigen::Vector3d defaultCameraPosition(const Scenario& scenario) {
-  const Eigen::Vector2d goal =
-      scenario.visual ? Eigen::Vector2d(scenario.visual->target.X_world_target.p.head<2>())
-                      : Eigen::Vector2d(1.0, 0.0);
-  const Eigen::Vector2d along_path = 0.45 * goal;
+// Where the external camera looks (m, world): the middle of the path from the start (the
+// origin) to the target, at 0.75 m.
+Eigen::Vector3d cameraAim(const Eigen::Vector2d& goal) {
+  return {0.5 * goal.x(), 0.5 * goal.y(), 0.75};
+}
+
+// The default external camera position (m, world): on the robot's right of the path, far enough
+// that the start and the target both fit the 50° × 64° view with 0.6 m to spare, at least 2.5 m
+// away, 1.4 m high: the robot and the target are in the picture from the start to the end,
+// the tagged face (which looks back along the path) in view.
+Eigen::Vector3d defaultCameraPosition(const Eigen::Vector2d& goal) {
   const Eigen::Vector2d along =
       goal.norm() > 1e-6 ? Eigen::Vector2d(goal.normalized()) : Eigen::Vector2d::UnitX();
   const Eigen::Vector2d right(along.y(), -along.x());
-  const Eigen::Vector2d p = along_path + 2.0 * right;
-  return {p.x(), p.y(), 1.5};
+  const double half_width_rad = 32.0 * std::numbers::pi / 180.0;
+  const double distance = std::max(2.5, (0.5 * goal.norm() + 0.6) / std::tan(half_width_rad));
+  const Eigen::Vector2d p = 0.5 * goal + distance * right;
+  return {p.x(), p.y(), 1.4};
 }
 
 }  // namespace
 
-void addVideoCamera(const Scenario& scenario, const model::RobotModule& module,
-                    sim::SceneOptions& scene) {
+void addVideoCamera(const Scenario& scenario, sim::SceneOptions& scene) {
   const Outputs& outputs = scenario.outputs;
-  const Eigen::Vector3d p = outputs.video_camera.value_or(defaultCameraPosition(scenario));
+  const Eigen::Vector2d goal =
+      scenario.visual ? Eigen::Vector2d(scenario.visual->target.X_world_target.p.head<2>())
+                      : Eigen::Vector2d(1.0, 0.0);
+  const Eigen::Vector3d p = outputs.video_camera.value_or(defaultCameraPosition(goal));
+  const Eigen::Vector3d aim = cameraAim(goal);
   std::ostringstream camera;
   camera.precision(9);
-  camera << "    <camera name=\"" << kVideoCameraName << "\" mode=\"targetbody\" target=\""
-         << module.model.body_names[0] << "\" pos=\"" << p.x() << " " << p.y() << " " << p.z()
+  // A static body without geometry for the camera to aim at.
+  camera << "    <body name=\"" << kVideoCameraName << "_aim\" pos=\"" << aim.x() << " " << aim.y()
+         << " " << aim.z() << "\"/>\n"
+         << "    <camera name=\"" << kVideoCameraName << "\" mode=\"targetbody\" target=\""
+         << kVideoCameraName << "_aim\" pos=\"" << p.x() << " " << p.y() << " " << p.z()
          << "\" fovy=\"50\"/>\n";
   scene.extra_worldbody += camera.str();
   scene.offscreen_width = std::max(scene.offscreen_width, outputs.video_width);
@@ -56,6 +67,7 @@ RunRecorder::RunRecorder(const Scenario& scenario, const model::RobotModule& mod
       video_camera_(mj_name2id(simulation.mujocoModel(), mjOBJ_CAMERA, kVideoCameraName)),
       head_size_(module.camera.width, module.camera.height),
       renderer_(simulation, outputs_.video_width, outputs_.video_height) {
+  renderer_.setSky(true);
   if (video_camera_ < 0) {
     throw std::runtime_error("the scene has no camera '" + std::string(kVideoCameraName) + "'");
   }

@@ -18,12 +18,12 @@ namespace servowalk::app {
 inline constexpr const char* kVideoCameraName = "video_camera";
 
 // Adds the external camera of `outputs.video`/`outputs.screenshots` to a scene: fixed in the
-// world, turned toward the robot's root body (MuJoCo's "targetbody" mode), at the scenario's
-// video_camera position or, by default, 2 m to the right of the path from the robot's start
-// to the target (1 m ahead without a target), 45 % of the way along, 1.5 m high. Enlarges the
-// scene's offscreen buffer to the video size.
-void addVideoCamera(const Scenario& scenario, const model::RobotModule& module,
-                    sim::SceneOptions& scene);
+// world, aimed at the middle of the path from the robot's start to the target (1 m ahead without
+// a target) 0.75 m high (MuJoCo's "targetbody" mode on a static body there), at the scenario's
+// video_camera position or, by default, to the right of the path, far enough that the start
+// and the target both fit the view, 1.4 m high. Enlarges the scene's offscreen buffer to the
+// video size.
+void addVideoCamera(const Scenario& scenario, sim::SceneOptions& scene);
 
 // Pictures of a run a person can look at (docs/scenario.md, outputs): an MP4 video from the
 // external camera (frames rendered headless and piped into Debian's ffmpeg, H.264), and at the

@@ -19,7 +19,7 @@ namespace {
 
 // The scene's physics options, with the scenario's tagged target when it has one and the
 // external camera when the run records pictures.
-sim::SceneOptions sceneOptions(const Scenario& scenario, const model::RobotModule& module) {
+sim::SceneOptions sceneOptions(const Scenario& scenario) {
   sim::SceneOptions options = scenario.physics;
   if (!scenario.outputs.dir.empty()) {
     options.mesh_cache_dir = std::filesystem::path(scenario.outputs.dir) / "meshes";
@@ -28,7 +28,7 @@ sim::SceneOptions sceneOptions(const Scenario& scenario, const model::RobotModul
     perception::addTaggedTarget(VisualWorld::targetSpec(scenario.visual->target), options);
   }
   if (scenario.recordsPictures()) {
-    addVideoCamera(scenario, module, options);
+    addVideoCamera(scenario, options);
   }
   return options;
 }
@@ -47,7 +47,7 @@ ScenarioRunner::ScenarioRunner(const Scenario& scenario)
     : scenario_(scenario),
       module_(loadModule(scenario)),
       simulated_module_(withModelError(module_, scenario.model_error)),
-      scene_mjcf_(sim::writeSceneMjcf(simulated_module_, sceneOptions(scenario, module_))),
+      scene_mjcf_(sim::writeSceneMjcf(simulated_module_, sceneOptions(scenario))),
       simulation_(scene_mjcf_, "MuJoCo scene generated from " + module_.file) {
   applyModuleTaskGains(module_, scenario_);
   if (scenario.controller.whole_body.mode == wbc::ControlMode::kPosition) {

@@ -144,6 +144,10 @@ OffscreenRenderer::OffscreenRenderer(const sim::Simulation& simulation, int widt
   allocateImages();
 }
 
+void OffscreenRenderer::setSky(bool on) {
+  gl_->scene.flags[mjRND_SKYBOX] = on ? 1 : 0;
+}
+
 void OffscreenRenderer::resize(const sim::Simulation& simulation, int width, int height) {
   checkSize(simulation.mujocoModel(), width, height);
   width_ = width;

@@ -25,6 +25,10 @@ class OffscreenRenderer {
   OffscreenRenderer(const OffscreenRenderer&) = delete;
   OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
 
+  // Draws the scene's skybox (a horizon for pictures) or not, the default (perception's frames
+  // keep the cost of a frame down).
+  void setSky(bool on);
+
   // Renders later frames at width x height, which must fit the offscreen buffer like the
   // constructor's size (std::runtime_error otherwise). Allocates.
   void resize(const sim::Simulation& simulation, int width, int height);

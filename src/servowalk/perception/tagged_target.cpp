@@ -73,6 +73,36 @@ std::array<Eigen::Vector3d, 4> tagCornersInTarget(double tag_size_m) {
           Eigen::Vector3d(-h, h, 0.0)};
 }
 
+namespace {
+
+// The post the target stands on, for pictures: a slim cylinder from the backing's centre down to
+// the floor below it and a disc on the floor, in the target's body frame (so a moving target
+// carries it), drawn only (no contact). None for a target at or below the floor.
+std::string postGeoms(const TaggedTargetSpec& spec, double plate_half_m) {
+  const model::SE3& X = spec.X_world_target;
+  const Eigen::Vector3d top_target(0.0, 0.0, -kPlateThickness_m - 0.5 * spec.backing_depth_m);
+  const Eigen::Vector3d top_world = X.actPoint(top_target);
+  if (!(top_world.z() - plate_half_m > 0.05)) {
+    return "";
+  }
+  const Eigen::Vector3d floor_target =
+      X.R.transpose() * (Eigen::Vector3d(top_world.x(), top_world.y(), 0.0) - X.p);
+  const Eigen::Vector3d disc_target =
+      X.R.transpose() * (Eigen::Vector3d(top_world.x(), top_world.y(), 0.01) - X.p);
+  const Eigen::Vector3d disc_top =
+      X.R.transpose() * (Eigen::Vector3d(top_world.x(), top_world.y(), 0.0) - X.p);
+  std::ostringstream out;
+  out << "      <geom name=\"" << spec.name << "_post\" type=\"cylinder\" size=\"0.02\" fromto=\""
+      << join(top_target) << " " << join(floor_target)
+      << "\" rgba=\"0.3 0.3 0.33 1\" contype=\"0\" conaffinity=\"0\"/>\n"
+      << "      <geom name=\"" << spec.name
+      << "_post_base\" type=\"cylinder\" size=\"0.12\" fromto=\"" << join(disc_target) << " "
+      << join(disc_top) << "\" rgba=\"0.3 0.3 0.33 1\" contype=\"0\" conaffinity=\"0\"/>\n";
+  return out.str();
+}
+
+}  // namespace
+
 TaggedTargetMjcf writeTaggedTargetMjcf(const TaggedTargetSpec& spec) {
   check(spec);
   const double cell_m = spec.tag_size_m / kTag36h11CellsAcross;
@@ -127,7 +157,7 @@ TaggedTargetMjcf writeTaggedTargetMjcf(const TaggedTargetSpec& spec) {
        << "\" pos=\"0 0 "
        << join(Eigen::Matrix<double, 1, 1>(-kPlateThickness_m - 0.5 * spec.backing_depth_m))
        << "\" rgba=\"0.55 0.55 0.6 1\"" << contact << "/>\n"
-       << "    </body>\n";
+       << postGeoms(spec, plate_half_m) << "    </body>\n";
   mjcf.worldbody = body.str();
   return mjcf;
 }

@@ -123,18 +123,21 @@ class MjcfWriter {
     if (options_.oracle) {
       out_ << "    <flag contact=\"disable\"/>\n";
     }
-    out_ << "  </option>\n"
-         << "  <visual>\n"
-         << "    <global offwidth=\"" << options_.offscreen_width << "\" offheight=\""
-         << options_.offscreen_height << "\"/>\n"
-         << "    <quality shadowsize=\"" << options_.shadow_size << "\" offsamples=\"0\"/>\n"
-         << "    <map znear=\"0.01\"/>\n"
-         << "  </visual>\n"
-         << "  <asset>\n"
-         << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.3 0.35 0.4\" "
-            "rgb2=\"0.45 0.5 0.55\" width=\"256\" height=\"256\"/>\n"
-         << "    <material name=\"floor\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n"
-         << meshAssets() << options_.extra_assets << "  </asset>\n";
+    out_
+        << "  </option>\n"
+        << "  <visual>\n"
+        << "    <global offwidth=\"" << options_.offscreen_width << "\" offheight=\""
+        << options_.offscreen_height << "\"/>\n"
+        << "    <quality shadowsize=\"" << options_.shadow_size << "\" offsamples=\"0\"/>\n"
+        << "    <map znear=\"0.01\"/>\n"
+        << "  </visual>\n"
+        << "  <asset>\n"
+        << "    <texture name=\"grid\" type=\"2d\" builtin=\"checker\" rgb1=\"0.3 0.35 0.4\" "
+           "rgb2=\"0.45 0.5 0.55\" width=\"256\" height=\"256\"/>\n"
+        << "    <material name=\"floor\" texture=\"grid\" texrepeat=\"8 8\" reflectance=\"0\"/>\n"
+        << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.78 0.85 0.93\" "
+           "rgb2=\"0.42 0.52 0.66\" width=\"64\" height=\"64\"/>\n"
+        << meshAssets() << options_.extra_assets << "  </asset>\n";
   }
 
   static bool isMesh(const Geometry& geometry) { return geometry.shape == Geometry::Shape::kMesh; }
