@@ -2,6 +2,7 @@
 // both perception backends. Every error is measured against the simulator's ground truth (the
 // target's scripted pose, MuJoCo's camera pose, the palm on the simulated state).
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -15,9 +16,14 @@
 #include <vector>
 
 #include "scratch_directory.hpp"
+#include "servowalk/app/run_recorder.hpp"
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/scenario_runner.hpp"
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/model/forward_kinematics.hpp"
+#include "servowalk/model/frames.hpp"
+#include "servowalk/model/standing_pose.hpp"
+#include "servowalk/sim/simulation.hpp"
 
 namespace servowalk::app {
 namespace {
@@ -283,6 +289,50 @@ void expectLoadError(const std::vector<std::string>& overrides, const std::strin
     const std::string what = error.what();
     EXPECT_NE(what.find("reach_and_gaze.yaml"), std::string::npos) << what;
     EXPECT_NE(what.find(key), std::string::npos) << what;
+  }
+}
+
+// The external camera frames the robot at its start and the target on its post: the robot's soles
+// and head camera and the target's tag and post base all project inside the picture, with a
+// margin, for near, default and far targets to either side.
+TEST_F(VisualScenarioTest, ExternalCameraFramesTheRobotAndTheTarget) {
+  for (const char* target : {"[1.8, -0.8, 0.95]", "[3.0, 1.0, 0.9]", "[0.8, 0.2, 1.0]"}) {
+    SCOPED_TRACE(target);
+    Scenario scenario =
+        loadScenario(kScenarios + "mission.yaml",
+                     {std::string("target.position=") + target, "perception.backend=ground_truth"});
+    scenario.outputs.dir = dir_.string();
+    const ScenarioRunner runner(scenario);
+    const model::RobotModule& module = runner.module();
+    sim::Simulation simulation(runner.sceneMjcf(), "framing test scene");
+    const Eigen::VectorXd q = model::halfSittingOnFloor(module);
+    simulation.setState(q, Eigen::VectorXd::Zero(module.model.nv));
+    const mjModel* m = simulation.mujocoModel();
+    const mjData* d = simulation.mujocoData();
+    const int camera = mj_name2id(m, mjOBJ_CAMERA, kVideoCameraName);
+    ASSERT_GE(camera, 0);
+    const Eigen::Vector3d p_world_camera(d->cam_xpos + 3 * camera);
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_world_camera(
+        d->cam_xmat + 9 * camera);
+    const double tan_half_fovy = std::tan(0.5 * m->cam_fovy[camera] * kDegree);
+    const double aspect = static_cast<double>(scenario.outputs.video_width) /
+                          static_cast<double>(scenario.outputs.video_height);
+    // MuJoCo's camera looks along its -z, y up: the image coordinates in [-1, 1].
+    const auto inPicture = [&](const Eigen::Vector3d& p_world) {
+      const Eigen::Vector3d p = R_world_camera.transpose() * (p_world - p_world_camera);
+      const double depth = -p.z();
+      return depth > 0.0 && std::abs(p.x() / depth / tan_half_fovy / aspect) < 0.95 &&
+             std::abs(p.y() / depth / tan_half_fovy) < 0.95;
+    };
+    model::Data data(module.model);
+    model::forwardKinematics(module.model, data, q, Eigen::VectorXd::Zero(module.model.nv));
+    for (const int frame : {module.left_foot.frame, module.right_foot.frame, module.camera.frame}) {
+      EXPECT_TRUE(inPicture(model::framePlacement(module.model, data, frame).p))
+          << module.model.frames[frame].name;
+    }
+    const Eigen::Vector3d p_world_target = scenario.visual->target.X_world_target.p;
+    EXPECT_TRUE(inPicture(p_world_target)) << "the tag";
+    EXPECT_TRUE(inPicture({p_world_target.x(), p_world_target.y(), 0.0})) << "the post's base";
   }
 }
 
