@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -311,9 +312,9 @@ TEST_F(VisualScenarioTest, ExternalCameraFramesTheRobotAndTheTarget) {
     const mjData* d = simulation.mujocoData();
     const int camera = mj_name2id(m, mjOBJ_CAMERA, kVideoCameraName);
     ASSERT_GE(camera, 0);
-    const Eigen::Vector3d p_world_camera(d->cam_xpos + 3 * camera);
+    const Eigen::Vector3d p_world_camera(d->cam_xpos + static_cast<std::ptrdiff_t>(3) * camera);
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_world_camera(
-        d->cam_xmat + 9 * camera);
+        d->cam_xmat + static_cast<std::ptrdiff_t>(9) * camera);
     const double tan_half_fovy = std::tan(0.5 * m->cam_fovy[camera] * kDegree);
     const double aspect = static_cast<double>(scenario.outputs.video_width) /
                           static_cast<double>(scenario.outputs.video_height);
