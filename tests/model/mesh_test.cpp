@@ -107,9 +107,7 @@ TEST(MeshVertices, RejectsAFileThatIsNoMesh) {
     (void)readMeshVertices(scratch.path() / "broken.dae");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("broken.dae"), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_TRUE(testing::isOneLineNaming(e.what(), {"broken.dae"})) << e.what();
   }
 }
 
@@ -136,11 +134,8 @@ TEST(UrdfLoader, AMissingMeshNamesTheElementAndTheFile) {
                     (scratch.path() / "r.urdf").string());
     FAIL() << "no error";
   } catch (const config::LoadError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("r.urdf"), std::string::npos) << message;
-    EXPECT_NE(message.find("base/visual/0"), std::string::npos) << message;
-    EXPECT_NE(message.find("meshes/none.dae"), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_TRUE(testing::isOneLineNaming(e.what(), {"r.urdf", "base/visual/0", "meshes/none.dae"}))
+        << e.what();
   }
 }
 

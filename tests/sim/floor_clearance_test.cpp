@@ -10,6 +10,7 @@
 #include <limits>
 #include <random>
 
+#include "contact_distance.hpp"
 #include "servowalk/model/robot_module.hpp"
 #include "servowalk/model/standing_pose.hpp"
 #include "servowalk/sim/foot_contacts.hpp"
@@ -52,11 +53,8 @@ TEST(FloorClearanceTest, EqualsMuJoCosContactDistanceForEachShape) {
       d->qpos[6] = q.z();
       mj_forward(m, d);
       ASSERT_GT(d->ncon, 0) << shape;
-      double nearest = std::numeric_limits<double>::infinity();
-      for (int i = 0; i < d->ncon; ++i) {
-        nearest = std::min(nearest, d->contact[i].dist);
-      }
-      EXPECT_NEAR(floorClearance(simulation, floor, geom), nearest, 1e-9) << shape;
+      EXPECT_NEAR(floorClearance(simulation, floor, geom), testing::nearestContactDistance(d), 1e-9)
+          << shape;
     }
   }
 }

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "contact_distance.hpp"
 #include "mesh_fixtures.hpp"
 #include "scratch_directory.hpp"
 #include "servowalk/config/load_error.hpp"
@@ -70,11 +71,8 @@ TEST(MeshFiles, AnUnreadableMeshNamesTheGeometryAndTheFile) {
     (void)prepareMeshFiles(model, scratch.path() / "cache");
     FAIL() << "no error";
   } catch (const config::LoadError& e) {
-    const std::string message = e.what();
-    EXPECT_NE(message.find("r.urdf"), std::string::npos) << message;
-    EXPECT_NE(message.find("base/visual/0"), std::string::npos) << message;
-    EXPECT_NE(message.find("broken.stl"), std::string::npos) << message;
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_TRUE(testing::isOneLineNaming(e.what(), {"r.urdf", "base/visual/0", "broken.stl"}))
+        << e.what();
   }
 }
 
@@ -100,11 +98,7 @@ TEST(MeshFloorClearance, EqualsMuJoCosContactDistance) {
     std::copy(qpos, qpos + 7, d->qpos);
     mj_forward(m, d);
     ASSERT_GT(d->ncon, 0);
-    double nearest = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < d->ncon; ++i) {
-      nearest = std::min(nearest, d->contact[i].dist);
-    }
-    EXPECT_NEAR(floorClearance(simulation, floor, geom), nearest, 1e-6);
+    EXPECT_NEAR(floorClearance(simulation, floor, geom), testing::nearestContactDistance(d), 1e-6);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "mesh_fixtures.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <iterator>
@@ -133,6 +134,13 @@ std::filesystem::path writeHrp4likeWithMeshFeet(const std::filesystem::path& dir
   writeTextFile(dir / "hrp4like.urdf", urdf);
   writeTextFile(dir / "module.yaml", readTextFile(robot / "module.yaml") + module_extra);
   return dir / "module.yaml";
+}
+
+bool isOneLineNaming(const std::string& message, const std::vector<std::string>& parts) {
+  return message.find('\n') == std::string::npos &&
+         std::all_of(parts.begin(), parts.end(), [&message](const std::string& part) {
+           return message.find(part) != std::string::npos;
+         });
 }
 
 }  // namespace servowalk::testing

@@ -34,4 +34,8 @@ std::filesystem::path writeHrp4likeWithMeshFeet(const std::filesystem::path& dir
                                                 const std::string& filename,
                                                 const std::string& module_extra = "");
 
+// Whether `message` is one line naming every one of `parts` (a file, an element, a mesh file).
+[[nodiscard]] bool isOneLineNaming(const std::string& message,
+                                   const std::vector<std::string>& parts);
+
 }  // namespace servowalk::testing

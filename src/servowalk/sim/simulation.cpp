@@ -64,6 +64,7 @@ void Simulation::mapJoints(const std::string& scene_name) {
   const int root = m->body_rootid[m->jnt_bodyid[0]];
   const auto robot = [&](int joint) { return m->body_rootid[m->jnt_bodyid[joint]] == root; };
   std::vector<bool> follows(m->njnt, false);
+  std::vector<int> leaders;
   for (int e = 0; e < m->neq; ++e) {
     if (m->eq_type[e] != mjEQ_JOINT || m->eq_active[e] == 0 || m->eq_obj2id[e] < 0 ||
         !robot(m->eq_obj1id[e]) || !robot(m->eq_obj2id[e])) {
@@ -73,15 +74,14 @@ void Simulation::mapJoints(const std::string& scene_name) {
     const int leader = m->eq_obj2id[e];
     const mjtNum* polycoef = m->eq_data + static_cast<std::ptrdiff_t>(mjNEQDATA) * e;
     follows[joint] = true;
+    leaders.push_back(leader);
     followers_.push_back({m->jnt_qposadr[joint], m->jnt_dofadr[joint], m->jnt_qposadr[leader],
                           m->jnt_dofadr[leader], polycoef[0], polycoef[1]});
   }
-  for (const Follower& f : followers_) {
-    for (int joint = 0; joint < m->njnt; ++joint) {
-      if (follows[joint] && m->jnt_qposadr[joint] == f.leader_qpos) {
-        throw config::LoadError(scene_name, "equality",
-                                "a joint equality follows a joint that itself follows another");
-      }
+  for (const int leader : leaders) {
+    if (follows[leader]) {
+      throw config::LoadError(scene_name, "equality",
+                              "a joint equality follows a joint that itself follows another");
     }
   }
   for (int joint = 1; joint < m->njnt; ++joint) {
