@@ -3,8 +3,9 @@
 # at hand height (0.95 m) and its face toward the robot. The head camera sees it; the gaze (IBVS)
 # turns the head toward it and the coupling (Agravante & Chaumette's law, docs/scenario.md) turns
 # and walks the robot toward it: forward speed k_v (t_x - reach_distance), yaw rate -k_theta
-# theta_gaze, bounded with their direction kept. Once the target is within reach the robot stops,
-# and the PBVS task places the right palm beside the tag while the gaze keeps the tag centred.
+# theta_gaze (the target's bearing), bounded with their direction kept, braking near the goal. In
+# the last steps the PBVS task starts placing the right palm beside the tag, and finishes once
+# the robot stands, while the gaze keeps the tag centred.
 # Image perception by default:
 #   servowalk run scenarios/mission.yaml [--set perception.backend=ground_truth]
 #   servowalk run scenarios/mission.yaml --set target.position=[2.0,0.5,0.95]
@@ -70,8 +71,11 @@ tasks:
     reach_distance: 0.35                # m, forward distance of a comfortable reach from the CoM
     max_acceleration: 0.1               # m/s^2 on the walk's velocity reference
     max_yaw_acceleration: 0.2           # rad/s^2 (turning and slowing at once, unbounded, tips it)
-    search_yaw_rate: 0.3                # rad/s: a target not in view at the start is looked for
-    search_angle: 6.2832                # rad, turning in place (left), then it stands
+    # A target not in view at the start is looked for: the head scans 1.1 rad either side, at the
+    # standing view and 0.4 rad above it, then the body turns in place (left) at 0.3 rad/s, up to
+    # search_angle, and then it stands.
+    search_yaw_rate: 0.3                # rad/s
+    search_angle: 6.2832                # rad
   walk:                                 # the pattern generator (Herdt et al. 2010)
     start: 0.5                          # s
     step_height: 0.05                   # m

@@ -530,8 +530,9 @@ TEST(SummaryJson, KeepsEveryKeyInItsOrder) {
       (Keys{"frames", "detections", "truth_visible", "compared", "mean_position_error_m",
             "max_position_error_m", "mean_orientation_error_rad", "max_orientation_error_rad",
             "mean_pixel_error_px", "max_pixel_error_px", "mean_frame_time_s", "max_frame_time_s"}));
-  EXPECT_EQ(keys(json.at("mission")), (Keys{"steps", "time_to_reach_s", "path_length_m",
-                                            "walking_time_s", "search_turn_rad"}));
+  EXPECT_EQ(keys(json.at("mission")),
+            (Keys{"steps", "time_to_reach_s", "path_length_m", "walking_time_s", "search_turn_rad",
+                  "search_scan_rad"}));
   EXPECT_EQ(keys(json.at("tasks")), (Keys{"posture", "com", "right_hand"}));
   EXPECT_EQ(keys(json.at("tasks").at("posture")), (Keys{"error_rad"}));
   EXPECT_EQ(keys(json.at("tasks").at("com")), (Keys{"position_m"}));

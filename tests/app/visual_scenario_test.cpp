@@ -198,11 +198,12 @@ TEST_F(VisualScenarioTest, TargetNeverSeenLeavesTheRobotStandingAndFails) {
 }
 
 // The short end-to-end run: the mission with ground-truth perception and the target 1.1 m away, 15°
-// to the left: a few steps, then the hand; the mission's bounds.
+// to the left: a few steps, then the hand; the mission's bounds. The target's velocity is not
+// fed forward, so that the reference sent is the bounded law alone.
 TEST_F(VisualScenarioTest, ShortMissionWalksAFewStepsThenPlacesTheHand) {
   const RunSummary summary =
-      run("mission.yaml",
-          {"perception.backend=ground_truth", "target.position=[1.05, 0.28, 0.95]", "duration=16"});
+      run("mission.yaml", {"perception.backend=ground_truth", "target.position=[1.05, 0.28, 0.95]",
+                           "duration=16", "tasks.coupling.target_velocity_feedforward=0"});
   ASSERT_TRUE(summary.success) << failures(summary);
   ASSERT_TRUE(summary.visual && summary.mission && summary.walk);
   EXPECT_TRUE(summary.visual->visible_at_start);
@@ -220,6 +221,31 @@ TEST_F(VisualScenarioTest, ShortMissionWalksAFewStepsThenPlacesTheHand) {
     ASSERT_LE(std::abs(columns.at("coupling_yaw_rate")[i]), 1.5 * 0.6 + 1e-12);
   }
 }
+
+// A target moving during the walk (0.1 m/s for 10 s from 2 s, away from the robot and
+// sideways, or toward its right): the coupling feeds its estimated velocity forward, the walk
+// follows it, and the mission meets its criteria once it stands still again.
+class MovingTargetTest : public VisualScenarioTest,
+                         public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(MovingTargetTest, TheMissionReachesATargetMovingAtATenthOfAMetrePerSecond) {
+  const RunSummary summary = run("mission.yaml", {"perception.backend=ground_truth", "duration=30",
+                                                  std::string("target.motion={velocity: ") +
+                                                      GetParam() + ", start: 2, duration: 10}"});
+  EXPECT_TRUE(summary.success) << failures(summary);
+  const Columns columns = log();
+  // The walk was asked to move sideways: the target's velocity was fed forward.
+  const std::vector<double>& vy = columns.at("walk_vy_ref");
+  EXPECT_GT(*std::max_element(vy.begin(), vy.end()) - *std::min_element(vy.begin(), vy.end()),
+            0.03);
+}
+
+INSTANTIATE_TEST_SUITE_P(Velocities, MovingTargetTest,
+                         ::testing::Values("[0.07, 0.07, 0]", "[0, -0.1, 0]"),
+                         [](const ::testing::TestParamInfo<const char*>& info) {
+                           return info.index == 0 ? std::string("AwayAndLeft")
+                                                  : std::string("ToTheRight");
+                         });
 
 // The mission with a target the camera cannot see at the start and searching off: it stands
 // still, never walks, and the summary says so.
@@ -262,18 +288,20 @@ TEST_F(VisualScenarioTest, RecordsAVideoAndScreenshots) {
   }
 }
 
-// The mission's search: a target 1.8 m away, 70° to the left, out of view at the start. The
-// robot turns in place (0.3 rad/s, left) until it sees it, then the coupling walks it there
-// and the hand is placed. (The ZMP comes within a hair of a sole's edge in this run, so the
-// hand and the gaze are checked, not the whole success.)
+// The mission's search: a target 1.8 m away, 120° to the left, behind the head's reach. The
+// head scans its range first (the whole sweep, 5 × 1.1 + 0.4 rad), then the robot turns in
+// place (0.3 rad/s, left) until it sees it, and the coupling walks it there and the hand is
+// placed.
 TEST_F(VisualScenarioTest, MissionSearchesForATargetOutOfViewThenReachesIt) {
   const RunSummary summary =
-      run("mission.yaml", {"perception.backend=ground_truth", "target.position=[0.6, 1.7, 0.95]"});
+      run("mission.yaml",
+          {"perception.backend=ground_truth", "target.position=[-0.9, 1.56, 0.95]", "duration=30"});
   ASSERT_TRUE(summary.visual && summary.mission);
-  EXPECT_FALSE(summary.fell);
+  EXPECT_TRUE(summary.success) << ::testing::PrintToString(summary.failures);
   EXPECT_FALSE(summary.visual->visible_at_start);
   EXPECT_TRUE(summary.visual->seen);
-  EXPECT_GT(summary.mission->search_turn_rad, 0.3);
+  EXPECT_GE(summary.mission->search_scan_rad, 5.0 * 1.1 + 0.4);
+  EXPECT_GT(summary.mission->search_turn_rad, 0.2);
   EXPECT_LT(summary.mission->search_turn_rad, 1.5);
   ASSERT_TRUE(summary.visual->hand_position_error_m && summary.visual->gaze_error_px);
   EXPECT_LT(*summary.visual->hand_position_error_m, 0.02);
@@ -368,6 +396,24 @@ TEST(VisualScenarioInput, CouplingNeedsBothTasksAndAWalkWithoutSegments) {
               "tasks.walk.segments");
   expectError({"tasks.coupling.stop_t_x=0.5"}, "tasks.coupling.stop_t_x");
   expectError({"tasks.coupling.k_v=-1"}, "tasks.coupling.k_v");
+  expectError({"tasks.coupling.heading_error=optical"}, "tasks.coupling.heading_error");
+  expectError({"tasks.coupling.braking_deceleration=-0.1"}, "tasks.coupling.braking_deceleration");
+  expectError({"tasks.coupling.reach_while_walking=-1"}, "tasks.coupling.reach_while_walking");
+}
+
+TEST(VisualScenarioInput, TheApproachKeysReachTheCoupling) {
+  const std::string mission = kScenarios + "mission.yaml";
+  const control::CouplingSupervisorSettings defaults =
+      *loadScenario(mission, {}).controller.coupling;
+  EXPECT_EQ(defaults.heading_error, control::HeadingError::kBearing);
+  const control::CouplingSupervisorSettings paper =
+      *loadScenario(mission,
+                    {"tasks.coupling.heading_error=gaze", "tasks.coupling.braking_deceleration=0",
+                     "tasks.coupling.reach_while_walking=0.25"})
+           .controller.coupling;
+  EXPECT_EQ(paper.heading_error, control::HeadingError::kGaze);
+  EXPECT_EQ(paper.braking_deceleration, 0.0);
+  EXPECT_EQ(paper.reach_while_walking, 0.25);
 }
 
 TEST(VisualScenarioInput, TargetAndTasksComeTogether) {

@@ -51,11 +51,12 @@ TEST(CouplingSupervisor, WalksOutOfTheStartZoneAndStopsInsideTheStopZone) {
       EXPECT_TRUE(std::abs(e.t_x) < law.stop_t_x && std::abs(e.theta_gaze) < law.stop_theta)
           << "t = " << t;
     }
-    // The hand servoes only while the walk stands and the decision is to stand.
-    if (loop.controller().visualServo()->handEnabled()) {
-      EXPECT_EQ(loop.controller().walking()->generator().phase(),
-                walking::WalkingPatternGenerator::Phase::kStanding)
-          << "t = " << t;
+    // The hand servoes while the walk stands and the decision is to stand, or, walking, once
+    // the goal is within reach_while_walking.
+    if (loop.controller().visualServo()->handEnabled() &&
+        loop.controller().walking()->generator().phase() !=
+            walking::WalkingPatternGenerator::Phase::kStanding) {
+      EXPECT_LT(std::abs(e.t_x), settings.coupling->reach_while_walking) << "t = " << t;
     }
     was_walking = coupling.walking();
   });
@@ -69,6 +70,61 @@ TEST(CouplingSupervisor, WalksOutOfTheStartZoneAndStopsInsideTheStopZone) {
   EXPECT_NEAR(coupling.walkingTime(), walked, 1e-9);
   EXPECT_GT(walked, 5.0);
   EXPECT_DOUBLE_EQ(coupling.searchTurn(), 0.0);
+}
+
+// Near the goal the body's sway turns the head by a tenth of a radian at each step; the paper's
+// θ_gaze (the optical axis's yaw) feeds that into the yaw loop, which then swings the yaw-rate
+// reference from side to side until the walk stops. The bearing from the swayless walking frame
+// leaves it out: the reference turns toward the target and settles without changing sign.
+TEST(CouplingSupervisor, TheYawRateReferenceSettlesWithoutSwingingNearTheGoal) {
+  const auto sign_changes = [](HeadingError heading_error) {
+    VisualWalkingSettings settings = missionSettings();
+    settings.coupling->heading_error = heading_error;
+    ClosedLoop loop(hrp4like(), settings);
+    const CouplingSupervisor& coupling = *loop.controller().coupling();
+    int changes = 0;
+    double sign = 0.0;
+    loop.runUntil(16.0, kMissionTarget, kNeverHidden, [&](double) {
+      const double yaw_rate = coupling.commanded().z();
+      if (std::abs(yaw_rate) > 0.01) {
+        changes += sign != 0.0 && sign * yaw_rate < 0.0 ? 1 : 0;
+        sign = std::copysign(1.0, yaw_rate);
+      }
+    });
+    EXPECT_TRUE(loop.healthy());
+    EXPECT_LT(handError(loop.controller()), 0.01);
+    return changes;
+  };
+  EXPECT_LE(sign_changes(HeadingError::kBearing), 2);
+  EXPECT_GE(sign_changes(HeadingError::kGaze), 4);
+}
+
+// The walk brakes toward the goal rather than creeping, and the hand starts reaching during the
+// last steps: the mission's target is reached well before it is with the paper's constant k_v
+// and the hand held until the walk stands.
+TEST(CouplingSupervisor, BrakingAndReachingWhileWalkingReachSooner) {
+  const auto reached_at = [](double braking, double reach_while_walking) {
+    VisualWalkingSettings settings = missionSettings();
+    settings.coupling->braking_deceleration = braking;
+    settings.coupling->reach_while_walking = reach_while_walking;
+    ClosedLoop loop(hrp4like(), settings);
+    double reached = -1.0;
+    loop.runUntil(25.0, kMissionTarget, kNeverHidden, [&](double t) {
+      const bool within = handError(loop.controller()) < 0.02;
+      reached = within ? (reached < 0.0 ? t : reached) : -1.0;
+    });
+    EXPECT_TRUE(loop.healthy());
+    return reached;
+  };
+  const double paper = reached_at(0.0, 0.0);
+  const double braking = reached_at(0.05, 0.0);
+  const double both = reached_at(0.05, 0.15);
+  ASSERT_GT(paper, 0.0);
+  ASSERT_GT(braking, 0.0);
+  ASSERT_GT(both, 0.0);
+  EXPECT_LT(braking, paper - 1.0);
+  EXPECT_LT(both, braking - 2.0);
+  EXPECT_LT(both, 13.0);
 }
 
 // A target within reach from the start: the robot never walks and the hand reaches standing.
@@ -108,21 +164,58 @@ TEST(CouplingSupervisor, TheWalksVelocityReferenceIsRateLimited) {
   EXPECT_GT(largest_jump, 10.0 * dv);  // the limit did something
 }
 
-// A target never seen: the robot turns in place at the search rate (reached at the yaw rate
-// limit) up to the search angle, then stands; it never walks forward.
-TEST(CouplingSupervisor, SearchesByTurningInPlaceUpToTheSearchAngle) {
+// The optical axis's yaw relative to the plan's heading (rad, positive left) and its elevation.
+struct View {
+  double yaw;
+  double elevation;
+};
+View view(const VisualWalkingController& controller) {
+  const Eigen::Vector3d axis = controller.visualServo()->cameraPose().R.col(2);
+  const double heading = controller.walking()->generator().references().heading;
+  return {std::remainder(std::atan2(axis.y(), axis.x()) - heading, 2.0 * std::numbers::pi),
+          std::asin(axis.z())};
+}
+
+// A target never seen: the head sweeps the neck's range at the standing view's elevation and
+// looking up, the body still; then the robot turns in place at the search rate (reached at the
+// yaw rate limit) up to the search angle, the head leading the turn, then stands. It never walks
+// forward, and no joint leaves its limits.
+TEST(CouplingSupervisor, SearchesWithTheHeadFirstThenByTurningUpToTheSearchAngle) {
   VisualWalkingSettings settings = missionSettings();
   settings.coupling->search_angle = 1.5;
+  const HeadScanSettings& scan = settings.coupling->scan;
+  const double sweep = HeadScan(scan, 1.0).sweepLength();
   ClosedLoop loop(hrp4like(), settings);
   const CouplingSupervisor& coupling = *loop.controller().coupling();
+  const model::Model& model = loop.controller().wholeBody().model();
   double peak_yaw_rate = 0.0;
+  double yaw_left = 0.0;
+  double yaw_right = 0.0;
+  double lowest = 1.0;
+  double highest = -1.0;
   loop.runUntil(
-      14.0, kMissionTarget, [](double) { return true; },
+      20.0, kMissionTarget, [](double) { return true; },
       [&](double t) {
         EXPECT_EQ(coupling.commanded().x(), 0.0) << "t = " << t;
+        if (coupling.scanTravel() < sweep) {
+          EXPECT_EQ(coupling.commanded().z(), 0.0) << "t = " << t;
+          const View v = view(loop.controller());
+          yaw_left = std::max(yaw_left, v.yaw);
+          yaw_right = std::min(yaw_right, v.yaw);
+          lowest = std::min(lowest, v.elevation);
+          highest = std::max(highest, v.elevation);
+        }
         peak_yaw_rate = std::max(peak_yaw_rate, coupling.commanded().z());
+        const Eigen::VectorXd joints = loop.state().q.tail(model.njoints());
+        EXPECT_TRUE((joints.array() >= model.q_lower.array() - 1e-9).all() &&
+                    (joints.array() <= model.q_upper.array() + 1e-9).all())
+            << "t = " << t;
       });
   ASSERT_TRUE(loop.healthy());
+  // The gaze followed the sweep: either side to within 0.1 rad of its yaw, and up.
+  EXPECT_GT(yaw_left, scan.yaw - 0.1);
+  EXPECT_LT(yaw_right, -scan.yaw + 0.1);
+  EXPECT_GT(highest - lowest, scan.look_up - 0.1);
   EXPECT_NEAR(peak_yaw_rate, settings.coupling->search_yaw_rate, 1e-12);
   EXPECT_FALSE(coupling.searching());
   // The turn stops once search_angle is reached: within the ramp down from the search rate.
@@ -141,18 +234,54 @@ TEST(CouplingSupervisor, SearchesByTurningInPlaceUpToTheSearchAngle) {
   EXPECT_FALSE(loop.controller().visualServo()->tracker().hasEstimate());
 }
 
-// A target out of view on the left is found by the search, which then hands over to the
-// coupling: the robot turns toward it, walks and reaches it.
-TEST(CouplingSupervisor, ATargetFoundBySearchingIsReached) {
-  ClosedLoop loop(hrp4like(), missionSettings());
-  const model::SE3 target = targetFacingTheOrigin({0.9, 1.2, 0.9});  // 53° left: out of view
-  loop.runUntil(30.0, target, kNeverHidden);
+// Where the search first saw a target: the scan's travel and the body's turn by then.
+struct Found {
+  double scan = -1.0;
+  double turn = -1.0;
+};
+
+Found searchAndReach(ClosedLoop& loop, const model::SE3& target, double until) {
   const CouplingSupervisor& coupling = *loop.controller().coupling();
-  ASSERT_TRUE(loop.healthy());
-  EXPECT_GT(coupling.searchTurn(), 0.2);
-  EXPECT_LT(coupling.searchTurn(), 1.5);
+  Found found;
+  loop.runUntil(until, target, kNeverHidden, [&](double) {
+    if (found.scan < 0.0 && loop.controller().visualServo()->tracker().hasEstimate()) {
+      found = {coupling.scanTravel(), coupling.searchTurn()};
+    }
+  });
+  EXPECT_TRUE(loop.healthy());
   EXPECT_TRUE(loop.controller().visualServo()->handEnabled());
   EXPECT_LT(handError(loop.controller()), 0.01);
+  return found;
+}
+
+// A target out of view 53° to the left is found by the head alone, in its first sweep, and the
+// coupling then turns the robot toward it, walks and reaches it.
+TEST(CouplingSupervisor, TheHeadFindsATargetBesideTheViewWithoutTurningTheBody) {
+  ClosedLoop loop(hrp4like(), missionSettings());
+  const Found found = searchAndReach(loop, targetFacingTheOrigin({0.9, 1.2, 0.9}), 30.0);
+  EXPECT_GT(found.scan, 0.3);
+  EXPECT_LT(found.scan, missionSettings().coupling->scan.yaw);
+  EXPECT_EQ(found.turn, 0.0);
+}
+
+// A target straight ahead but far, its tag above the standing view (3.5 m away at 1.1 m, 6°
+// below the camera, whose top ray is 10° down), is found looking up, in the scan's second sweep.
+TEST(CouplingSupervisor, LookingUpFindsAFarTargetAboveTheView) {
+  ClosedLoop loop(hrp4like(), missionSettings());
+  const HeadScanSettings scan = missionSettings().coupling->scan;
+  const Found found = searchAndReach(loop, targetFacingTheOrigin({3.5, 0.0, 1.1}), 35.0);
+  EXPECT_GT(found.scan, 3.0 * scan.yaw);
+  EXPECT_EQ(found.turn, 0.0);
+}
+
+// A target behind the robot, beyond the neck's reach, is found once the body turns, after the
+// whole scan, and reached.
+TEST(CouplingSupervisor, ATargetBehindIsFoundByTurningAfterTheScan) {
+  ClosedLoop loop(hrp4like(), missionSettings());
+  const Found found = searchAndReach(loop, targetFacingTheOrigin({-1.2, 0.9, 0.9}), 35.0);
+  EXPECT_GE(found.scan, HeadScan(missionSettings().coupling->scan, 1.0).sweepLength());
+  EXPECT_GT(found.turn, 0.2);
+  EXPECT_LT(found.turn, std::numbers::pi - 1.5);
 }
 
 // A target lost while walking stops the walk: after lost_after the decision is to stand, the

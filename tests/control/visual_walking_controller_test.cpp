@@ -152,9 +152,11 @@ TEST(VisualWalkingController, ResetForgetsTheTargetAndTheWalk) {
 }
 
 // The controller's clock need not start at 0: reset at t0, the first tick's velocity reference
-// is still rate-limited (a search starting) and the walk's generator advances from t0.
+// is still rate-limited (a search turning, without a head scan) and the walk's generator advances
+// from t0.
 TEST(VisualWalkingController, ResetAtAnyTimeKeepsTheRateLimits) {
-  const VisualWalkingSettings settings = missionSettings();
+  VisualWalkingSettings settings = missionSettings();
+  settings.coupling->scan.yaw = settings.coupling->scan.look_up = 0.0;  // the turn at once
   VisualWalkingController controller(hrp4like(), settings);
   const wbc::RobotState state{model::halfSittingOnFloor(hrp4like()),
                               Eigen::VectorXd::Zero(hrp4like().model.nv)};

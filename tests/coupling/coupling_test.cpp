@@ -67,6 +67,19 @@ TEST(VisualErrors, MeasureForwardDistanceAndGazeYawInTheWalkingFrame) {
   EXPECT_LT(couplingLaw(e, {}).yaw_rate, 0.0);
 }
 
+TEST(BearingError, IsTheTargetsYawFromTheOriginPositiveToTheRight) {
+  // Walking frame turned 90° left at (1, 2): its x is the world's y.
+  const model::SE3 X_world_walk{
+      Eigen::AngleAxisd(std::numbers::pi / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix(),
+      Eigen::Vector3d(1.0, 2.0, 0.0)};
+  // 2 m ahead and 0.5 m to the right (world +x), at any height.
+  EXPECT_NEAR(bearingError(X_world_walk, {1.5, 4.0, 0.9}), std::atan2(0.5, 2.0), 1e-12);
+  EXPECT_NEAR(bearingError(X_world_walk, {0.5, 4.0, -3.0}), -std::atan2(0.5, 2.0), 1e-12);
+  // Behind, a little to the left: nearly π, to the left (negative).
+  EXPECT_NEAR(bearingError(X_world_walk, {0.9, 0.0, 0.9}),
+              -(std::numbers::pi - std::atan2(0.1, 2.0)), 1e-12);
+}
+
 TEST(WalkDecision, StartsOutsideTheDeadZoneAndStopsInsideWithoutChatter) {
   CouplingSettings settings;
   WalkDecision decision(settings);

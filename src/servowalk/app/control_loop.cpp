@@ -277,7 +277,8 @@ void ControlLoop::addColumns() {
     const control::VisualServo& servo = *controller_.visualServo();
     columns_.add({"coupling_t_x", "coupling_theta_gaze", "coupling_vx_unbounded",
                   "coupling_yaw_rate_unbounded", "coupling_vx", "coupling_yaw_rate", "walk_vx_ref",
-                  "walk_yaw_rate_ref", "coupling_walking", "coupling_hand_on"},
+                  "walk_yaw_rate_ref", "coupling_walking", "coupling_hand_on", "coupling_origin_x",
+                  "coupling_origin_y", "walk_vy_ref"},
                  [coupling, &servo](std::span<double> out) {
                    out[0] = coupling->errors().t_x;
                    out[1] = coupling->errors().theta_gaze;
@@ -289,6 +290,9 @@ void ControlLoop::addColumns() {
                    out[7] = coupling->commanded().z();
                    out[8] = coupling->walking() ? 1.0 : 0.0;
                    out[9] = servo.handEnabled() ? 1.0 : 0.0;
+                   out[10] = coupling->origin().x();
+                   out[11] = coupling->origin().y();
+                   out[12] = coupling->commanded().y();
                  });
   }
 }

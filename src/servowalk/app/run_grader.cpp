@@ -237,7 +237,8 @@ void RunGrader::fill(RunSummary& summary) const {
     }
   }
   if (const control::CouplingSupervisor* coupling = controller_.coupling()) {
-    summary.mission = MissionResult{path_length_, coupling->walkingTime(), coupling->searchTurn()};
+    summary.mission = MissionResult{path_length_, coupling->walkingTime(), coupling->searchTurn(),
+                                    coupling->scanTravel()};
   }
   summary.estimation = estimation_;
 }

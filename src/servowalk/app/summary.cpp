@@ -127,7 +127,8 @@ Json missionResult(const RunSummary& s) {
           {"time_to_reach_s", finiteOrNull(s.visual ? s.visual->time_to_reach_s : std::nullopt)},
           {"path_length_m", number(s.mission->path_length_m)},
           {"walking_time_s", number(s.mission->walking_time_s)},
-          {"search_turn_rad", number(s.mission->search_turn_rad)}};
+          {"search_turn_rad", number(s.mission->search_turn_rad)},
+          {"search_scan_rad", number(s.mission->search_scan_rad)}};
 }
 
 Json estimationResult(const std::optional<EstimationResult>& estimation) {

@@ -45,6 +45,7 @@ struct MissionResult {
   double path_length_m = 0.0;    // the simulated CoM's path on the floor (x-y)
   double walking_time_s = 0.0;   // time the coupling asked to walk (or to turn, searching)
   double search_turn_rad = 0.0;  // yaw turned in place looking for a target not seen yet
+  double search_scan_rad = 0.0;  // angle the head's scan travelled looking for it
 };
 
 }  // namespace servowalk::app

@@ -152,6 +152,20 @@ control::CouplingSupervisorSettings readCoupling(const config::YamlReader& coupl
       coupling.numberOr("max_yaw_acceleration", out.max_yaw_acceleration, 1e-3, 100.0);
   out.search_yaw_rate = coupling.numberOr("search_yaw_rate", out.search_yaw_rate, -1.0, 1.0);
   out.search_angle = coupling.numberOr("search_angle", out.search_angle, 0.0, 100.0);
+  out.scan.yaw = coupling.numberOr("search_head_yaw", out.scan.yaw, 0.0, std::numbers::pi);
+  out.scan.look_up = coupling.numberOr("search_look_up", out.scan.look_up, 0.0, 1.5);
+  out.scan.rate = coupling.numberOr("search_head_rate", out.scan.rate, 0.01, 10.0);
+  if (coupling.has("heading_error")) {
+    out.heading_error = coupling.choice("heading_error", {"bearing", "gaze"}) == "bearing"
+                            ? control::HeadingError::kBearing
+                            : control::HeadingError::kGaze;
+  }
+  out.braking_deceleration =
+      coupling.numberOr("braking_deceleration", out.braking_deceleration, 0.0, 10.0);
+  out.reach_while_walking =
+      coupling.numberOr("reach_while_walking", out.reach_while_walking, 0.0, 10.0);
+  out.target_velocity_feedforward =
+      coupling.numberOr("target_velocity_feedforward", out.target_velocity_feedforward, 0.0, 1.0);
   return out;
 }
 

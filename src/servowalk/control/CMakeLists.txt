@@ -2,6 +2,8 @@ add_library(servowalk_control STATIC
   walking_bridge.cpp
   walking_timing.cpp
   visual_servo.cpp
+  gait_average.cpp
+  head_scan.cpp
   coupling_supervisor.cpp
   foot_force_sensors.cpp
   floating_base_estimator.cpp

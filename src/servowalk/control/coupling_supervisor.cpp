@@ -2,18 +2,41 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "servowalk/model/yaw.hpp"
 
 namespace servowalk::control {
 
-CouplingSupervisor::CouplingSupervisor(const CouplingSupervisorSettings& settings)
-    : settings_(settings), unbounded_law_(settings.law), decision_(settings.law) {
+namespace {
+
+// The forward gain at a forward error t_x (m): k_v, raised near the goal to √(2 a / |t_x|) (the
+// speed from which braking at a stops in |t_x|), never above the speed at the bound.
+double forwardGain(const CouplingSupervisorSettings& settings, double t_x) {
+  const coupling::CouplingSettings& law = settings.law;
+  const double distance = std::abs(t_x);
+  if (settings.braking_deceleration <= 0.0 || distance <= 0.0) {
+    return law.k_v;
+  }
+  const double braking = std::sqrt(2.0 * settings.braking_deceleration / distance);
+  const double at_bound = law.k_v * law.t_x_limit / distance;
+  return std::max(law.k_v, std::min(braking, at_bound));
+}
+
+}  // namespace
+
+CouplingSupervisor::CouplingSupervisor(const CouplingSupervisorSettings& settings, int gait_samples)
+    : settings_(settings),
+      unbounded_law_(settings.law),
+      decision_(settings.law),
+      origin_(gait_samples),
+      scan_(settings.scan, settings.search_yaw_rate) {
   unbounded_law_.t_x_limit = unbounded_law_.theta_limit = std::numeric_limits<double>::infinity();
 }
 
-void CouplingSupervisor::reset(double t) {
+void CouplingSupervisor::reset(double t, const Eigen::Vector2d& p_world_com) {
+  origin_.reset(p_world_com);
   decision_ = coupling::WalkDecision(settings_.law);
   errors_ = {};
   unbounded_ = {};
@@ -21,40 +44,54 @@ void CouplingSupervisor::reset(double t) {
   commanded_.setZero();
   walking_ = false;
   searching_ = false;
+  reaching_ = false;
   last_t_ = t;
   walking_time_ = 0.0;
   search_turn_ = 0.0;
+  scan_travel_ = 0.0;
+  standing_elevation_.reset();
 }
 
 void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& walk) {
+  const walking::WalkingReferences& plan = walk.generator().references();
+  origin_.add(plan.com_position.head<2>());
   const std::optional<model::SE3> desired = servo.desiredHandPose(t);
   errors_ = {};
   unbounded_ = {};
   requested_ = {};
   walking_ = false;
-  if (desired && !servo.targetLost(t)) {
-    const walking::WalkingReferences& plan = walk.generator().references();
-    const model::SE3 X_world_walk{
-        model::rotZ(plan.heading),
-        Eigen::Vector3d(plan.com_position.x(), plan.com_position.y(), 0.0)};
+  const bool tracked = desired && !servo.targetLost(t);
+  if (tracked) {
+    const model::SE3 X_world_walk{model::rotZ(plan.heading),
+                                  Eigen::Vector3d(origin().x(), origin().y(), 0.0)};
     // t_x from the walking frame's origin rather than from the hand: the hand's own reach
     // must not feed back into the walk (it would walk away once the hand moves).
     errors_ = coupling::visualErrors(X_world_walk, X_world_walk.p, desired->p, servo.cameraPose());
+    if (settings_.heading_error == HeadingError::kBearing) {
+      errors_.theta_gaze = coupling::bearingError(X_world_walk, servo.tracker().pose(t).p);
+    }
     errors_.t_x -= settings_.reach_distance;
     walking_ = decision_.update(errors_);
+    coupling::CouplingSettings law = settings_.law;
+    law.k_v = unbounded_law_.k_v = forwardGain(settings_, errors_.t_x);
     unbounded_ = coupling::couplingLaw(errors_, unbounded_law_);
     if (walking_) {
-      requested_ = coupling::couplingLaw(errors_, settings_.law);
+      requested_ = coupling::couplingLaw(errors_, law);
+      followTarget(X_world_walk, servo.tracker().pose(t).p, servo.tracker().velocity(t).head<3>());
     }
   } else {
     decision_.update({0.0, 0.0});
   }
+  // The reach while walking starts within the stop zone's yaw and ends outside the start zone's
+  // (hysteresis), or beyond reach_while_walking, or with the target lost.
+  const double theta_zone = reaching_ ? settings_.law.start_theta : settings_.law.stop_theta;
+  reaching_ = tracked && std::abs(errors_.t_x) < settings_.reach_while_walking &&
+              std::abs(errors_.theta_gaze) < theta_zone;
   const double dt = std::max(t - last_t_, 0.0);
   searching_ =
       !desired && settings_.search_yaw_rate != 0.0 && search_turn_ < settings_.search_angle;
   if (searching_) {
-    requested_.yaw_rate = settings_.search_yaw_rate;
-    search_turn_ += std::abs(commanded_.z()) * dt;
+    search(dt, servo, plan.heading);
   }
   const Eigen::Vector3d limits(settings_.max_acceleration * dt, settings_.max_acceleration * dt,
                                settings_.max_yaw_acceleration * dt);
@@ -63,11 +100,59 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
   walk.setVelocity(commanded_);
   const bool standing =
       walk.generator().phase() == walking::WalkingPatternGenerator::Phase::kStanding;
-  servo.enableHand(standing && !walking_);
-  if ((walking_ || searching_) && t > last_t_) {
+  servo.enableHand((standing && !walking_) || reaching_);
+  if ((walking_ || requested_.yaw_rate != 0.0) && t > last_t_) {
     walking_time_ += t - last_t_;
   }
   last_t_ = t;
+}
+
+void CouplingSupervisor::followTarget(const model::SE3& X_world_walk,
+                                      const Eigen::Vector3d& p_world_target,
+                                      const Eigen::Vector3d& v_world_target) {
+  const double gain = settings_.target_velocity_feedforward;
+  const Eigen::Vector3d p = X_world_walk.R.transpose() * (p_world_target - X_world_walk.p);
+  const Eigen::Vector3d v = X_world_walk.R.transpose() * v_world_target;
+  requested_.vx += gain * v.x();
+  requested_.vy += gain * v.y();
+  if (settings_.heading_error == HeadingError::kBearing) {
+    // The bearing's rate from the target's own motion, its distance floored (at the goal the
+    // target is within reach: its bearing turns fast for small motions).
+    constexpr double kMinDistance = 0.3;  // m
+    const double squared = std::max(p.head<2>().squaredNorm(), kMinDistance * kMinDistance);
+    requested_.yaw_rate += gain * (p.x() * v.y() - p.y() * v.x()) / squared;
+  }
+}
+
+void CouplingSupervisor::search(double dt, VisualServo& servo, double heading) {
+  const model::SE3& X_world_camera = servo.cameraPose();
+  if (!standing_elevation_) {
+    standing_elevation_ = std::asin(std::clamp(X_world_camera.R(2, 2), -1.0, 1.0));
+  }
+  const bool turning = scan_travel_ >= scan_.sweepLength();
+  if (turning) {
+    requested_.yaw_rate = settings_.search_yaw_rate;
+    search_turn_ += std::abs(commanded_.z()) * dt;
+  }
+  // The gaze's point: kLookDistance along the scan's direction from the camera, moving with the
+  // scan and the body's turn.
+  constexpr double kLookDistance = 3.0;  // m
+  const GazeDirection d = scan_.direction(scan_travel_);
+  const GazeDirection rate = scan_.derivative(scan_travel_);
+  const double yaw = heading + d.yaw;
+  const double elevation = *standing_elevation_ + d.raise;
+  const Eigen::Vector3d u(std::cos(elevation) * std::cos(yaw), std::cos(elevation) * std::sin(yaw),
+                          std::sin(elevation));
+  const Eigen::Vector3d du_dyaw(-std::cos(elevation) * std::sin(yaw),
+                                std::cos(elevation) * std::cos(yaw), 0.0);
+  const Eigen::Vector3d du_delevation(-std::sin(elevation) * std::cos(yaw),
+                                      -std::sin(elevation) * std::sin(yaw), std::cos(elevation));
+  const double speed = settings_.scan.rate;
+  const Eigen::Vector3d v_world_point =
+      kLookDistance *
+      (du_dyaw * (rate.yaw * speed + commanded_.z()) + du_delevation * rate.raise * speed);
+  servo.lookAt(X_world_camera.p + kLookDistance * u, v_world_point);
+  scan_travel_ += speed * dt;
 }
 
 }  // namespace servowalk::control

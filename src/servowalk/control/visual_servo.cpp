@@ -51,7 +51,16 @@ void VisualServo::update(double t, const vision::TargetObservation& observation,
     gaze_.setTarget(X_world_target.p, v_world_target.head<3>());
     pbvs_.setTarget(X_world_target, v_world_target);
   }
+  t_ = t;
   setWeights(t);
+}
+
+void VisualServo::lookAt(const Eigen::Vector3d& p_world, const Eigen::Vector3d& v_world) {
+  if (tracker_.hasEstimate() || !settings_.gaze || t_ < settings_.gaze->start) {
+    return;
+  }
+  gaze_.setTarget(p_world, v_world);
+  controller_.gains(gaze_).weights.setConstant(settings_.gaze->gains.weight);
 }
 
 void VisualServo::setWeights(double t) {

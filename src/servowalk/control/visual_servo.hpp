@@ -68,6 +68,10 @@ class VisualServo {
   [[nodiscard]] std::optional<model::SE3> desiredHandPose(double t) const;
   // True when the target was seen and then lost at time t, or was never seen.
   [[nodiscard]] bool targetLost(double t) const { return tracker_.lost(t); }
+  // While the target has no estimate: the gaze's target for this tick is the point p_world
+  // (m, world) moving at v_world (m/s), with the gaze task's weight (a search's look); ignored
+  // once the target was seen or before the gaze's start. Call after update().
+  void lookAt(const Eigen::Vector3d& p_world, const Eigen::Vector3d& v_world);
   // Gates the hand task (on by default): its weight is 0 while disabled, from the next update.
   void enableHand(bool enabled) { hand_enabled_ = enabled; }
   [[nodiscard]] bool handEnabled() const { return hand_enabled_; }
@@ -95,6 +99,7 @@ class VisualServo {
   vision::PbvsTask pbvs_;
   model::SE3 X_world_camera_;
   bool hand_enabled_ = true;
+  double t_ = 0.0;  // s, the last update's time
 };
 
 }  // namespace servowalk::control

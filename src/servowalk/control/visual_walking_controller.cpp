@@ -54,7 +54,10 @@ VisualWalkingController::VisualWalkingController(const model::RobotModule& robot
     walking_.emplace(*settings.walking, settings.whole_body.dt);
   }
   if (settings.coupling) {
-    coupling_.emplace(*settings.coupling);
+    // Two steps of the walk in control periods: the gait cycle of the coupling's origin.
+    const int gait_samples =
+        static_cast<int>(std::lround(2.0 * settings.walking->step_time / settings.whole_body.dt));
+    coupling_.emplace(*settings.coupling, gait_samples);
   }
   if (settings.stabilizer) {
     stabilizer_.emplace(robot, *settings.stabilizer, settings.whole_body.dt);
@@ -72,7 +75,7 @@ void VisualWalkingController::reset(const wbc::RobotState& measured, double t) {
     walking_->start(whole_body_, t);
   }
   if (coupling_) {
-    coupling_->reset(t);
+    coupling_->reset(t, walking_->generator().references().com_position.head<2>());
   }
   if (stabilizer_) {
     stabilizer_->reset();

@@ -27,6 +27,12 @@ VisualErrors visualErrors(const model::SE3& X_world_walk, const Eigen::Vector3d&
   return {t_walk.x(), -heading};
 }
 
+double bearingError(const model::SE3& X_world_walk, const Eigen::Vector3d& p_world_target) {
+  const Eigen::Vector3d p_walk_target =
+      X_world_walk.R.transpose() * (p_world_target - X_world_walk.p);
+  return -std::atan2(p_walk_target.y(), p_walk_target.x());
+}
+
 bool WalkDecision::update(const VisualErrors& errors) {
   const double t_x = std::abs(errors.t_x);
   const double theta = std::abs(errors.theta_gaze);

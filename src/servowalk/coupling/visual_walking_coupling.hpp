@@ -54,6 +54,11 @@ struct CouplingSettings {
                                         const Eigen::Vector3d& p_world_hand_desired,
                                         const model::SE3& X_world_camera);
 
+// θ_gaze as the target's bearing: the yaw (positive to the right, as θ_gaze) of the direction
+// from X_world_walk's origin to the target's position p_world_target, in the walking frame.
+[[nodiscard]] double bearingError(const model::SE3& X_world_walk,
+                                  const Eigen::Vector3d& p_world_target);
+
 // Decides when to walk: starts when the errors leave the start dead zone, stops once they are
 // inside the (smaller) stop zone, so that the decision does not chatter.
 class WalkDecision {
