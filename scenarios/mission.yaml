@@ -72,9 +72,9 @@ tasks:
     max_acceleration: 0.1               # m/s^2 on the walk's velocity reference
     max_yaw_acceleration: 0.2           # rad/s^2 (turning and slowing at once, unbounded, tips it)
     # A target not in view at the start is looked for: the head scans 1.1 rad either side, at the
-    # standing view and 0.4 rad above it, then the body turns in place (left) at 0.3 rad/s, up to
-    # search_angle, and then it stands.
-    search_yaw_rate: 0.3                # rad/s
+    # standing view and 0.4 rad above it, then the body turns in place (left) at 0.45 rad/s (the
+    # steps' largest relative yaw, 0.4 rad, allows 0.5), up to search_angle, and then it stands.
+    search_yaw_rate: 0.45               # rad/s
     search_angle: 6.2832                # rad
   walk:                                 # the pattern generator (Herdt et al. 2010)
     start: 0.5                          # s

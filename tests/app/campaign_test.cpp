@@ -27,6 +27,7 @@
 #include "scratch_directory.hpp"
 #include "servowalk/app/campaign_runner.hpp"
 #include "servowalk/app/json_file.hpp"
+#include "servowalk/app/scenario.hpp"
 #include "servowalk/app/summary.hpp"
 #include "servowalk/config/load_error.hpp"
 #include "strict_json.hpp"
@@ -314,6 +315,49 @@ TEST(CampaignPlan, MissingCampaignFileIsALoadErrorNamingIt) {
 }
 
 // ---- summaries: the writer, and the campaign's reader of them ----
+
+// Every shipped campaign plans, and each of its runs' scenarios loads with its overrides.
+TEST(ShippedCampaigns, EveryRunsScenarioLoads) {
+  for (const char* name :
+       {"campaign_mission.yaml", "campaign_robustness.yaml", "campaign_robustness_images.yaml"}) {
+    const app::Campaign campaign = app::loadCampaign(kSourceDir + "/scenarios/" + name);
+    for (int k = 0; k < campaign.size(); ++k) {
+      EXPECT_NO_THROW((void)app::loadScenario(campaign.scenario, app::allOverrides(campaign, k)))
+          << name << " run " << k;
+    }
+  }
+}
+
+// The robustness campaign covers what it says: 100+ random placements 0.6–3.5 m away on every
+// side (behind included), 0.75–1.1 m high, moving at up to 0.1 m/s, and still ones.
+TEST(ShippedCampaigns, TheRobustnessCampaignPlacesTargetsAllAround) {
+  const app::Campaign campaign =
+      app::loadCampaign(kSourceDir + "/scenarios/campaign_robustness.yaml");
+  EXPECT_GE(campaign.random_count, 100);
+  int behind = 0;
+  int still = 0;
+  std::set<int> octants;
+  for (int k = 0; k < campaign.size(); ++k) {
+    const app::Scenario scenario =
+        app::loadScenario(campaign.scenario, app::allOverrides(campaign, k));
+    ASSERT_TRUE(scenario.visual);
+    const app::Target& target = scenario.visual->target;
+    const Eigen::Vector3d& p = target.X_world_target.p;
+    const double range = p.head<2>().norm();
+    const double bearing = std::atan2(p.y(), p.x());
+    EXPECT_GE(range, 0.6 - 1e-9) << "run " << k;
+    EXPECT_LE(range, 3.5 + 1e-9) << "run " << k;
+    EXPECT_GE(p.z(), 0.75 - 1e-9) << "run " << k;
+    EXPECT_LE(p.z(), 1.1 + 1e-9) << "run " << k;
+    EXPECT_LE(target.velocity_world.norm(), 0.1) << "run " << k;
+    behind += std::abs(bearing) > M_PI / 2.0 ? 1 : 0;
+    still += target.velocity_world.norm() == 0.0 ? 1 : 0;
+    octants.insert(static_cast<int>(std::floor((bearing + M_PI) / (M_PI / 4.0))) % 8);
+  }
+  EXPECT_GE(behind, 25);
+  EXPECT_GE(still, 10);
+  EXPECT_EQ(octants.size(), 8U);
+}
 
 TEST(JsonDocument, ReadsFieldsByKeyPath) {
   const app::JsonDocument json = app::JsonDocument::parse(
@@ -955,6 +999,18 @@ TEST(CampaignCli, TwoShardsMergeIntoOneTableAndSuccessRate) {
   text.replace(text.find("weight=10"), 9, "weight=11");
   writeTextFile(second_table, text);
   expectOneLine(runBinary(dir.path(), base + " --merge"), second_table.string(), "overrides");
+}
+
+// Two runs of the shipped robustness campaign, a still target just in front and a random one,
+// succeed end to end.
+TEST(CampaignCli, TheRobustnessCampaignsRunsSucceed) {
+  TempDir dir;
+  const Outcome outcome =
+      runBinary(dir.path(), "'" + kSourceDir + "/scenarios/campaign_robustness.yaml' --out '" +
+                                (dir.path() / "out").string() + "' --shard 0/56 --jobs 2");
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.stdout_text << outcome.stderr_text;
+  EXPECT_NE(outcome.stdout_text.find("2 of 2 runs succeeded"), std::string::npos)
+      << outcome.stdout_text;
 }
 
 TEST(CampaignCli, BadInputIsOneLineAndExitTwo) {

@@ -416,6 +416,26 @@ TEST(VisualScenarioInput, TheApproachKeysReachTheCoupling) {
   EXPECT_EQ(paper.reach_while_walking, 0.25);
 }
 
+// target.polar places the target by range, bearing and height from the robot's start, its face
+// toward the start as with position; it replaces position, it does not join it.
+TEST(VisualScenarioInput, APolarTargetIsTheSameAsItsPosition) {
+  const std::string mission = kScenarios + "mission.yaml";
+  const double range = 2.0;
+  const double bearing = 2.5;
+  const std::string polar = "target={polar: [2.0, 2.5, 0.8], tag_size: 0.1, border: 0.025}";
+  const std::string position = "target={position: [" + std::to_string(range * std::cos(bearing)) +
+                               ", " + std::to_string(range * std::sin(bearing)) +
+                               ", 0.8], tag_size: 0.1, border: 0.025}";
+  const model::SE3 a = loadScenario(mission, {polar}).visual->target.X_world_target;
+  const model::SE3 b = loadScenario(mission, {position}).visual->target.X_world_target;
+  EXPECT_LT((a.p - b.p).norm(), 1e-6);
+  EXPECT_LT((a.R - b.R).norm(), 1e-6);
+  EXPECT_NEAR(a.p.z(), 0.8, 1e-12);
+  expectLoadError({"target.polar=[2.0, 2.5, 0.8]"}, "target.polar");  // with the file's position
+  expectLoadError({"target={polar: [-1, 0, 0.9]}"}, "target.polar");
+  expectLoadError({"target={polar: [1, 0]}"}, "target.polar");
+}
+
 TEST(VisualScenarioInput, TargetAndTasksComeTogether) {
   const std::string stand = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/stand.yaml";
   try {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "servowalk/app/yaml_pose.hpp"
 
@@ -26,9 +27,30 @@ Eigen::Matrix3d faceLookingAlong(double yaw) {
   return R;
 }
 
+// The target's pose from `position` (and `rpy_deg`), or its position from `polar`: [range m,
+// bearing rad, height m] from the world's origin (the robot's start), the bearing from +x.
+model::SE3 readPlacement(const config::YamlReader& target) {
+  if (!target.has("polar")) {
+    return readPose(target, 20.0);
+  }
+  for (const char* key : {"position", "rpy_deg"}) {
+    if (target.has(key)) {
+      target.fail("polar", std::string("give either polar or ") + key);
+    }
+  }
+  const Eigen::Vector3d polar = target.vector("polar", 3, -20.0, 20.0);
+  if (polar.x() < 0.0) {
+    target.fail("polar", "its range (the first number) must not be negative");
+  }
+  model::SE3 X;
+  X.p =
+      Eigen::Vector3d(polar.x() * std::cos(polar.y()), polar.x() * std::sin(polar.y()), polar.z());
+  return X;
+}
+
 Target readTarget(const config::YamlReader& target) {
   Target out;
-  out.X_world_target = readPose(target, 20.0);
+  out.X_world_target = readPlacement(target);
   if (target.has("yaw")) {
     if (target.has("rpy_deg")) {
       target.fail("yaw", "give either yaw or rpy_deg");
@@ -166,6 +188,7 @@ control::CouplingSupervisorSettings readCoupling(const config::YamlReader& coupl
       coupling.numberOr("reach_while_walking", out.reach_while_walking, 0.0, 10.0);
   out.target_velocity_feedforward =
       coupling.numberOr("target_velocity_feedforward", out.target_velocity_feedforward, 0.0, 1.0);
+  out.moving_speed = coupling.numberOr("moving_speed", out.moving_speed, 0.0, 10.0);
   return out;
 }
 

@@ -45,6 +45,7 @@ void CouplingSupervisor::reset(double t, const Eigen::Vector2d& p_world_com) {
   walking_ = false;
   searching_ = false;
   reaching_ = false;
+  target_moving_ = false;
   last_t_ = t;
   walking_time_ = 0.0;
   search_turn_ = 0.0;
@@ -71,7 +72,12 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
       errors_.theta_gaze = coupling::bearingError(X_world_walk, servo.tracker().pose(t).p);
     }
     errors_.t_x -= settings_.reach_distance;
-    walking_ = decision_.update(errors_);
+    // A moving target keeps the robot walking (with hysteresis), so that it follows rather than
+    // stopping at the target and restarting once it has gone out of reach.
+    const double speed = servo.tracker().velocity(t).head<2>().norm();
+    const double moving_speed = settings_.moving_speed;
+    target_moving_ = moving_speed > 0.0 && speed > (target_moving_ ? 1.0 : 2.0) * moving_speed;
+    walking_ = decision_.update(errors_) || target_moving_;
     coupling::CouplingSettings law = settings_.law;
     law.k_v = unbounded_law_.k_v = forwardGain(settings_, errors_.t_x);
     unbounded_ = coupling::couplingLaw(errors_, unbounded_law_);

@@ -53,6 +53,9 @@ struct CouplingSupervisorSettings {
   // forward and sideways components into (vx, vy) and, with kBearing, the rate at which its
   // motion turns the bearing into the yaw rate (0: the paper's feedback only).
   double target_velocity_feedforward = 1.0;
+  // m/s: a target estimated faster than twice this (on the floor) makes the robot walk, and it
+  // keeps walking until the target is slower than this (0: only the errors decide).
+  double moving_speed = 0.02;
 };
 
 // Agravante & Chaumette's coupling of visual servoing and walking as a state machine, run every
@@ -116,7 +119,8 @@ class CouplingSupervisor {
   Eigen::Vector3d commanded_ = Eigen::Vector3d::Zero();
   bool walking_ = false;
   bool searching_ = false;
-  bool reaching_ = false;  // the hand started while walking (reach_while_walking)
+  bool reaching_ = false;       // the hand started while walking (reach_while_walking)
+  bool target_moving_ = false;  // the target moves faster than moving_speed (hysteresis)
   double last_t_ = 0.0;
   double walking_time_ = 0.0;
   double search_turn_ = 0.0;
