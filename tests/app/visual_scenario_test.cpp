@@ -222,6 +222,25 @@ TEST_F(VisualScenarioTest, ShortMissionWalksAFewStepsThenPlacesTheHand) {
   }
 }
 
+// Image perception of a target the mission walks up to from 2.8 m while it moves: AprilTag's
+// decimated quad search stops finding the 10 cm tag at about 1.6 m (its white border a few
+// decimated pixels wide) and the target is lost for good; the full-image retry keeps it seen.
+TEST_F(VisualScenarioTest, TheFullImageRetryKeepsSeeingATagTheDecimatedSearchLoses) {
+  const auto lost_after_seen = [&](bool retry) {
+    const RunSummary summary =
+        run("mission.yaml",
+            {"perception.backend=image", "duration=15", "outputs.video=false",
+             "outputs.screenshots=false",
+             "target={polar: [2.76684, -1.36025, 0.765813], tag_size: 0.10, border: 0.025, "
+             "motion: {velocity: [-0.0430059, -0.0312603, 0], start: 2, duration: 10}}",
+             std::string("perception.image.retry_full_resolution=") + (retry ? "true" : "false")});
+    EXPECT_TRUE(summary.visual && summary.visual->seen);
+    return summary.visual ? summary.visual->lost_time_s : -1.0;
+  };
+  EXPECT_GT(lost_after_seen(false), 1.0);
+  EXPECT_EQ(lost_after_seen(true), 0.0);
+}
+
 // A target moving during the walk (0.1 m/s for 10 s from 2 s, away from the robot and
 // sideways, or toward its right): the coupling feeds its estimated velocity forward, the walk
 // follows it, and the mission meets its criteria once it stands still again.

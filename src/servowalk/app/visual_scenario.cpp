@@ -103,6 +103,8 @@ perception::ImagePerceptionOptions readImage(const config::YamlReader& image) {
   out.detector.min_white_black_diff = image.has("min_white_black_diff")
                                           ? image.integer("min_white_black_diff", 0, 255)
                                           : out.detector.min_white_black_diff;
+  out.detector.retry_full_resolution =
+      image.booleanOr("retry_full_resolution", out.detector.retry_full_resolution);
   return out;
 }
 

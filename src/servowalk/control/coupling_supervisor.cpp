@@ -83,7 +83,11 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
     unbounded_ = coupling::couplingLaw(errors_, unbounded_law_);
     if (walking_) {
       requested_ = coupling::couplingLaw(errors_, law);
-      followTarget(X_world_walk, servo.tracker().pose(t).p, servo.tracker().velocity(t).head<3>());
+      // Only a moving target's velocity: a still one's estimate is the perception's noise.
+      if (target_moving_ || settings_.moving_speed <= 0.0) {
+        followTarget(X_world_walk, servo.tracker().pose(t).p,
+                     servo.tracker().velocity(t).head<3>());
+      }
     }
   } else {
     decision_.update({0.0, 0.0});

@@ -49,9 +49,10 @@ struct CouplingSupervisorSettings {
   // m: the hand task may start while the robot still walks, once |t_x| is within this and
   // |θ_gaze| within stop_theta (0: only once the walk stands).
   double reach_while_walking = 0.15;
-  // Gain (0–1) of the target's estimated velocity fed forward into the walk while walking: its
-  // forward and sideways components into (vx, vy) and, with kBearing, the rate at which its
-  // motion turns the bearing into the yaw rate (0: the paper's feedback only).
+  // Gain (0–1) of the target's estimated velocity fed forward into the walk while walking and
+  // the target moves (moving_speed): its forward and sideways components into (vx, vy) and,
+  // with kBearing, the rate at which its motion turns the bearing into the yaw rate (0: the
+  // paper's feedback only).
   double target_velocity_feedforward = 1.0;
   // m/s: a target estimated faster than twice this (on the floor) makes the robot walk, and it
   // keeps walking until the target is slower than this (0: only the errors decide).

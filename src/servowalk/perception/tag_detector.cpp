@@ -60,6 +60,22 @@ bool intersect(const Line& a, const Line& b, Eigen::Vector2d& x) {
   return true;
 }
 
+// The strongest detection of `tag_id` within the options' hamming and margin, or null.
+apriltag_detection_t* strongest(zarray_t* detections, int tag_id,
+                                const TagDetectorOptions& options) {
+  apriltag_detection_t* best = nullptr;
+  for (int i = 0; i < zarray_size(detections); ++i) {
+    apriltag_detection_t* candidate = nullptr;
+    zarray_get(detections, i, &candidate);
+    if (candidate->id == tag_id && candidate->hamming <= options.max_hamming &&
+        candidate->decision_margin >= options.min_decision_margin &&
+        (best == nullptr || candidate->decision_margin > best->decision_margin)) {
+      best = candidate;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 bool refineQuadCorners(const GrayImage& image, std::array<Eigen::Vector2d, 4>& corners_px) {
@@ -306,15 +322,15 @@ const TagDetection& TagDetector::detect(const GrayImage& image,
   image_u8_t view{image.width, image.height, image.width,
                   const_cast<std::uint8_t*>(image.pixels.data())};
   zarray_t* detections = apriltag_detector_detect(apriltag_->detector, &view);
-  apriltag_detection_t* best = nullptr;
-  for (int i = 0; i < zarray_size(detections); ++i) {
-    apriltag_detection_t* candidate = nullptr;
-    zarray_get(detections, i, &candidate);
-    if (candidate->id == tag_id_ && candidate->hamming <= options_.max_hamming &&
-        candidate->decision_margin >= options_.min_decision_margin &&
-        (best == nullptr || candidate->decision_margin > best->decision_margin)) {
-      best = candidate;
-    }
+  apriltag_detection_t* best = strongest(detections, tag_id_, options_);
+  if (best == nullptr && options_.retry_full_resolution && options_.quad_decimate > 1.0f) {
+    // The decimated quad search misses some tags of a few tens of pixels that the full image
+    // finds (their white border a few decimated pixels wide).
+    apriltag_detections_destroy(detections);
+    apriltag_->detector->quad_decimate = 1.0f;
+    detections = apriltag_detector_detect(apriltag_->detector, &view);
+    apriltag_->detector->quad_decimate = options_.quad_decimate;
+    best = strongest(detections, tag_id_, options_);
   }
   if (best == nullptr) {
     apriltag_detections_destroy(detections);

@@ -26,6 +26,8 @@ struct TagDetectorOptions {
   // before the pose is refined (refinePose, always). AprilTag 3.3's own edge refinement is
   // biased by 0.1-0.3 px on rendered images, which tilts the pose of a 50 px tag by ≈ 2°.
   bool refine_corners = true;
+  // With quad_decimate > 1, search the full image when the decimated one finds no tag.
+  bool retry_full_resolution = true;
 };
 
 // One detection of the configured tag in an image, in our pixel convention (pixel centres at
