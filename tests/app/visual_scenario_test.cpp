@@ -225,6 +225,8 @@ TEST_F(VisualScenarioTest, ShortMissionWalksAFewStepsThenPlacesTheHand) {
 // Image perception of a target the mission walks up to from 2.8 m while it moves: AprilTag's
 // decimated quad search stops finding the 10 cm tag at about 1.6 m (its white border a few
 // decimated pixels wide) and the target is lost for good; the full-image retry keeps it seen.
+// The walk is the one this was found on, without the face alignment's sideways steps (they
+// take another path, on which the decimated search happens to keep the tag).
 TEST_F(VisualScenarioTest, TheFullImageRetryKeepsSeeingATagTheDecimatedSearchLoses) {
   const auto lost_after_seen = [&](bool retry) {
     const RunSummary summary =
@@ -233,6 +235,7 @@ TEST_F(VisualScenarioTest, TheFullImageRetryKeepsSeeingATagTheDecimatedSearchLos
              "outputs.screenshots=false",
              "target={polar: [2.76684, -1.36025, 0.765813], tag_size: 0.10, border: 0.025, "
              "motion: {velocity: [-0.0430059, -0.0312603, 0], start: 2, duration: 10}}",
+             "tasks.coupling.face_alignment.gain=0",
              std::string("perception.image.retry_full_resolution=") + (retry ? "true" : "false")});
     EXPECT_TRUE(summary.visual && summary.visual->seen);
     return summary.visual ? summary.visual->lost_time_s : -1.0;
@@ -418,6 +421,9 @@ TEST(VisualScenarioInput, CouplingNeedsBothTasksAndAWalkWithoutSegments) {
   expectError({"tasks.coupling.heading_error=optical"}, "tasks.coupling.heading_error");
   expectError({"tasks.coupling.braking_deceleration=-0.1"}, "tasks.coupling.braking_deceleration");
   expectError({"tasks.coupling.reach_while_walking=-1"}, "tasks.coupling.reach_while_walking");
+  expectError({"tasks.coupling.face_alignment={gain: -1}"}, "tasks.coupling.face_alignment.gain");
+  expectError({"tasks.coupling.face_alignment={gian: 1}"}, "tasks.coupling.face_alignment.gian");
+  expectError({"tasks.coupling.search_head_rate=0"}, "tasks.coupling.search_head_rate");
 }
 
 TEST(VisualScenarioInput, TheApproachKeysReachTheCoupling) {
@@ -433,6 +439,22 @@ TEST(VisualScenarioInput, TheApproachKeysReachTheCoupling) {
   EXPECT_EQ(paper.heading_error, control::HeadingError::kGaze);
   EXPECT_EQ(paper.braking_deceleration, 0.0);
   EXPECT_EQ(paper.reach_while_walking, 0.25);
+  const control::CouplingSupervisorSettings other =
+      *loadScenario(
+           mission,
+           {"tasks.coupling.face_alignment={gain: 0.3, limit: 0.05}",
+            "tasks.coupling.moving_speed=0.03", "tasks.coupling.target_velocity_feedforward=0.5",
+            "tasks.coupling.search_head_yaw=0.9", "tasks.coupling.search_look_up=0.2",
+            "tasks.coupling.search_head_rate=2"})
+           .controller.coupling;
+  EXPECT_EQ(other.face_alignment.gain, 0.3);
+  EXPECT_EQ(other.face_alignment.limit, 0.05);
+  EXPECT_EQ(other.face_alignment.tolerance, defaults.face_alignment.tolerance);
+  EXPECT_EQ(other.moving_speed, 0.03);
+  EXPECT_EQ(other.target_velocity_feedforward, 0.5);
+  EXPECT_EQ(other.scan.yaw, 0.9);
+  EXPECT_EQ(other.scan.look_up, 0.2);
+  EXPECT_EQ(other.scan.rate, 2.0);
 }
 
 // target.polar places the target by range, bearing and height from the robot's start, its face

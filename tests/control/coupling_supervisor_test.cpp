@@ -127,6 +127,37 @@ TEST(CouplingSupervisor, BrakingAndReachingWhileWalkingReachSooner) {
   EXPECT_LT(both, 13.0);
 }
 
+// A target 1.8 m ahead whose face is turned 0.6 rad to the robot's left: with the face
+// alignment the walk moves sideways onto the face's normal and the robot ends in front of the
+// face, within the alignment's tolerance, the palm placed; without it (the paper's vy = 0) it
+// walks straight at the target and ends 0.4 rad off the normal.
+TEST(CouplingSupervisor, TheWalkEndsInFrontOfATurnedFace) {
+  const auto final_offset = [](double gain) {
+    VisualWalkingSettings settings = missionSettings();
+    settings.coupling->face_alignment.gain = gain;
+    ClosedLoop loop(hrp4like(), settings);
+    model::SE3 target = targetFacingTheOrigin({1.8, 0.0, 0.95});
+    target.R = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitZ()).toRotationMatrix() * target.R;
+    loop.runUntil(25.0, target, kNeverHidden);
+    EXPECT_TRUE(loop.healthy());
+    const CouplingSupervisor& coupling = *loop.controller().coupling();
+    EXPECT_FALSE(coupling.walking());
+    if (gain > 0.0) {
+      EXPECT_LT(handError(loop.controller()), 0.01);
+    }
+    // The angle of the robot's CoM about the target from the face's normal.
+    const Eigen::Vector2d from_target = coupling.origin() - target.p.head<2>();
+    const Eigen::Vector2d normal = target.R.col(2).head<2>().normalized();
+    return std::abs(std::atan2(normal.x() * from_target.y() - normal.y() * from_target.x(),
+                               normal.dot(from_target)));
+  };
+  const double aligned = final_offset(0.5);
+  const double straight = final_offset(0.0);
+  // Within the tolerance's 4 cm at the ~0.5 m the robot stands from the tag.
+  EXPECT_LT(aligned, 0.1);
+  EXPECT_GT(straight, 0.4);
+}
+
 // A target within reach from the start: the robot never walks and the hand reaches standing.
 TEST(CouplingSupervisor, ATargetWithinReachNeedsNoStep) {
   ClosedLoop loop(hrp4like(), missionSettings());

@@ -191,6 +191,13 @@ control::CouplingSupervisorSettings readCoupling(const config::YamlReader& coupl
   out.target_velocity_feedforward =
       coupling.numberOr("target_velocity_feedforward", out.target_velocity_feedforward, 0.0, 1.0);
   out.moving_speed = coupling.numberOr("moving_speed", out.moving_speed, 0.0, 10.0);
+  if (coupling.has("face_alignment")) {
+    const config::YamlReader face = coupling.child("face_alignment");
+    auto& alignment = out.face_alignment;
+    alignment.gain = face.numberOr("gain", alignment.gain, 0.0, 10.0);
+    alignment.limit = face.numberOr("limit", alignment.limit, 0.0, 1.0);
+    alignment.tolerance = face.numberOr("tolerance", alignment.tolerance, 0.0, 1.0);
+  }
   return out;
 }
 

@@ -24,6 +24,24 @@ double forwardGain(const CouplingSupervisorSettings& settings, double t_x) {
   return std::max(law.k_v, std::min(braking, at_bound));
 }
 
+// The sideways offset (walking frame y, m) of X_world_walk's origin from the line through the
+// target along its face's normal (the target frame's z, on the floor); 0 from behind the face.
+double offsetFromFaceNormal(const model::SE3& X_world_walk, const model::SE3& X_world_target) {
+  Eigen::Vector3d normal = X_world_target.R.col(2);
+  normal.z() = 0.0;
+  if (normal.norm() < 1e-6) {
+    return 0.0;
+  }
+  normal.normalize();
+  Eigen::Vector3d from_target = X_world_walk.p - X_world_target.p;
+  from_target.z() = 0.0;
+  const double along = normal.dot(from_target);
+  if (along <= 0.0) {
+    return 0.0;
+  }
+  return (X_world_walk.R.transpose() * (from_target - along * normal)).y();
+}
+
 }  // namespace
 
 CouplingSupervisor::CouplingSupervisor(const CouplingSupervisorSettings& settings, int gait_samples)
@@ -46,6 +64,8 @@ void CouplingSupervisor::reset(double t, const Eigen::Vector2d& p_world_com) {
   searching_ = false;
   reaching_ = false;
   target_moving_ = false;
+  misaligned_ = false;
+  face_offset_ = 0.0;
   last_t_ = t;
   walking_time_ = 0.0;
   search_turn_ = 0.0;
@@ -77,12 +97,18 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
     const double speed = servo.tracker().velocity(t).head<2>().norm();
     const double moving_speed = settings_.moving_speed;
     target_moving_ = moving_speed > 0.0 && speed > (target_moving_ ? 1.0 : 2.0) * moving_speed;
-    walking_ = decision_.update(errors_) || target_moving_;
+    face_offset_ = offsetFromFaceNormal(X_world_walk, servo.tracker().pose(t));
+    const double tolerance = settings_.face_alignment.tolerance;
+    misaligned_ = settings_.face_alignment.gain > 0.0 &&
+                  std::abs(face_offset_) > (misaligned_ ? 1.0 : 2.0) * tolerance;
+    walking_ = decision_.update(errors_) || target_moving_ || misaligned_;
     coupling::CouplingSettings law = settings_.law;
     law.k_v = unbounded_law_.k_v = forwardGain(settings_, errors_.t_x);
     unbounded_ = coupling::couplingLaw(errors_, unbounded_law_);
     if (walking_) {
       requested_ = coupling::couplingLaw(errors_, law);
+      const CouplingSupervisorSettings::FaceAlignment& face = settings_.face_alignment;
+      requested_.vy = std::clamp(-face.gain * face_offset_, -face.limit, face.limit);
       // Only a moving target's velocity: a still one's estimate is the perception's noise.
       if (target_moving_ || settings_.moving_speed <= 0.0) {
         followTarget(X_world_walk, servo.tracker().pose(t).p,

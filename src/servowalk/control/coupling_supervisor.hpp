@@ -57,6 +57,16 @@ struct CouplingSupervisorSettings {
   // m/s: a target estimated faster than twice this (on the floor) makes the robot walk, and it
   // keeps walking until the target is slower than this (0: only the errors decide).
   double moving_speed = 0.02;
+  // The walk sideways onto the line through the target along its face's normal, seen from the
+  // face's side, so that the robot ends in front of the face, where the grasp is within the
+  // arm's range: vy += gain × (the walking frame's sideways offset from the line), at most
+  // `limit` (1/s, m/s; gain 0: off, the paper's vy = 0). An offset beyond twice `tolerance` (m)
+  // makes the robot walk, and it walks on until the offset is within it.
+  struct FaceAlignment {
+    double gain = 0.5;
+    double limit = 0.1;
+    double tolerance = 0.04;
+  } face_alignment;
 };
 
 // Agravante & Chaumette's coupling of visual servoing and walking as a state machine, run every
@@ -91,6 +101,9 @@ class CouplingSupervisor {
   [[nodiscard]] const coupling::WalkingReference& unbounded() const { return unbounded_; }
   [[nodiscard]] const coupling::WalkingReference& requested() const { return requested_; }
   [[nodiscard]] const Eigen::Vector3d& commanded() const { return commanded_; }
+  // The walking frame's origin's sideways offset from the target face's normal line at the last
+  // update (m, walking frame y, positive to the left; 0 behind the face or untracked).
+  [[nodiscard]] double faceOffset() const { return face_offset_; }
   // The walking frame's origin at the last update (world x-y, m): the planned CoM, swayless.
   [[nodiscard]] const Eigen::Vector2d& origin() const { return origin_.position(); }
   // The decision to walk at the last update, and whether it was searching.
@@ -122,6 +135,8 @@ class CouplingSupervisor {
   bool searching_ = false;
   bool reaching_ = false;       // the hand started while walking (reach_while_walking)
   bool target_moving_ = false;  // the target moves faster than moving_speed (hysteresis)
+  bool misaligned_ = false;     // off the face's normal beyond its tolerance (hysteresis)
+  double face_offset_ = 0.0;    // m, the origin's sideways offset from the face's normal
   double last_t_ = 0.0;
   double walking_time_ = 0.0;
   double search_turn_ = 0.0;
