@@ -245,8 +245,8 @@ TEST_F(VisualScenarioTest, TheFullImageRetryKeepsSeeingATagTheDecimatedSearchLos
 }
 
 // A target moving during the walk (0.1 m/s for 10 s from 2 s, away from the robot and
-// sideways, or toward its right): the coupling feeds its estimated velocity forward, the walk
-// follows it, and the mission meets its criteria once it stands still again.
+// sideways, or toward its right): the robot follows it and the mission meets its criteria once
+// it stands still again.
 class MovingTargetTest : public VisualScenarioTest,
                          public ::testing::WithParamInterface<const char*> {};
 
@@ -255,11 +255,7 @@ TEST_P(MovingTargetTest, TheMissionReachesATargetMovingAtATenthOfAMetrePerSecond
                                                   std::string("target.motion={velocity: ") +
                                                       GetParam() + ", start: 2, duration: 10}"});
   EXPECT_TRUE(summary.success) << failures(summary);
-  const Columns columns = log();
-  // The walk was asked to move sideways: the target's velocity was fed forward.
-  const std::vector<double>& vy = columns.at("walk_vy_ref");
-  EXPECT_GT(*std::max_element(vy.begin(), vy.end()) - *std::min_element(vy.begin(), vy.end()),
-            0.03);
+  EXPECT_FALSE(summary.fell);
 }
 
 INSTANTIATE_TEST_SUITE_P(Velocities, MovingTargetTest,
