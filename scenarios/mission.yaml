@@ -87,6 +87,11 @@ tasks:
     zmp_weight: 10.0                    # β, ZMP centring (see walk_forward.yaml)
     lateral_step_weight: 300.0          # δ, sideways footsteps (see walk_forward.yaml)
     com_feedback: model                 # model | measured | none
+    # No re-anchoring: the mission has no push, and the servos' lag puts the simulated DCM 2-3 cm
+    # behind the integrated one in fast turning walks; re-anchoring would then shift the model's
+    # stance foot a centimetre off its footstep in a few ticks, which throws the QP's ZMP to the
+    # sole's edge (docs/scenario.md, The robustness campaign).
+    reanchor_dcm_error: 0.0             # m
 criteria:
   max_hand_position_error: 0.02         # m
   max_hand_orientation_error: 0.0873    # rad (5 degrees)
