@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "closed_loop.hpp"
@@ -156,6 +157,34 @@ TEST(CouplingSupervisor, TheWalkEndsInFrontOfATurnedFace) {
   // Within the tolerance's 4 cm at the ~0.5 m the robot stands from the tag.
   EXPECT_LT(aligned, 0.1);
   EXPECT_GT(straight, 0.4);
+}
+
+// A target 2 m ahead that slides to the robot's left at 0.1 m/s from 2 s to 10 s, the face
+// alignment off: with the feed-forward the walk is asked to move sideways at the target's speed
+// while it moves; the paper's feedback alone (vy = 0) asks for none.
+TEST(CouplingSupervisor, FeedsAMovingTargetsVelocityForward) {
+  const auto mean_vy = [](double feedforward) {
+    VisualWalkingSettings settings = missionSettings();
+    settings.coupling->face_alignment.gain = 0.0;
+    settings.coupling->target_velocity_feedforward = feedforward;
+    ClosedLoop loop(hrp4like(), settings);
+    const CouplingSupervisor& coupling = *loop.controller().coupling();
+    double sum = 0.0;
+    int ticks = 0;
+    for (double t = 0.0; t < 10.0; t += loop.dt()) {
+      const double moved = 0.1 * std::clamp(t - 2.0, 0.0, 8.0);
+      loop.runUntil(t + loop.dt(), targetFacingTheOrigin({2.0, moved, 0.95}), kNeverHidden);
+      if (t > 5.0 && coupling.walking()) {
+        sum += coupling.commanded().y();
+        ++ticks;
+      }
+    }
+    EXPECT_TRUE(loop.healthy());
+    EXPECT_GT(ticks, 500);
+    return ticks > 0 ? sum / ticks : 0.0;
+  };
+  EXPECT_NEAR(mean_vy(1.0), 0.1, 0.02);
+  EXPECT_NEAR(mean_vy(0.0), 0.0, 1e-12);
 }
 
 // A target within reach from the start: the robot never walks and the hand reaches standing.

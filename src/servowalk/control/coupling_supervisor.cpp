@@ -42,6 +42,11 @@ double offsetFromFaceNormal(const model::SE3& X_world_walk, const model::SE3& X_
   return (X_world_walk.R.transpose() * (from_target - along * normal)).y();
 }
 
+// Hysteresis: `value` beyond twice `threshold` turns a flag on, back within `threshold` off.
+bool beyond(bool on, double value, double threshold) {
+  return value > (on ? 1.0 : 2.0) * threshold;
+}
+
 }  // namespace
 
 CouplingSupervisor::CouplingSupervisor(const CouplingSupervisorSettings& settings, int gait_samples)
@@ -83,38 +88,7 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
   walking_ = false;
   const bool tracked = desired && !servo.targetLost(t);
   if (tracked) {
-    const model::SE3 X_world_walk{model::rotZ(plan.heading),
-                                  Eigen::Vector3d(origin().x(), origin().y(), 0.0)};
-    // t_x from the walking frame's origin rather than from the hand: the hand's own reach
-    // must not feed back into the walk (it would walk away once the hand moves).
-    errors_ = coupling::visualErrors(X_world_walk, X_world_walk.p, desired->p, servo.cameraPose());
-    if (settings_.heading_error == HeadingError::kBearing) {
-      errors_.theta_gaze = coupling::bearingError(X_world_walk, servo.tracker().pose(t).p);
-    }
-    errors_.t_x -= settings_.reach_distance;
-    // A moving target keeps the robot walking (with hysteresis), so that it follows rather than
-    // stopping at the target and restarting once it has gone out of reach.
-    const double speed = servo.tracker().velocity(t).head<2>().norm();
-    const double moving_speed = settings_.moving_speed;
-    target_moving_ = moving_speed > 0.0 && speed > (target_moving_ ? 1.0 : 2.0) * moving_speed;
-    face_offset_ = offsetFromFaceNormal(X_world_walk, servo.tracker().pose(t));
-    const double tolerance = settings_.face_alignment.tolerance;
-    misaligned_ = settings_.face_alignment.gain > 0.0 &&
-                  std::abs(face_offset_) > (misaligned_ ? 1.0 : 2.0) * tolerance;
-    walking_ = decision_.update(errors_) || target_moving_ || misaligned_;
-    coupling::CouplingSettings law = settings_.law;
-    law.k_v = unbounded_law_.k_v = forwardGain(settings_, errors_.t_x);
-    unbounded_ = coupling::couplingLaw(errors_, unbounded_law_);
-    if (walking_) {
-      requested_ = coupling::couplingLaw(errors_, law);
-      const CouplingSupervisorSettings::FaceAlignment& face = settings_.face_alignment;
-      requested_.vy = std::clamp(-face.gain * face_offset_, -face.limit, face.limit);
-      // Only a moving target's velocity: a still one's estimate is the perception's noise.
-      if (target_moving_ || settings_.moving_speed <= 0.0) {
-        followTarget(X_world_walk, servo.tracker().pose(t).p,
-                     servo.tracker().velocity(t).head<3>());
-      }
-    }
+    couple(t, servo, plan.heading, desired->p);
   } else {
     decision_.update({0.0, 0.0});
   }
@@ -141,6 +115,41 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
     walking_time_ += t - last_t_;
   }
   last_t_ = t;
+}
+
+void CouplingSupervisor::couple(double t, const VisualServo& servo, double heading,
+                                const Eigen::Vector3d& p_world_hand_desired) {
+  const model::SE3 X_world_walk{model::rotZ(heading),
+                                Eigen::Vector3d(origin().x(), origin().y(), 0.0)};
+  const model::SE3 X_world_target = servo.tracker().pose(t);
+  const Eigen::Vector3d v_world_target = servo.tracker().velocity(t).head<3>();
+  // t_x from the walking frame's origin rather than from the hand: the hand's own reach must
+  // not feed back into the walk (it would walk away once the hand moves).
+  errors_ = coupling::visualErrors(X_world_walk, X_world_walk.p, p_world_hand_desired,
+                                   servo.cameraPose());
+  if (settings_.heading_error == HeadingError::kBearing) {
+    errors_.theta_gaze = coupling::bearingError(X_world_walk, X_world_target.p);
+  }
+  errors_.t_x -= settings_.reach_distance;
+  // A moving target keeps the robot walking, so that it follows rather than stopping at the
+  // target and restarting once it has gone out of reach; so does an offset from the face.
+  target_moving_ = settings_.moving_speed > 0.0 &&
+                   beyond(target_moving_, v_world_target.head<2>().norm(), settings_.moving_speed);
+  const CouplingSupervisorSettings::FaceAlignment& face = settings_.face_alignment;
+  face_offset_ = offsetFromFaceNormal(X_world_walk, X_world_target);
+  misaligned_ = face.gain > 0.0 && beyond(misaligned_, std::abs(face_offset_), face.tolerance);
+  walking_ = decision_.update(errors_) || target_moving_ || misaligned_;
+  coupling::CouplingSettings law = settings_.law;
+  law.k_v = unbounded_law_.k_v = forwardGain(settings_, errors_.t_x);
+  unbounded_ = coupling::couplingLaw(errors_, unbounded_law_);
+  if (walking_) {
+    requested_ = coupling::couplingLaw(errors_, law);
+    requested_.vy = std::clamp(-face.gain * face_offset_, -face.limit, face.limit);
+    // Only a moving target's velocity: a still one's estimate is the perception's noise.
+    if (target_moving_ || settings_.moving_speed <= 0.0) {
+      followTarget(X_world_walk, X_world_target.p, v_world_target);
+    }
+  }
 }
 
 void CouplingSupervisor::followTarget(const model::SE3& X_world_walk,
@@ -173,8 +182,9 @@ void CouplingSupervisor::search(double dt, VisualServo& servo, double heading) {
   // The gaze's point: kLookDistance along the scan's direction from the camera, moving with the
   // scan and the body's turn.
   constexpr double kLookDistance = 3.0;  // m
-  const GazeDirection d = scan_.direction(scan_travel_);
-  const GazeDirection rate = scan_.derivative(scan_travel_);
+  const ScanPoint point = scan_.at(scan_travel_);
+  const GazeDirection& d = point.direction;
+  const GazeDirection& rate = point.rate;
   const double yaw = heading + d.yaw;
   const double elevation = *standing_elevation_ + d.raise;
   const Eigen::Vector3d u(std::cos(elevation) * std::cos(yaw), std::cos(elevation) * std::sin(yaw),

@@ -76,10 +76,13 @@ struct CouplingSupervisorSettings {
 // walking frame (the generator's heading) of the controller's world, or θ_gaze as the target's
 // bearing (HeadingError), with t_x from the swayless origin — go through
 // coupling::couplingLaw (bounded, direction kept) into the walk's velocity reference, gated by
-// coupling::WalkDecision and rate-limited. The hand task is on while the generator stands and
-// the decision is not to walk, or from reach_while_walking on. A target lost stops the walk (the
-// robot then stands, gazing at the last estimate); one never seen yet makes the robot turn in place
-// at search_yaw_rate, up to search_angle, then stand.
+// coupling::WalkDecision (a moving target or an offset from its face's normal also keeps the robot
+// walking) and rate-limited; a moving target's velocity is fed forward and the walk steps
+// sideways onto the face's normal. The hand task is on while the generator stands and the
+// decision is not to walk, or from reach_while_walking on. A target lost stops the walk (the
+// robot then stands, gazing at the last estimate); one never seen yet is searched for: the head
+// scans (HeadScan), then the robot turns in place at search_yaw_rate, up to search_angle, then
+// stands.
 class CouplingSupervisor {
  public:
   // `gait_samples`: control periods in a gait cycle (two steps), over which the walking frame's
@@ -116,6 +119,9 @@ class CouplingSupervisor {
   [[nodiscard]] double scanTravel() const { return scan_travel_; }
 
  private:
+  // The tracked target's errors, the decision to walk and the requested reference.
+  void couple(double t, const VisualServo& servo, double heading,
+              const Eigen::Vector3d& p_world_hand_desired);
   // Adds the target's motion, fed forward, to the requested reference.
   void followTarget(const model::SE3& X_world_walk, const Eigen::Vector3d& p_world_target,
                     const Eigen::Vector3d& v_world_target);

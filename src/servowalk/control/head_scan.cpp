@@ -14,7 +14,7 @@ double HeadScan::sweepLength() const {
   return 5.0 * settings_.yaw + settings_.look_up;
 }
 
-GazeDirection HeadScan::direction(double s) const {
+ScanPoint HeadScan::at(double s) const {
   const double y = side_ * settings_.yaw;
   const double u = settings_.look_up;
   const std::array<GazeDirection, 5> corners{{{0.0, 0.0}, {y, 0.0}, {-y, 0.0}, {-y, u}, {y, u}}};
@@ -24,24 +24,18 @@ GazeDirection HeadScan::direction(double s) const {
     const GazeDirection& b = corners[i + 1];
     const double length = std::abs(b.yaw - a.yaw) + std::abs(b.raise - a.raise);
     if (s < start + length) {
-      const double f = (s - start) / length;
-      return {a.yaw + f * (b.yaw - a.yaw), a.raise + f * (b.raise - a.raise)};
+      const GazeDirection rate{(b.yaw - a.yaw) / length, (b.raise - a.raise) / length};
+      const double along = s - start;
+      return {{a.yaw + along * rate.yaw, a.raise + along * rate.raise}, rate};
     }
     start += length;
   }
   if (u <= 0.0) {
-    return {y, 0.0};
+    return {{y, 0.0}, {0.0, 0.0}};
   }
   // Turning: at the turn's side, the raise a triangle wave from look_up down to 0 and back.
   const double along = std::fmod(std::max(s - sweepLength(), 0.0), 2.0 * u);
-  return {y, std::abs(along - u)};
-}
-
-GazeDirection HeadScan::derivative(double s) const {
-  constexpr double kStep = 1e-6;  // rad of s: the path is piecewise linear
-  const GazeDirection a = direction(s);
-  const GazeDirection b = direction(s + kStep);
-  return {(b.yaw - a.yaw) / kStep, (b.raise - a.raise) / kStep};
+  return {{y, std::abs(along - u)}, {0.0, along < u ? -1.0 : 1.0}};
 }
 
 }  // namespace servowalk::control

@@ -22,6 +22,12 @@ struct GazeDirection {
   double raise = 0.0;
 };
 
+// A point of the scan: its direction and the direction's rate of change per rad of path.
+struct ScanPoint {
+  GazeDirection direction;
+  GazeDirection rate;
+};
+
 // The head's path, as a function of the angle s (rad) travelled along it: a sweep at the
 // standing view's elevation from ahead to the turn's side `side` (+1 left, −1 right) and across
 // to the other, then, looking up by look_up, back across to the turn's side. Once the sweep is
@@ -34,10 +40,8 @@ class HeadScan {
   HeadScan(const HeadScanSettings& settings, double side);
 
   [[nodiscard]] double sweepLength() const;
-  // The gaze direction at s, and its rate of change along the path (per rad of s, one-sided
-  // forward at a corner).
-  [[nodiscard]] GazeDirection direction(double s) const;
-  [[nodiscard]] GazeDirection derivative(double s) const;
+  // The gaze direction at s and its rate along the path (at a corner, the next leg's).
+  [[nodiscard]] ScanPoint at(double s) const;
 
  private:
   HeadScanSettings settings_;
