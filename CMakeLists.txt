@@ -14,6 +14,7 @@ option(SERVOWALK_NATIVE "Compile for this machine's CPU (-march=native) instead 
 option(SERVOWALK_BUILD_TESTS "Build the tests" ON)
 option(SERVOWALK_BUILD_BENCH "Build the benchmarks" ON)
 option(SERVOWALK_BUILD_EXAMPLES "Build examples/ in the tree" ON)
+option(SERVOWALK_BUILD_PYTHON "Build the Python package (pybind11)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports Eigen's vectorised fixed-size code as out of bounds or uninitialised with
@@ -35,6 +36,18 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 find_package(Qhull REQUIRED)
 find_package(assimp REQUIRED)
 find_package(mujoco REQUIRED)
+if(SERVOWALK_BUILD_PYTHON)
+  # The layers' static libraries go into the extension module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+  # Where the installed package goes: the interpreter's own directory for locally installed
+  # packages (Debian's python3: /usr/local/lib/python3.X/dist-packages).
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                  OUTPUT_VARIABLE python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(SERVOWALK_PYTHON_INSTALL_DIR "${python_platlib}" CACHE PATH
+      "Directory the Python package `servowalk` is installed into (component python)")
+endif()
 
 # Where the shipped robots and scenarios live, for tests and the command line defaults.
 set(SERVOWALK_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

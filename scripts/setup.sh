@@ -11,6 +11,7 @@ packages=(
   libapriltag-dev libpng-dev libassimp-dev
   libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev nlohmann-json3-dev jq
   python3-matplotlib ffmpeg
+  python3-dev python3-numpy python3-pytest pybind11-dev
 )
 
 missing=()
@@ -29,5 +30,9 @@ fi
 jobs=$(nproc)
 # For this machine's CPU: the scripts build and run here (a package for other machines is
 # built without SERVOWALK_NATIVE, the default).
-cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DSERVOWALK_NATIVE=ON "$@" >/dev/null
+# The Python package is built for, and installed where looks, Debian's own python3 (another
+# python3 earlier on PATH, a pyenv's say, would not have Debian's numpy).
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release -DSERVOWALK_NATIVE=ON \
+  -DPython3_EXECUTABLE=/usr/bin/python3 "$@" >/dev/null
 cmake --build "$root/build" -j "$jobs"
+cmake --install "$root/build" --component python >/dev/null

@@ -9,3 +9,7 @@ foreach(layer config model qp wbc vision walking coupling control sim perception
   set_target_properties(servowalk_${layer} PROPERTIES EXPORT_NAME ${layer})
   add_library(servowalk::${layer} ALIAS servowalk_${layer})
 endforeach()
+
+if(SERVOWALK_BUILD_PYTHON)
+  add_subdirectory(servowalk/python)
+endif()

@@ -147,6 +147,30 @@ TEST(CampaignPlan, RandomRunsFollowTheGridAndStayWithinTheirBounds) {
   EXPECT_EQ(distinct.size(), 40U);
 }
 
+TEST(CampaignPlan, ListedRunsFollowTheRandomOnesInFileOrder) {
+  const app::Campaign campaign = parse(
+      "scenario: s.yaml\n"
+      "set: [\"duration=3\"]\n"
+      "grid: {a.b: [\"1\", \"2\"]}\n"
+      "random: {count: 2, seed: 1, keys: {t.y: {min: 1, max: 2}}}\n"
+      "runs:\n"
+      "  - [\"target.position=[1.0, 0.0, 0.9]\", \"duration=20\"]\n"
+      "  - []\n");
+  ASSERT_EQ(campaign.size(), 6);
+  EXPECT_EQ(app::runOverrides(campaign, 0), std::vector<std::string>{"a.b=1"});
+  EXPECT_EQ(app::runOverrides(campaign, 2)[0].rfind("t.y=", 0), 0U);
+  EXPECT_EQ(app::runOverrides(campaign, 4),
+            (std::vector<std::string>{"target.position=[1.0, 0.0, 0.9]", "duration=20"}));
+  EXPECT_TRUE(app::runOverrides(campaign, 5).empty());
+  // The common overrides come first, so a run's own win.
+  EXPECT_EQ(
+      app::allOverrides(campaign, 4),
+      (std::vector<std::string>{"duration=3", "target.position=[1.0, 0.0, 0.9]", "duration=20"}));
+  const app::Campaign listed_only = parse("scenario: s.yaml\nruns: [[\"a=1\"], [\"a=2\"]]\n");
+  ASSERT_EQ(listed_only.size(), 2);
+  EXPECT_EQ(app::runOverrides(listed_only, 1), std::vector<std::string>{"a=2"});
+}
+
 // Every shard must compute the same overrides for run k without coordination: the draws depend
 // on (seed, k) only, not on how many runs there are or which were computed before.
 TEST(CampaignPlan, RandomDrawsArePureFunctionsOfSeedAndIndex) {
@@ -256,7 +280,7 @@ const BadCampaign kBadCampaigns[] = {
      "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.y: {min: 1, max: 2, mean: 1}}}\n",
      "random.keys.t.y.mean"},
     {"MissingScenario", "grid: {a: [\"1\"]}\n", "scenario"},
-    {"NeitherGridNorRandom", "scenario: s.yaml\nset: [\"a=1\"]\n", "grid"},
+    {"NoRuns", "scenario: s.yaml\nset: [\"a=1\"]\n", "grid"},
     {"EmptyGridList", "scenario: s.yaml\ngrid:\n  a.b: []\n", "grid.a.b"},
     {"GridValuesNotAList", "scenario: s.yaml\ngrid:\n  a.b: 3\n", "grid.a.b"},
     {"GridWithoutKeys", "scenario: s.yaml\ngrid: {}\n", "grid"},
@@ -296,6 +320,10 @@ const BadCampaign kBadCampaigns[] = {
      "random.keys"},
     {"RandomKeyNotAMap", "scenario: s.yaml\nrandom: {count: 2, seed: 1, keys: {t.y: [1, 2]}}\n",
      "random.keys.t.y"},
+    {"RunNotAList", "scenario: s.yaml\nruns: [\"a=1\"]\n", "runs[0]"},
+    {"RunEntryWithoutEquals", "scenario: s.yaml\nruns: [[\"a=1\", \"duration\"]]\n", "runs[0][1]"},
+    {"RunsNotAList", "scenario: s.yaml\nruns: {a: 1}\n", "runs"},
+    {"RunsEmpty", "scenario: s.yaml\nruns: []\n", "runs"},
     {"YamlSyntax", "scenario: s.yaml\ngrid: {a: [\"1\"\n", "line"},
 };
 

@@ -199,6 +199,28 @@ TEST(CouplingSupervisor, ATargetWithinReachNeedsNoStep) {
   EXPECT_LT(handError(loop.controller()), 0.01);
 }
 
+// The hand does not reach for a lost target's last estimate (it may have moved since): lost,
+// the hand task is off; seen again, on.
+TEST(CouplingSupervisor, TheHandLetsGoOfALostTarget) {
+  const VisualWalkingSettings settings = missionSettings();
+  ClosedLoop loop(hrp4like(), settings);
+  const VisualServo& servo = *loop.controller().visualServo();
+  const model::SE3 target = targetFacingTheOrigin({0.45, 0.0, 1.05});
+  const auto hidden = [](double t) { return t >= 4.0 && t < 6.0; };
+  loop.runUntil(4.0, target, hidden);
+  ASSERT_TRUE(servo.handEnabled());
+  const double lost_after = settings.visual->tracker.lost_after;
+  loop.runUntil(6.0, target, hidden, [&](double t) {
+    if (t > 4.0 + lost_after + 0.01) {
+      EXPECT_FALSE(servo.handEnabled()) << "t = " << t;
+    }
+  });
+  loop.runUntil(8.0, target, hidden);
+  ASSERT_TRUE(loop.healthy());
+  EXPECT_TRUE(servo.handEnabled());
+  EXPECT_LT(handError(loop.controller()), 0.01);
+}
+
 // The velocity reference sent to the walk changes by at most the rate limits per tick, while
 // the law's own output jumps when walking starts and stops.
 TEST(CouplingSupervisor, TheWalksVelocityReferenceIsRateLimited) {

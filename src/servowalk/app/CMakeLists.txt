@@ -22,10 +22,12 @@ add_library(servowalk_app STATIC
   campaign.cpp
   campaign_runner.cpp
   run_recorder.cpp
+  command_line.cpp
 )
 target_link_libraries(servowalk_app PUBLIC servowalk_perception servowalk_sim servowalk_control
                                            servowalk_config Threads::Threads
-                                           nlohmann_json::nlohmann_json)
+                                           nlohmann_json::nlohmann_json
+                                    PRIVATE CLI11::CLI11)
 
 add_executable(servowalk main.cpp)
-target_link_libraries(servowalk PRIVATE servowalk_app CLI11::CLI11)
+target_link_libraries(servowalk PRIVATE servowalk_app)

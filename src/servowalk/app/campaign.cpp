@@ -53,12 +53,12 @@ bool validKey(const std::string& key) {
          key.find_first_of(" \t") == std::string::npos;
 }
 
-// `set`: a list of "dotted.key=value" strings. The reader checks the list; the raw node gives
-// each element's text (the reader reads no strings out of a sequence). Raw nodes are indexed
-// only once the reader has checked their shape: yaml-cpp throws on a scalar's subscript.
-std::vector<std::string> readCommon(const config::YamlReader& set, const YAML::Node& root) {
+// `set`, or one of `runs`: a list of "dotted.key=value" strings. The reader checks the list; the
+// raw node (the same list) gives each element's text (the reader reads no strings out of a
+// sequence). Raw nodes are indexed only once the reader has checked their shape: yaml-cpp throws
+// on a scalar's subscript.
+std::vector<std::string> readOverrides(const config::YamlReader& set, const YAML::Node& raw) {
   const std::vector<config::YamlReader> elements = set.elements();
-  const YAML::Node raw = root["set"];
   std::vector<std::string> out;
   for (std::size_t i = 0; i < elements.size(); ++i) {
     if (!raw[i].IsScalar()) {
@@ -188,7 +188,16 @@ Campaign parseCampaign(const std::string& text, const std::string& file) {
   campaign.file = file;
   campaign.scenario = resolveAgainst(file, reader.string("scenario"));
   if (reader.has("set")) {
-    campaign.common = readCommon(reader.child("set"), raw);
+    campaign.common = readOverrides(reader.child("set"), raw["set"]);
+  }
+  if (reader.has("runs")) {
+    const std::vector<config::YamlReader> runs = reader.child("runs").elements();
+    if (runs.size() > static_cast<std::size_t>(kMaxRandomCount)) {
+      reader.fail("runs", "more than " + std::to_string(kMaxRandomCount) + " runs");
+    }
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      campaign.listed.push_back(readOverrides(runs[i], raw["runs"][i]));
+    }
   }
   if (reader.has("grid")) {
     campaign.grid = readGrid(reader.child("grid"), raw);
@@ -211,11 +220,11 @@ Campaign parseCampaign(const std::string& text, const std::string& file) {
           readRandomKey(keys.child(name), raw["random"]["keys"][name], name));
     }
   }
-  if (campaign.grid.empty() && campaign.random_keys.empty()) {
-    reader.fail("grid", "missing: a campaign needs a grid, a random set or both");
+  if (campaign.grid.empty() && campaign.random_keys.empty() && campaign.listed.empty()) {
+    reader.fail("grid", "missing: a campaign needs a grid, a random set or listed runs");
   }
   if (campaign.size() == 0) {
-    reader.fail("random.count", "the campaign has no runs");
+    reader.fail(reader.has("runs") ? "runs" : "random.count", "the campaign has no runs");
   }
   reader.rejectUnknownKeys();
   return campaign;
@@ -240,6 +249,9 @@ std::vector<std::string> runOverrides(const Campaign& campaign, int k) {
       out.push_back(campaign.grid[i].first + "=" + campaign.grid[i].second[digits[i]]);
     }
     return out;
+  }
+  if (k >= grid_size + campaign.random_count) {
+    return campaign.listed[static_cast<std::size_t>(k - grid_size - campaign.random_count)];
   }
   std::mt19937_64 engine(campaign.random_seed * kSeedStride + static_cast<std::uint64_t>(k));
   for (const RandomKey& key : campaign.random_keys) {

@@ -20,7 +20,7 @@ struct RandomKey {
 // A campaign (docs/scenario.md, "Campaigns"): one scenario run many times with different
 // overrides. The runs are numbered 0 .. size() - 1: the grid's cartesian product first, in
 // lexicographic order of the keys as the file lists them (the first key varies slowest), then
-// the random runs. Everything about run k is a pure function of the file and k, so shards on
+// the random runs, then the listed ones. Everything about run k is a pure function of the file and k, so shards on
 // different machines agree on it without talking to each other.
 struct Campaign {
   std::string file;      // the campaign YAML
@@ -33,8 +33,11 @@ struct Campaign {
   std::uint64_t random_seed = 0;
   std::vector<RandomKey> random_keys;
 
+  // Runs listed one by one (`runs`), each its own "dotted.key=value" overrides.
+  std::vector<std::vector<std::string>> listed;
+
   int gridSize() const;  // product of the value counts; 0 without a grid
-  int size() const { return gridSize() + random_count; }
+  int size() const { return gridSize() + random_count + static_cast<int>(listed.size()); }
 };
 
 // Shard i of N takes the runs whose index k has k % N == i.

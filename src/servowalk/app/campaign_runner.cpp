@@ -153,8 +153,8 @@ std::string tableRow(const Campaign& campaign, const RunOutcome& run, const fs::
 
 pid_t spawnRun(const Campaign& campaign, const CampaignOptions& options, int k,
                const fs::path& run_dir) {
-  std::vector<std::string> arguments = {"servowalk", "run", campaign.scenario, "--out",
-                                        run_dir.string()};
+  std::vector<std::string> arguments = options.leading_arguments;
+  arguments.insert(arguments.end(), {"run", campaign.scenario, "--out", run_dir.string()});
   for (const std::string& override : allOverrides(campaign, k)) {
     arguments.push_back("--set");
     arguments.push_back(override);

@@ -16,6 +16,8 @@ struct CampaignOptions {
   // The servowalk binary the runs execute: "/proc/self/exe" from the command line itself (the
   // image this process runs, even if the file was rebuilt since), the built binary in tests.
   std::string executable = "/proc/self/exe";
+  // argv before `run`, argv[0] first (`python3 -m servowalk` from the Python module).
+  std::vector<std::string> leading_arguments = {"servowalk"};
 };
 
 // The header of a campaign table (one row per run).

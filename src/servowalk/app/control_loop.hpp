@@ -57,8 +57,11 @@ class ControlLoop {
   void finish();
   [[nodiscard]] RunSummary summarize(int ticks, double wall_time_s) const;
 
- private:
+  // The settings of the scenario's controller (its robot module's task gains applied): the
+  // hands' pose tasks start with weight 0, until a scripted reach gives one its weight.
   static control::VisualWalkingSettings controllerSettings(const Scenario& scenario);
+
+ private:
   void updateKinematics();
   [[nodiscard]] sim::HoldResult hold(const wbc::Command& command);
   void addColumns();

@@ -110,7 +110,8 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
   walk.setVelocity(commanded_);
   const bool standing =
       walk.generator().phase() == walking::WalkingPatternGenerator::Phase::kStanding;
-  servo.enableHand((standing && !walking_) || reaching_);
+  // Not toward a lost target's last estimate: it may have moved since.
+  servo.enableHand(tracked && ((standing && !walking_) || reaching_));
   if ((walking_ || requested_.yaw_rate != 0.0) && t > last_t_) {
     walking_time_ += t - last_t_;
   }

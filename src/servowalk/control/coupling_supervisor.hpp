@@ -78,11 +78,11 @@ struct CouplingSupervisorSettings {
 // coupling::couplingLaw (bounded, direction kept) into the walk's velocity reference, gated by
 // coupling::WalkDecision (a moving target or an offset from its face's normal also keeps the robot
 // walking) and rate-limited; a moving target's velocity is fed forward and the walk steps
-// sideways onto the face's normal. The hand task is on while the generator stands and the
-// decision is not to walk, or from reach_while_walking on. A target lost stops the walk (the
-// robot then stands, gazing at the last estimate); one never seen yet is searched for: the head
-// scans (HeadScan), then the robot turns in place at search_yaw_rate, up to search_angle, then
-// stands.
+// sideways onto the face's normal. The hand task is on while the target is tracked and the
+// generator stands and the decision is not to walk, or from reach_while_walking on. A target
+// lost stops the walk and the reach (the robot then stands, gazing at the last estimate); one never
+// seen yet is searched for: the head scans (HeadScan), then the robot turns in place at
+// search_yaw_rate, up to search_angle, then stands.
 class CouplingSupervisor {
  public:
   // `gait_samples`: control periods in a gait cycle (two steps), over which the walking frame's

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "servowalk/app/summary.hpp"
+
+namespace servowalk::app {
+
+// How the command line starts itself for a campaign's runs: the executable and the arguments
+// before `run` (argv[0] first): the `servowalk` binary itself by default, `python3 -m servowalk`
+// from the Python module.
+struct SelfInvocation {
+  std::string executable = "/proc/self/exe";
+  std::vector<std::string> arguments = {"servowalk"};
+};
+
+// `servowalk run`'s work: loads the scenario with `overrides` ("dotted.key=value"), creates
+// `out_dir`, runs, and writes out_dir/summary.json, log.csv and scene.xml (as the scenario's
+// outputs say) and its pictures; prints the progress bar when `show_progress` and the scenario's
+// outputs.progress. Bad input throws config::LoadError (or another std::exception) before
+// anything runs.
+RunSummary runScenarioInDirectory(const std::string& scenario_path,
+                                  const std::vector<std::string>& overrides,
+                                  const std::string& out_dir, bool show_progress);
+
+// The `servowalk` command line (run, campaign; docs/scenario.md) on argv (argv[0] the program's
+// name); returns the process's exit code: 0 success, 1 a criterion failed, 2 bad input.
+int runCommandLine(int argc, const char* const* argv, const SelfInvocation& self);
+
+}  // namespace servowalk::app

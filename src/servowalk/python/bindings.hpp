@@ -1,0 +1,20 @@
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+#include <Eigen/Core>
+
+#include "servowalk/model/se3.hpp"
+
+namespace servowalk::python {
+
+// A pose as Python sees it: the 4 x 4 homogeneous matrix [R p; 0 1], and back.
+Eigen::Matrix4d homogeneous(const model::SE3& X);
+model::SE3 fromHomogeneous(const Eigen::Matrix4d& X);
+
+// The extension module `servowalk._servowalk`, a part per layer (docs/python.md).
+void bindModel(pybind11::module_& module);
+void bindControl(pybind11::module_& module);
+void bindApp(pybind11::module_& module);
+
+}  // namespace servowalk::python
