@@ -831,7 +831,7 @@ TEST(CampaignRunner, RecordsExitCodesCrashesAndSummaryFields) {
   options.out_dir = (dir.path() / "out").string();
   options.shard = {0, 1};
   options.jobs = 3;
-  options.executable = fake.string();
+  options.self.executable = fake.string();
   std::ostringstream progress;
   EXPECT_EQ(app::runCampaignShard(campaign, options, progress), 1) << progress.str();
   const std::string lines = progress.str();
@@ -881,7 +881,7 @@ TEST(CampaignRunner, ASummaryThatIsNotStrictJsonLeavesItsFieldsEmpty) {
   app::CampaignOptions options;
   options.out_dir = (dir.path() / "out").string();
   options.jobs = 1;
-  options.executable = fake.string();
+  options.self.executable = fake.string();
   std::ostringstream progress;
   EXPECT_EQ(app::runCampaignShard(campaign, options, progress), 0) << progress.str();
   const auto rows = app::parseCsv(readTextFile(dir.path() / "out/table-0-of-1.csv"));
@@ -913,7 +913,7 @@ TEST(CampaignRunner, ABadOverrideStopsTheCampaignBeforeAnyRun) {
       parse("scenario: " + kStand + "\ngrid:\n  duration: [\"1\", \"-4\"]\n");
   app::CampaignOptions options;
   options.out_dir = (dir.path() / "out").string();
-  options.executable = "/nonexistent/servowalk";
+  options.self.executable = "/nonexistent/servowalk";
   std::ostringstream progress;
   try {
     static_cast<void>(app::runCampaignShard(campaign, options, progress));

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "log_csv.hpp"
 #include "mesh_fixtures.hpp"
 #include "scratch_directory.hpp"
 #include "strict_json.hpp"
@@ -156,32 +157,6 @@ TEST_P(ShippedScenarioTest, RightHandReachesFivePointsWithinFiveMillimetresAndTw
   }
 }
 
-// The column `name` of a run's log.csv, one value per tick; empty when absent.
-std::vector<double> logColumn(const fs::path& log_csv, const std::string& name) {
-  std::ifstream log(log_csv);
-  std::string line;
-  std::getline(log, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string cell; std::getline(header, cell, ',');) {
-    names.push_back(cell);
-  }
-  const auto column = std::find(names.begin(), names.end(), name) - names.begin();
-  std::vector<double> out;
-  if (column == static_cast<std::ptrdiff_t>(names.size())) {
-    return out;
-  }
-  while (std::getline(log, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    for (std::ptrdiff_t i = 0; i <= column; ++i) {
-      std::getline(row, cell, ',');
-    }
-    out.push_back(std::stod(cell));
-  }
-  return out;
-}
-
 // The foot really leaves the floor (its measured force is zero for a while) and no foot's
 // measured normal force changes faster than the contact ramp allows, plus the tolerance of
 // docs/scenario.md (10 N per tick: touchdown impact and servo ripple).
@@ -190,7 +165,9 @@ TEST_P(ShippedScenarioTest, LiftsTheRightFootWithoutForceJumps) {
   EXPECT_LE(jsonNumber(summary, "max_contact_force_step_n"),
             jsonNumber(summary, "contact_ramp_step_n") + 10.0);
   int airborne_ticks = 0;
-  for (const double fz : logColumn(dir_ / "out/log.csv", "right_fz")) {
+  const std::vector<double> right_fz =
+      servowalk::testing::readLogCsv(dir_ / "out/log.csv")["right_fz"];
+  for (const double fz : right_fz) {
     airborne_ticks += fz < 1.0 ? 1 : 0;
   }
   EXPECT_GT(airborne_ticks, 400);  // > 2 s in the air at 200 Hz (the lift holds 1 s at 5 cm)
@@ -443,7 +420,8 @@ TEST_F(CliTest, MissionWalksToTheTargetItSeesAndPlacesItsHand) {
   // The approach converges: reached within 13 s, the yaw-rate reference changing sign at
   // most twice (no limit cycle near the goal).
   EXPECT_LE(jsonNumber(summary, "time_to_reach_s"), 13.0) << summary;
-  const std::vector<double> yaw_rate = logColumn(dir_ / "out/log.csv", "walk_yaw_rate_ref");
+  const std::vector<double> yaw_rate =
+      servowalk::testing::readLogCsv(dir_ / "out/log.csv")["walk_yaw_rate_ref"];
   ASSERT_FALSE(yaw_rate.empty());
   int sign_changes = 0;
   double sign = 0.0;

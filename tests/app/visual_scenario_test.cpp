@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "log_csv.hpp"
 #include "scratch_directory.hpp"
 #include "servowalk/app/run_recorder.hpp"
 #include "servowalk/app/scenario.hpp"
@@ -34,29 +35,7 @@ namespace fs = std::filesystem;
 const std::string kScenarios = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/";
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-// log.csv as columns of numbers; an empty field is NaN.
-using Columns = std::map<std::string, std::vector<double>>;
-
-Columns readLog(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> names;
-  std::stringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) {
-    names.push_back(name);
-  }
-  Columns columns;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string field;
-    for (const std::string& name : names) {
-      std::getline(row, field, ',');
-      columns[name].push_back(field.empty() ? std::nan("") : std::stod(field));
-    }
-  }
-  return columns;
-}
+using Columns = servowalk::testing::LogColumns;
 
 class VisualScenarioTest : public ::testing::Test {
  protected:
@@ -75,7 +54,7 @@ class VisualScenarioTest : public ::testing::Test {
     return runner.run(&log, {});
   }
 
-  Columns log() const { return readLog(dir_ / "log.csv"); }
+  Columns log() const { return servowalk::testing::readLogCsv(dir_ / "log.csv"); }
 
   servowalk::testing::ScratchDirectory scratch_;
   fs::path dir_;

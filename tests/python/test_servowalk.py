@@ -49,7 +49,7 @@ def test_the_installed_package_is_what_the_system_python_imports(tmp_path):
 def test_the_model_algorithms_return_what_cpp_computes(robot, tmp_path, seed):
     model = robot.model
     q, v, a = random_state(robot, seed)
-    frame = "r_wrist" if "r_wrist" in model.frame_names else model.frame_names[robot.right_hand]
+    frame = model.frame_names[robot.right_hand]
     request = tmp_path / "request.json"
     request.write_text(json.dumps({"module": ROBOT, "q": q.tolist(), "v": v.tolist(),
                                    "a": a.tolist(), "frame": frame}))

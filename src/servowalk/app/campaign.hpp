@@ -20,8 +20,8 @@ struct RandomKey {
 // A campaign (docs/scenario.md, "Campaigns"): one scenario run many times with different
 // overrides. The runs are numbered 0 .. size() - 1: the grid's cartesian product first, in
 // lexicographic order of the keys as the file lists them (the first key varies slowest), then
-// the random runs, then the listed ones. Everything about run k is a pure function of the file and k, so shards on
-// different machines agree on it without talking to each other.
+// the random runs, then the listed ones. Everything about run k is a pure function of the file
+// and k, so shards on different machines agree on it without talking to each other.
 struct Campaign {
   std::string file;      // the campaign YAML
   std::string scenario;  // the scenario YAML, resolved against `file`

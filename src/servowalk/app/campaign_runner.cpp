@@ -153,7 +153,7 @@ std::string tableRow(const Campaign& campaign, const RunOutcome& run, const fs::
 
 pid_t spawnRun(const Campaign& campaign, const CampaignOptions& options, int k,
                const fs::path& run_dir) {
-  std::vector<std::string> arguments = options.leading_arguments;
+  std::vector<std::string> arguments = options.self.arguments;
   arguments.insert(arguments.end(), {"run", campaign.scenario, "--out", run_dir.string()});
   for (const std::string& override : allOverrides(campaign, k)) {
     arguments.push_back("--set");
@@ -178,10 +178,11 @@ pid_t spawnRun(const Campaign& campaign, const CampaignOptions& options, int k,
                                    O_WRONLY | O_CREAT | O_TRUNC, 0644);
   pid_t pid = -1;
   const int error =
-      posix_spawn(&pid, options.executable.c_str(), &actions, nullptr, argv.data(), environ);
+      posix_spawn(&pid, options.self.executable.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) {
-    throw std::system_error(error, std::generic_category(), "cannot start " + options.executable);
+    throw std::system_error(error, std::generic_category(),
+                            "cannot start " + options.self.executable);
   }
   return pid;
 }

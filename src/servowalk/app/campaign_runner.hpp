@@ -8,22 +8,28 @@
 
 namespace servowalk::app {
 
+// How a campaign starts the servowalk command line for its runs.
+struct SelfInvocation {
+  // The program the runs execute: "/proc/self/exe" from the command line itself (the image this
+  // process runs, even if the file was rebuilt since), the built binary in tests, python3 from
+  // the Python module.
+  std::string executable = "/proc/self/exe";
+  // argv before `run`, argv[0] first (`python3 -m servowalk` from the Python module).
+  std::vector<std::string> arguments = {"servowalk"};
+};
+
 // How one shard of a campaign runs (docs/scenario.md, "Campaigns").
 struct CampaignOptions {
   std::string out_dir;  // DIR: runs in DIR/runs/<k>/, tables and summaries in DIR
   Shard shard;
   int jobs = 1;  // runs at once, each a child process
-  // The servowalk binary the runs execute: "/proc/self/exe" from the command line itself (the
-  // image this process runs, even if the file was rebuilt since), the built binary in tests.
-  std::string executable = "/proc/self/exe";
-  // argv before `run`, argv[0] first (`python3 -m servowalk` from the Python module).
-  std::vector<std::string> leading_arguments = {"servowalk"};
+  SelfInvocation self;
 };
 
 // The header of a campaign table (one row per run).
 extern const char* const kCampaignTableHeader;
 
-// Runs the shard's runs, at most `jobs` at once, as `executable run SCENARIO --out
+// Runs the shard's runs, at most `jobs` at once, as `self run SCENARIO --out
 // DIR/runs/<k> --set ...` (stdout and stderr to DIR/runs/<k>/stdout.txt, stderr.txt), printing
 // one line per finished run to `progress`; then writes DIR/table-<i>-of-<N>.csv and
 // DIR/summary-<i>-of-<N>.json. Before starting any run it loads the scenario with every run's

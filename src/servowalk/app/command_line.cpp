@@ -214,8 +214,7 @@ int campaignCommand(CampaignArguments arguments, const SelfInvocation& self) {
       return 0;
     }
     options.out_dir = arguments.out_dir;
-    options.executable = self.executable;
-    options.leading_arguments = self.arguments;
+    options.self = self;
     options.jobs = arguments.jobs_option->count() > 0 ? arguments.jobs : availableCores();
     return runCampaignShard(campaign, options, std::cout);
   } catch (const config::LoadError& error) {

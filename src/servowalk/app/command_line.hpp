@@ -3,17 +3,10 @@
 #include <string>
 #include <vector>
 
+#include "servowalk/app/campaign_runner.hpp"
 #include "servowalk/app/summary.hpp"
 
 namespace servowalk::app {
-
-// How the command line starts itself for a campaign's runs: the executable and the arguments
-// before `run` (argv[0] first): the `servowalk` binary itself by default, `python3 -m servowalk`
-// from the Python module.
-struct SelfInvocation {
-  std::string executable = "/proc/self/exe";
-  std::vector<std::string> arguments = {"servowalk"};
-};
 
 // `servowalk run`'s work: loads the scenario with `overrides` ("dotted.key=value"), creates
 // `out_dir`, runs, and writes out_dir/summary.json, log.csv and scene.xml (as the scenario's
@@ -26,6 +19,7 @@ RunSummary runScenarioInDirectory(const std::string& scenario_path,
 
 // The `servowalk` command line (run, campaign; docs/scenario.md) on argv (argv[0] the program's
 // name); returns the process's exit code: 0 success, 1 a criterion failed, 2 bad input.
+// Campaigns start their runs as `self`.
 int runCommandLine(int argc, const char* const* argv, const SelfInvocation& self);
 
 }  // namespace servowalk::app

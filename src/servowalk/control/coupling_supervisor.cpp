@@ -157,7 +157,7 @@ void CouplingSupervisor::followTarget(const model::SE3& X_world_walk,
                                       const Eigen::Vector3d& p_world_target,
                                       const Eigen::Vector3d& v_world_target) {
   const double gain = settings_.target_velocity_feedforward;
-  const Eigen::Vector3d p = X_world_walk.R.transpose() * (p_world_target - X_world_walk.p);
+  const Eigen::Vector3d p = X_world_walk.actInvPoint(p_world_target);
   const Eigen::Vector3d v = X_world_walk.R.transpose() * v_world_target;
   requested_.vx += gain * v.x();
   requested_.vy += gain * v.y();

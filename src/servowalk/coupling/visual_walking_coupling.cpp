@@ -28,8 +28,7 @@ VisualErrors visualErrors(const model::SE3& X_world_walk, const Eigen::Vector3d&
 }
 
 double bearingError(const model::SE3& X_world_walk, const Eigen::Vector3d& p_world_target) {
-  const Eigen::Vector3d p_walk_target =
-      X_world_walk.R.transpose() * (p_world_target - X_world_walk.p);
+  const Eigen::Vector3d p_walk_target = X_world_walk.actInvPoint(p_world_target);
   return -std::atan2(p_walk_target.y(), p_walk_target.x());
 }
 

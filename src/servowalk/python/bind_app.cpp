@@ -34,9 +34,7 @@ void bindApp(py::module_& m) {
         for (const std::string& argument : argv) {
           pointers.push_back(argument.c_str());
         }
-        app::SelfInvocation invocation;
-        invocation.executable = self.front();
-        invocation.arguments = self;
+        const app::SelfInvocation invocation{self.front(), self};
         const py::gil_scoped_release release;
         return app::runCommandLine(static_cast<int>(pointers.size()), pointers.data(), invocation);
       },

@@ -45,11 +45,7 @@ control::VisualWalkingSettings settingsFor(const model::RobotModule& robot,
 
 wbc::RobotState stateOf(const model::Model& model, const Eigen::VectorXd& q,
                         const Eigen::VectorXd& v) {
-  if (q.size() != model.nq || v.size() != model.nv) {
-    throw py::value_error("state: q of size " + std::to_string(q.size()) + " (expected " +
-                          std::to_string(model.nq) + "), v of size " + std::to_string(v.size()) +
-                          " (expected " + std::to_string(model.nv) + ")");
-  }
+  checkState(model, q, v);
   return {q, v};
 }
 

@@ -57,11 +57,6 @@ void checkSize(const char* what, Eigen::Index size, int expected) {
   }
 }
 
-void checkState(const model::Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  checkSize("q", q.size(), model.nq);
-  checkSize("v", v.size(), model.nv);
-}
-
 void forwardKinematics(const model::Model& model, model::Data& data, const Eigen::VectorXd& q,
                        const std::optional<Eigen::VectorXd>& v) {
   const Eigen::VectorXd velocity = v.value_or(Eigen::VectorXd::Zero(model.nv));
@@ -150,6 +145,11 @@ Eigen::Matrix4d homogeneous(const model::SE3& X) {
   out.topLeftCorner<3, 3>() = X.R;
   out.topRightCorner<3, 1>() = X.p;
   return out;
+}
+
+void checkState(const model::Model& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  checkSize("q", q.size(), model.nq);
+  checkSize("v", v.size(), model.nv);
 }
 
 model::SE3 fromHomogeneous(const Eigen::Matrix4d& X) {

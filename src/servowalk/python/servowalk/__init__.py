@@ -153,11 +153,12 @@ def read_campaign_table(path):
     return table
 
 
-def _campaign(argv, out_dir, table_name):
+def _campaign(argv, out_dir, shard):
     code = main(argv)
     if code == 2:
         raise LoadError(f"{argv[1]}: bad input (the line above names the file and key)")
-    table = read_campaign_table(os.path.join(out_dir, table_name))
+    index, count = shard.split("/")
+    table = read_campaign_table(os.path.join(out_dir, f"table-{index}-of-{count}.csv"))
     return CampaignResult(table=table, runs=len(table["index"]),
                           successes=int(np.count_nonzero(table["exit_code"] == 0)),
                           out_dir=str(out_dir))
@@ -171,8 +172,7 @@ def run_campaign_file(campaign, out_dir=None, jobs=None, shard="0/1"):
     argv = ["campaign", str(campaign), "--out", str(out_dir), "--shard", shard]
     if jobs is not None:
         argv += ["--jobs", str(jobs)]
-    index, count = shard.split("/")
-    return _campaign(argv, out_dir, f"table-{index}-of-{count}.csv")
+    return _campaign(argv, out_dir, shard)
 
 
 def run_campaign(scenario, runs, common=None, out_dir=None, jobs=None):
