@@ -155,6 +155,13 @@ TARGET_POSITION = np.array([0.45, -0.08, 1.15])
 R_WORLD_TARGET = np.array([[0.0, 0.0, -1.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]])
 
 
+def test_a_run_without_a_log_returns_no_log_not_an_earlier_runs(tmp_path):
+    out = str(tmp_path / "run")
+    assert sw.run_scenario(STAND, {"duration": 0.2}, out_dir=out).log
+    again = sw.run_scenario(STAND, {"duration": 0.2, "outputs.log": False}, out_dir=out)
+    assert again.success and again.log == {}
+
+
 def camera_sees(robot, data, camera, q, p_world_target, t):
     """What the made-up 33 Hz camera of controller_reference reports."""
     model = robot.model
