@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(servowalk VERSION 0.1.0 LANGUAGES C CXX)
+project(servowalk VERSION 0.1.0 LANGUAGES C CXX ASM)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -15,6 +15,7 @@ option(SERVOWALK_BUILD_TESTS "Build the tests" ON)
 option(SERVOWALK_BUILD_BENCH "Build the benchmarks" ON)
 option(SERVOWALK_BUILD_EXAMPLES "Build examples/ in the tree" ON)
 option(SERVOWALK_BUILD_PYTHON "Build the Python package (pybind11)" ON)
+option(SERVOWALK_BUILD_VIEWER "Bundle the replay viewer (viewer/, Node.js and its npm packages) into `servowalk view`" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports Eigen's vectorised fixed-size code as out of bounds or uninitialised with

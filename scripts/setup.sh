@@ -12,6 +12,11 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libalglib-dev nlohmann-json3-dev jq
   python3-matplotlib ffmpeg
   python3-dev python3-numpy python3-pytest pybind11-dev
+  # The Slurm campaign test starts daemons of its own (Debian starts none of Slurm's itself
+  # without an /etc/slurm/slurm.conf).
+  slurm-wlm munge
+  # The replay viewer's tests open its pages in a real browser.
+  chromium
 )
 
 missing=()
@@ -25,6 +30,23 @@ if [ ${#missing[@]} -gt 0 ]; then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# Node.js and npm bundle the replay viewer (viewer/): Debian's, unless a Node.js with its npm
+# is installed already.
+if ! command -v npm >/dev/null; then
+  missing=(nodejs npm)
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+# The viewer's npm packages, as its package-lock.json pins them (again when the lock changed).
+viewer="$root/viewer"
+if [ ! -f "$viewer/node_modules/.package-lock.json" ] ||
+  [ "$viewer/package-lock.json" -nt "$viewer/node_modules/.package-lock.json" ]; then
+  echo "setup: installing the viewer's npm packages"
+  npm ci --prefix "$viewer" --no-audit --no-fund --loglevel=error >/dev/null
 fi
 
 jobs=$(nproc)

@@ -11,7 +11,7 @@ endfunction()
 
 add_subdirectory(support)
 foreach(layer config model qp wbc vision walking coupling control sim perception app robots
-              scripts install python)
+              scripts install python viewer)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt")
     add_subdirectory(${layer})
   endif()

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "log_csv.hpp"
 #include "mesh_fixtures.hpp"
 #include "scratch_directory.hpp"
+#include "servowalk/app/log_table.hpp"
 #include "strict_json.hpp"
 
 namespace {
@@ -166,7 +166,7 @@ TEST_P(ShippedScenarioTest, LiftsTheRightFootWithoutForceJumps) {
             jsonNumber(summary, "contact_ramp_step_n") + 10.0);
   int airborne_ticks = 0;
   const std::vector<double> right_fz =
-      servowalk::testing::readLogCsv(dir_ / "out/log.csv")["right_fz"];
+      servowalk::app::readLogTable(dir_ / "out/log.csv").columns["right_fz"];
   for (const double fz : right_fz) {
     airborne_ticks += fz < 1.0 ? 1 : 0;
   }
@@ -421,7 +421,7 @@ TEST_F(CliTest, MissionWalksToTheTargetItSeesAndPlacesItsHand) {
   // most twice (no limit cycle near the goal).
   EXPECT_LE(jsonNumber(summary, "time_to_reach_s"), 13.0) << summary;
   const std::vector<double> yaw_rate =
-      servowalk::testing::readLogCsv(dir_ / "out/log.csv")["walk_yaw_rate_ref"];
+      servowalk::app::readLogTable(dir_ / "out/log.csv").columns["walk_yaw_rate_ref"];
   ASSERT_FALSE(yaw_rate.empty());
   int sign_changes = 0;
   double sign = 0.0;

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "log_csv.hpp"
 #include "scratch_directory.hpp"
+#include "servowalk/app/log_table.hpp"
 #include "servowalk/app/run_recorder.hpp"
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/scenario_runner.hpp"
@@ -35,7 +35,7 @@ namespace fs = std::filesystem;
 const std::string kScenarios = std::string(SERVOWALK_SOURCE_DIR) + "/scenarios/";
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-using Columns = servowalk::testing::LogColumns;
+using Columns = std::map<std::string, std::vector<double>>;
 
 class VisualScenarioTest : public ::testing::Test {
  protected:
@@ -54,7 +54,7 @@ class VisualScenarioTest : public ::testing::Test {
     return runner.run(&log, {});
   }
 
-  Columns log() const { return servowalk::testing::readLogCsv(dir_ / "log.csv"); }
+  Columns log() const { return servowalk::app::readLogTable(dir_ / "log.csv").columns; }
 
   servowalk::testing::ScratchDirectory scratch_;
   fs::path dir_;

@@ -16,3 +16,11 @@ set_tests_properties(compare_bench PROPERTIES TIMEOUT 120)
 add_test(NAME robot_generators
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/robot_generators_test.sh" "${PROJECT_SOURCE_DIR}")
 set_tests_properties(robot_generators PROPERTIES TIMEOUT 120)
+
+# scripts/slurm_campaign.sh on a one-machine Slurm the test starts and stops itself: a 4-run
+# campaign in 2 shards, merged, equals a local run (slurm_campaign_test.sh). It runs two shards
+# at once, then the local run with --jobs 2.
+add_test(NAME slurm_campaign
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/slurm_campaign_test.sh" "$<TARGET_FILE:servowalk>"
+          "${PROJECT_SOURCE_DIR}")
+set_tests_properties(slurm_campaign PROPERTIES TIMEOUT 300 PROCESSORS 2)

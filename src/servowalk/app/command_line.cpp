@@ -4,6 +4,7 @@
 // line on stderr naming the file and the key). `servowalk campaign CAMPAIGN.yaml [--out DIR]
 // [--shard i/N] [--jobs J]` runs many scenario runs as child processes and writes a table and a
 // success rate; `servowalk campaign CAMPAIGN.yaml --merge [--out DIR]` merges the shards' tables.
+// `servowalk view DIR` writes DIR/replay.html, the run's replay in a browser (docs/viewer.md).
 #include "servowalk/app/command_line.hpp"
 
 #include <unistd.h>
@@ -23,6 +24,7 @@
 
 #include "servowalk/app/campaign.hpp"
 #include "servowalk/app/campaign_runner.hpp"
+#include "servowalk/app/replay_page.hpp"
 #include "servowalk/app/run_log.hpp"
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/app/scenario_runner.hpp"
@@ -223,6 +225,23 @@ int campaignCommand(CampaignArguments arguments, const SelfInvocation& self) {
   }
 }
 
+int viewCommand(const std::string& out_dir) {
+  if (replayScript().empty()) {
+    std::cerr << "servowalk view: this binary was built without the replay viewer "
+                 "(SERVOWALK_BUILD_VIEWER=OFF)\n";
+    return kExitBadInput;
+  }
+  try {
+    const ReplayPage page = writeReplayPage(out_dir);
+    std::printf("servowalk view: %zu ticks, %zu footsteps, %zu head camera frames -> %s\n",
+                page.ticks, page.footsteps, page.camera_frames, page.path.c_str());
+    return 0;
+  } catch (const config::LoadError& error) {
+    std::cerr << error.what() << "\n";
+    return kExitBadInput;
+  }
+}
+
 // Parses the command line and runs the chosen command; returns the exit code.
 int parseAndRun(int argc, const char* const* argv, const SelfInvocation& self) {
   CLI::App cli{"servowalk: humanoid whole-body control, simulated in MuJoCo"};
@@ -235,6 +254,10 @@ int parseAndRun(int argc, const char* const* argv, const SelfInvocation& self) {
       ->allow_extra_args(false);
   CampaignArguments campaign_arguments;
   CLI::App* campaign = addCampaignCommand(cli, campaign_arguments);
+  std::string view_dir;
+  CLI::App* view = cli.add_subcommand(
+      "view", "write DIR/replay.html, a page that replays the run of DIR in a browser");
+  view->add_option("dir", view_dir, "a run's output directory")->required();
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -246,6 +269,9 @@ int parseAndRun(int argc, const char* const* argv, const SelfInvocation& self) {
   }
   if (campaign->parsed()) {
     return campaignCommand(campaign_arguments, self);
+  }
+  if (view->parsed()) {
+    return viewCommand(view_dir);
   }
   return runCommand(arguments);
 }

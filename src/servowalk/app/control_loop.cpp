@@ -8,6 +8,7 @@
 #include "servowalk/model/forward_kinematics.hpp"
 #include "servowalk/model/frames.hpp"
 #include "servowalk/model/standing_pose.hpp"
+#include "servowalk/model/yaw.hpp"
 #include "servowalk/sim/foot_contacts.hpp"
 #include "servowalk/wbc/contact_zmp.hpp"
 
@@ -204,6 +205,10 @@ void ControlLoop::addColumns() {
                   [&whole_body] { return whole_body.foot(wbc::Foot::kLeft).reference().p; });
   columns_.addXyz("right_foot_ref",
                   [&whole_body] { return whole_body.foot(wbc::Foot::kRight).reference().p; });
+  columns_.add({"left_foot_ref_yaw", "right_foot_ref_yaw"}, [&whole_body](std::span<double> out) {
+    out[0] = model::yawOf(whole_body.foot(wbc::Foot::kLeft).reference().R);
+    out[1] = model::yawOf(whole_body.foot(wbc::Foot::kRight).reference().R);
+  });
   measured_frame("left_sole", module_.left_foot.frame);
   measured_frame("right_sole", module_.right_foot.frame);
   // The soles' tilt from the floor (rad): the z axis's x and y components.

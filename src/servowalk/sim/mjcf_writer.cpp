@@ -312,9 +312,10 @@ class MjcfWriter {
 
   bool hasSensors() const { return module_ != nullptr && !options_.oracle; }
 
-  void writeSite(const char* name, int frame, const std::string& indent) {
+  void writeSite(const char* name, int frame, const std::string& indent,
+                 const std::string& shape = "size=\"0.005\"") {
     out_ << indent << "<site name=\"" << name << "\" "
-         << Numbers::pose(model_.frames[frame].X_body_frame) << " size=\"0.005\" group=\""
+         << Numbers::pose(model_.frames[frame].X_body_frame) << " " << shape << " group=\""
          << kSensorSiteGroup << "\"/>\n";
   }
 
@@ -329,6 +330,20 @@ class MjcfWriter {
     for (int side = 0; side < 2; ++side) {
       if (model_.frames[sensors.force_torque[side]].body == body) {
         writeSite(kForceTorqueSiteNames[side], sensors.force_torque[side], indent);
+      }
+    }
+    const std::array<const model::Foot*, 2> feet{&module_->left_foot, &module_->right_foot};
+    const std::array<int, 2> palms{module_->left_hand, module_->right_hand};
+    for (int side = 0; side < 2; ++side) {
+      const model::Foot& foot = *feet[side];
+      if (model_.frames[foot.frame].body == body) {
+        constexpr double kSoleSiteThickness = 0.001;  // m
+        const Eigen::Vector3d half(foot.length / 2.0, foot.width / 2.0, kSoleSiteThickness / 2.0);
+        writeSite(kSoleSiteNames[side], foot.frame, indent,
+                  "type=\"box\" size=\"" + Numbers::join(half) + "\"");
+      }
+      if (model_.frames[palms[side]].body == body) {
+        writeSite(kPalmSiteNames[side], palms[side], indent);
       }
     }
   }

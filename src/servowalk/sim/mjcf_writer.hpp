@@ -55,6 +55,11 @@ inline constexpr const char* kHeadCameraName = "head_camera";
 inline constexpr const char* kImuSiteName = "imu";
 inline constexpr std::array<const char*, 2> kForceTorqueSiteNames{"left_force_torque",
                                                                   "right_force_torque"};
+// Names of the sites on the robot module's soles and palms (left, right), which MuJoCo does not
+// draw by default: where the replay viewer reads the soles' and hands' poses. A sole's site is
+// a box of the sole's rectangle (the module's length and width), 1 mm thick, centred on it.
+inline constexpr std::array<const char*, 2> kSoleSiteNames{"left_sole", "right_sole"};
+inline constexpr std::array<const char*, 2> kPalmSiteNames{"left_palm", "right_palm"};
 
 // MJCF text of a scene holding the module's robot on a free joint (its MuJoCo bodies are our
 // bodies, in our order, body frame = our body frame), a floor plane and lights. Each actuated
@@ -62,7 +67,8 @@ inline constexpr std::array<const char*, 2> kForceTorqueSiteNames{"left_force_to
 // position servos), its armature from the module and its limits. The module's sensors are
 // MuJoCo sensors (SensorReader reads them): joint positions and velocities, the IMU's
 // orientation, gyro and accelerometer, the feet's force and torque, and, for grading only, the
-// floating base's true pose and velocity. Mesh geometries become MuJoCo meshes (their files from
+// floating base's true pose and velocity; its soles and palms are sites (kSoleSiteNames,
+// kPalmSiteNames). Mesh geometries become MuJoCo meshes (their files from
 // prepareMeshFiles, converted into options.mesh_cache_dir where needed); a foot whose collision
 // geometry has a mesh meets the floor through a box under its sole, the module's sole
 // rectangle, and its meshes do not.
