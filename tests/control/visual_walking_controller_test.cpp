@@ -54,8 +54,8 @@ TEST(VisualWalkingController, RejectsAWalkWhoseTimingDoesNotFit) {
   EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->horizon = 10; }));
   EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.whole_body.dt = 0.003; }));
   EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.whole_body.contact_ramp_time = 0.2; }));
-  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->landing_height = 0.002; }));
-  EXPECT_FALSE(rejects([](VisualWalkingSettings& s) { s.walking->landing_height = 0.001; }));
+  EXPECT_TRUE(rejects([](VisualWalkingSettings& s) { s.walking->landing_height = 0.001; }));
+  EXPECT_FALSE(rejects([](VisualWalkingSettings& s) { s.walking->landing_height = 0.0008; }));
 }
 
 // The stabiliser realises its wrenches as position offsets: it needs a walk and position mode.

@@ -1,6 +1,7 @@
 // The swing sole's height profile: without a landing phase the classic 64 h s³ (1 − s)³; with
 // one, at rest at lift-off, at the apex at mid-phase, continuous in height, velocity and
-// acceleration into a landing at constant speed that reaches the floor at the swing's end.
+// acceleration into a landing at constant deceleration that comes to rest on the floor at the
+// swing's end.
 #include "servowalk/walking/swing_height.hpp"
 
 #include <gtest/gtest.h>
@@ -24,17 +25,23 @@ TEST(SwingHeight, WithoutALandingPhaseItIsTheClassicProfile) {
   }
 }
 
-TEST(SwingHeight, LandsAtConstantSpeedAfterASmoothArc) {
-  constexpr double kLanding = 0.0005;  // m
-  constexpr double kSpeed = 0.005;     // m/s: 0.1 s of landing
+TEST(SwingHeight, LandsDeceleratingToRestAfterASmoothArc) {
+  constexpr double kLanding = 0.001;  // m
+  constexpr double kSpeed = 0.01;     // m/s: 0.2 s of landing
   const SwingHeight profile(kApex, kDuration, kLanding, kSpeed);
-  const double t_l = kDuration - kLanding / kSpeed;
+  const double t_l = kDuration - 2 * kLanding / kSpeed;
   EXPECT_EQ(profile.position(0.0), 0.0);
   EXPECT_EQ(profile.velocity(0.0), 0.0);
   EXPECT_EQ(profile.acceleration(0.0), 0.0);
   EXPECT_NEAR(profile.position(t_l / 2), kApex, 1e-15);
+  EXPECT_NEAR(profile.position(t_l), kLanding, 1e-15);
+  EXPECT_NEAR(profile.velocity(t_l), -kSpeed, 1e-15);
   EXPECT_NEAR(profile.position(kDuration), 0.0, 1e-15);
-  EXPECT_EQ(profile.velocity(kDuration), -kSpeed);
+  EXPECT_EQ(profile.velocity(kDuration), 0.0);
+  // A quarter of the landing height above the floor, it descends at half the entry speed.
+  const double t_quarter = kDuration - kLanding / kSpeed;
+  EXPECT_NEAR(profile.position(t_quarter), kLanding / 4, 1e-15);
+  EXPECT_NEAR(profile.velocity(t_quarter), -kSpeed / 2, 1e-15);
   // Continuous at the landing's start.
   constexpr double kEps = 1e-9;
   EXPECT_NEAR(profile.position(t_l - kEps), profile.position(t_l + kEps), 1e-9);

@@ -31,9 +31,10 @@ std::optional<WalkingTimingError> walkingTimingError(const WalkingSettings& walk
     return WalkingTimingError{
         "mpc_period", "the double support (one mpc_period) must be at least the contact ramp time"};
   }
-  if (walk.landing_height / walk.landing_speed >= 0.5 * (walk.step_time - walk.mpc_period)) {
+  if (2.0 * walk.landing_height / walk.landing_speed >=
+      0.5 * (walk.step_time - walk.mpc_period)) {
     return WalkingTimingError{"landing_height",
-                              "landing_height / landing_speed must be under half the swing"};
+                              "2 landing_height / landing_speed must be under half the swing"};
   }
   return std::nullopt;
 }

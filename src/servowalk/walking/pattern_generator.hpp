@@ -16,8 +16,8 @@ struct PatternSettings {
   double max_relative_yaw = 0.4;  // rad between consecutive feet
   double zero_velocity = 1e-3;    // a reference below this (m/s, rad/s) counts as zero
   double ending_time = 1.0;       // s to centre the CoM between the feet when stopping
-  // The swing's last landing_height (m) descended at landing_speed (m/s) (SwingHeight); 0: the
-  // sole comes to rest at the floor.
+  // The swing's last landing_height (m) entered at landing_speed (m/s) and descended decelerating
+  // to rest at the floor (SwingHeight); 0: the classic profile, also at rest at the floor.
   double landing_height = 0.0;
   double landing_speed = 0.005;
 };

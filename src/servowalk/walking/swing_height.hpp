@@ -8,14 +8,15 @@ namespace servowalk::walking {
 // Without a landing phase it is 64 h s³ (1 − s)³, s = t / T: at rest at lift-off and at
 // touchdown, but descending its last millimetre at a few cm/s, so a real sole a millimetre off
 // the plan meets the floor that fast. With one (landing_height > 0), the last landing_height is
-// descended at the constant landing_speed: a degree-6 polynomial in σ = t / t_l lifts off at
-// rest, passes h at mid-phase and reaches landing_height at t_l = T − landing_height /
-// landing_speed with that speed and no acceleration, then the sole descends linearly to the
-// floor at T.
+// entered at landing_speed and descended at the constant deceleration a_l = v_l² / (2 z_l), so
+// that the sole comes to rest on the floor at T: a degree-6 polynomial in σ = t / t_l lifts off
+// at rest, passes h at mid-phase and reaches landing_height at t_l = T − 2 landing_height /
+// landing_speed with that speed and acceleration a_l, then z = a_l (T − t)² / 2. A sole a
+// fraction z of landing_height off the plan then meets the floor at v_l √(z / z_l).
 class SwingHeight {
  public:
   SwingHeight() = default;
-  // landing_height / landing_speed must be under T / 2 (checked by the caller's settings).
+  // 2 landing_height / landing_speed must be under T / 2 (checked by the caller's settings).
   SwingHeight(double apex, double duration, double landing_height, double landing_speed);
 
   // Height (m), vertical velocity (m/s) and acceleration (m/s²) at t (s) into the swing,
@@ -33,6 +34,7 @@ class SwingHeight {
   double landing_height_ = 0.0;
   double landing_speed_ = 0.0;
   double landing_start_ = 1.0;                   // t_l, s
+  double landing_deceleration_ = 0.0;            // a_l, m/s²
   Eigen::Vector4d a_ = Eigen::Vector4d::Zero();  // coefficients of σ³ … σ⁶, m
 };
 
