@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <utility>
 
 #include "closed_loop.hpp"
 #include "servowalk/model/center_of_mass.hpp"
@@ -45,9 +46,16 @@ struct Standing {
     for (int side = 0; side < 2; ++side) {
       X_sole[side] = model::framePlacement(hrp4like().model, data, frames[side]);
     }
+    X_ref = X_sole;
   }
   // One update with the floor pushing `ground` on the feet, both planned and sensed down.
   void update(Stabilizer& stabilizer, const std::array<model::Vector6d, 2>& ground) {
+    update(stabilizer, ground, {true, true}, 0.0);
+  }
+  // One update with the feet the controller has on the floor (`planned`, sensed as well) and
+  // the floor at floor_z (m).
+  void update(Stabilizer& stabilizer, const std::array<model::Vector6d, 2>& ground,
+              const std::array<bool, 2>& planned, double floor_z) {
     model::Data relative(hrp4like().model);
     Eigen::VectorXd q_relative = q;
     q_relative.head<7>() << 0, 0, 0, 0, 0, 0, 1;
@@ -58,10 +66,10 @@ struct Standing {
     Stabilizer::Input input;
     input.plan = &plan;
     input.omega = std::sqrt(9.81 / (data.p_world_com.z()));
-    input.floor_z = 0.0;
-    input.X_world_sole_ref = X_sole;
-    input.planned_contact = {true, true};
-    input.sensed_contact = {true, true};
+    input.floor_z = floor_z;
+    input.X_world_sole_ref = X_ref;
+    input.planned_contact = planned;
+    input.sensed_contact = planned;
     input.left_share = 0.5;
     input.measured = &data;
     input.forces = &forces;
@@ -93,7 +101,17 @@ struct Standing {
   walking::WalkingReferences plan;
   std::array<int, 2> frames{hrp4like().left_foot.frame, hrp4like().right_foot.frame};
   std::array<model::SE3, 2> X_sole;
+  std::array<model::SE3, 2> X_ref;  // the soles' references
 };
+
+// The right foot swinging, its plan at height z (m, above the floor) moving at v_z (m/s).
+void swingRight(Standing& standing, double z, double v_z) {
+  walking::FootReference& foot = standing.plan.feet[1];
+  foot.in_contact = false;
+  foot.position.z() = z;
+  foot.velocity.z() = v_z;
+  standing.X_ref[1].p.z() = standing.X_sole[1].p.z() + z;
+}
 
 // forceTorqueReading inverts FootForceSensors::update: the readings it makes from floor wrenches,
 // on a base turned and tilted, give those wrenches back.
@@ -159,6 +177,66 @@ TEST(Stabilizer, TheAdmittanceMovesTheSolesTowardTheirDesiredWrenches) {
   }
   EXPECT_LT(after[0].p.z() - standing.X_sole[0].p.z(), -1e-6);
   EXPECT_GT(after[1].p.z() - standing.X_sole[1].p.z(), 1e-6);
+}
+
+// A swinging sole that feels the floor while its plan descends near it has touched down: the
+// floor the swings land on is where the measured sole touched, above the planned floor by what
+// the measured robot stands higher than the real one (floor_z below the measured soles).
+TEST(Stabilizer, ATouchdownGivesTheFloorTheSwingsLandOn) {
+  Standing standing;
+  Stabilizer stabilizer(hrp4like(), {}, kDt);
+  const double weight = hrp4like().model.totalMass() * 9.81;
+  constexpr double kFloorZ = -3e-4;  // m
+  swingRight(standing, 0.001, -0.005);
+  const model::Vector6d stance = standing.wrenchAt(0, weight, {0.0, 0.0});
+  standing.update(stabilizer, {stance, model::Vector6d::Zero()}, {true, false}, kFloorZ);
+  EXPECT_FALSE(stabilizer.touching()[1]);
+  EXPECT_EQ(stabilizer.floorOffset(), 0.0);
+  standing.update(stabilizer, {stance, standing.wrenchAt(1, 0.03 * weight, {0.0, 0.0})},
+                  {true, false}, kFloorZ);
+  EXPECT_TRUE(stabilizer.touching()[1]);
+  EXPECT_NEAR(stabilizer.floorOffset(), standing.X_sole[1].p.z() - kFloorZ, 1e-12);
+}
+
+// Early in the swing (the plan's sole rising, or high above the floor) a force on the sole is
+// the foot's own dynamics or a lift-off's rebound, not a touchdown.
+TEST(Stabilizer, AForceOnTheSoleEarlyInTheSwingIsNoTouchdown) {
+  const double weight = hrp4like().model.totalMass() * 9.81;
+  for (const auto& [z, v_z] : {std::pair{0.002, 0.05}, std::pair{0.02, -0.05}}) {
+    Standing standing;
+    Stabilizer stabilizer(hrp4like(), {}, kDt);
+    swingRight(standing, z, v_z);
+    const model::Vector6d stance = standing.wrenchAt(0, weight, {0.0, 0.0});
+    standing.update(stabilizer, {stance, model::Vector6d::Zero()}, {true, false}, -3e-4);
+    standing.update(stabilizer, {stance, standing.wrenchAt(1, 0.03 * weight, {0.0, 0.0})},
+                    {true, false}, -3e-4);
+    EXPECT_EQ(stabilizer.floorOffset(), 0.0) << "z = " << z;
+  }
+}
+
+// The plan's sole still descending a millimetre: a sole that does not feel the floor follows it
+// down (its height offset relative to the base goes down), one that touched down stays where
+// it touched.
+TEST(Stabilizer, ASoleThatTouchedDownStopsWhereItTouched) {
+  const double weight = hrp4like().model.totalMass() * 9.81;
+  std::array<double, 2> heights{};
+  for (const bool touch : {false, true}) {
+    Standing standing;
+    Stabilizer stabilizer(hrp4like(), {}, kDt);
+    swingRight(standing, 0.0, -0.005);
+    const model::Vector6d stance = standing.wrenchAt(0, weight, {0.0, 0.0});
+    const model::Vector6d landing =
+        touch ? standing.wrenchAt(1, 0.03 * weight, {0.0, 0.0}) : model::Vector6d::Zero();
+    standing.update(stabilizer, {stance, model::Vector6d::Zero()}, {true, false}, 0.0);
+    standing.update(stabilizer, {stance, landing}, {true, false}, 0.0);
+    standing.X_ref[1].p.z() = standing.X_sole[1].p.z() - 0.001;
+    for (int k = 0; k < 10; ++k) {
+      standing.update(stabilizer, {stance, landing}, {true, false}, 0.0);
+    }
+    heights[touch ? 1 : 0] = stabilizer.footHeight(1);
+  }
+  EXPECT_LT(heights[0], -1e-4);
+  EXPECT_NEAR(heights[1], 0.0, 1e-9);
 }
 
 }  // namespace

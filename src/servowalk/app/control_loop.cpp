@@ -250,7 +250,8 @@ void ControlLoop::addColumns() {
     columns_.add(
         {"stab_zmp_x", "stab_zmp_y", "stab_dcm_error_x", "stab_dcm_error_y", "sensed_zmp_x",
          "sensed_zmp_y", "stab_left_fz", "stab_right_fz", "stab_height_difference",
-         "stab_left_roll", "stab_left_pitch", "stab_right_roll", "stab_right_pitch"},
+         "stab_left_roll", "stab_left_pitch", "stab_right_roll", "stab_right_pitch",
+         "stab_left_height", "stab_right_height", "stab_floor_offset"},
         [this](std::span<double> out) {
           const control::Stabilizer& stabilizer = *controller_.stabilizer();
           const control::FloatingBaseEstimator& estimator = controller_.estimator();
@@ -270,6 +271,9 @@ void ControlLoop::addColumns() {
           out[10] = stabilizer.footRotation(0).y();
           out[11] = stabilizer.footRotation(1).x();
           out[12] = stabilizer.footRotation(1).y();
+          out[13] = stabilizer.footHeight(0);
+          out[14] = stabilizer.footHeight(1);
+          out[15] = stabilizer.floorOffset();
         });
   }
   columns_.add("walk_dcm_divergence", [this] {

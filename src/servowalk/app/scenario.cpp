@@ -265,9 +265,14 @@ control::StabilizerSettings readStabilizer(const config::YamlReader& node) {
       node.numberOr("leak_time_constant", out.leak_time_constant, 0.005, 100.0);
   out.max_foot_rotation = node.numberOr("max_foot_rotation", out.max_foot_rotation, 0.0, 1.0);
   out.swing_feedback = node.numberOr("swing_feedback", out.swing_feedback, 0.0, 1000.0);
+  out.swing_rate_feedback =
+      node.numberOr("swing_rate_feedback", out.swing_rate_feedback, 0.0, 1e5);
   out.swing_proportional = node.numberOr("swing_proportional", out.swing_proportional, 0.0, 10.0);
   out.max_rotation_rate = node.numberOr("max_rotation_rate", out.max_rotation_rate, 0.0, 10.0);
   out.landing_speed = node.numberOr("landing_speed", out.landing_speed, 0.0, 1.0);
+  out.touchdown_weight_share =
+      node.numberOr("touchdown_weight_share", out.touchdown_weight_share, 0.0, 1.0);
+  out.touchdown_height = node.numberOr("touchdown_height", out.touchdown_height, 0.0, 0.1);
   out.max_height_difference =
       node.numberOr("max_height_difference", out.max_height_difference, 0.0, 0.2);
   control::WrenchDistributionSettings& distribution = out.distribution;

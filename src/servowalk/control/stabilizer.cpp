@@ -26,6 +26,7 @@ Stabilizer::Stabilizer(const model::RobotModule& robot, const StabilizerSettings
       mass_(robot.model.totalMass()),
       distribution_(robot, settings.distribution),
       soles_{robot.left_foot.frame, robot.right_foot.frame},
+      touchdown_force_(settings.touchdown_weight_share * mass_ * robot.model.gravity.norm()),
       J_(Eigen::MatrixXd::Zero(6, robot.model.nv)),
       joint_offsets_(Eigen::VectorXd::Zero(robot.model.njoints())) {}
 
@@ -36,7 +37,14 @@ void Stabilizer::reset() {
   rotations_ = {Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()};
   heights_ = {0.0, 0.0};
   swing_proportional_ = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  swing_rates_ = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  descents_ = {0.0, 0.0};
   height_difference_ = 0.0;
+  swinging_ = {false, false};
+  touched_ = {false, false};
+  touching_ = {true, true};
+  touch_height_ = {0.0, 0.0};
+  floor_offset_ = 0.0;
   distribution_failures_ = 0;
   joint_offsets_.setZero();
 }
@@ -81,6 +89,7 @@ void Stabilizer::admittance(const Input& input, const std::array<model::SE3, 2>&
     double& height = heights_[side];
     const bool planned = input.planned_contact[side];
     const bool sensed = input.sensed_contact[side];
+    const bool in_air = airborne(side, input, X_world_sole[side]);
     const Eigen::Matrix3d Rt = X_world_sole[side].R.transpose();
     if (planned && sensed) {
       // Stance: the sole turns toward its desired CoP.
@@ -90,23 +99,14 @@ void Stabilizer::admittance(const Input& input, const std::array<model::SE3, 2>&
           -settings_.cop_admittance * (tau_desired - tau_measured).head<2>();
       const double max_rate = settings_.max_rotation_rate;
       rotation += dt_ * rate.cwiseMax(-max_rate).cwiseMin(max_rate);
-    } else if (!planned && !sensed) {
-      // Swing: the measured sole follows the plan's height, roll and pitch.
-      const model::SE3& X_ref = input.X_world_sole_ref[side];
-      const Eigen::AngleAxisd to_plan(Rt * X_ref.R);  // the measured sole's turn to the plan's
-      const Eigen::Vector3d turn = to_plan.angle() * to_plan.axis();
-      const Eigen::Vector3d error(turn.x(), turn.y(), X_ref.p.z() - X_world_sole[side].p.z());
-      rotation += dt_ * settings_.swing_feedback * error.head<2>();
-      height += dt_ * settings_.swing_feedback * error.z();
-      swing_proportional_[side] = settings_.swing_proportional * error;
-      rotation = rotation.cwiseMax(-max_rotation).cwiseMin(max_rotation);
-      height = std::clamp(height, -max_height, max_height);
+    } else if (in_air) {
+      swing(side, input, X_world_sole[side]);
       continue;
-    } else if (planned && !sensed) {
+    } else if (planned && !touching(side, input)) {
       // Landing late: down until the floor is felt.
       height -= dt_ * settings_.landing_speed;
     }
-    // Touching down early (sensed, not planned): the offsets hold; the proportional part
+    // Lifting off (sensed, not planned) or landed: the offsets hold; the proportional part
     // stays in the integral's.
     rotation += swing_proportional_[side].head<2>();
     height += swing_proportional_[side].z();
@@ -124,6 +124,67 @@ void Stabilizer::admittance(const Input& input, const std::array<model::SE3, 2>&
   } else {
     leak(height_difference_, dt_, settings_.leak_time_constant);
   }
+}
+
+bool Stabilizer::touching(int side, const Input& input) {
+  touching_[side] = input.forces->normalForce(side) > touchdown_force_;
+  return touching_[side];
+}
+
+bool Stabilizer::airborne(int side, const Input& input, const model::SE3& X_world_sole) {
+  const bool planned = input.planned_contact[side];
+  const bool touching = this->touching(side, input);
+  if (!planned && !touching && !touched_[side]) {
+    if (!swinging_[side]) {
+      swing_rates_[side].setZero();
+    }
+    swinging_[side] = true;
+  }
+  // A touchdown is the floor felt while the plan puts the sole down or is about to: earlier,
+  // a lift-off's rebound or the foot's own accelerations.
+  const walking::FootReference& foot = input.plan->feet[side];
+  const bool landing = planned || foot.in_contact ||
+                       (foot.velocity.z() < 0.0 && foot.position.z() < settings_.touchdown_height);
+  if (swinging_[side] && touching && !touched_[side] && landing) {
+    touched_[side] = true;
+    touch_height_[side] = X_world_sole.p.z();
+    floor_offset_ = touch_height_[side] - input.floor_z;
+  }
+  if (planned && touched_[side]) {
+    swinging_[side] = false;
+    touched_[side] = false;
+  }
+  if (!swinging_[side] || touched_[side]) {
+    descents_[side] = 0.0;
+  }
+  return !planned && swinging_[side];
+}
+
+void Stabilizer::swing(int side, const Input& input, const model::SE3& X_world_sole) {
+  // The measured sole follows the plan's roll and pitch and its height above the floor found at
+  // touchdown; once touched down, it stays at the height where it touched.
+  const model::SE3& X_ref = input.X_world_sole_ref[side];
+  const Eigen::AngleAxisd to_plan(X_world_sole.R.transpose() * X_ref.R);
+  const Eigen::Vector3d turn = to_plan.angle() * to_plan.axis();
+  if (!touched_[side] && input.plan->feet[side].in_contact) {
+    // Landing late, the plan's sole down and the controller's contact waiting for the floor:
+    // the target descends until the floor is felt.
+    descents_[side] += dt_ * settings_.landing_speed;
+  }
+  const double z_target =
+      touched_[side] ? touch_height_[side] : X_ref.p.z() + floor_offset_ - descents_[side];
+  const Eigen::Vector3d error(turn.x(), turn.y(), z_target - X_world_sole.p.z());
+  Eigen::Vector3d& rate = swing_rates_[side];
+  rate += dt_ * settings_.swing_rate_feedback * error;
+  Eigen::Vector2d& rotation = rotations_[side];
+  rotation += dt_ * (settings_.swing_feedback * error.head<2>() + rate.head<2>());
+  double& height = heights_[side];
+  height += dt_ * (settings_.swing_feedback * error.z() + rate.z());
+  swing_proportional_[side] = settings_.swing_proportional * error;
+  const double max_rotation = settings_.max_foot_rotation;
+  const double max_height = settings_.max_height_difference;
+  rotation = rotation.cwiseMax(-max_rotation).cwiseMin(max_rotation);
+  height = std::clamp(height, -max_height, max_height);
 }
 
 void Stabilizer::jointsFromSoles(const model::Data& solved,

@@ -33,10 +33,25 @@ struct StabilizerSettings {
   // A swinging sole's height, roll and pitch follow the plan's on the measured robot: their
   // offsets are K_p e + ∫ K_i e of the error e = plan − measured, which the servos' and the
   // stance's compliance would otherwise leave as a sole landing early, late or on an edge.
-  double swing_proportional = 1.0;  // dimensionless
-  double swing_feedback = 20.0;     // K_i, 1/s
-  // m/s: a sole the plan has put down but that does not touch the floor yet descends at this.
-  double landing_speed = 0.01;
+  double swing_proportional = 0.5;  // dimensionless
+  double swing_feedback = 100.0;    // K_i, 1/s
+  // K_r, 1/s²: the offsets' rates also integrate the error (K_r ∫∫ e), so that the offsets
+  // follow the servos' and the stance's compliance as it changes through the swing (the stance
+  // ankle's as the ZMP moves along the sole) without lagging it by its rate / K_i; K_i² / 4
+  // makes the loop critically damped.
+  double swing_rate_feedback = 2500.0;
+  // m/s: a sole the plan has put down but that does not touch the floor yet descends at this
+  // (its target, in swing): the floor found at touchdown is off by tens of micrometres, and
+  // the contact waits for the touchdown a few ticks (WalkingSettings::max_touchdown_delay).
+  double landing_speed = 0.002;
+  // Of m g: the sensed normal force at which a swinging sole has touched down. It then stops
+  // where it touched until the plan puts it down, and its height there is the floor's that the
+  // next swings land on (the estimate's floor, which the stance sole's sinking into the floor
+  // moves against the planned one).
+  double touchdown_weight_share = 0.02;
+  // m: a touchdown is looked for once the plan's sole descends this low above the floor (earlier
+  // in the swing the foot's own accelerations and a lift-off's rebound read as forces that size).
+  double touchdown_height = 0.005;
   double max_foot_rotation = 0.15;      // rad
   double max_height_difference = 0.02;  // m
 };
@@ -86,9 +101,23 @@ class Stabilizer {
   [[nodiscard]] const Eigen::Vector2d& footRotation(int side) const { return rotations_[side]; }
   [[nodiscard]] double footHeight(int side) const { return heights_[side]; }
   [[nodiscard]] double heightDifference() const { return height_difference_; }
+  // The floor's height the swinging soles land on, on the measured robot, above the planned
+  // floor (m): the measured sole's at the last touchdown.
+  [[nodiscard]] double floorOffset() const { return floor_offset_; }
+  // Whether each sole touched the floor at the last update (its sensed normal force above
+  // touchdown_weight_share of the weight).
+  [[nodiscard]] const std::array<bool, 2>& touching() const { return touching_; }
 
  private:
   void admittance(const Input& input, const std::array<model::SE3, 2>& X_world_sole);
+  // The swinging sole's offsets toward the height and orientation it should have (the plan's
+  // above the floor found at touchdown, or where it touched down).
+  void swing(int side, const Input& input, const model::SE3& X_world_sole);
+  // Whether the floor's normal force on the sole is that of a touchdown.
+  bool touching(int side, const Input& input);
+  // Whether the sole is swinging or touched down early, the plan not putting it down yet; finds
+  // its touchdown.
+  bool airborne(int side, const Input& input, const model::SE3& X_world_sole);
   void jointsFromSoles(const model::Data& solved, const std::array<model::SE3, 2>& X_world_sole);
 
   const model::RobotModule& robot_;
@@ -105,7 +134,19 @@ class Stabilizer {
   // The swing feedback's proportional part (rotation about x, y; height) of each sole.
   std::array<Eigen::Vector3d, 2> swing_proportional_{Eigen::Vector3d::Zero(),
                                                      Eigen::Vector3d::Zero()};
+  // The swing feedback's rates of each sole's offsets (roll and pitch rad/s, height m/s).
+  std::array<Eigen::Vector3d, 2> swing_rates_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  // How far each landing sole's target has descended below the plan's, landing late (m).
+  std::array<double, 2> descents_{0.0, 0.0};
   double height_difference_ = 0.0;
+  double touchdown_force_;  // N
+  // Whether each sole has left the floor since its last stance, and where it touched down
+  // (m, measured, world z) once it has.
+  std::array<bool, 2> swinging_{false, false};
+  std::array<bool, 2> touched_{false, false};
+  std::array<bool, 2> touching_{true, true};
+  std::array<double, 2> touch_height_{0.0, 0.0};
+  double floor_offset_ = 0.0;
   int distribution_failures_ = 0;
   Eigen::MatrixXd J_;  // 6 x nv scratch
   Eigen::VectorXd joint_offsets_;
