@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <numbers>
 #include <utility>
@@ -147,6 +148,48 @@ TEST(WalkingBridge, ContactsAndFootReferencesFollowThePlan) {
   EXPECT_GT(swinging_ticks, 0);
   // The integrated CoM walked forward at about the reference.
   EXPECT_GT(loop.controller().solvedKinematics().p_world_com.x(), 0.6);
+}
+
+// With the touchdowns sensed, a contact the plan adds waits for its foot to touch the floor (here
+// two ticks after the plan put it down), or at most max_touchdown_delay (four ticks) for a foot
+// that never does; the other foot's release waits with it.
+TEST(WalkingBridge, AContactWaitsForItsFootToTouchDown) {
+  for (const int touch_after : {2, 1000}) {
+    VisualWalkingSettings settings;
+    settings.whole_body.posture = {1.0, 0.1};
+    settings.walking.emplace().zmp_margin_x = 0.04;
+    settings.walking->max_touchdown_delay = 0.02;
+    ClosedLoop loop(hrp4like(), settings);
+    WalkingBridge& walk = *loop.controller().walking();
+    const wbc::WholeBodyController& wbc = loop.controller().wholeBody();
+    walk.setVelocity(Eigen::Vector3d(0.2, 0.0, 0.0));
+    walk.setTouchdowns({true, true});
+    std::array<int, 2> down_ticks{-1, -1};  // ticks since the plan put each foot down
+    std::array<bool, 2> was_planned{true, true};
+    int landings = 0;
+    loop.runUntil(4.0, [&](double t) {
+      std::array<bool, 2> touching{false, false};
+      for (int side = 0; side < 2; ++side) {
+        const bool planned = walk.plannedContact(side);
+        down_ticks[side] = planned ? (was_planned[side] ? down_ticks[side] + 1 : 0) : -1;
+        was_planned[side] = planned;
+        const bool in = wbc.inContact(static_cast<wbc::Foot>(side));
+        if (down_ticks[side] >= 0 && t > 1.0) {
+          const int waits = std::min(touch_after, 4);
+          ASSERT_EQ(in, down_ticks[side] >= waits) << "t = " << t << " side " << side;
+          // The other foot, released by the plan, is not yet out of the QP's contacts.
+          if (down_ticks[side] < waits) {
+            ASSERT_TRUE(wbc.inContact(static_cast<wbc::Foot>(1 - side))) << "t = " << t;
+          }
+          landings += down_ticks[side] == waits ? 1 : 0;
+        }
+        touching[side] = down_ticks[side] >= 0 && down_ticks[side] + 1 >= touch_after;
+      }
+      walk.setTouchdowns(touching);
+    });
+    EXPECT_TRUE(loop.healthy()) << touch_after;
+    EXPECT_GE(landings, 3) << touch_after;
+  }
 }
 
 }  // namespace

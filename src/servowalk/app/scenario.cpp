@@ -242,6 +242,8 @@ control::WalkingSettings readWalking(const config::YamlReader& walk) {
   }
   out.reanchor_dcm_error = walk.numberOr("reanchor_dcm_error", out.reanchor_dcm_error, 0.0, 1.0);
   out.reanchor_share = walk.numberOr("reanchor_share", out.reanchor_share, 0.0, 1.0);
+  out.max_touchdown_delay =
+      walk.numberOr("max_touchdown_delay", out.max_touchdown_delay, 0.0, 1.0);
   if (walk.has("com_feedback")) {
     const std::string feedback = walk.choice("com_feedback", {"model", "measured", "none"});
     out.com_feedback = feedback == "model"      ? control::ComFeedback::kModel

@@ -145,6 +145,7 @@ void VisualWalkingController::stabilize() {
   input.solved = &whole_body_.data();
   stabilizer_->update(input);
   command_.q_desired += stabilizer_->jointOffsets();
+  walking_->setTouchdowns(stabilizer_->touching());
 }
 
 }  // namespace servowalk::control

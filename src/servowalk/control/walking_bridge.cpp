@@ -87,6 +87,10 @@ void WalkingBridge::start(wbc::WholeBodyController& controller, double t) {
   omega_ = std::sqrt(mpc.gravity / mpc.com_height);
   in_contact_ = {true, true};
   releasing_ = {false, false};
+  touching_ = {true, true};
+  sensed_ = false;
+  landing_ = {false, false};
+  release_waiting_ = {false, false};
   velocity_.setZero();
 }
 
@@ -122,8 +126,9 @@ bool WalkingBridge::apply(wbc::WholeBodyController& controller, double t,
   const walking::WalkingReferences& r = generator.references();
   controller.com().setReference(r.com_position, r.com_velocity, r.com_acceleration);
   for (int side = 0; side < 2; ++side) {
-    applyFoot(controller, side, t);
+    applyFoot(controller, side);
   }
+  switchContacts(controller, t);
   const bool turning = generator.phase() != walking::WalkingPatternGenerator::Phase::kStanding &&
                        generator.phase() != walking::WalkingPatternGenerator::Phase::kEnding;
   model::Vector6d v_torso = model::Vector6d::Zero();
@@ -154,7 +159,7 @@ void WalkingBridge::reanchor(wbc::WholeBodyController& controller, const model::
   }
 }
 
-void WalkingBridge::applyFoot(wbc::WholeBodyController& controller, int side, double t) {
+void WalkingBridge::applyFoot(wbc::WholeBodyController& controller, int side) {
   const walking::FootReference& foot = generator_->references().feet[side];
   const wbc::Foot which = static_cast<wbc::Foot>(side);
   // The generator's soles stand at z = 0; the model's soles at the initial stance's height.
@@ -164,14 +169,35 @@ void WalkingBridge::applyFoot(wbc::WholeBodyController& controller, int side, do
   velocity << foot.velocity, 0.0, 0.0, foot.yaw_rate;
   acceleration << foot.acceleration, 0.0, 0.0, foot.yaw_acceleration;
   controller.foot(which).setReference(X, velocity, acceleration);
-  if (foot.releasing && !releasing_[side]) {
-    controller.removeContact(which, t);
+}
+
+void WalkingBridge::switchContacts(wbc::WholeBodyController& controller, double t) {
+  const walking::WalkingReferences& r = generator_->references();
+  for (int side = 0; side < 2; ++side) {
+    if (r.feet[side].in_contact && !in_contact_[side]) {
+      landing_[side] = true;
+      landing_since_[side] = t;
+    }
+    if (r.feet[side].releasing && !releasing_[side]) {
+      release_waiting_[side] = true;
+    }
+    releasing_[side] = r.feet[side].releasing;
+    in_contact_[side] = r.feet[side].in_contact;
   }
-  if (foot.in_contact && !in_contact_[side]) {
-    controller.addContact(which, t);
+  constexpr double kTimeTolerance = 1e-9;  // s, far below any control period
+  for (int side = 0; side < 2; ++side) {
+    const bool waited = t - landing_since_[side] >= settings_.max_touchdown_delay - kTimeTolerance;
+    if (landing_[side] && (!sensed_ || touching_[side] || waited)) {
+      controller.addContact(static_cast<wbc::Foot>(side), t);
+      landing_[side] = false;
+    }
   }
-  releasing_[side] = foot.releasing;
-  in_contact_[side] = foot.in_contact;
+  for (int side = 0; side < 2; ++side) {
+    if (release_waiting_[side] && !landing_[1 - side]) {
+      controller.removeContact(static_cast<wbc::Foot>(side), t);
+      release_waiting_[side] = false;
+    }
+  }
 }
 
 }  // namespace servowalk::control

@@ -22,7 +22,8 @@ enum class ComFeedback {
 // bridge's feedback (docs/scenario.md, tasks.walk, names each key).
 struct WalkingSettings {
   double step_height = 0.05;  // m, swing apex
-  // m and m/s: the swing's last landing_height descended at landing_speed (0: none).
+  // m and m/s: the swing's last landing_height entered at landing_speed, decelerating to rest
+  // (0: none).
   double landing_height = walking::PatternSettings{}.landing_height;
   double landing_speed = walking::PatternSettings{}.landing_speed;
   int stop_steps = walking::PatternSettings{}.stop_steps;
@@ -54,6 +55,9 @@ struct WalkingSettings {
   // fed back from the model, sees a disturbance (0 m: off).
   double reanchor_dcm_error = 0.025;
   double reanchor_share = 0.1;
+  // s: with the feet's touchdowns sensed (WalkingBridge::setTouchdowns), the longest a planned
+  // contact waits for its foot to touch the floor.
+  double max_touchdown_delay = 0.03;
 };
 
 // The walk's bridge to the whole-body controller: a walking::WalkingPatternGenerator fed with a
@@ -75,6 +79,14 @@ class WalkingBridge {
   // The velocity reference from now on: walking frame, (vx, vy) m/s and yaw rate rad/s.
   void setVelocity(const Eigen::Vector3d& velocity) { velocity_ = velocity; }
   [[nodiscard]] const Eigen::Vector3d& velocity() const { return velocity_; }
+  // Whether each foot's sensors find it on the floor. From the first call on, a planned contact
+  // starts (the controller's ramp) once its foot touches, or max_touchdown_delay after the plan
+  // put it down, and the other foot's release waits for it: a sole still above the floor is not
+  // loaded.
+  void setTouchdowns(const std::array<bool, 2>& touching) {
+    touching_ = touching;
+    sensed_ = true;
+  }
 
   // Sets the controller's references for time t (s). `measured` and `solved`: kinematics and
   // CoM of the measured state and of the state this tick's QP solves at (the integrated state
@@ -97,7 +109,9 @@ class WalkingBridge {
   [[nodiscard]] int reanchorings() const { return reanchorings_; }
 
  private:
-  void applyFoot(wbc::WholeBodyController& controller, int side, double t);
+  void applyFoot(wbc::WholeBodyController& controller, int side);
+  // The contact switches the plan asks for at time t, a landing waiting for its touchdown.
+  void switchContacts(wbc::WholeBodyController& controller, double t);
   void reanchor(wbc::WholeBodyController& controller, const model::Data& measured,
                 const model::Data& solved);
   // The DCM ξ = c + ċ/ω of a state's CoM (x-y, m), ω of the MPC's LIPM.
@@ -116,6 +130,12 @@ class WalkingBridge {
   Eigen::Vector3d p_world_pelvis0_ = Eigen::Vector3d::Zero();  // unweighted: orientation only
   std::array<bool, 2> in_contact_{true, true};
   std::array<bool, 2> releasing_{false, false};
+  std::array<bool, 2> touching_{true, true};
+  bool sensed_ = false;
+  // Contacts the plan has added or released that wait for a touchdown, and since when (s).
+  std::array<bool, 2> landing_{false, false};
+  std::array<bool, 2> release_waiting_{false, false};
+  std::array<double, 2> landing_since_{0.0, 0.0};
   int mpc_failures_ = 0;
   double start_time_ = 0.0;       // s
   double omega_ = 1.0;            // 1/s, √(g/h) of the MPC's LIPM
