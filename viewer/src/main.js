@@ -12,19 +12,24 @@ const { scene: model, time: times } = data;
 const nq = model.nq;
 const duration = times[times.length - 1];
 
-// The last tick at or before t (s).
-function tickAt(t) {
-  let low = 0;
-  let high = times.length - 1;
+// The index of the last of the ascending `values` at or before t; -1 when t comes before them all.
+function lastAtOrBefore(values, t, value = (v) => v) {
+  let low = -1;
+  let high = values.length - 1;
   while (low < high) {
     const middle = (low + high + 1) >> 1;
-    if (times[middle] <= t) {
+    if (value(values[middle]) <= t) {
       low = middle;
     } else {
       high = middle - 1;
     }
   }
   return low;
+}
+
+// The last tick at or before t (s); the first before the run's start.
+function tickAt(t) {
+  return Math.max(lastAtOrBefore(times, t), 0);
 }
 
 const world = new THREE.Scene();
@@ -73,12 +78,7 @@ function applyTick(row) {
     group.quaternion.copy(kinematics.orientations[b]);
   });
   world.updateMatrixWorld(true);
-  overlays.update(row);
-  overlays.footsteps.forEach(({ step, plan, real }) => {
-    real.visible = step.start <= times[row];
-    plan.material.opacity = step.start <= times[row] ? 1 : 0.45;
-    plan.material.transparent = true;
-  });
+  overlays.update(row, times[row]);
   showCameraFrame(times[row]);
   tick = row;
 }
@@ -87,16 +87,7 @@ function applyTick(row) {
 let shownFrame = -1;
 function showCameraFrame(t) {
   const frames = data.frames;
-  let index = -1;
-  for (let low = 0, high = frames.length - 1; low <= high;) {
-    const middle = (low + high) >> 1;
-    if (frames[middle].time <= t) {
-      index = middle;
-      low = middle + 1;
-    } else {
-      high = middle - 1;
-    }
-  }
+  const index = lastAtOrBefore(frames, t, (frame) => frame.time);
   if (index !== shownFrame && index >= 0) {
     page.camera.src = `data:image/png;base64,${frames[index].png}`;
     page.cameraCaption.textContent = `captured at ${frames[index].time.toFixed(3)} s`;

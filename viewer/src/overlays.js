@@ -104,7 +104,9 @@ export class Overlays {
     this.root.add(floor(Math.max(5, Math.ceil(this.extent(data)))));
     this.addFootsteps(data.footsteps);
     this.addPaths();
-    this.support = new THREE.Group();
+    // The hull of two soles' corners has at most 8 vertices.
+    this.support = outline(Array.from({ length: 8 }, () => new THREE.Vector3()), SUPPORT_COLOUR, false);
+    this.support.frustumCulled = false;
     this.layer('support', this.support);
   }
 
@@ -140,6 +142,7 @@ export class Overlays {
       const size = this.soleHalfSize(step.side);
       const colour = FOOT_COLOURS[step.side];
       const plan = outline(rectangle(step.planned, size), colour, true);
+      plan.material.transparent = true;
       const real = filled(rectangle(step.actual, size), colour, 0.25);
       planned.add(plan);
       actual.add(real);
@@ -172,8 +175,12 @@ export class Overlays {
     }
   }
 
-  // The drawing at tick `row`.
-  update(row) {
+  // The drawing at tick `row`, time `now` (s): footsteps not started yet are faint.
+  update(row, now) {
+    for (const { step, plan, real } of this.footsteps) {
+      real.visible = step.start <= now;
+      plan.material.opacity = step.start <= now ? 1 : 0.45;
+    }
     for (const line of this.paths) {
       line.geometry.setDrawRange(0, row + 1);
     }
@@ -188,7 +195,6 @@ export class Overlays {
 
   // The convex hull of the loaded soles' rectangles as the simulated robot holds them.
   updateSupport(row) {
-    this.support.clear();
     const corners = [];
     for (const side of ['left', 'right']) {
       const site = this.sites.get(`${side}_sole`);
@@ -202,8 +208,10 @@ export class Overlays {
         corners.push(corner);
       }
     }
-    if (corners.length >= 3) {
-      this.support.add(outline(convexHull(corners), SUPPORT_COLOUR, false));
-    }
+    const hull = corners.length >= 3 ? convexHull(corners) : [];
+    const positions = this.support.geometry.attributes.position;
+    hull.forEach((p, i) => positions.setXYZ(i, p.x, p.y, p.z));
+    positions.needsUpdate = true;
+    this.support.geometry.setDrawRange(0, hull.length);
   }
 }

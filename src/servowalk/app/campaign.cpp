@@ -6,13 +6,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/config/text_file.hpp"
 #include "servowalk/config/yaml_reader.hpp"
 
 namespace servowalk::app {
@@ -170,13 +170,7 @@ int Campaign::gridSize() const {
 }
 
 Campaign loadCampaign(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw config::LoadError(path, "", "cannot open file");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseCampaign(text.str(), path);
+  return parseCampaign(config::readTextFile(path), path);
 }
 
 Campaign parseCampaign(const std::string& text, const std::string& file) {

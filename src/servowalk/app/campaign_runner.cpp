@@ -27,6 +27,7 @@
 #include "servowalk/app/json_file.hpp"
 #include "servowalk/app/scenario.hpp"
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/config/text_file.hpp"
 
 namespace servowalk::app {
 
@@ -287,15 +288,9 @@ struct TableRow {
 // The rows of one shard table, checked against the campaign.
 std::vector<TableRow> readTable(const Campaign& campaign, const fs::path& path,
                                 const Shard& shard) {
-  std::ifstream in(path);
-  if (!in) {
-    throw config::LoadError(path.string(), "", "cannot open file");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
   std::vector<std::vector<std::string>> records;
   try {
-    records = parseCsv(text.str());
+    records = parseCsv(config::readTextFile(path.string()));
   } catch (const std::invalid_argument& error) {
     throw config::LoadError(path.string(), "", error.what());
   }

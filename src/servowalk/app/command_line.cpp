@@ -113,25 +113,34 @@ void printOutcome(const RunSummary& summary, const std::string& out_dir) {
 
 }  // namespace
 
-RunSummary runScenarioInDirectory(const std::string& scenario_path,
-                                  const std::vector<std::string>& overrides,
-                                  const std::string& out_dir, bool show_progress) {
+DirectoryRun runScenarioInDirectory(const std::string& scenario_path,
+                                    const std::vector<std::string>& overrides,
+                                    const std::string& out_dir, bool show_progress) {
   Scenario scenario = loadScenario(scenario_path, overrides);
   scenario.outputs.dir = out_dir;
   scenario.outputs.progress = scenario.outputs.progress && show_progress;
-  createOutDir(out_dir);
-  ScenarioRunner runner(scenario);
+  // What fails before the run starts is the input's fault; what fails during it is not.
+  std::optional<ScenarioRunner> runner;
+  try {
+    createOutDir(out_dir);
+    runner.emplace(scenario);
+  } catch (const config::LoadError&) {
+    throw;
+  } catch (const std::exception& error) {
+    throw config::LoadError(scenario_path, "", error.what());
+  }
   if (scenario.outputs.scene) {
-    std::ofstream(out_dir + "/scene.xml") << runner.sceneMjcf();
+    std::ofstream(out_dir + "/scene.xml") << runner->sceneMjcf();
   }
   std::optional<RunLog> log;
   if (scenario.outputs.log) {
-    log.emplace(out_dir + "/log.csv", runner.module().model, runner.logColumns());
+    log.emplace(out_dir + "/log.csv", runner->module().model, runner->logColumns());
   }
-  RunSummary summary = runner.run(log ? &*log : nullptr, progressPrinter(scenario));
+  DirectoryRun run{runner->run(log ? &*log : nullptr, progressPrinter(scenario)),
+                   scenario.outputs.log};
   log.reset();  // the whole log is on disk before the summary says the run is over
-  writeSummaryJson(summary, out_dir + "/summary.json");
-  return summary;
+  writeSummaryJson(run.summary, out_dir + "/summary.json");
+  return run;
 }
 
 namespace {
@@ -143,12 +152,10 @@ int runCommand(RunArguments arguments) {
   RunSummary summary;
   try {
     summary =
-        runScenarioInDirectory(arguments.scenario, arguments.overrides, arguments.out_dir, true);
+        runScenarioInDirectory(arguments.scenario, arguments.overrides, arguments.out_dir, true)
+            .summary;
   } catch (const config::LoadError& error) {
     std::cerr << error.what() << "\n";
-    return kExitBadInput;
-  } catch (const std::exception& error) {
-    std::cerr << arguments.scenario << ": " << error.what() << "\n";
     return kExitBadInput;
   }
   printOutcome(summary, arguments.out_dir);

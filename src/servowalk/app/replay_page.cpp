@@ -6,12 +6,12 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "servowalk/app/log_table.hpp"
 #include "servowalk/app/replay_footsteps.hpp"
 #include "servowalk/app/replay_scene.hpp"
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/config/text_file.hpp"
 #include "servowalk/model/yaw.hpp"
 #include "servowalk/sim/mjcf_writer.hpp"
 #include "servowalk/sim/simulation.hpp"
@@ -26,17 +26,6 @@ namespace {
 
 using Json = nlohmann::json;
 namespace fs = std::filesystem;
-
-std::string readText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw config::LoadError(path.string(), "",
-                            "cannot read the file (is it a run's output directory?)");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // Values rounded to a micrometre or microradian: the page's size, well under the viewer's
 // millimetre.
@@ -160,7 +149,7 @@ Json cameraFrames(const fs::path& out_dir) {
     std::snprintf(name, sizeof(name), "frame_%06lld.png", static_cast<long long>(index[row]));
     const fs::path png = out_dir / "frames" / name;
     if (fs::exists(png)) {
-      const std::string bytes = readText(png);
+      const std::string bytes = config::readTextFile(png.string());
       out.push_back(
           {{"time", stamp[row]},
            {"png", base64(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size())}});
@@ -171,7 +160,7 @@ Json cameraFrames(const fs::path& out_dir) {
 
 Json readSummary(const fs::path& path) {
   try {
-    return Json::parse(readText(path));
+    return Json::parse(config::readTextFile(path.string()));
   } catch (const Json::parse_error& error) {
     throw config::LoadError(path.string(), "", std::string("not valid JSON: ") + error.what());
   }
@@ -213,7 +202,7 @@ ReplayPage writeReplayPage(const fs::path& out_dir) {
   const Json summary = readSummary(out_dir / "summary.json");
   const LogTable log = readLogTable(out_dir / "log.csv");
   const fs::path scene_path = out_dir / "scene.xml";
-  sim::Simulation simulation(readText(scene_path), scene_path.string());
+  sim::Simulation simulation(config::readTextFile(scene_path.string()), scene_path.string());
   const Trajectory trajectory = replayTrajectory(log, simulation, scene_path);
   const std::vector<Footstep> footsteps = findFootsteps(log, trajectory.soles);
   const mjModel& m = *simulation.mujocoModel();

@@ -1,11 +1,11 @@
 #include "servowalk/config/yaml_reader.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/config/text_file.hpp"
 
 namespace servowalk::config {
 
@@ -46,13 +46,7 @@ YamlReader::YamlReader(std::shared_ptr<Tracker> tracker, YAML::Node node, std::s
     : tracker_(std::move(tracker)), node_(std::move(node)), path_(std::move(path)) {}
 
 YamlReader YamlReader::loadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) {
-    throw LoadError(path, "", "cannot open file");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse(text.str(), path);
+  return parse(readTextFile(path), path);
 }
 
 YamlReader YamlReader::parse(const std::string& text, const std::string& file) {

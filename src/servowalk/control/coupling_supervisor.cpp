@@ -111,7 +111,7 @@ void CouplingSupervisor::update(double t, VisualServo& servo, WalkingBridge& wal
   const bool standing =
       walk.generator().phase() == walking::WalkingPatternGenerator::Phase::kStanding;
   // Not toward a lost target's last estimate: it may have moved since.
-  servo.enableHand(tracked && ((standing && !walking_) || reaching_));
+  servo.enableHand(reaching_ || (tracked && standing && !walking_));
   if ((walking_ || requested_.yaw_rate != 0.0) && t > last_t_) {
     walking_time_ += t - last_t_;
   }

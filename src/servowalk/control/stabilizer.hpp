@@ -37,8 +37,9 @@ struct StabilizerSettings {
   double swing_feedback = 100.0;    // K_i, 1/s
   // K_r, 1/s²: the offsets' rates also integrate the error (K_r ∫∫ e), so that the offsets
   // follow the servos' and the stance's compliance as it changes through the swing (the stance
-  // ankle's as the ZMP moves along the sole) without lagging it by its rate / K_i; K_i² / 4
-  // makes the loop critically damped.
+  // ankle's as the ZMP moves along the sole) without lagging it by its rate / K_i. The loop's
+  // poles are those of (1 + K_p) s² + K_i s + K_r: K_r = K_i² / (4 (1 + K_p)) is critically
+  // damped (1667 at these K_p and K_i; 2500 is a little under).
   double swing_rate_feedback = 2500.0;
   // m/s: a sole the plan has put down but that does not touch the floor yet descends at this
   // (its target, in swing): the floor found at touchdown is off by tens of micrometres, and

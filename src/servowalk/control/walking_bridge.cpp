@@ -88,7 +88,6 @@ void WalkingBridge::start(wbc::WholeBodyController& controller, double t) {
   in_contact_ = {true, true};
   releasing_ = {false, false};
   touching_ = {true, true};
-  sensed_ = false;
   landing_ = {false, false};
   release_waiting_ = {false, false};
   velocity_.setZero();
@@ -187,7 +186,7 @@ void WalkingBridge::switchContacts(wbc::WholeBodyController& controller, double 
   constexpr double kTimeTolerance = 1e-9;  // s, far below any control period
   for (int side = 0; side < 2; ++side) {
     const bool waited = t - landing_since_[side] >= settings_.max_touchdown_delay - kTimeTolerance;
-    if (landing_[side] && (!sensed_ || touching_[side] || waited)) {
+    if (landing_[side] && (touching_[side] || waited)) {
       controller.addContact(static_cast<wbc::Foot>(side), t);
       landing_[side] = false;
     }

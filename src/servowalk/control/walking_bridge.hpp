@@ -83,10 +83,7 @@ class WalkingBridge {
   // starts (the controller's ramp) once its foot touches, or max_touchdown_delay after the plan
   // put it down, and the other foot's release waits for it: a sole still above the floor is not
   // loaded.
-  void setTouchdowns(const std::array<bool, 2>& touching) {
-    touching_ = touching;
-    sensed_ = true;
-  }
+  void setTouchdowns(const std::array<bool, 2>& touching) { touching_ = touching; }
 
   // Sets the controller's references for time t (s). `measured` and `solved`: kinematics and
   // CoM of the measured state and of the state this tick's QP solves at (the integrated state
@@ -131,7 +128,6 @@ class WalkingBridge {
   std::array<bool, 2> in_contact_{true, true};
   std::array<bool, 2> releasing_{false, false};
   std::array<bool, 2> touching_{true, true};
-  bool sensed_ = false;
   // Contacts the plan has added or released that wait for a touchdown, and since when (s).
   std::array<bool, 2> landing_{false, false};
   std::array<bool, 2> release_waiting_{false, false};

@@ -8,14 +8,13 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <utility>
 
 #include "servowalk/config/load_error.hpp"
+#include "servowalk/config/text_file.hpp"
 #include "servowalk/model/forward_kinematics.hpp"
 
 namespace servowalk::model {
@@ -459,13 +458,7 @@ Model parseUrdf(const std::string& xml, const std::string& file, const LockedJoi
 }
 
 Model loadUrdf(const std::string& path, const LockedJoints& locked, const PackagePaths& packages) {
-  std::ifstream in(path);
-  if (!in) {
-    throw LoadError(path, "", "cannot open file");
-  }
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseUrdf(text.str(), path, locked, packages);
+  return parseUrdf(config::readTextFile(path), path, locked, packages);
 }
 
 }  // namespace servowalk::model

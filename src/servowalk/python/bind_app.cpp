@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "servowalk/app/command_line.hpp"
@@ -18,11 +19,13 @@ void bindApp(py::module_& m) {
       [](const std::string& scenario, const std::vector<std::string>& overrides,
          const std::string& out_dir, bool progress) {
         const py::gil_scoped_release release;
-        return app::runScenarioInDirectory(scenario, overrides, out_dir, progress).success;
+        const app::DirectoryRun run =
+            app::runScenarioInDirectory(scenario, overrides, out_dir, progress);
+        return std::pair{run.summary.success, run.wrote_log};
       },
       py::arg("scenario"), py::arg("overrides"), py::arg("out_dir"), py::arg("progress"),
-      "`servowalk run`'s work in this process; True when the criteria hold. Raises LoadError "
-      "on bad input.");
+      "`servowalk run`'s work in this process: (whether the criteria hold, whether it wrote "
+      "out_dir/log.csv). Raises LoadError on bad input.");
   m.def(
       "_command_line",
       [](const std::vector<std::string>& argv, const std::vector<std::string>& self) {

@@ -1,5 +1,5 @@
-// servowalk.control's VisualWalkingController stepped from Python: a robot state or sensor
-// readings and the latest target observation in, the joint command out (numpy arrays).
+// servowalk.control's VisualWalkingController stepped from Python: a robot state and the latest
+// target observation in, the joint command out (numpy arrays).
 #include <pybind11/eigen.h>
 #include <pybind11/stl.h>
 
@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "servowalk/app/control_loop.hpp"
@@ -43,10 +44,10 @@ control::VisualWalkingSettings settingsFor(const model::RobotModule& robot,
   return settings;
 }
 
-wbc::RobotState stateOf(const model::Model& model, const Eigen::VectorXd& q,
-                        const Eigen::VectorXd& v) {
+// The state from the arrays pybind has already copied out of numpy, moved in.
+wbc::RobotState stateOf(const model::Model& model, Eigen::VectorXd q, Eigen::VectorXd v) {
   checkState(model, q, v);
-  return {q, v};
+  return {std::move(q), std::move(v)};
 }
 
 void bindObservation(py::module_& m) {
@@ -125,16 +126,17 @@ void bindController(py::module_& m) {
            "runs, for `robot`; without a scenario, the whole-body defaults (standing).")
       .def(
           "reset",
-          [](Controller& c, const Eigen::VectorXd& q, const Eigen::VectorXd& v, double t) {
-            c.reset(stateOf(c.wholeBody().model(), q, v), t);
+          [](Controller& c, Eigen::VectorXd q, Eigen::VectorXd v, double t) {
+            c.reset(stateOf(c.wholeBody().model(), std::move(q), std::move(v)), t);
           },
           py::arg("q"), py::arg("v"), py::arg("t") = 0.0,
           "Starts at the measured state (q, v) at time t (s).")
       .def(
           "tick",
-          [](Controller& c, const Eigen::VectorXd& q, const Eigen::VectorXd& v, double t,
+          [](Controller& c, Eigen::VectorXd q, Eigen::VectorXd v, double t,
              const std::optional<vision::TargetObservation>& observation) {
-            const wbc::RobotState state = stateOf(c.wholeBody().model(), q, v);
+            const wbc::RobotState state =
+                stateOf(c.wholeBody().model(), std::move(q), std::move(v));
             return observation ? c.tick(state, *observation, t) : c.tick(state, t);
           },
           py::arg("q"), py::arg("v"), py::arg("t"), py::arg("observation") = py::none(),

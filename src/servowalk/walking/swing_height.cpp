@@ -8,10 +8,7 @@
 namespace servowalk::walking {
 
 SwingHeight::SwingHeight(double apex, double duration, double landing_height, double landing_speed)
-    : apex_(apex),
-      duration_(duration),
-      landing_height_(landing_height),
-      landing_speed_(landing_speed) {
+    : apex_(apex), duration_(duration), landing_height_(landing_height) {
   if (!landing()) {
     return;
   }

@@ -32,7 +32,6 @@ class SwingHeight {
   double apex_ = 0.0;
   double duration_ = 1.0;
   double landing_height_ = 0.0;
-  double landing_speed_ = 0.0;
   double landing_start_ = 1.0;                   // t_l, s
   double landing_deceleration_ = 0.0;            // a_l, m/s²
   Eigen::Vector4d a_ = Eigen::Vector4d::Zero();  // coefficients of σ³ … σ⁶, m

@@ -11,7 +11,6 @@ import json
 import math
 import os
 import sys
-import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -111,13 +110,10 @@ def run_scenario(scenario, overrides=None, out_dir=None, progress=False):
     """
     if out_dir is None:
         out_dir = os.path.join("out", os.path.splitext(os.path.basename(scenario))[0])
-    started = time.time()
-    success = _servowalk._run_scenario(str(scenario), _overrides(overrides), str(out_dir),
-                                       bool(progress))
+    success, wrote_log = _servowalk._run_scenario(str(scenario), _overrides(overrides),
+                                                  str(out_dir), bool(progress))
     # Not an earlier run's log left in out_dir by a run of its own (outputs.log off).
-    log_path = os.path.join(out_dir, "log.csv")
-    written = os.path.exists(log_path) and os.path.getmtime(log_path) >= started
-    log = read_log(log_path) if written else {}
+    log = read_log(os.path.join(out_dir, "log.csv")) if wrote_log else {}
     return RunResult(success=success, summary=read_summary(out_dir), log=log,
                      out_dir=str(out_dir))
 
